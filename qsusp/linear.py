@@ -26,6 +26,8 @@ __all__ = [
     "frequency_response",
     "output_psd",
     "evaluate",
+    "output_weights",
+    "metrics_from_psd",
     "is_stable",
     "check_stable",
 ]
@@ -176,8 +178,45 @@ def output_psd(model, road, f):
         Weighted body acceleration ((m/s^2)^2/Hz), tyre load (N^2/Hz) and SWS (m^2/Hz).
     """
     f = np.asarray(f, dtype=float)
-    weights = np.stack([comfort_weighting(f), np.ones_like(f), np.ones_like(f)], axis=-1)
-    return np.abs(frequency_response(model, f)) ** 2 * (road.psd(f)[:, None] * weights)
+    return np.abs(frequency_response(model, f)) ** 2 * (road.psd(f)[:, None] * output_weights(f))
+
+
+def output_weights(f):
+    """Weights applied to the output PSDs: W2 on the body acceleration, 1 on tyre load and SWS.
+
+    Parameters
+    ----------
+    f : array_like, shape (nf,)
+        Hz.
+
+    Returns
+    -------
+    ndarray, shape (nf, 3)
+    """
+    f = np.asarray(f, dtype=float)
+    return np.stack([comfort_weighting(f), np.ones_like(f), np.ones_like(f)], axis=-1)
+
+
+def metrics_from_psd(psd, f):
+    """R.m.s. metrics from (weighted) output PSDs by the trapezoidal rule over ``f``.
+
+    The one integration convention shared by the frequency-domain analysis
+    (:func:`evaluate`) and the spectral analysis of simulations (``qsusp.semiactive``).
+
+    Parameters
+    ----------
+    psd : ndarray, shape (..., nf, 3)
+        One-sided PSDs of (weighted body acceleration, tyre load, SWS) at ``f``, as
+        returned by :func:`output_psd`.
+    f : array_like, shape (nf,)
+        Hz.
+
+    Returns
+    -------
+    Metrics
+    """
+    rms = np.sqrt(np.trapezoid(psd, np.asarray(f, dtype=float), axis=-2))
+    return Metrics(rcp=rms[..., 0], dtl=rms[..., 1], sws=rms[..., 2])
 
 
 def is_stable(model):
@@ -218,8 +257,8 @@ def evaluate(model, road, band, require_stable=True):
     f = band.frequencies if isinstance(band, Band) else np.asarray(band, dtype=float)
     if require_stable:
         check_stable(model)
-    mean_square = np.trapezoid(output_psd(model, road, f), f, axis=-2)
-    rms = np.sqrt(mean_square)
+    metrics = metrics_from_psd(output_psd(model, road, f), f)
     if not require_stable:
-        rms = np.where(is_stable(model)[..., None], rms, np.nan)
-    return Metrics(rcp=rms[..., 0], dtl=rms[..., 1], sws=rms[..., 2])
+        stable = is_stable(model)
+        metrics = Metrics(*(np.where(stable, m, np.nan) for m in (metrics.rcp, metrics.dtl, metrics.sws)))
+    return metrics
