@@ -132,21 +132,22 @@ class AbsorberDesign:
 def optimal_absorber(vehicle, absorber_mass, road, band, start, sws_target=None):
     """Suspension and absorber parameters of least r.m.s. dynamic tyre load (section 4.3).
 
-    A Nelder-Mead simplex (the thesis used NAG's simplex) over the logarithms of
-    (Ks, Cs, Ka, Ca), so that every trial stays physical; the DTL surface is flat
-    near its minimum, so a derivative-free search is robust here. With
-    ``sws_target`` the suspension stiffness is instead solved at each trial so that
-    the SWS equals the target, and the simplex runs over (Cs, Ka, Ca).
+    The search runs over the logarithms of the parameters, so every trial is
+    physical. Unconstrained, it is a Nelder-Mead simplex (the thesis used NAG's
+    simplex): the DTL surface is flat near its minimum and a derivative-free search
+    is robust there. With ``sws_target`` it is SLSQP with the equality constraint
+    SWS = target, for a comparison at exactly equal working space. A zero
+    ``absorber_mass`` is the two-mass system optimised on the same basis (Ks, Cs only).
 
     Parameters
     ----------
     vehicle : QuarterCar
     absorber_mass : float
-        ma, kg (> 0).
+        ma, kg (>= 0).
     road : Road
     band : Band
-    start : sequence of 4 float
-        Initial (Ks, Cs, Ka, Ca).
+    start : sequence of float
+        Initial (Ks, Cs, Ka, Ca); Ka and Ca are ignored when ``absorber_mass`` is 0.
     sws_target : float, optional
         R.m.s. working space constraint, m.
 
@@ -154,31 +155,30 @@ def optimal_absorber(vehicle, absorber_mass, road, band, start, sws_target=None)
     -------
     AbsorberDesign
     """
-    def metrics(ks, cs, ka, ca):
-        return evaluate(three_mass(vehicle, ks, cs, absorber_mass, ka, ca), road, band, require_stable=False)
+    has_absorber = absorber_mass > 0
+    name = f"{vehicle.name} three-mass, ma={absorber_mass:g} kg"
 
-    def ks_for_target(cs, ka, ca):
-        def residual(log_ks):
-            return np.log(metrics(np.exp(log_ks), cs, ka, ca).sws / sws_target)
-        return np.exp(solve_scalar(residual, np.log(100.0), np.log(1e6), name=f"absorber ma={absorber_mass:g}"))
-
-    if sws_target is None:
-        unpack = lambda p: tuple(np.exp(p))
-        p0 = np.log(start)
-    else:
-        unpack = lambda p: (ks_for_target(*np.exp(p)),) + tuple(np.exp(p))
-        p0 = np.log(start[1:])
+    def metrics(p):
+        ks, cs, ka, ca = (tuple(np.exp(p)) + (0.0, 0.0))[:4]
+        model = three_mass(vehicle, ks, cs, absorber_mass, ka, ca, name=name) if has_absorber else \
+            two_mass(vehicle, ks, cs, name=name)
+        return evaluate(model, road, band, require_stable=False)
 
     def objective(p):
-        try:
-            dtl = float(metrics(*unpack(p)).dtl)
-        except InfeasibleDesignError:
-            return np.inf
-        return dtl if np.isfinite(dtl) else np.inf
+        dtl = float(metrics(p).dtl)
+        return dtl if np.isfinite(dtl) else 1e12
 
-    result = optimize.minimize(objective, p0, method="Nelder-Mead",
-                               options={"xatol": 1e-6, "fatol": 1e-6, "maxiter": 4000, "maxfev": 8000})
-    ks, cs, ka, ca = unpack(result.x)
-    final = metrics(ks, cs, ka, ca)
+    p0 = np.log(np.asarray(start, dtype=float)[: 4 if has_absorber else 2])
+    if sws_target is None:
+        result = optimize.minimize(objective, p0, method="Nelder-Mead",
+                                   options={"xatol": 1e-7, "fatol": 1e-7, "maxiter": 8000, "maxfev": 16000})
+    else:
+        constraint = {"type": "eq", "fun": lambda p: np.log(float(metrics(p).sws) / sws_target)}
+        result = optimize.minimize(lambda p: objective(p) / 1000.0, p0, method="SLSQP", constraints=[constraint],
+                                   options={"ftol": 1e-12, "maxiter": 500})
+        if not result.success or abs(constraint["fun"](result.x)) > 1e-6:
+            raise InfeasibleDesignError(name, f"no design of SWS {100 * sws_target:g} cm found: {result.message}")
+    ks, cs, ka, ca = (tuple(np.exp(result.x)) + (0.0, 0.0))[:4]
+    final = metrics(result.x)
     return AbsorberDesign(float(absorber_mass), float(ks), float(cs), float(ka), float(ca),
                           float(final.rcp), float(final.dtl), float(final.sws), bool(result.success), int(result.nfev))

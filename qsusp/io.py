@@ -4,12 +4,14 @@ Kept apart from the numerics: only workflow scripts and the report call these.
 """
 
 import json
+import logging
 from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
-__all__ = ["read_thesis_table", "attach_thesis", "write_csv", "write_json", "deviation"]
+__all__ = ["read_thesis_table", "attach_thesis", "write_csv", "write_json", "deviation", "response_frame",
+           "response_arrays", "script_logger"]
 
 
 def read_thesis_table(path):
@@ -79,3 +81,51 @@ def write_json(data, path, digits=8):
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
     path.write_text(json.dumps(clean(data), indent=2, sort_keys=True) + "\n")
+
+
+def response_frame(f, response, psd, systems):
+    """Long table of frequency responses and PSDs, for plotting rules to read.
+
+    Parameters
+    ----------
+    f : ndarray, shape (nf,)
+    response : ndarray, shape (nsys, nf, 3), complex
+    psd : ndarray, shape (nsys, nf, 3)
+    systems : DataFrame, nsys rows
+        Identifying columns of each system (for example group, no, label).
+
+    Returns
+    -------
+    DataFrame
+        One row per system and frequency: the identifying columns, ``f_hz``, then
+        ``gain_<output>`` (|H|) and ``psd_<output>`` for the outputs ``acc``, ``dtl``, ``sws``.
+    """
+    names = ("acc", "dtl", "sws")
+    nsys, nf = response.shape[:2]
+    frame = systems.loc[systems.index.repeat(nf)].reset_index(drop=True)
+    frame["f_hz"] = np.tile(f, nsys)
+    for i, name in enumerate(names):
+        frame[f"gain_{name}"] = np.abs(response[..., i]).ravel()
+    for i, name in enumerate(names):
+        frame[f"psd_{name}"] = psd[..., i].ravel()
+    return frame
+
+
+def response_arrays(frame, by):
+    """Inverse of :func:`response_frame`: (f, |H| (nsys, nf, 3), psd (nsys, nf, 3), system keys)."""
+    names = ("acc", "dtl", "sws")
+    groups = list(frame.groupby(by, sort=False))
+    f = groups[0][1]["f_hz"].to_numpy()
+    gain = np.stack([g[[f"gain_{n}" for n in names]].to_numpy() for _, g in groups])
+    psd = np.stack([g[[f"psd_{n}" for n in names]].to_numpy() for _, g in groups])
+    return f, gain, psd, [key for key, _ in groups]
+
+
+def script_logger(log_file, name="qsusp"):
+    """A logger writing progress lines to a rule's log file (and nothing to stdout)."""
+    logger = logging.getLogger(name)
+    logger.setLevel(logging.INFO)
+    handler = logging.FileHandler(log_file, mode="w")
+    handler.setFormatter(logging.Formatter("%(asctime)s %(levelname)s %(message)s"))
+    logger.handlers[:] = [handler]
+    return logger

@@ -1,0 +1,71 @@
+# qsusp configuration: the thesis's study. Copy, edit and run with
+#   snakemake --cores 2 --configfile my_car.yaml
+# to repeat the whole study for another vehicle, road or speed (use another outdir).
+outdir: results
+
+vehicle:             # base quarter car of chapters 4-7
+  body_mass: 250.0       # mb, kg
+  wheel_mass: 50.0       # mw, kg (mass ratio 0.2)
+  tyre_stiffness: 120000.0   # Kt, N/m
+
+road:                # single-slope displacement spectrum D(f) = B1 U^(n1-1) / f^n1 (eq 3.2)
+  roughness: 3.14e-6     # B1
+  exponent: 2.5          # n1
+  speed: 20.0            # U, m/s
+
+band:                # analysis lines; the thesis integrates trapezoidally on these 60 lines
+  f_min: 0.25
+  f_max: 15.0
+  df: 0.25
+
+road_profiles:       # chapter 3, eq 3.3
+  n_profiles: 5
+  duration: 6.0          # s
+  sample_rate: 512.0     # Hz
+  seed: 19880601
+  plot_duration: 4.0     # s shown in Fig 3.1
+
+passive:             # chapter 4
+  mass_ratios: [0.2, 0.125]
+  map_fn_hz: {min: 0.3, max: 2.0, points: 35}
+  map_gammas: [0.2, 0.283, 0.4, 0.566, 0.8, 1.131, 1.6]
+  absorber_ratios: [0.0, 0.05, 0.1, 0.15, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0]
+  absorber_comparison: {mass_ratio: 0.125, absorber_ratio: 0.2, sws_cm: 2.5}
+
+adjustable:          # appendix: adjustable passive systems of a production car
+  vehicle:               # identified from Table A.1 and the text's hints (rule adjustable_identify; lost Fig A.1)
+    body_mass: 340.7       # mb, kg       -- replace with the real values if known
+    wheel_mass: 44.87      # mw, kg
+    tyre_stiffness: 192500.0   # Kt, N/m
+    tyre_damping: 100.0    # Ct, N s/m
+  band: {f_min: 0.25, f_max: 15.0, df: 0.01}   # the band the identification selects (a fine grid)
+  exponent: 2.5
+  conditions:            # (a) main road at 70 mph, (b) minor road at 45 mph, (c) very rough road at 30 mph
+    a: {roughness: 0.5e-6, speed: 31.11}
+    b: {roughness: 5.0e-6, speed: 20.0}
+    c: {roughness: 30.0e-6, speed: 13.33}
+  sws_limit_cm: 4.0
+  identification:
+    start: [300.0, 40.0, 150000.0, 50.0]   # mb, mw, Kt, Ct
+    model_floor: 0.002     # relative model uncertainty added to each printed value's rounding
+    candidate_bands:       # [f_min, f_max, df] tried; the least-cost one is reported
+      - [0.25, 15.0, 0.25]
+      - [0.25, 15.0, 0.05]
+      - [0.25, 15.0, 0.025]
+      - [0.25, 15.0, 0.01]
+      - [0.2, 15.0, 0.01]
+      - [0.3, 15.0, 0.01]
+      - [0.25, 12.0, 0.01]
+      - [0.25, 20.0, 0.01]
+      - [0.1, 15.0, 0.01]
+      - [0.05, 30.0, 0.05]
+    hints:                 # designs named in the text: printed fn and gamma, tolerance half a last digit
+      - {ks: 2490.0, cs: 261.0, fn_hz: 0.43, gamma: 0.14, fn_tol: 0.005, gamma_tol: 0.005}
+      - {ks: 5094.0, cs: 1054.0, fn_hz: 0.615, gamma: 0.4, fn_tol: 0.0005, gamma_tol: 0.05}
+      - {ks: 16419.0, cs: 2679.0, fn_hz: 1.1, gamma: 0.57, fn_tol: 0.05, gamma_tol: 0.005}
+  standard: {ks: 21000.0, condition: a}   # conventional car; its damping is fitted to its Table A.2 row
+  systems: {5a: [a, 5], 4b: [b, 4], 3c: [c, 3]}   # Table A.2 systems: [group, no] of Table A.1
+  switch_stiffnesses: [21000.0, 10500.0]   # Fig A.8 and the switched-stiffness strategy
+  damping_range: {min: 100.0, max: 4000.0, points: 80}   # Fig A.8 and the maps
+  map_ks: {min: 1000.0, max: 60000.0, points: 40}
+  map_gammas: [0.1, 0.14, 0.2, 0.283, 0.4, 0.566, 0.8]

@@ -1,0 +1,193 @@
+"""Assemble the reproduction report from result files and per-chapter section specifications.
+
+Each chapter's ``report/sections/<chapter>.yaml`` names its tables, figures and
+errata; this module reads only those result files (it never recomputes), sets
+each reproduced value beside the published one with its deviation, and renders
+one HTML document with Jinja2.
+"""
+
+import json
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import jinja2
+import numpy as np
+import pandas as pd
+import yaml
+
+__all__ = ["ComparedTable", "compare_table", "load_section", "build_report", "format_number"]
+
+
+def format_number(value):
+    """Compact display of a table value (4 significant figures, integers for large magnitudes)."""
+    if value is None or (isinstance(value, float) and np.isnan(value)):
+        return ""
+    if isinstance(value, (bool, np.bool_)):
+        return "yes" if value else "no"
+    if isinstance(value, (int, np.integer)):
+        return str(int(value))
+    if isinstance(value, (float, np.floating)):
+        magnitude = abs(float(value))
+        if magnitude >= 1000:
+            return f"{value:.0f}"
+        if magnitude >= 1e-3 or magnitude == 0:
+            return f"{value:.4g}"
+        return f"{value:.3e}"
+    return str(value)
+
+
+@dataclass
+class ComparedTable:
+    """A thesis table with reproduced values, published values and deviations.
+
+    Attributes
+    ----------
+    name, caption, file : str
+    header : list of str
+    rows : list of list of dict
+        Cells ``{"text": ..., "cls": ...}``; ``cls`` marks deviations beyond tolerance.
+    cells : int
+        Number of compared cells.
+    within : int
+        Compared cells within tolerance.
+    worst : float
+        Largest relative (or absolute, for absolute tolerances) deviation.
+    """
+
+    name: str
+    caption: str
+    file: str
+    header: list
+    rows: list
+    cells: int = 0
+    within: int = 0
+    worst: float = 0.0
+    worst_label: str = ""
+    compared: bool = True
+    notes: list = field(default_factory=list)
+
+
+def _tolerance(spec):
+    if isinstance(spec, dict):
+        return ("abs", float(spec["abs"]))
+    return ("rel", float(spec))
+
+
+def compare_table(frame, spec):
+    """Lay out one table: key columns, then reproduced / thesis / deviation per compared column.
+
+    Parameters
+    ----------
+    frame : DataFrame
+        The result file, holding ``c`` and ``c_thesis`` for every compared column ``c``.
+    spec : dict
+        The table's entry of a section file (``name``, ``file``, ``key``, ``compare``, ``show``,
+        optionally ``max_rows`` to show only the first rows).
+
+    Returns
+    -------
+    ComparedTable
+    """
+    key = list(spec.get("key", []))
+    compare = dict(spec.get("compare", {}) or {})
+    show = list(spec.get("show", []) or [])
+    missing = [c for c in key + show + list(compare) + [f"{c}_thesis" for c in compare] if c not in frame.columns]
+    if missing:
+        raise KeyError(f"{spec['name']} ({spec['file']}): missing columns {missing}")
+    if not compare and not key and not show:
+        show = list(frame.columns)
+    header = key + show
+    for column in compare:
+        header += [column, f"{column} (thesis)", "deviation"]
+    table = ComparedTable(spec["name"], spec.get("caption", ""), spec["file"], header, [], compared=bool(compare))
+    worst = -1.0
+    shown = frame if spec.get("max_rows") is None else frame.head(int(spec["max_rows"]))
+    for _, record in shown.iterrows():
+        cells = [{"text": format_number(record[c]), "cls": "key"} for c in key]
+        cells += [{"text": format_number(record[c]), "cls": ""} for c in show]
+        for column, tol_spec in compare.items():
+            value, published = record[column], record[f"{column}_thesis"]
+            kind, tol = _tolerance(tol_spec)
+            cells.append({"text": format_number(value), "cls": "repro"})
+            cells.append({"text": format_number(published), "cls": "thesis"})
+            if pd.isna(published) or pd.isna(value):
+                cells.append({"text": "", "cls": ""})
+                continue
+            if kind == "abs":
+                dev = float(value - published)
+                text, size = f"{dev:+.2f}", abs(dev)
+            else:
+                dev = float((value - published) / abs(published)) if published != 0 else np.inf
+                text, size = f"{100 * dev:+.2f} %", abs(dev)
+            ok = size <= tol * (1 + 1e-9)
+            table.cells += 1
+            table.within += int(ok)
+            if size > worst:
+                worst = size
+                table.worst_label = text
+            cells.append({"text": text, "cls": "ok" if ok else "bad"})
+        table.rows.append(cells)
+    table.worst = max(worst, 0.0)
+    return table
+
+
+class _SectionLoader(yaml.SafeLoader):
+    """YAML 1.1 without yes/no/on/off booleans: section files name a column ``no``."""
+
+
+_SectionLoader.yaml_implicit_resolvers = {
+    first: [(tag, regex) for tag, regex in resolvers if tag != "tag:yaml.org,2002:bool"]
+    for first, resolvers in yaml.SafeLoader.yaml_implicit_resolvers.items()
+}
+_SectionLoader.add_implicit_resolver("tag:yaml.org,2002:bool", re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$"),
+                                     list("tTfF"))
+
+
+def load_section(path, outdir):
+    """Read a section file and the result files it names.
+
+    Returns
+    -------
+    dict
+        The section with ``tables`` as :class:`ComparedTable`, ``frames`` (name -> DataFrame),
+        ``data`` (name -> parsed JSON) and rendered ``method`` HTML.
+    """
+    spec = yaml.load(Path(path).read_text(), Loader=_SectionLoader)
+    outdir = Path(outdir)
+    frames = {t["name"]: pd.read_csv(outdir / t["file"]) for t in spec.get("tables", [])}
+    data = {d["name"]: json.loads((outdir / d["file"]).read_text()) for d in spec.get("data", [])}
+    tables = [compare_table(frames[t["name"]], t) for t in spec.get("tables", [])]
+    method = jinja2.Template(spec.get("method", "")).render(tables=frames, data=data, np=np)
+    for figure in spec.get("figures", []):
+        if not (outdir / figure["file"]).exists():
+            raise FileNotFoundError(f"{path}: figure {figure['file']} is not in {outdir}")
+    return {**spec, "key": Path(path).stem, "method": method, "tables": tables, "frames": frames, "data": data}
+
+
+def build_report(sections, template_path, stylesheet_path, extra=None):
+    """Render the report HTML.
+
+    Parameters
+    ----------
+    sections : list of dict
+        As returned by :func:`load_section`.
+    template_path, stylesheet_path : path
+    extra : dict, optional
+        Further template variables (provenance and so on).
+
+    Returns
+    -------
+    str
+        HTML.
+    """
+    sections = sorted(sections, key=lambda s: s.get("order", 0))
+    # result paths are relative to outdir and the report sits in <outdir>/report
+    prefix = Path("..")
+    summary = [(s["title"], t) for s in sections for t in s["tables"] if t.compared]
+    errata = [(s["title"], e) for s in sections for e in s.get("errata", []) or []]
+    env = jinja2.Environment(loader=jinja2.FileSystemLoader(str(Path(template_path).parent)),
+                             autoescape=False, undefined=jinja2.StrictUndefined)
+    template = env.get_template(Path(template_path).name)
+    return template.render(sections=sections, summary=summary, errata=errata, figure_prefix=str(prefix),
+                           stylesheet=Path(stylesheet_path).read_text(), **(extra or {}))

@@ -1,0 +1,16 @@
+# Shared helpers for every chapter's rules.
+OUTDIR = config["outdir"]
+THESIS = "workflow/resources/thesis"
+SCRIPTS = "../scripts"
+
+# chapter key -> every file its report section reads; filled by each chapter's .smk
+REPORT_INPUTS = {}
+
+
+def out(path):
+    """A path under the configured output directory."""
+    return f"{OUTDIR}/{path}"
+
+
+def log_path(rule_name):
+    return f"{OUTDIR}/logs/{rule_name}.log"

@@ -1,0 +1,91 @@
+# Chapter 4: passive two- and three-mass systems.
+
+PASSIVE_TABLES = ["table_4_1", "table_4_2", "table_4_3"]
+
+
+rule passive_map:
+    output:
+        out("tables/passive_map.csv"),
+    log:
+        log_path("passive_map"),
+    params:
+        vehicle=config["vehicle"],
+        road=config["road"],
+        band=config["band"],
+        passive=config["passive"],
+    script:
+        f"{SCRIPTS}/passive_map.py"
+
+
+rule passive_tables:
+    input:
+        table_4_1=f"{THESIS}/table_4_1.csv",
+        table_4_2=f"{THESIS}/table_4_2.csv",
+        table_4_3=f"{THESIS}/table_4_3.csv",
+    output:
+        table_4_1=out("tables/table_4_1.csv"),
+        table_4_2=out("tables/table_4_2.csv"),
+        table_4_3=out("tables/table_4_3.csv"),
+        responses=out("passive/responses_two_mass.csv"),
+    log:
+        log_path("passive_tables"),
+    params:
+        vehicle=config["vehicle"],
+        road=config["road"],
+        band=config["band"],
+        passive=config["passive"],
+    script:
+        f"{SCRIPTS}/passive_tables.py"
+
+
+rule passive_absorber:
+    input:
+        table_4_2=out("tables/table_4_2.csv"),
+    output:
+        optima=out("tables/absorber_optima.csv"),
+        gain=out("tables/absorber_gain.csv"),
+        responses=out("passive/responses_absorber.csv"),
+    log:
+        log_path("passive_absorber"),
+    params:
+        vehicle=config["vehicle"],
+        road=config["road"],
+        band=config["band"],
+        passive=config["passive"],
+    script:
+        f"{SCRIPTS}/passive_absorber.py"
+
+
+PASSIVE_FIGURES = [f"fig_4_{n}" for n in (2, 3, 4, 5, 6, 7, 8, 9, 10, 11, 13, 14, 15)]
+
+
+rule passive_figures:
+    input:
+        passive_map=out("tables/passive_map.csv"),
+        table_4_1=out("tables/table_4_1.csv"),
+        table_4_2=out("tables/table_4_2.csv"),
+        responses=out("passive/responses_two_mass.csv"),
+        optima=out("tables/absorber_optima.csv"),
+        absorber_responses=out("passive/responses_absorber.csv"),
+    output:
+        **{name: out(f"figures/{name}.png") for name in PASSIVE_FIGURES},
+    log:
+        log_path("passive_figures"),
+    params:
+        passive=config["passive"],
+    script:
+        f"{SCRIPTS}/passive_figures.py"
+
+
+REPORT_INPUTS["passive"] = [
+    out("tables/passive_map.csv"),
+    *[out(f"tables/{name}.csv") for name in PASSIVE_TABLES],
+    out("tables/absorber_optima.csv"),
+    out("tables/absorber_gain.csv"),
+    *[out(f"figures/{name}.png") for name in PASSIVE_FIGURES],
+]
+
+
+rule passive:
+    input:
+        REPORT_INPUTS["passive"],

@@ -1,0 +1,158 @@
+$schema: "https://json-schema.org/draft/2020-12/schema"
+description: qsusp workflow configuration
+type: object
+definitions:
+  positive: {type: number, exclusiveMinimum: 0}
+  nonnegative: {type: number, minimum: 0}
+properties:
+  outdir: {type: string, minLength: 1}
+  vehicle:
+    type: object
+    properties:
+      body_mass: {$ref: "#/definitions/positive"}
+      wheel_mass: {$ref: "#/definitions/positive"}
+      tyre_stiffness: {$ref: "#/definitions/positive"}
+    required: [body_mass, wheel_mass, tyre_stiffness]
+    additionalProperties: false
+  road:
+    type: object
+    properties:
+      roughness: {$ref: "#/definitions/positive"}
+      exponent: {type: number, exclusiveMinimum: 0}
+      speed: {$ref: "#/definitions/positive"}
+    required: [roughness, exponent, speed]
+    additionalProperties: false
+  band:
+    type: object
+    properties:
+      f_min: {$ref: "#/definitions/positive"}
+      f_max: {$ref: "#/definitions/positive"}
+      df: {$ref: "#/definitions/positive"}
+    required: [f_min, f_max, df]
+    additionalProperties: false
+  road_profiles:
+    type: object
+    properties:
+      n_profiles: {type: integer, minimum: 1}
+      duration: {$ref: "#/definitions/positive"}
+      sample_rate: {$ref: "#/definitions/positive"}
+      seed: {type: integer, minimum: 0}
+      plot_duration: {$ref: "#/definitions/positive"}
+    required: [n_profiles, duration, sample_rate, seed]
+    additionalProperties: false
+  passive:
+    type: object
+    properties:
+      mass_ratios: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1}
+      map_fn_hz:
+        type: object
+        properties:
+          min: {$ref: "#/definitions/positive"}
+          max: {$ref: "#/definitions/positive"}
+          points: {type: integer, minimum: 2}
+        required: [min, max, points]
+        additionalProperties: false
+      map_gammas: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1}
+      absorber_ratios: {type: array, items: {$ref: "#/definitions/nonnegative"}, minItems: 4}
+      absorber_comparison:
+        type: object
+        properties:
+          mass_ratio: {$ref: "#/definitions/positive"}
+          absorber_ratio: {$ref: "#/definitions/positive"}
+          sws_cm: {$ref: "#/definitions/positive"}
+        required: [mass_ratio, absorber_ratio, sws_cm]
+        additionalProperties: false
+    required: [mass_ratios, map_fn_hz, map_gammas, absorber_ratios, absorber_comparison]
+    additionalProperties: false
+  adjustable:
+    type: object
+    properties:
+      vehicle:
+        type: object
+        properties:
+          body_mass: {$ref: "#/definitions/positive"}
+          wheel_mass: {$ref: "#/definitions/positive"}
+          tyre_stiffness: {$ref: "#/definitions/positive"}
+          tyre_damping: {$ref: "#/definitions/nonnegative"}
+        required: [body_mass, wheel_mass, tyre_stiffness, tyre_damping]
+        additionalProperties: false
+      band:
+        type: object
+        properties:
+          f_min: {$ref: "#/definitions/positive"}
+          f_max: {$ref: "#/definitions/positive"}
+          df: {$ref: "#/definitions/positive"}
+        required: [f_min, f_max, df]
+        additionalProperties: false
+      exponent: {type: number, exclusiveMinimum: 0}
+      conditions:
+        type: object
+        minProperties: 1
+        additionalProperties:
+          type: object
+          properties:
+            roughness: {$ref: "#/definitions/positive"}
+            speed: {$ref: "#/definitions/positive"}
+          required: [roughness, speed]
+          additionalProperties: false
+      sws_limit_cm: {$ref: "#/definitions/positive"}
+      identification:
+        type: object
+        properties:
+          start: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 4, maxItems: 4}
+          model_floor: {$ref: "#/definitions/nonnegative"}
+          candidate_bands:
+            type: array
+            minItems: 1
+            items: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 3, maxItems: 3}
+          hints:
+            type: array
+            items:
+              type: object
+              properties:
+                ks: {$ref: "#/definitions/positive"}
+                cs: {$ref: "#/definitions/positive"}
+                fn_hz: {$ref: "#/definitions/positive"}
+                gamma: {$ref: "#/definitions/positive"}
+                fn_tol: {$ref: "#/definitions/positive"}
+                gamma_tol: {$ref: "#/definitions/positive"}
+              required: [ks, cs, fn_hz, gamma, fn_tol, gamma_tol]
+              additionalProperties: false
+        required: [start, model_floor, candidate_bands, hints]
+        additionalProperties: false
+      standard:
+        type: object
+        properties:
+          ks: {$ref: "#/definitions/positive"}
+          condition: {type: string}
+        required: [ks, condition]
+        additionalProperties: false
+      systems:
+        type: object
+        additionalProperties:
+          type: array
+          prefixItems: [{type: string}, {type: integer, minimum: 1}]
+          minItems: 2
+          maxItems: 2
+      switch_stiffnesses: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1}
+      damping_range:
+        type: object
+        properties:
+          min: {$ref: "#/definitions/positive"}
+          max: {$ref: "#/definitions/positive"}
+          points: {type: integer, minimum: 2}
+        required: [min, max, points]
+        additionalProperties: false
+      map_ks:
+        type: object
+        properties:
+          min: {$ref: "#/definitions/positive"}
+          max: {$ref: "#/definitions/positive"}
+          points: {type: integer, minimum: 2}
+        required: [min, max, points]
+        additionalProperties: false
+      map_gammas: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1}
+    required: [vehicle, band, exponent, conditions, sws_limit_cm, identification, standard, systems,
+               switch_stiffnesses, damping_range, map_ks, map_gammas]
+    additionalProperties: false
+required: [outdir, vehicle, road, band, road_profiles, passive]
