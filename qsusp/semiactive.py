@@ -22,6 +22,7 @@ from dataclasses import dataclass
 
 import numba
 import numpy as np
+from numba.extending import register_jitable
 from scipy.interpolate import CubicSpline
 
 from .linear import Band, LinearModel, Metrics, metrics_from_psd, output_weights
@@ -259,31 +260,31 @@ def one_sided_psd(x, sample_rate, f):
 # Integration: one code path for scalars (numba lanes) and arrays (numpy lanes)
 
 
-@numba.njit(cache=True)
+@register_jitable
 def _rhs(x1, x2, v1, v2, w, x0, x0d, p, lag, switching):
-    ks, cs, a1, a2, a3, a4, a5, mw, mb, kt, ct, tau = p
+    ks, cs, a1, a2, a3, a4, a5, inv_mw, inv_mb, kt, ct, inv_tau = p
     rel = v1 - v2
     saf = a1 * x1 + a2 * x2 + a3 * v1 + a4 * v2 + a5 * x0
     if lag == 2:  # command lagged, the damper's sign constraint on the lagged command
         on = (rel * w > 0.0) if switching else (rel == rel)
         force = w * on
-        dw = (saf - w) / tau
+        dw = (saf - w) * inv_tau
     else:
         on = (rel * saf > 0.0) if switching else (rel == rel)
         if lag == 0:  # delivered force lagged
             force = w
-            dw = (saf * on - w) / tau
+            dw = (saf * on - w) * inv_tau
         elif lag == 1:  # on/off gate lagged
             force = w * saf
-            dw = (1.0 * on - w) / tau
+            dw = (1.0 * on - w) * inv_tau
         else:  # instantaneous switching
             force = saf * on
             dw = 0.0 * w
     u = ks * (x1 - x2) + cs * rel + force
-    return v1, v2, (kt * (x0 - x1) + ct * (x0d - v1) - u) / mw, u / mb, dw, saf, force, on
+    return v1, v2, (kt * (x0 - x1) + ct * (x0d - v1) - u) * inv_mw, u * inv_mb, dw, saf, force, on
 
 
-@numba.njit(cache=True)
+@register_jitable
 def _rk4(x1, x2, v1, v2, w, r, rd, j, h, p, lag, switching):
     """One classical Runge-Kutta step from t_j; road at t_j, t_j + h/2, t_j + h is r[2j..2j+2]."""
     k1 = _rhs(x1, x2, v1, v2, w, r[2 * j], rd[2 * j], p, lag, switching)
@@ -302,7 +303,7 @@ def _rk4(x1, x2, v1, v2, w, r, rd, j, h, p, lag, switching):
             w + s * (k1[4] + 2.0 * k2[4] + 2.0 * k3[4] + k4[4]))
 
 
-@numba.njit(cache=True)
+@register_jitable
 def _lane(par, vehicle, road, vel, h, sub, first, lag, switching, out, off):
     """Integrate one lane (numba: one system x ensemble; numpy: rows are lanes) from rest.
 
@@ -311,9 +312,9 @@ def _lane(par, vehicle, road, vel, h, sub, first, lag, switching, out, off):
     on flag and the road. ``off`` accumulates the samples in which the damper is off.
     """
     p = (par[0], par[1], par[2], par[3], par[4], par[5], par[6],
-         vehicle[0], vehicle[1], vehicle[2], vehicle[3], vehicle[4])
+         1.0 / vehicle[0], 1.0 / vehicle[1], vehicle[2], vehicle[3], 1.0 / vehicle[4])
     n_ch = out.shape[0]
-    n_steps = (road.shape[-1] - 1) // 2
+    n_steps = (road.shape[0] - 1) // 2
     x1 = 0.0 * par[0]
     x2, v1, v2, w = x1, x1, x1, x1
     for j in range(n_steps + 1):
@@ -335,7 +336,7 @@ def _lane(par, vehicle, road, vel, h, sub, first, lag, switching, out, off):
     return off
 
 
-@numba.njit(parallel=True, cache=True)
+@numba.njit(parallel=True, cache=True, fastmath=True, error_model="numpy")
 def _kernel(par, vehicle, road, vel, h, sub, first, lag, switching, out, off):
     n_sys, n_ens = par.shape[0], road.shape[0]
     for i in numba.prange(n_sys * n_ens):
@@ -357,22 +358,20 @@ def _integrate(par, vehicle, road, vel, h, sub, first, lag, switching, n_channel
     lanes = np.arange(n_lanes)
     s, e = lanes // road.shape[0], lanes % road.shape[0]
     out = np.empty((n_channels, n_record, n_lanes))
-    off = _lane.py_func(par[s].T, vehicle, road[e].T, vel[e].T, h, sub, first, lag, switching, out, 0.0 * lanes)
+    off = _lane(par[s].T, vehicle, road[e].T, vel[e].T, h, sub, first, lag, switching, out, 0.0 * lanes)
     return np.moveaxis(out, -1, 0), off
 
 
 def _prepare(vehicle, law, profiles, sample_rate, lag, time_constant, substeps):
-    if vehicle.tyre_damping and np.any(law.saf[..., 4]) and lag == "none":
-        pass  # the road velocity enters only through the tyre damper; nothing special to do
     if int(substeps) < 1:
         raise ValueError(f"substeps must be a positive integer, got {substeps!r}")
     if not time_constant > 0:
         raise ValueError(f"time_constant must be positive, got {time_constant!r}")
     code = _lag_code(lag)
     y = np.atleast_2d(np.asarray(profiles, dtype=float))
-    par = np.concatenate([np.reshape(law.spring, (-1, 1)) + 0.0 * np.reshape(law.saf[..., :1], (-1, 1)),
-                          np.reshape(law.damper, (-1, 1)) + 0.0 * np.reshape(law.saf[..., :1], (-1, 1)),
-                          np.reshape(law.saf, (-1, 5))], axis=1)
+    shape = law.batch_shape
+    passive = [np.broadcast_to(v, shape).reshape(-1, 1) for v in (law.spring, law.damper)]
+    par = np.concatenate(passive + [np.reshape(law.saf, (-1, 5))], axis=1)
     veh = np.array([vehicle.wheel_mass, vehicle.body_mass, vehicle.tyre_stiffness, vehicle.tyre_damping,
                     time_constant])
     return code, y, np.ascontiguousarray(par), veh, int(substeps)
@@ -506,10 +505,12 @@ class History:
 
 
 def simulate_history(vehicle, law, profiles, sample_rate, *, lag="force", time_constant=LAG_TIME_CONSTANT,
-                     switching=True, substeps=1, engine="numba"):
+                     switching=True, substeps=1, transient=2.0, engine="numba"):
     """Full time histories at the sample times (for figures such as 6.7-6.11).
 
-    Parameters are as for :func:`simulate`; the whole record from t = 0 is returned.
+    Parameters are as for :func:`simulate` (``transient`` only fixes the period tried
+    by :func:`refine_road`, so the road is the one :func:`simulate` sees); the whole
+    record from t = 0 is returned.
 
     Returns
     -------
@@ -517,7 +518,7 @@ def simulate_history(vehicle, law, profiles, sample_rate, *, lag="force", time_c
     """
     code, y, par, veh, sub = _prepare(vehicle, law, profiles, sample_rate, lag, time_constant, substeps)
     n_ens, nt = y.shape
-    road, vel = refine_road(y, sample_rate, 2 * sub, period=(nt * 2) // 3 if nt % 3 == 0 else None)
+    road, vel = refine_road(y, sample_rate, 2 * sub, period=nt - int(round(transient * sample_rate)))
     out, _ = _integrate(par, veh, road, vel, 1.0 / (sample_rate * sub), sub, 0, code, bool(switching), 7, nt, engine)
     out = out.reshape(law.batch_shape + (n_ens, 7, nt))
     acc, tyre, sws, demanded, delivered, on, x0 = (out[..., i, :] for i in range(7))
