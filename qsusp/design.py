@@ -182,3 +182,203 @@ def optimal_absorber(vehicle, absorber_mass, road, band, start, sws_target=None)
     final = metrics(result.x)
     return AbsorberDesign(float(absorber_mass), float(ks), float(cs), float(ka), float(ca),
                           float(final.rcp), float(final.dtl), float(final.sws), bool(result.success), int(result.nfev))
+
+
+# ---------------------------------------------------------------------------------------------
+# Weight searches (chapters 5-7): the performance-index weights whose optimal law meets targets
+# ---------------------------------------------------------------------------------------------
+from .errors import QsuspError  # noqa: E402  (this section is appended to the module)
+from .optimal import law_model, quarter_car_full_state, quarter_car_limited_state  # noqa: E402
+
+__all__ += ["WeightSearch", "weights_for_targets", "ActiveDesign", "active_law_metrics", "active_design_for_targets"]
+
+
+@dataclass(frozen=True)
+class WeightSearch:
+    """Outcome of :func:`weights_for_targets`.
+
+    Attributes
+    ----------
+    log_weights : ndarray
+        Natural logarithms of the weights found.
+    values : ndarray
+        The metrics at the solution.
+    targets : ndarray
+    residual : ndarray
+        log(values / targets).
+    evaluations : int
+        Calls of the metric function.
+    method : str
+        The scipy solver that succeeded.
+    """
+
+    log_weights: np.ndarray
+    values: np.ndarray
+    targets: np.ndarray
+    residual: np.ndarray
+    evaluations: int
+    method: str
+
+    @property
+    def weights(self):
+        """The weights themselves, exp(log_weights)."""
+        return np.exp(self.log_weights)
+
+
+def weights_for_targets(metrics_of_log_weights, targets, log_w0, name, rtol=1e-6, diff_step=1e-5):
+    """Weights (in log space) at which an optimal law's metrics equal their targets.
+
+    Solves log(m_i(log w) / t_i) = 0, i = 1..n, for n log-weights: first Powell's hybrid
+    method (``scipy.optimize.root``), then, if that fails, a trust-region least-squares
+    search (``scipy.optimize.least_squares``) from the same start. Working in logarithms
+    keeps every weight positive and the equations well scaled.
+
+    Parameters
+    ----------
+    metrics_of_log_weights : callable
+        log_w (ndarray, shape (n,)) -> metrics (array_like, shape (n,), positive), e.g.
+        (SWS, DTL) of the optimal law for log(q1, q2). A :class:`qsusp.errors.QsuspError`
+        it raises (unstable or unconverged law) counts as a failed trial point.
+    targets : array_like, shape (n,)
+        Positive target values, in the metric function's units.
+    log_w0 : array_like, shape (n,)
+        Starting log-weights.
+    name : str
+        The row or system searched for, used in the error.
+    rtol : float, optional
+        Largest accepted |log(m_i / t_i)|.
+    diff_step : float, optional
+        Relative finite-difference step of the Jacobian (the metrics are only as smooth as
+        the inner optimisation's tolerance, so this is well above machine precision).
+
+    Returns
+    -------
+    WeightSearch
+
+    Raises
+    ------
+    InfeasibleDesignError
+        If neither solver meets ``rtol``, naming ``name`` and the closest point found.
+    """
+    targets = np.asarray(targets, dtype=float)
+    log_w0 = np.asarray(log_w0, dtype=float)
+    if targets.shape != log_w0.shape or np.any(targets <= 0):
+        raise ValueError(f"{name}: need as many positive targets as weights, got {targets}, {log_w0}")
+    calls = {"n": 0, "error": None}
+    penalty = np.log(1e3)
+
+    def residual(lw):
+        calls["n"] += 1
+        try:
+            values = np.asarray(metrics_of_log_weights(np.asarray(lw, dtype=float)), dtype=float)
+        except QsuspError as exc:
+            calls["error"] = exc
+            return np.full(targets.shape, penalty)
+        if values.shape != targets.shape or not np.all(np.isfinite(values) & (values > 0)):
+            return np.full(targets.shape, penalty)
+        return np.log(values / targets)
+
+    best = None
+    attempts = (
+        ("hybr", lambda: optimize.root(residual, log_w0, method="hybr",
+                                       options={"xtol": 1e-12, "eps": diff_step})),
+        ("least_squares", lambda: optimize.least_squares(residual, log_w0, diff_step=diff_step,
+                                                         xtol=1e-14, ftol=1e-14, gtol=1e-14)),
+    )
+    for method, solve in attempts:
+        sol = solve()
+        r = residual(sol.x)
+        if best is None or np.max(np.abs(r)) < np.max(np.abs(best[1])):
+            best = (sol.x, r)
+        if np.max(np.abs(r)) <= rtol:
+            values = targets * np.exp(r)
+            return WeightSearch(np.asarray(sol.x, dtype=float), values, targets, r, calls["n"], method)
+    detail = f"; last error: {calls['error']}" if calls["error"] is not None else ""
+    raise InfeasibleDesignError(
+        name, f"targets {targets} not met: best log-weights {np.round(best[0], 4)} leave residuals "
+              f"{np.round(best[1], 5)}{detail}")
+
+
+@dataclass(frozen=True)
+class ActiveDesign:
+    """A chapter-5 active law found by its performance-index weights.
+
+    Attributes
+    ----------
+    q1, q2 : float
+        Weights of the tyre deflection and the working space (R = 1).
+    gains : ndarray, shape (4,)
+        Printed gains (k1..k4) of :func:`qsusp.models.two_mass`.
+    road_relative : bool
+    rcp, dtl, sws : float
+        Frequency-domain performance (sws in m).
+    J : float
+        The optimisation's performance index.
+    search : WeightSearch
+    """
+
+    q1: float
+    q2: float
+    gains: np.ndarray
+    road_relative: bool
+    rcp: float
+    dtl: float
+    sws: float
+    J: float
+    search: WeightSearch
+
+
+def active_law_metrics(vehicle, law, road, band, name="active law"):
+    """Frequency-domain Metrics of a :class:`qsusp.optimal.QuarterCarLaw` on the two-mass car."""
+    return evaluate(law_model(vehicle, law, name=name), road, band)
+
+
+def active_design_for_targets(vehicle, road, band, sws_target, dtl_target, log_q0, kind="full",
+                              form="separate", K0=None, alpha=0.005, name="active design"):
+    """The (q1, q2) whose optimal active law has a given SWS and DTL (Tables 5.1, 5.2).
+
+    Parameters
+    ----------
+    vehicle : QuarterCar
+    road : Road
+        Evaluation road (the frequency-domain road of chapter 3, not the optimisation's).
+    band : Band
+    sws_target, dtl_target : float
+        R.m.s. working space (m) and dynamic tyre load (N).
+    log_q0 : array_like, shape (2,)
+        Starting log(q1, q2).
+    kind : {"full", "limited"}
+        Full-state law (section 2.3.1) or limited-state law (section 2.3.2).
+    form : str, optional
+        Measurement form of the limited-state law (:data:`qsusp.optimal.MEASUREMENT_FORMS`).
+    K0 : array_like, optional
+        Starting gain of the limited-state optimisation (u = -K g); each trial warm-starts
+        from the previous converged gain.
+    alpha : float, optional
+        Hac's road constant of the "separate" form.
+    name : str, optional
+
+    Returns
+    -------
+    ActiveDesign
+    """
+    start = {"K": None if K0 is None else np.asarray(K0, dtype=float)}
+
+    def law_of(log_q):
+        q1, q2 = np.exp(log_q)
+        if kind == "full":
+            return quarter_car_full_state(vehicle, q1, q2, name=name)
+        law = quarter_car_limited_state(vehicle, q1, q2, form, start["K"], alpha=alpha, name=name)
+        start["K"] = law.K
+        return law
+
+    def metrics(log_q):
+        m = active_law_metrics(vehicle, law_of(log_q), road, band, name=name)
+        return np.array([float(m.sws), float(m.dtl)])
+
+    search = weights_for_targets(metrics, [sws_target, dtl_target], log_q0, name)
+    law = law_of(search.log_weights)
+    m = active_law_metrics(vehicle, law, road, band, name=name)
+    q1, q2 = search.weights
+    return ActiveDesign(float(q1), float(q2), law.gains, law.road_relative, float(m.rcp), float(m.dtl),
+                        float(m.sws), float(law.J), search)

@@ -43,6 +43,7 @@ import numpy as np
 from scipy import linalg, optimize
 
 from .errors import InfeasibleDesignError, UnstableSystemError
+from .models import two_mass
 
 __all__ = [
     "controllability_rank",
@@ -66,6 +67,8 @@ __all__ = [
     "quarter_car_limited_state_problem",
     "quarter_car_limited_state",
     "printed_gains",
+    "limited_state_start",
+    "law_model",
 ]
 
 
@@ -439,7 +442,7 @@ class LimitedStateResult:
     message: str = field(default="")
 
 
-def optimise_limited_state(problem, K0, scale=None, gtol=1e-8, maxiter=1000, method="BFGS", restarts=3):
+def optimise_limited_state(problem, K0, scale=None, gtol=1e-7, maxiter=1000, method="BFGS", restarts=3):
     """Minimise the limited-state performance index by quasi-Newton search (section 2.2.2).
 
     The free parameters theta (see :class:`LimitedStateProblem`) are scaled,
@@ -456,7 +459,9 @@ def optimise_limited_state(problem, K0, scale=None, gtol=1e-8, maxiter=1000, met
         Typical magnitude of each free parameter. Default: |theta0| of the start,
         with zeros replaced by the mean non-zero magnitude.
     gtol : float, optional
-        Convergence tolerance on max_i |scale_i dJ/dtheta_i| / J.
+        Convergence tolerance on max_i |scale_i dJ/dtheta_i| / J. The analytic gradient
+        carries rounding noise of about 1e-8 of J (two Lyapunov solutions), so much smaller
+        values cannot be met; 1e-7 leaves the gains within about 1e-5 of the optimum.
     maxiter : int, optional
         Iterations per (re)start.
     method : str, optional
@@ -512,11 +517,48 @@ def optimise_limited_state(problem, K0, scale=None, gtol=1e-8, maxiter=1000, met
         rel = _relative_gradient(flat, grad, scale, J)
         if rel <= gtol:
             break
+    if len(basis) and rel > gtol:
+        t, n_newton = _newton_polish(objective, t, gtol)
+        nit, nfev = nit + n_newton, nfev + n_newton * (2 * len(t) + 1)
+        J, grad = _cost_and_gradient(A, B, M, gains(t), Q, R, V, N, problem.name)
+        rel = _relative_gradient(flat, grad, scale, J)
+        message += f"; {n_newton} Newton steps"
     K = gains(t)
     return LimitedStateResult(
         gains=K, J=J, grad=grad, grad_norm=float(np.linalg.norm(flat @ grad.ravel())), relative_grad=rel,
         iterations=nit, evaluations=nfev, converged=bool(rel <= gtol),
         eigenvalues=np.linalg.eigvals(A - B @ K @ M), message=message)
+
+
+def _newton_polish(objective, t, gtol, max_steps=20, h=1e-5):
+    """Newton steps on a central-difference Hessian of the analytic gradient, with backtracking.
+
+    Used when the quasi-Newton search stalls (loss of precision in its line search on a
+    badly conditioned index); every trial stays in the stable set because an unstable
+    trial has J = +inf and is rejected.
+    """
+    steps = 0
+    for steps in range(1, max_steps + 1):
+        J_ref, _ = objective(t, 1.0)
+        f0, g = objective(t, J_ref)
+        if np.max(np.abs(g)) <= gtol:
+            return t, steps - 1
+        H = np.empty((t.size, t.size))
+        for i in range(t.size):
+            e = np.zeros_like(t)
+            e[i] = h
+            H[i] = (objective(t + e, J_ref)[1] - objective(t - e, J_ref)[1]) / (2 * h)
+        H = 0.5 * (H + H.T)
+        w, U = np.linalg.eigh(H)
+        step = -U @ ((U.T @ g) / np.maximum(np.abs(w), 1e-12))
+        for _ in range(30):
+            if objective(t + step, J_ref)[0] <= f0:
+                break
+            step = 0.5 * step
+        else:
+            return t, steps
+        t = t + step
+    return t, steps
 
 
 def _relative_gradient(flat, grad, scale, J):
@@ -787,7 +829,7 @@ def quarter_car_limited_state_problem(vehicle, q1, q2, form, noise_intensity=1.0
 
 
 def quarter_car_limited_state(vehicle, q1, q2, form, K0, noise_intensity=1.0, alpha=0.005, speed=20.0,
-                              gtol=1e-8, name=None):
+                              gtol=1e-7, name=None):
     """Optimal limited-state law for a measurement form of section 2.4.2.
 
     Parameters
@@ -796,9 +838,10 @@ def quarter_car_limited_state(vehicle, q1, q2, form, K0, noise_intensity=1.0, al
     q1, q2 : float
     form : str
         A key of :data:`MEASUREMENT_FORMS`.
-    K0 : array_like, shape (m,)
+    K0 : array_like, shape (m,), or None
         Starting gain in the optimiser's convention u = -K g (g = M x), e.g.
-        (-30000, -1000, 3000) for "relative_displacement".
+        (-30000, -1000, 3000) for "relative_displacement". None starts from the
+        full-state law of the same weights (:func:`limited_state_start`).
     noise_intensity, alpha, speed : float, optional
         As in :func:`quarter_car_limited_state_problem`.
     gtol : float, optional
@@ -812,6 +855,8 @@ def quarter_car_limited_state(vehicle, q1, q2, form, K0, noise_intensity=1.0, al
     """
     problem, coordinates = quarter_car_limited_state_problem(vehicle, q1, q2, form, noise_intensity, alpha,
                                                              speed, name)
+    if K0 is None:
+        K0 = limited_state_start(quarter_car_full_state(vehicle, q1, q2), form)
     result = optimise_limited_state(problem, np.reshape(K0, (1, -1)), gtol=gtol)
     if not result.converged:
         raise InfeasibleDesignError(problem.name, f"gradient search did not converge ({result.message}, "
@@ -822,3 +867,51 @@ def quarter_car_limited_state(vehicle, q1, q2, form, K0, noise_intensity=1.0, al
         raise ValueError(f"{problem.name}: law measures the road (x_s1, x_s2 gains not opposite)")
     return QuarterCarLaw(gains=gains, road_relative=False, J=result.J, eigenvalues=result.eigenvalues,
                          K=result.gains[0], result=result)
+
+
+def limited_state_start(full_law, form):
+    """A starting gain for a limited-state search, read off the full-state law of the same weights.
+
+    The full-state coefficients of (x1 - x0, x2 - x0, x1', x2') are projected onto the
+    measurements of ``form``: for "separate" the road terms are dropped; for the relative
+    forms the displacement (and velocity) coefficients are replaced by their
+    equal-and-opposite average.
+
+    Parameters
+    ----------
+    full_law : QuarterCarLaw
+        From :func:`quarter_car_full_state`.
+    form : str
+        A key of :data:`MEASUREMENT_FORMS`.
+
+    Returns
+    -------
+    ndarray, shape (m,)
+        K0 in the optimiser's convention u = -K g.
+    """
+    c = np.asarray(full_law.gains, float)
+    if form == "separate":
+        return -c
+    d = 0.5 * (c[0] - c[1])
+    if form == "relative_displacement":
+        return -np.array([d, c[2], c[3]])
+    if form == "relative":
+        return -np.array([d, 0.5 * (c[2] - c[3])])
+    raise KeyError(f"limited_state_start: unknown measurement form {form!r}")
+
+
+def law_model(vehicle, law, name="active quarter car"):
+    """The two-mass quarter car closed by a :class:`QuarterCarLaw`, for :func:`qsusp.linear.evaluate`.
+
+    Parameters
+    ----------
+    vehicle : QuarterCar
+    law : QuarterCarLaw
+    name : str, optional
+
+    Returns
+    -------
+    LinearModel
+        ``two_mass(vehicle, gains=law.gains, road_relative=law.road_relative)``.
+    """
+    return two_mass(vehicle, gains=law.gains, road_relative=law.road_relative, name=name)

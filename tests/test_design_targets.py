@@ -1,0 +1,53 @@
+import numpy as np
+import pytest
+
+from qsusp import Band, QuarterCar, Road, evaluate, two_mass
+from qsusp.design import active_design_for_targets, weights_for_targets
+from qsusp.errors import InfeasibleDesignError, UnstableSystemError
+from qsusp.optimal import quarter_car_full_state
+
+CAR = QuarterCar()
+
+
+def test_two_equation_search_on_a_hand_solvable_map():
+    # m = (w1 w2, w1 / w2^2): the targets (6, 0.75) are met at w = (3, 2) exactly
+    def metrics(lw):
+        w1, w2 = np.exp(lw)
+        return [w1 * w2, w1 / w2**2]
+
+    res = weights_for_targets(metrics, [6.0, 0.75], [0.0, 0.0], "toy row")
+    assert res.weights == pytest.approx([3.0, 2.0], rel=1e-8)
+    assert np.abs(res.residual).max() <= 1e-6
+    assert res.evaluations > 0
+
+
+def test_unreachable_targets_raise_naming_the_row():
+    def metrics(lw):  # both metrics equal: (1, 2) can never be met
+        v = float(np.exp(lw[0] + lw[1]))
+        return [v, v]
+
+    with pytest.raises(InfeasibleDesignError, match="row b3"):
+        weights_for_targets(metrics, [1.0, 2.0], [0.0, 0.0], "row b3")
+
+
+def test_metric_errors_count_as_failed_trials():
+    def metrics(lw):
+        if lw[0] > 5:
+            raise UnstableSystemError("toy", "unstable")
+        return np.exp(lw)
+
+    res = weights_for_targets(metrics, [2.0, 3.0], [0.0, 0.0], "toy")
+    assert res.weights == pytest.approx([2.0, 3.0], rel=1e-8)
+    with pytest.raises(InfeasibleDesignError, match="unstable"):
+        weights_for_targets(metrics, [1e4, 3.0], [6.0, 0.0], "toy")
+
+
+def test_full_state_weights_recovered_from_their_own_performance():
+    road, band = Road(), Band()
+    law = quarter_car_full_state(CAR, 40.5e8, 3.35e8)
+    m = evaluate(two_mass(CAR, gains=law.gains, road_relative=True), road, band)
+    design = active_design_for_targets(CAR, road, band, float(m.sws), float(m.dtl), np.log([1e9, 1e8]),
+                                       kind="full", name="Table 5.1 b1")
+    assert [design.q1, design.q2] == pytest.approx([40.5e8, 3.35e8], rel=1e-4)
+    assert design.gains == pytest.approx(law.gains, rel=1e-5)
+    assert design.rcp == pytest.approx(float(m.rcp), rel=1e-6)
