@@ -38,7 +38,7 @@ adjustable:          # appendix: adjustable passive systems of a production car
     wheel_mass: 44.87      # mw, kg
     tyre_stiffness: 192500.0   # Kt, N/m
     tyre_damping: 100.0    # Ct, N s/m
-  band: {f_min: 0.25, f_max: 15.0, df: 0.01}   # the band the identification selects (a fine grid)
+  band: {f_min: 0.25, f_max: 15.0, df: 0.025}  # the band the identification selects (any df <= 0.05 fits equally)
   exponent: 2.5
   conditions:            # (a) main road at 70 mph, (b) minor road at 45 mph, (c) very rough road at 30 mph
     a: {roughness: 0.5e-6, speed: 31.11}
@@ -68,4 +68,4 @@ adjustable:          # appendix: adjustable passive systems of a production car
   switch_stiffnesses: [21000.0, 10500.0]   # Fig A.8 and the switched-stiffness strategy
   damping_range: {min: 100.0, max: 4000.0, points: 80}   # Fig A.8 and the maps
   map_ks: {min: 1000.0, max: 60000.0, points: 40}
-  map_gammas: [0.1, 0.14, 0.2, 0.283, 0.4, 0.566, 0.8]
+  map_gammas: [0.1, 0.14, 0.2, 0.283, 0.4, 0.566, 0.8, 1.131, 1.6]

@@ -1,0 +1,84 @@
+# Appendix: adjustable passive systems of a production car (identified vehicle, Tables A.1-A.2, Figs A.2-A.8).
+
+
+rule adjustable_identify:
+    input:
+        table_a_1=f"{THESIS}/table_a_1.csv",
+    output:
+        candidates=out("tables/adjustable_identification.csv"),
+        residuals=out("tables/adjustable_fit_residuals.csv"),
+        vehicle=out("tables/adjustable_vehicle.json"),
+    log:
+        log_path("adjustable_identify"),
+    params:
+        adjustable=config["adjustable"],
+    script:
+        f"{SCRIPTS}/adjustable_identify.py"
+
+
+rule adjustable_tables:
+    input:
+        table_a_1=f"{THESIS}/table_a_1.csv",
+        table_a_2=f"{THESIS}/table_a_2.csv",
+    output:
+        table_a_1=out("tables/table_a_1.csv"),
+        table_a_2=out("tables/table_a_2.csv"),
+        best_damping=out("tables/adjustable_best_damping.csv"),
+        strategy=out("tables/adjustable_strategy.csv"),
+        summary=out("tables/adjustable_summary.json"),
+    log:
+        log_path("adjustable_tables"),
+    params:
+        adjustable=config["adjustable"],
+    script:
+        f"{SCRIPTS}/adjustable_tables.py"
+
+
+rule adjustable_maps:
+    output:
+        map=out("tables/adjustable_map.csv"),
+        sws_limit=out("tables/adjustable_sws_limit.csv"),
+        fig_a_8=out("tables/adjustable_fig_a_8.csv"),
+    log:
+        log_path("adjustable_maps"),
+    params:
+        adjustable=config["adjustable"],
+    script:
+        f"{SCRIPTS}/adjustable_maps.py"
+
+
+ADJUSTABLE_FIGURES = [f"fig_a_{n}" for n in range(2, 9)]
+
+
+rule adjustable_figures:
+    input:
+        map=out("tables/adjustable_map.csv"),
+        sws_limit=out("tables/adjustable_sws_limit.csv"),
+        fig_a_8=out("tables/adjustable_fig_a_8.csv"),
+        table_a_1=out("tables/table_a_1.csv"),
+        best_damping=out("tables/adjustable_best_damping.csv"),
+    output:
+        **{name: out(f"figures/{name}.png") for name in ADJUSTABLE_FIGURES},
+    log:
+        log_path("adjustable_figures"),
+    params:
+        sws_limit_cm=config["adjustable"]["sws_limit_cm"],
+    script:
+        f"{SCRIPTS}/adjustable_figures.py"
+
+
+REPORT_INPUTS["adjustable"] = [
+    out("tables/adjustable_identification.csv"),
+    out("tables/adjustable_fit_residuals.csv"),
+    out("tables/adjustable_vehicle.json"),
+    out("tables/table_a_1.csv"),
+    out("tables/table_a_2.csv"),
+    out("tables/adjustable_best_damping.csv"),
+    out("tables/adjustable_strategy.csv"),
+    out("tables/adjustable_summary.json"),
+] + [out(f"figures/{name}.png") for name in ADJUSTABLE_FIGURES]
+
+
+rule adjustable:
+    input:
+        REPORT_INPUTS["adjustable"],

@@ -1,0 +1,101 @@
+"""Appendix: Tables A.1 and A.2, the standard vehicle's damping, Fig A.8's optima and the adjustment strategies.
+
+Uses the configured appendix vehicle and band (identified by adjustable_identify; replaceable in config).
+"""
+
+import numpy as np
+import pandas as pd
+
+from qsusp import Band, Road
+from qsusp.adjustable import best_damping, limited_damping, setting, switched_stiffness
+from qsusp.design import cs_for_sws
+from qsusp.identification import VEHICLE_PARAMETERS, identify, quarter_car, rounding_sigma
+from qsusp.io import attach_thesis, read_thesis_table, script_logger, write_csv, write_json
+
+log = script_logger(snakemake.log[0])
+p = snakemake.params.adjustable
+vehicle = quarter_car([p["vehicle"][n] for n in VEHICLE_PARAMETERS], name="appendix vehicle")
+band = Band(**p["band"])
+roads = {c: Road(v["roughness"], p["exponent"], v["speed"]) for c, v in p["conditions"].items()}
+limit = p["sws_limit_cm"] / 100.0
+
+# Table A.1: for each printed Ks, the Cs giving the working-space limit, and its RCP and DTL.
+a1 = read_thesis_table(snakemake.input.table_a_1)
+rows = []
+for group, no, ks in zip(a1["group"], a1["no"], a1["ks"]):
+    cs = cs_for_sws(vehicle, ks, limit, roads[group], band)
+    s = setting(vehicle, ks, cs, roads[group], band)
+    rows.append({"group": group, "no": int(no), "rcp": s.rcp, "dtl_n": s.dtl, "ks": ks, "cs": cs, "sws_cm": s.sws_cm,
+                 "fn_hz": np.sqrt(ks / vehicle.body_mass) / (2 * np.pi), "gamma": cs / (2 * np.sqrt(ks * vehicle.body_mass))})
+table_a_1 = pd.DataFrame(rows)
+write_csv(attach_thesis(table_a_1, a1, ["group", "no"], ["rcp", "dtl_n", "cs"]), snakemake.output.table_a_1)
+log.info("Table A.1 done")
+
+# The standard vehicle: Ks from the text, Cs fitted to its printed row of Table A.2 under its condition.
+a2 = read_thesis_table(snakemake.input.table_a_2)
+std_ks, std_condition = p["standard"]["ks"], p["standard"]["condition"]
+printed = a2[(a2["system"] == "standard") & (a2["condition"] == std_condition)].iloc[0]
+obs = np.array([printed["rcp"], printed["dtl_n"], printed["sws_cm"] / 100.0])
+sig = rounding_sigma([printed["rcp"], printed["dtl_n"], printed["sws_cm"]], [4, 0, 3], 1e-3)
+
+
+def standard_residual(values):
+    s = setting(vehicle, std_ks, values[0], roads[std_condition], band)
+    return np.log(np.array([s.rcp, s.dtl, s.sws]) / obs) / sig
+
+
+standard_fit = identify(standard_residual, [1000.0], ["cs"])
+std_cs = float(standard_fit.values[0])
+log.info("standard damping %.1f +- %.1f", std_cs, standard_fit.std_errors[0])
+
+# Table A.2: the best system of each condition, and the standard vehicle, under every condition.
+systems = {name: tuple(table_a_1[(table_a_1["group"] == g) & (table_a_1["no"] == n)][["ks", "cs"]].iloc[0])
+           for name, (g, n) in p["systems"].items()}
+systems["standard"] = (std_ks, std_cs)
+rows = []
+for name, (ks, cs) in systems.items():
+    for condition, road in roads.items():
+        s = setting(vehicle, ks, cs, road, band)
+        rows.append({"system": name, "condition": condition, "rcp": s.rcp, "dtl_n": s.dtl, "sws_cm": s.sws_cm,
+                     "ks": ks, "cs": cs, "exceeds_limit": bool(s.sws > limit * (1 + 1e-6))})
+table_a_2 = attach_thesis(pd.DataFrame(rows), a2, ["system", "condition"], ["rcp", "dtl_n", "sws_cm"])
+table_a_2 = table_a_2.merge(a2[["system", "condition", "flagged"]].rename(columns={"flagged": "exceeds_limit_thesis"}),
+                            on=["system", "condition"], how="left")
+write_csv(table_a_2, snakemake.output.table_a_2)
+
+# Fig A.8 optima: comfort-best and tyre-load-best damping of each switchable stiffness (road-independent).
+first = next(iter(roads))
+thesis_best = {(21000.0, "rcp"): 950.0, (21000.0, "dtl"): 2050.0, (10500.0, "rcp"): 378.0}
+rows = []
+for ks in p["switch_stiffnesses"]:
+    for output in ("rcp", "dtl"):
+        b = best_damping(vehicle, ks, roads[first], band, output)
+        rows.append({"ks": ks, "criterion": output, "cs": b.cs, "cs_thesis": thesis_best.get((float(ks), output), np.nan),
+                     "gamma": b.cs / (2 * np.sqrt(ks * vehicle.body_mass)), "rcp": b.rcp, "dtl_n": b.dtl,
+                     "sws_cm": b.sws_cm, "sws_cm_thesis": 1.68 if (float(ks), output) == (21000.0, "rcp") else np.nan,
+                     "condition": first})
+best = pd.DataFrame(rows)
+write_csv(best, snakemake.output.best_damping)
+
+# Strategies under each condition: fixed standard, adjustable damping at the standard stiffness, switched stiffness.
+ratio_thesis = {"a": 0.70, "b": 0.75, "c": 0.50}
+rows = []
+for condition, road in roads.items():
+    std = setting(vehicle, std_ks, std_cs, road, band)
+    strategies = {"standard": std,
+                  "adjustable damping": limited_damping(vehicle, std_ks, road, band, limit),
+                  "switched stiffness": switched_stiffness(vehicle, p["switch_stiffnesses"], road, band, limit)}
+    for name, s in strategies.items():
+        rows.append({"condition": condition, "strategy": name, "ks": s.ks, "cs": s.cs, "rcp": s.rcp, "dtl_n": s.dtl,
+                     "sws_cm": s.sws_cm, "sws_limited": s.limited, "rcp_ratio": s.rcp / std.rcp,
+                     "rcp_ratio_thesis": ratio_thesis.get(condition, np.nan) if name == "switched stiffness" else np.nan,
+                     "cs_over_standard": s.cs / std_cs})
+strategy = pd.DataFrame(rows)
+write_csv(strategy, snakemake.output.strategy)
+write_json({"standard_cs": std_cs, "standard_cs_std_error": float(standard_fit.std_errors[0]),
+            "standard_fit_residual_pct": 100 * np.expm1(standard_fit.residuals * sig),
+            "standard_ks": std_ks, "standard_condition": std_condition,
+            "standard_gamma": std_cs / (2 * np.sqrt(std_ks * vehicle.body_mass)),
+            "max_adjustable_cs_over_standard": float(strategy[strategy["strategy"] == "adjustable damping"]["cs_over_standard"].max()),
+            "vehicle": p["vehicle"], "band": p["band"]}, snakemake.output.summary)
+log.info("strategies done")
