@@ -112,13 +112,17 @@ def response_frame(f, response, psd, systems):
 
 
 def response_arrays(frame, by):
-    """Inverse of :func:`response_frame`: (f, |H| (nsys, nf, 3), psd (nsys, nf, 3), system keys)."""
+    """Inverse of :func:`response_frame`: (f, |H| (nsys, nf, 3), psd (nsys, nf, 3), system keys).
+
+    Keys are tuples for several ``by`` columns and plain values for one.
+    """
     names = ("acc", "dtl", "sws")
     groups = list(frame.groupby(by, sort=False))
     f = groups[0][1]["f_hz"].to_numpy()
     gain = np.stack([g[[f"gain_{n}" for n in names]].to_numpy() for _, g in groups])
     psd = np.stack([g[[f"psd_{n}" for n in names]].to_numpy() for _, g in groups])
-    return f, gain, psd, [key for key, _ in groups]
+    keys = [key[0] if isinstance(key, tuple) and len(key) == 1 else key for key, _ in groups]
+    return f, gain, psd, keys
 
 
 def script_logger(log_file, name="qsusp"):

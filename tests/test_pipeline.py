@@ -1,0 +1,85 @@
+"""End-to-end runs of the workflow on a small configuration."""
+
+import subprocess
+import sys
+from pathlib import Path
+
+import pandas as pd
+import pytest
+import yaml
+
+ROOT = Path(__file__).resolve().parents[1]
+
+
+def snakemake(config, *args, cwd=ROOT):
+    # targets go before --configfile, which takes several values
+    cmd = [sys.executable, "-m", "snakemake", "--cores", "2", "--nolock", *args, "--configfile", str(config)]
+    return subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=600)
+
+
+def small_config(tmp_path, changes=None):
+    config = yaml.safe_load((ROOT / "config.yaml").read_text())
+    config["outdir"] = str(tmp_path / "results")
+    config["passive"]["map_fn_hz"]["points"] = 8
+    config["passive"]["absorber_ratios"] = [0.0, 0.2, 0.5, 1.0]
+    for (section, key), value in (changes or {}).items():
+        config[section][key] = value
+    path = tmp_path / "config.yaml"
+    path.write_text(yaml.safe_dump(config))
+    return path, Path(config["outdir"])
+
+
+@pytest.fixture(scope="module")
+def chapter_run(tmp_path_factory):
+    tmp_path = tmp_path_factory.mktemp("pipeline")
+    config, outdir = small_config(tmp_path)
+    result = snakemake(config, "road", "passive")
+    assert result.returncode == 0, result.stderr[-3000:]
+    return tmp_path, config, outdir
+
+
+def test_chapters_write_their_contracts(chapter_run):
+    _, _, outdir = chapter_run
+    profiles = pd.read_csv(outdir / "road/profiles.csv")
+    assert list(profiles.columns) == ["t"] + [f"profile_{k}" for k in range(1, 6)]
+    assert len(profiles) == 3072 and profiles["t"].iloc[-1] == pytest.approx(6 - 1 / 512)
+    assert list(pd.read_csv(outdir / "tables/passive_map.csv").columns) == \
+        ["mass_ratio", "fn_hz", "gamma", "ks", "cs", "rcp", "dtl_n", "sws_cm"]
+    table = pd.read_csv(outdir / "tables/table_4_1.csv")
+    for column in ("group", "no", "sws_cm", "rcp", "dtl_n", "fn_hz", "gamma", "rcp_thesis", "fn_hz_thesis"):
+        assert column in table.columns
+    assert (abs(table["rcp"] / table["rcp_thesis"] - 1) < 0.01).all()
+    gain = pd.read_csv(outdir / "tables/absorber_gain.csv")
+    assert {"rcp_gain_pct", "dtl_gain_pct"} <= set(gain.columns)
+    for n in (2, 3, 4, 9, 10, 11, 13, 14, 15):
+        assert (outdir / f"figures/fig_4_{n}.png").stat().st_size > 10000
+
+
+def test_second_run_has_nothing_to_do(chapter_run):
+    _, config, _ = chapter_run
+    result = snakemake(config, "-n", "road", "passive")
+    assert result.returncode == 0
+    assert "Nothing to be done" in result.stdout + result.stderr
+
+
+def test_bad_config_stops_before_any_job_and_keeps_outputs(chapter_run):
+    tmp_path, _, outdir = chapter_run
+    table = outdir / "tables/table_4_1.csv"
+    before = (table.stat().st_mtime_ns, table.read_bytes())
+    (tmp_path / "bad").mkdir()
+    bad, _ = small_config(tmp_path / "bad", {("vehicle", "body_mass"): -250.0})
+    bad_text = yaml.safe_load(bad.read_text())
+    bad_text["outdir"] = str(outdir)
+    bad.write_text(yaml.safe_dump(bad_text))
+    result = snakemake(bad, "passive")
+    assert result.returncode != 0
+    assert "vehicle.body_mass" in result.stderr + result.stdout
+    assert (table.stat().st_mtime_ns, table.read_bytes()) == before
+
+
+def test_reruns_are_byte_identical(tmp_path):
+    config, outdir = small_config(tmp_path)
+    assert snakemake(config, "road_profiles", "passive_tables").returncode == 0
+    first = {p: (outdir / p).read_bytes() for p in ("road/profiles.csv", "tables/table_4_2.csv")}
+    assert snakemake(config, "--forceall", "road_profiles", "passive_tables").returncode == 0
+    assert first == {p: (outdir / p).read_bytes() for p in first}
