@@ -117,7 +117,7 @@ def semiactive_law(gains, family, name=None):
     return SemiActiveLaw(spring=k1, damper=damper, saf=saf, name=name or f"semi-active {family} law")
 
 
-def always_on_model(vehicle, law, lag="force", time_constant=LAG_TIME_CONSTANT):
+def always_on_model(vehicle, law, lag="gate", time_constant=LAG_TIME_CONSTANT):
     """The linear system a law becomes if the damper never switches off.
 
     With the lag on the force or on the command, the delivered force is the S.A.F.
@@ -405,7 +405,7 @@ class SimulationResult:
     f: np.ndarray
 
 
-def simulate(vehicle, law, profiles, sample_rate, *, lag="force", time_constant=LAG_TIME_CONSTANT,
+def simulate(vehicle, law, profiles, sample_rate, *, lag="gate", time_constant=LAG_TIME_CONSTANT,
              switching=True, substeps=1, transient=2.0, band=Band(), engine="numba", chunk=4096):
     """Simulate every law over every road profile and analyse the steady state spectrally.
 
@@ -504,7 +504,7 @@ class History:
     on: np.ndarray
 
 
-def simulate_history(vehicle, law, profiles, sample_rate, *, lag="force", time_constant=LAG_TIME_CONSTANT,
+def simulate_history(vehicle, law, profiles, sample_rate, *, lag="gate", time_constant=LAG_TIME_CONSTANT,
                      switching=True, substeps=1, transient=2.0, engine="numba"):
     """Full time histories at the sample times (for figures such as 6.7-6.11).
 

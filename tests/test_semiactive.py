@@ -1,0 +1,161 @@
+import numpy as np
+import pytest
+
+from qsusp import semiactive as sa
+from qsusp.io import read_thesis_table
+from qsusp.linear import Band, evaluate, frequency_response
+from qsusp.models import two_mass
+from qsusp.road import Road, random_phases, sine_sum_profiles
+from qsusp.vehicle import QuarterCar
+
+FS = 512.0
+VEHICLE = QuarterCar()
+ROAD = Road()
+BAND = Band()
+GAINS_COLUMNS = ["k1", "k2", "k3", "k4"]
+TABLES = {1: "full_state", 2: "limited_state", 3: "limited_state_damper"}
+
+
+@pytest.fixture(scope="module")
+def profiles():
+    f = BAND.frequencies
+    t = np.arange(3072) / FS
+    return sine_sum_profiles(t, f, ROAD.psd(f), BAND.df, random_phases(5, f.size, 19880601))
+
+
+def thesis(thesis_dir, n):
+    table = read_thesis_table(thesis_dir / f"table_6_{n}.csv")
+    return table, sa.semiactive_law(table[GAINS_COLUMNS].to_numpy(), TABLES[n])
+
+
+def rel(a, b):
+    return np.max(np.abs(np.asarray(a) / np.asarray(b) - 1.0))
+
+
+@pytest.mark.parametrize("family", sa.FAMILIES)
+def test_law_split_adds_up_to_the_active_law(family):
+    rng = np.random.default_rng(1)
+    gains = rng.normal(size=(6, 4)) * [3e4, 3e4, 1e3, 3e3]
+    x1, x2, v1, v2, x0 = rng.normal(size=(5, 6))
+    law = sa.semiactive_law(gains, family)
+    total = law.spring * (x1 - x2) + law.damper * (v1 - v2) + np.einsum("ni,in->n", law.saf, [x1, x2, v1, v2, x0])
+    k1, k2, k3, k4 = gains.T
+    road = x0 if family == "full_state" else 0.0
+    np.testing.assert_allclose(total, k1 * (x1 - road) + k2 * (x2 - road) + k3 * v1 + k4 * v2, rtol=1e-12)
+    np.testing.assert_array_equal(law.spring, k1)
+    np.testing.assert_array_equal(law.damper, k3 if family == "limited_state_damper" else 0.0)
+
+
+def test_bad_family_and_lag_raise():
+    with pytest.raises(ValueError, match="family"):
+        sa.semiactive_law([1, 2, 3, 4], "skyhook")
+    law = sa.semiactive_law([1e4, -1e4, 1e3, -1e3], "limited_state")
+    with pytest.raises(ValueError, match="lag"):
+        sa.always_on_model(VEHICLE, law, lag="valve")
+
+
+@pytest.mark.parametrize("n, road_relative", [(1, True), (2, False), (3, False)])
+def test_always_on_model_is_the_parent_active_system(thesis_dir, n, road_relative):
+    table, law = thesis(thesis_dir, n)
+    f = BAND.frequencies
+    active = two_mass(VEHICLE, 0.0, 0.0, table[GAINS_COLUMNS].to_numpy(), road_relative=road_relative)
+    np.testing.assert_allclose(frequency_response(sa.always_on_model(VEHICLE, law, "none"), f),
+                               frequency_response(active, f), rtol=1e-9)
+
+
+def test_one_sided_psd_of_a_line():
+    t = np.arange(2048) / FS
+    x = 0.3 * np.sin(2 * np.pi * 2.5 * t + 0.7)
+    psd = sa.one_sided_psd(x, FS, [2.25, 2.5, 2.75])
+    np.testing.assert_allclose(psd, [0.0, 0.3**2 / (2 * 0.25), 0.0], atol=1e-12)
+    with pytest.raises(ValueError, match="multiples"):
+        sa.one_sided_psd(x, FS, [2.6])
+
+
+def test_refine_road_is_exact_for_the_periodic_profile(profiles):
+    f = BAND.frequencies
+    phases = random_phases(5, f.size, 19880601)
+    y, ydot = sa.refine_road(profiles, FS, 4, period=2048)
+    t_fine = np.arange(y.shape[-1]) / (4 * FS)
+    exact = sine_sum_profiles(t_fine, f, ROAD.psd(f), BAND.df, phases)
+    np.testing.assert_allclose(y, exact, atol=1e-12 * np.max(np.abs(exact)))
+    # velocity: the sine sum shifted by a quarter period per line, times 2 pi f
+    exact_dot = sine_sum_profiles(t_fine, f, ROAD.psd(f) * (2 * np.pi * f) ** 2, BAND.df, phases + np.pi / 2)
+    np.testing.assert_allclose(ydot, exact_dot, atol=1e-10 * np.max(np.abs(exact_dot)))
+    # a record that does not repeat falls back to a spline (still close, not exact)
+    y_spline, _ = sa.refine_road(profiles[:, :3000], FS, 4, period=2048)
+    assert 0 < np.max(np.abs(y_spline - exact[:, : y_spline.shape[-1]])) < 1e-3 * np.max(np.abs(exact))
+
+
+@pytest.mark.parametrize("n, lag", [(1, "none"), (1, "force"), (2, "gate"), (3, "command")])
+def test_never_switching_law_equals_frequency_domain(thesis_dir, profiles, n, lag):
+    _, law = thesis(thesis_dir, n)
+    sim = sa.simulate(VEHICLE, law, profiles, FS, lag=lag, switching=False)
+    lin = evaluate(sa.always_on_model(VEHICLE, law, lag), ROAD, BAND)
+    for a, b in ((sim.metrics.rcp, lin.rcp), (sim.metrics.dtl, lin.dtl), (sim.metrics.sws, lin.sws)):
+        assert rel(a, b) < 0.005
+    assert np.all(sim.off_fraction == 0.0)
+
+
+def test_zero_saf_is_the_passive_system_and_always_off(profiles):
+    ks, cs = 15000.0, 1200.0
+    law = sa.semiactive_law([ks, -ks, cs, -cs], "limited_state_damper")
+    sim = sa.simulate(VEHICLE, law, profiles, FS, lag="gate")
+    lin = evaluate(two_mass(VEHICLE, ks, cs), ROAD, BAND)
+    assert rel(sim.metrics.rcp, lin.rcp) < 0.005 and rel(sim.metrics.sws, lin.sws) < 0.005
+    assert sim.off_fraction == 1.0
+
+
+@pytest.mark.parametrize("lag", ["gate", "force"])
+def test_step_convergence(thesis_dir, profiles, lag):
+    _, law = thesis(thesis_dir, 2)
+    coarse = sa.simulate(VEHICLE, law, profiles, FS, lag=lag, substeps=1).metrics
+    fine = sa.simulate(VEHICLE, law, profiles, FS, lag=lag, substeps=8).metrics
+    for a, b in ((coarse.rcp, fine.rcp), (coarse.dtl, fine.dtl), (coarse.sws, fine.sws)):
+        assert rel(a, b) < 2e-3  # far below the 4 % target and the ~2 % ensemble scatter
+
+
+@pytest.mark.parametrize("lag", sa.LAGS)
+def test_numpy_lanes_equal_numba_lanes(thesis_dir, profiles, lag):
+    _, law = thesis(thesis_dir, 3)
+    small = sa.SemiActiveLaw(law.spring[:2], law.damper[:2], law.saf[:2])
+    a = sa.simulate(VEHICLE, small, profiles[:2], FS, lag=lag, engine="numpy")
+    b = sa.simulate(VEHICLE, small, profiles[:2], FS, lag=lag)
+    np.testing.assert_allclose(a.ensemble.rcp, b.ensemble.rcp, rtol=1e-10)
+    np.testing.assert_allclose(a.off_fraction, b.off_fraction)
+
+
+def test_batch_shape_and_history(thesis_dir, profiles):
+    table, law = thesis(thesis_dir, 2)
+    gains = table[GAINS_COLUMNS].to_numpy().reshape(3, 3, 4)
+    res = sa.simulate(VEHICLE, sa.semiactive_law(gains, "limited_state"), profiles, FS)
+    assert res.metrics.rcp.shape == (3, 3) and res.ensemble.dtl.shape == (3, 3, 5) and res.psd.shape == (3, 3, 60, 3)
+    hist = sa.simulate_history(VEHICLE, law, profiles[:1], FS)
+    assert hist.sws.shape == (9, 1, 3072)
+    np.testing.assert_allclose(hist.road[0, 0], profiles[0], atol=1e-12)
+    # the gate lag scales the demand by a gate in [0, 1]; it decays while the damper is off
+    assert np.all(np.abs(hist.delivered) <= np.abs(hist.demanded) * (1 + 1e-9) + 1e-9)
+    off = hist.on == 0
+    assert 0 < np.mean(off) < 0.5
+    off &= hist.demanded != 0
+    gate = hist.delivered[off] / hist.demanded[off]
+    assert np.median(gate) < 0.5
+
+
+@pytest.mark.parametrize("n, tolerance", [(1, {"rcp": 0.04, "dtl": 0.04, "sws": 0.04}),
+                                          (2, {"rcp": 0.04, "dtl": 0.04, "sws": 0.045}),
+                                          (3, {"rcp": 0.04, "dtl": 0.04, "sws": 0.08})])
+def test_published_tables_with_the_gate_lag(thesis_dir, profiles, n, tolerance):
+    """Tables 6.1-6.3 from their printed gains (Table 6.3 group (a) SWS is the known outlier)."""
+    table, law = thesis(thesis_dir, n)
+    m = sa.simulate(VEHICLE, law, profiles, FS, lag="gate").metrics
+    assert rel(m.rcp, table.rcp) < tolerance["rcp"]
+    assert rel(m.dtl, table.dtl_n) < tolerance["dtl"]
+    assert rel(m.sws_cm, table.sws_cm) < tolerance["sws"]
+
+
+def test_lag_on_the_force_does_not_fit_table_6_1(thesis_dir, profiles):
+    table, law = thesis(thesis_dir, 1)
+    gate = sa.simulate(VEHICLE, law, profiles, FS, lag="gate").metrics
+    force = sa.simulate(VEHICLE, law, profiles, FS, lag="force").metrics
+    assert rel(gate.rcp, table.rcp) < 0.03 < np.min(force.rcp / table.rcp - 1.0)
