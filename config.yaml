@@ -27,7 +27,7 @@ road_profiles:       # chapter 3, eq 3.3
 
 passive:             # chapter 4
   mass_ratios: [0.2, 0.125]
-  map_fn_hz: {min: 0.3, max: 2.0, points: 35}
+  map_fn_hz: {min: 0.3, max: 2.0, points: 60}
   map_gammas: [0.2, 0.283, 0.4, 0.566, 0.8, 1.131, 1.6]
   absorber_ratios: [0.0, 0.05, 0.1, 0.15, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0]
   absorber_comparison: {mass_ratio: 0.125, absorber_ratio: 0.2, sws_cm: 2.5}

@@ -33,7 +33,8 @@ def apply_style():
         "axes.grid": True,
         "grid.alpha": 0.3,
         "lines.linewidth": 1.4,
-        "axes.prop_cycle": plt.cycler(color=["#1f4e79", "#c0392b", "#2e8b57", "#8e44ad", "#d35400", "#555555"]),
+        "axes.prop_cycle": plt.cycler(color=["#1f4e79", "#c0392b", "#2e8b57", "#8e44ad", "#d35400", "#555555",
+                                             "#17becf", "#b8860b"]),
         "svg.hashsalt": "qsusp",
     })
 
