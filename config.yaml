@@ -32,6 +32,29 @@ passive:             # chapter 4
   absorber_ratios: [0.0, 0.05, 0.1, 0.15, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0]
   absorber_comparison: {mass_ratio: 0.125, absorber_ratio: 0.2, sws_cm: 2.5}
 
+semiactive:          # chapter 6: semi-active dampers (eq 6.1-6.4) simulated on the road profiles of chapter 3
+  lag: gate              # where the 16.3 Hz switching lag sits, chosen by Tables 6.1-6.3 (see the lag comparison)
+  lags_compared: [gate, force, command, none]
+  time_constant: 9.764e-3    # s (break frequency 16.3 Hz)
+  substeps: 1            # classical Runge-Kutta steps per 1/512 s sample (see the convergence table)
+  convergence_substeps: [1, 2, 4, 8, 16]
+  transient: 2.0         # s dropped before the analysed 4 s (2048 samples)
+  histories:             # Figs 6.7-6.11: [table, group, no] of the systems named in section 6.3
+    "6.7": [table_6_2, a, 3]
+    "6.8": [table_6_2, b, 1]
+    "6.9": [table_6_2, c, 1]
+    "6.10": [table_6_3, c, 2]
+    "6.11": [table_6_1, c, 2]
+  history_profile: 1     # which road profile (1-based)
+  history_window: [2.0, 4.0]   # s shown
+  sweep:                 # Figs 6.1-6.3: parent active families, lines of constant q1 over a range of q2
+    q1: [1.0e+8, 1.0e+9, 4.0e+9]
+    q2: {min: 1.0e+6, max: 3.0e+9, points: 30}
+    limited_form: separate
+  design:                # own designs: semi-active SWS and DTL of each thesis row met to rtol
+    rtol: 1.0e-3
+    diff_step: 1.0e-3
+
 adjustable:          # appendix: adjustable passive systems of a production car
   vehicle:               # identified from Table A.1 and the text's hints (rule adjustable_identify; lost Fig A.1)
     body_mass: 340.7       # mb, kg       -- replace with the real values if known

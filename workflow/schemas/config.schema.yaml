@@ -64,6 +64,49 @@ properties:
         additionalProperties: false
     required: [mass_ratios, map_fn_hz, map_gammas, absorber_ratios, absorber_comparison]
     additionalProperties: false
+  semiactive:
+    type: object
+    properties:
+      lag: {enum: [gate, force, command, none]}
+      lags_compared: {type: array, items: {enum: [gate, force, command, none]}, minItems: 1}
+      time_constant: {$ref: "#/definitions/positive"}
+      substeps: {type: integer, minimum: 1}
+      convergence_substeps: {type: array, items: {type: integer, minimum: 1}, minItems: 2}
+      transient: {$ref: "#/definitions/nonnegative"}
+      histories:
+        type: object
+        additionalProperties:
+          type: array
+          prefixItems: [{enum: [table_6_1, table_6_2, table_6_3]}, {enum: [a, b, c]}, {type: integer, minimum: 1}]
+          minItems: 3
+          maxItems: 3
+      history_profile: {type: integer, minimum: 1}
+      history_window: {type: array, items: {$ref: "#/definitions/nonnegative"}, minItems: 2, maxItems: 2}
+      sweep:
+        type: object
+        properties:
+          q1: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1}
+          q2:
+            type: object
+            properties:
+              min: {$ref: "#/definitions/positive"}
+              max: {$ref: "#/definitions/positive"}
+              points: {type: integer, minimum: 2}
+            required: [min, max, points]
+            additionalProperties: false
+          limited_form: {enum: [separate, relative_displacement, relative]}
+        required: [q1, q2, limited_form]
+        additionalProperties: false
+      design:
+        type: object
+        properties:
+          rtol: {$ref: "#/definitions/positive"}
+          diff_step: {$ref: "#/definitions/positive"}
+        required: [rtol, diff_step]
+        additionalProperties: false
+    required: [lag, lags_compared, time_constant, substeps, convergence_substeps, transient, histories,
+               history_profile, history_window, sweep, design]
+    additionalProperties: false
   adjustable:
     type: object
     properties:
