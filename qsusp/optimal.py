@@ -69,6 +69,7 @@ __all__ = [
     "printed_gains",
     "limited_state_start",
     "law_model",
+    "stationary_weights",
 ]
 
 
@@ -442,7 +443,7 @@ class LimitedStateResult:
     message: str = field(default="")
 
 
-def optimise_limited_state(problem, K0, scale=None, gtol=1e-7, maxiter=1000, method="BFGS", restarts=3):
+def optimise_limited_state(problem, K0, scale=None, gtol=1e-9, maxiter=1000, method="BFGS", restarts=1):
     """Minimise the limited-state performance index by quasi-Newton search (section 2.2.2).
 
     The free parameters theta (see :class:`LimitedStateProblem`) are scaled,
@@ -459,16 +460,16 @@ def optimise_limited_state(problem, K0, scale=None, gtol=1e-7, maxiter=1000, met
         Typical magnitude of each free parameter. Default: |theta0| of the start,
         with zeros replaced by the mean non-zero magnitude.
     gtol : float, optional
-        Convergence tolerance on max_i |scale_i dJ/dtheta_i| / J. The analytic gradient
-        carries rounding noise of about 1e-8 of J (two Lyapunov solutions), so much smaller
-        values cannot be met; 1e-7 leaves the gains within about 1e-5 of the optimum.
+        Convergence tolerance on max_i |scale_i dJ/dtheta_i| / J. When BFGS stalls above it
+        (loss of precision in its line search, typical below 1e-7 on the quarter car), Newton
+        steps on a finite-difference Hessian of the analytic gradient finish the search.
     maxiter : int, optional
         Iterations per (re)start.
     method : str, optional
         A scipy gradient method ("BFGS" or "L-BFGS-B").
     restarts : int, optional
-        Fresh quasi-Newton starts from the current point when the tolerance is not yet met
-        (BFGS can stop on loss of precision in the line search).
+        Fresh quasi-Newton starts from the current point when the tolerance is not yet met,
+        before the Newton steps.
 
     Returns
     -------
@@ -533,9 +534,10 @@ def optimise_limited_state(problem, K0, scale=None, gtol=1e-7, maxiter=1000, met
 def _newton_polish(objective, t, gtol, max_steps=20, h=1e-5):
     """Newton steps on a central-difference Hessian of the analytic gradient, with backtracking.
 
-    Used when the quasi-Newton search stalls (loss of precision in its line search on a
-    badly conditioned index); every trial stays in the stable set because an unstable
-    trial has J = +inf and is rejected.
+    Used when the quasi-Newton search stalls: its line search loses precision once the
+    decrease of J falls to the rounding noise of J (about 1e-13 relative), while the
+    analytic gradient is still accurate. Every trial stays in the stable set because an
+    unstable trial has J = +inf and is rejected.
     """
     steps = 0
     for steps in range(1, max_steps + 1):
@@ -552,7 +554,10 @@ def _newton_polish(objective, t, gtol, max_steps=20, h=1e-5):
         w, U = np.linalg.eigh(H)
         step = -U @ ((U.T @ g) / np.maximum(np.abs(w), 1e-12))
         for _ in range(30):
-            if objective(t + step, J_ref)[0] <= f0:
+            f1, g1 = objective(t + step, J_ref)
+            # J carries rounding noise of ~1e-13 of itself: near the optimum accept a step that
+            # does not raise J beyond that noise and reduces the gradient
+            if f1 <= f0 or (f1 <= f0 + 1e-11 and np.max(np.abs(g1)) < np.max(np.abs(g))):
                 break
             step = 0.5 * step
         else:
@@ -829,7 +834,7 @@ def quarter_car_limited_state_problem(vehicle, q1, q2, form, noise_intensity=1.0
 
 
 def quarter_car_limited_state(vehicle, q1, q2, form, K0, noise_intensity=1.0, alpha=0.005, speed=20.0,
-                              gtol=1e-7, name=None):
+                              gtol=1e-9, name=None):
     """Optimal limited-state law for a measurement form of section 2.4.2.
 
     Parameters
@@ -859,8 +864,11 @@ def quarter_car_limited_state(vehicle, q1, q2, form, K0, noise_intensity=1.0, al
         K0 = limited_state_start(quarter_car_full_state(vehicle, q1, q2), form)
     result = optimise_limited_state(problem, np.reshape(K0, (1, -1)), gtol=gtol)
     if not result.converged:
-        raise InfeasibleDesignError(problem.name, f"gradient search did not converge ({result.message}, "
-                                    f"relative gradient {result.relative_grad:.3g})")
+        growth = np.abs(result.gains).max() / max(np.abs(np.asarray(K0, float)).max(), 1e-300)
+        why = (f"no finite minimiser: the gains grew {growth:.3g}-fold while J kept falling (section 2.2.2)"
+               if growth > 100 else "gradient search did not converge")
+        raise InfeasibleDesignError(problem.name, f"{why} ({result.message}, relative gradient "
+                                    f"{result.relative_grad:.3g})")
     coefficients = -(result.gains @ problem.M)[0]
     gains = printed_gains(coefficients, coordinates)
     if coordinates == "thompson" and abs(gains[0] + gains[1]) > 1e-9 * np.abs(gains).max():
@@ -915,3 +923,49 @@ def law_model(vehicle, law, name="active quarter car"):
         ``two_mass(vehicle, gains=law.gains, road_relative=law.road_relative)``.
     """
     return two_mass(vehicle, gains=law.gains, road_relative=law.road_relative, name=name)
+
+
+def stationary_weights(vehicle, gains, form, alpha=0.005, speed=20.0):
+    """The weights (q1, q2) for which a printed limited-state law comes closest to being optimal.
+
+    With R = 1 fixed, J and dJ/dK are linear in (q1, q2) at a given gain, so the weights
+    that make the gradient smallest solve a linear least-squares problem. A law that is
+    the optimum of the index for some weights has a zero residual; the residual of a law
+    found by a search stopped early measures how far from stationary it is.
+
+    Parameters
+    ----------
+    vehicle : QuarterCar
+    gains : array_like, shape (4,)
+        Printed gains (k1..k4) of u = k1 x1 + k2 x2 + k3 x1' + k4 x2'.
+    form : str
+        A key of :data:`MEASUREMENT_FORMS`; the gains must be expressible in it.
+    alpha, speed : float, optional
+        Hac's road, for the "separate" form.
+
+    Returns
+    -------
+    q : ndarray, shape (2,)
+        Least-squares (q1, q2).
+    relative_grad : ndarray, shape (m,)
+        k_i dJ/dk_i / J at those weights (zero for an exact optimum).
+    J : float
+        The index at those weights (unit noise intensity).
+    """
+    problem, coordinates = quarter_car_limited_state_problem(vehicle, 1.0, 1.0, form, 1.0, alpha, speed)
+    g = np.asarray(gains, float)
+    c = np.concatenate([[0.0], g]) if coordinates == "original" else g
+    K = np.linalg.lstsq(problem.M.T, -c, rcond=None)[0][None, :]
+    if not np.allclose(-(K @ problem.M)[0], c, rtol=1e-9, atol=1e-9 * np.abs(c).max()):
+        raise ValueError(f"stationary_weights: gains {g} are not of the {form!r} form")
+    system = quarter_car_system(vehicle, alpha=alpha if coordinates == "original" else 0.0, speed=speed)
+    C = system.C if coordinates == "original" else thompson_subsystem(system)[3]
+    parts = []
+    for q, r in (((1.0, 0.0), 0.0), ((0.0, 1.0), 0.0), ((0.0, 0.0), 1.0)):
+        part = LimitedStateProblem(problem.A, problem.B, problem.M, C.T @ np.diag(q) @ C, r * np.eye(1), problem.V)
+        parts.append(part.cost(K))
+    Js = np.array([J for J, _ in parts])
+    G = np.array([grad[0] * np.abs(K[0]) for _, grad in parts]).T
+    q = np.linalg.lstsq(G[:, :2], -G[:, 2], rcond=None)[0]
+    J = float(Js[:2] @ q + Js[2])
+    return q, (G[:, :2] @ q + G[:, 2]) / J, J

@@ -133,16 +133,16 @@ def test_cost_refuses_unstable_gain():
 def test_converged_limited_state_optimum_is_stationary_stable_and_beats_printed_law(form, K0, printed):
     problem, _ = opt.quarter_car_limited_state_problem(CAR, Q1, Q2, form, V_THESIS)
     result = opt.optimise_limited_state(problem, [K0])
-    assert result.converged and result.relative_grad <= 1e-7
+    assert result.converged and result.relative_grad <= 1e-9
     assert np.all(result.eigenvalues.real < 0)
     J_printed, grad_printed = problem.cost([printed])
     assert result.J < J_printed
     # the printed law is not stationary: its scale-free gradient is orders of magnitude larger
     rel_printed = np.max(np.abs(grad_printed * np.asarray(printed))) / J_printed
-    assert rel_printed > 1e-4 > 1e3 * result.relative_grad
+    assert rel_printed > 1e-4 > 1e4 * result.relative_grad
     # and the converged optimum does not depend on where the search starts
     again = opt.optimise_limited_state(problem, [1.1 * np.asarray(printed, float)])
-    assert again.gains == pytest.approx(result.gains, rel=1e-5)
+    assert again.gains == pytest.approx(result.gains, rel=1e-7)
 
 
 def test_fixed_entries_are_held_and_the_free_ones_are_stationary():
@@ -191,3 +191,17 @@ def test_published_gains_reproduce_tables(thesis_dir, table, road_relative):
     assert m.rcp == pytest.approx(t.rcp.to_numpy(), rel=0.01)
     assert m.dtl == pytest.approx(t.dtl_n.to_numpy(), rel=0.01)
     assert m.sws_cm == pytest.approx(t.sws_cm.to_numpy(), rel=0.0125)
+
+
+def test_stationary_weights_recover_the_weights_of_a_converged_law_and_flag_printed_ones():
+    law = opt.quarter_car_limited_state(CAR, Q1, Q2, "separate", [-30000, 30000, -1000, 3000])
+    q, rel, _ = opt.stationary_weights(CAR, law.gains, "separate")
+    assert q == pytest.approx([Q1, Q2], rel=1e-5)
+    assert np.abs(rel).max() < 1e-8
+    _, rel_printed, _ = opt.stationary_weights(CAR, [29293, -30530, 998, -4487], "separate")
+    assert np.abs(rel_printed).max() > 1e-3  # the printed law of section 2.4.2 is not an optimum
+
+
+def test_diverging_limited_state_search_is_reported_as_having_no_minimiser():
+    with pytest.raises(InfeasibleDesignError, match="no finite minimiser"):
+        opt.quarter_car_limited_state(CAR, 3e9, 3.16e7, "separate", None)
