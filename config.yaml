@@ -32,6 +32,17 @@ passive:             # chapter 4
   absorber_ratios: [0.0, 0.05, 0.1, 0.15, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0]
   absorber_comparison: {mass_ratio: 0.125, absorber_ratio: 0.2, sws_cm: 2.5}
 
+active:              # chapters 2 and 5: optimal full- and limited-state active laws
+  example_weights: [4.05e+9, 3.35e+8]   # q1, q2 of the examples of section 2.4 (R = 1)
+  example_road: {roughness: 1.0e-6, speed: 20.0}   # D_r(nu) = B / nu^2 of section 2.4.2
+  thesis_pi: 3.14        # the pi of the thesis's noise intensity 2 pi B U (reproduces J = 27588)
+  alpha: 0.005           # Hac's road constant of the four-measurement (limited-state) laws
+  limited_form: separate # measurement form of Table 5.2 (x1, x2, x1', x2' measured)
+  sweep:                 # weight grids of Figs 5.1, 5.2 (log-spaced); starting points of the weight searches
+    q1: {min: 1.0e+8, max: 1.0e+11, points: 13}
+    q2: {min: 1.0e+6, max: 3.0e+10, points: 19}
+  design_tolerance: 1.0e-6   # largest |log(metric / target)| accepted by the weight searches
+
 semiactive:          # chapter 6: semi-active dampers (eq 6.1-6.4) simulated on the road profiles of chapter 3
   lag: gate              # where the 16.3 Hz switching lag sits, chosen by Tables 6.1-6.3 (see the lag comparison)
   lags_compared: [gate, force, command, none]

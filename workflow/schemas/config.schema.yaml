@@ -4,6 +4,14 @@ type: object
 definitions:
   positive: {type: number, exclusiveMinimum: 0}
   nonnegative: {type: number, minimum: 0}
+  log_range:
+    type: object
+    properties:
+      min: {type: number, exclusiveMinimum: 0}
+      max: {type: number, exclusiveMinimum: 0}
+      points: {type: integer, minimum: 2}
+    required: [min, max, points]
+    additionalProperties: false
 properties:
   outdir: {type: string, minLength: 1}
   vehicle:
@@ -63,6 +71,30 @@ properties:
         required: [mass_ratio, absorber_ratio, sws_cm]
         additionalProperties: false
     required: [mass_ratios, map_fn_hz, map_gammas, absorber_ratios, absorber_comparison]
+    additionalProperties: false
+  active:
+    type: object
+    properties:
+      example_weights: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 2, maxItems: 2}
+      example_road:
+        type: object
+        properties:
+          roughness: {$ref: "#/definitions/positive"}
+          speed: {$ref: "#/definitions/positive"}
+        required: [roughness, speed]
+        additionalProperties: false
+      thesis_pi: {$ref: "#/definitions/positive"}
+      alpha: {$ref: "#/definitions/positive"}
+      limited_form: {enum: [separate, relative_displacement, relative]}
+      sweep:
+        type: object
+        properties:
+          q1: {$ref: "#/definitions/log_range"}
+          q2: {$ref: "#/definitions/log_range"}
+        required: [q1, q2]
+        additionalProperties: false
+      design_tolerance: {$ref: "#/definitions/positive"}
+    required: [example_weights, example_road, thesis_pi, alpha, limited_form, sweep, design_tolerance]
     additionalProperties: false
   semiactive:
     type: object
