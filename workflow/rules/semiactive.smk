@@ -1,0 +1,67 @@
+# Chapter 6: semi-active suspensions, simulated on the road profiles of chapter 3.
+
+SEMIACTIVE_THESIS = {name: f"{THESIS}/{name}.csv" for name in ("table_6_1", "table_6_2", "table_6_3")}
+SEMIACTIVE_PARAMS = dict(vehicle=config["vehicle"], road=config["road"], band=config["band"],
+                         semiactive=config["semiactive"])
+
+
+rule semiactive_check:
+    input:
+        profiles=out("road/profiles.csv"),
+        **SEMIACTIVE_THESIS,
+    output:
+        **{name: out(f"tables/{name}_check.csv") for name in SEMIACTIVE_THESIS},
+        lags=out("tables/semiactive_lags.csv"),
+        convergence=out("tables/semiactive_convergence.csv"),
+        crosscheck=out("tables/semiactive_crosscheck.csv"),
+    log:
+        log_path("semiactive_check"),
+    params:
+        **SEMIACTIVE_PARAMS,
+    script:
+        f"{SCRIPTS}/semiactive_check.py"
+
+
+rule semiactive_histories:
+    input:
+        profiles=out("road/profiles.csv"),
+        **SEMIACTIVE_THESIS,
+    output:
+        out("semiactive/histories.csv"),
+    log:
+        log_path("semiactive_histories"),
+    params:
+        **SEMIACTIVE_PARAMS,
+    script:
+        f"{SCRIPTS}/semiactive_histories.py"
+
+
+SEMIACTIVE_FIGURES = [f"fig_6_{n}" for n in range(4, 12)]
+
+
+rule semiactive_figures:
+    input:
+        **{name: out(f"tables/{name}_check.csv") for name in SEMIACTIVE_THESIS},
+        histories=out("semiactive/histories.csv"),
+    output:
+        **{name: out(f"figures/{name}.png") for name in SEMIACTIVE_FIGURES},
+    log:
+        log_path("semiactive_figures"),
+    params:
+        semiactive=config["semiactive"],
+    script:
+        f"{SCRIPTS}/semiactive_figures.py"
+
+
+REPORT_INPUTS["semiactive"] = [
+    *[out(f"tables/{name}_check.csv") for name in SEMIACTIVE_THESIS],
+    out("tables/semiactive_lags.csv"),
+    out("tables/semiactive_convergence.csv"),
+    out("tables/semiactive_crosscheck.csv"),
+    *[out(f"figures/{name}.png") for name in SEMIACTIVE_FIGURES],
+]
+
+
+rule semiactive:
+    input:
+        REPORT_INPUTS["semiactive"],

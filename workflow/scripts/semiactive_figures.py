@@ -1,0 +1,54 @@
+"""Figs 6.4-6.6 (RCP against DTL of the Table 6.1-6.3 systems) and 6.7-6.11 (time histories)."""
+
+import matplotlib.pyplot as plt
+import numpy as np
+import pandas as pd
+
+from qsusp.plotting import apply_style, save_figure, tradeoff_figure
+
+apply_style()
+p = snakemake.params.semiactive
+TITLES = {
+    "table_6_1": "full-state laws, no passive damper",
+    "table_6_2": "limited-state laws, no passive damper",
+    "table_6_3": "limited-state laws with a passive damper",
+}
+GROUP_SWS = {"a": "1.5 cm", "b": "2.0 cm", "c": "2.5 cm"}
+
+for number, table in zip((4, 5, 6), TITLES):
+    check = pd.read_csv(snakemake.input[table])
+    groups = {}
+    for group, rows in check.groupby("group"):
+        groups[f"{GROUP_SWS[group]} simulated"] = (rows["rcp"], rows["dtl_n"], rows["no"])
+    fig = tradeoff_figure(groups, title=f"Fig 6.{number}: semi-active, {TITLES[table]}")
+    ax = fig.axes[0]
+    for k, (group, rows) in enumerate(check.groupby("group")):
+        ax.plot(rows["dtl_n_thesis"], rows["rcp_thesis"], "x--", color=f"C{k}", alpha=0.6,
+                label=f"{GROUP_SWS[group]} thesis")
+        ax.plot(rows["dtl_active_n"], rows["rcp_active"], "s:", color=f"C{k}", alpha=0.4, ms=3,
+                label=f"{GROUP_SWS[group]} active parent")
+    ax.legend(fontsize=6, ncol=3)
+    save_figure(fig, snakemake.output[f"fig_6_{number}"])
+
+histories = pd.read_csv(snakemake.input.histories, dtype={"figure": str})
+t0, t1 = p["history_window"]
+for figure, h in histories.groupby("figure", sort=False):
+    h = h[(h["t"] >= t0) & (h["t"] <= t1)]
+    first = h.iloc[0]
+    fig, axes = plt.subplots(3, 1, figsize=(7.5, 6.0), sharex=True)
+    axes[0].plot(h["t"], 1000 * h["road"], color="C5")
+    axes[0].set_ylabel("road x0 (mm)")
+    axes[1].plot(h["t"], h["demanded"], label="demanded S.A.F.", color="C1", lw=0.9)
+    axes[1].plot(h["t"], h["delivered"], label="delivered", color="C0", lw=1.1)
+    off = h["on"].to_numpy() == 0
+    axes[1].fill_between(h["t"], 0, 1, where=off, transform=axes[1].get_xaxis_transform(), color="0.85",
+                         step="mid", label="damper off")
+    axes[1].set_ylabel("damper force (N)")
+    axes[1].legend(ncol=3, loc="upper right")
+    axes[2].plot(h["t"], 100 * h["sws"], color="C2")
+    axes[2].set_ylabel("x1 - x2 (cm)")
+    axes[2].set_xlabel("time (s)")
+    fig.suptitle(f"Fig {figure}: Table {first['table'][-3:].replace('_', '.')} system {first['no']}({first['group']}), "
+                 f"damper off {100 * np.mean(off):.0f} % of the time shown")
+    fig.tight_layout()
+    save_figure(fig, snakemake.output[f"fig_{figure.replace('.', '_')}"])

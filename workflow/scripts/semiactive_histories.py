@@ -1,0 +1,28 @@
+"""Time histories of the systems of Figs 6.7-6.11 (road, demanded and delivered damper force, SWS)."""
+
+import pandas as pd
+
+from qsusp import QuarterCar
+from qsusp import semiactive as sa
+from qsusp.io import read_thesis_table, script_logger, write_csv
+
+log = script_logger(snakemake.log[0])
+p = snakemake.params.semiactive
+vehicle = QuarterCar(**snakemake.params.vehicle)
+profiles = pd.read_csv(snakemake.input.profiles)
+fs = 1.0 / (profiles["t"].iloc[1] - profiles["t"].iloc[0])
+y = profiles.drop(columns="t").to_numpy().T[p["history_profile"] - 1]
+FAMILY = {"table_6_1": "full_state", "table_6_2": "limited_state", "table_6_3": "limited_state_damper"}
+frames = []
+for figure, (table, group, no) in p["histories"].items():
+    thesis = read_thesis_table(snakemake.input[table])
+    row = thesis[(thesis["group"] == group) & (thesis["no"] == no)]
+    law = sa.semiactive_law(row[["k1", "k2", "k3", "k4"]].to_numpy()[0], FAMILY[table], name=f"{table} {no}({group})")
+    h = sa.simulate_history(vehicle, law, y[None, :], fs, lag=p["lag"], time_constant=p["time_constant"],
+                            substeps=p["substeps"], transient=p["transient"])
+    frames.append(pd.DataFrame({"figure": figure, "table": table, "group": group, "no": no, "t": h.t,
+                                "road": h.road[0], "demanded": h.demanded[0], "delivered": h.delivered[0],
+                                "sws": h.sws[0], "body_acceleration": h.body_acceleration[0],
+                                "tyre_load": h.tyre_load[0], "on": h.on[0]}))
+    log.info("Fig %s: %s %d(%s), off %.1f %% of the record", figure, table, no, group, 100 * (1 - h.on[0].mean()))
+write_csv(pd.concat(frames, ignore_index=True), snakemake.output[0])
