@@ -100,6 +100,18 @@ adjustable:          # appendix: adjustable passive systems of a production car
   standard: {ks: 21000.0, condition: a}   # conventional car; its damping is fitted to its Table A.2 row
   systems: {5a: [a, 5], 4b: [b, 4], 3c: [c, 3]}   # Table A.2 systems: [group, no] of Table A.1
   switch_stiffnesses: [21000.0, 10500.0]   # Fig A.8 and the switched-stiffness strategy
+  wide_stiffnesses: [21000.0, 10500.0, 5250.0]   # a wider switching range (chapter 8's 'small additional benefits')
   damping_range: {min: 100.0, max: 4000.0, points: 80}   # Fig A.8 and the maps
   map_ks: {min: 1000.0, max: 60000.0, points: 40}
   map_gammas: [0.1, 0.14, 0.2, 0.283, 0.4, 0.566, 0.8, 1.131, 1.6]
+
+compare:             # chapter 8 (comparison of all systems) and the claims of chapters 8 and 9
+  scaling_factor: 4.0    # roughness multiple of the scaling run (B1 x 4 -> every r.m.s. value x 2)
+  claims:                # how the words of the claims are read (see qsusp.compare.evaluate_claims)
+    nearly: 0.10           # "nearly as well" / "very close": RCP gap at equal DTL of at most 10 %
+    rarely: 0.25           # "rarely switch off": mean damper-off fraction below 25 %
+    small: 0.10            # "small" / "very small" gains: below 10 %
+    ratio_tol: 0.005       # printed SWS ratios (3 significant figures)
+    about: 0.3             # "about 10 %": within 30 % of the number
+    bandwidth_hz: 4.0
+    nearly_all: 0.8        # "nearly all" of an unlimited actuator's gain: at least 80 %

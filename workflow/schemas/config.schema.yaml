@@ -210,6 +210,7 @@ properties:
           minItems: 2
           maxItems: 2
       switch_stiffnesses: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1}
+      wide_stiffnesses: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1}
       damping_range:
         type: object
         properties:
@@ -228,6 +229,24 @@ properties:
         additionalProperties: false
       map_gammas: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1}
     required: [vehicle, band, exponent, conditions, sws_limit_cm, identification, standard, systems,
-               switch_stiffnesses, damping_range, map_ks, map_gammas]
+               switch_stiffnesses, wide_stiffnesses, damping_range, map_ks, map_gammas]
+    additionalProperties: false
+  compare:
+    type: object
+    properties:
+      scaling_factor: {$ref: "#/definitions/positive"}
+      claims:
+        type: object
+        properties:
+          nearly: {$ref: "#/definitions/positive"}
+          rarely: {$ref: "#/definitions/positive"}
+          small: {$ref: "#/definitions/positive"}
+          ratio_tol: {$ref: "#/definitions/positive"}
+          about: {$ref: "#/definitions/positive"}
+          bandwidth_hz: {$ref: "#/definitions/positive"}
+          nearly_all: {type: number, exclusiveMinimum: 0, maximum: 1}
+        required: [nearly, rarely, small, ratio_tol, about, bandwidth_hz, nearly_all]
+        additionalProperties: false
+    required: [scaling_factor, claims]
     additionalProperties: false
 required: [outdir, vehicle, road, band, road_profiles, passive]

@@ -84,7 +84,8 @@ for condition, road in roads.items():
     std = setting(vehicle, std_ks, std_cs, road, band)
     strategies = {"standard": std,
                   "adjustable damping": limited_damping(vehicle, std_ks, road, band, limit),
-                  "switched stiffness": switched_stiffness(vehicle, p["switch_stiffnesses"], road, band, limit)}
+                  "switched stiffness": switched_stiffness(vehicle, p["switch_stiffnesses"], road, band, limit),
+                  "switched stiffness (wide range)": switched_stiffness(vehicle, p["wide_stiffnesses"], road, band, limit)}
     for name, s in strategies.items():
         rows.append({"condition": condition, "strategy": name, "ks": s.ks, "cs": s.cs, "rcp": s.rcp, "dtl_n": s.dtl,
                      "sws_cm": s.sws_cm, "sws_limited": s.limited, "rcp_ratio": s.rcp / std.rcp,

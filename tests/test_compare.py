@@ -1,0 +1,81 @@
+"""Tests of qsusp.compare: chapter 8 ratios, equal-DTL gaps, dominance, and the claims on the thesis's own tables."""
+
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+import pytest
+
+from qsusp.compare import (bandwidth_fraction, claims_frame, dominated_fraction, evaluate_claims, improvement,
+                           rcp_gap_at_equal_dtl, reduction, sws_ratio)
+from qsusp.io import read_thesis_table
+
+THESIS = Path(__file__).resolve().parents[1] / "workflow" / "resources" / "thesis"
+THRESHOLDS = {"nearly": 0.10, "rarely": 0.25, "small": 0.10, "ratio_tol": 0.005, "about": 0.3,
+              "bandwidth_hz": 4.0, "nearly_all": 0.8}
+
+
+def test_sws_ratio_matches_chapter_8():
+    ratio = sws_ratio(np.array([0.025, 0.020, 0.015]), 3.14e-6, 20.0, 2.5)
+    np.testing.assert_allclose(ratio, [1.49, 1.19, 0.895], atol=0.005)
+    assert sws_ratio(0.05, 4 * 3.14e-6, 20.0) == pytest.approx(sws_ratio(0.025, 3.14e-6, 20.0))
+
+
+def test_improvement_and_reduction_conventions():
+    assert improvement(1.9549, 1.7854) == pytest.approx(0.0949, abs=1e-4)  # Table 4.3, row a1: 9.5 %
+    assert reduction(1.0, 0.75) == pytest.approx(0.25)
+
+
+def _frame(rcp, dtl, group="c"):
+    return pd.DataFrame({"group": group, "no": np.arange(1, len(rcp) + 1), "rcp": rcp, "dtl_n": dtl})
+
+
+def test_gap_at_equal_dtl_of_a_scaled_curve():
+    ref = _frame([1.2, 1.0, 0.9], [700.0, 800.0, 900.0])
+    # the reference interpolates to 1.1 at 750 N and 0.95 at 850 N; gaps are taken at 750, 800 and 850 N
+    worse = _frame([1.1 * 1.15, 1.1 * 0.95], [750.0, 850.0])
+    expected = np.mean([1.1 * 1.15 / 1.1, np.interp(800.0, [750, 850], [1.265, 1.045]) / 1.0,
+                        1.1 * 0.95 / 0.95])
+    assert rcp_gap_at_equal_dtl(worse, ref) == pytest.approx(expected - 1.0)
+    assert rcp_gap_at_equal_dtl(_frame([1.1 * r for r in (1.2, 1.0, 0.9)], [700.0, 800.0, 900.0]), ref) \
+        == pytest.approx(0.1)
+    assert np.isnan(rcp_gap_at_equal_dtl(_frame([1.0, 0.9], [1000.0, 1100.0]), ref))
+
+
+def test_dominated_fraction_counts_systems_beaten_in_both():
+    systems = _frame([1.0, 1.0, 0.5], [800.0, 600.0, 900.0])
+    by = _frame([0.9], [700.0])
+    assert dominated_fraction(systems, by) == pytest.approx(1 / 3)
+
+
+def test_bandwidth_fraction():
+    assert bandwidth_fraction([30, 0, 2, 4, 8], [0.8, 1.0, 0.9, 0.82, 0.81], 4.0) == pytest.approx(0.9)
+
+
+def _thesis_results():
+    names = ["table_4_1", "table_4_2", "table_4_3", "table_5_1", "table_5_2", "table_6_1", "table_6_2",
+             "table_6_3", "table_7_1"]
+    return {n: read_thesis_table(THESIS / f"{n}.csv") for n in names}
+
+
+def test_claims_on_the_thesis_tables():
+    claims = claims_frame(evaluate_claims(_thesis_results(), THRESHOLDS)).set_index("claim")
+    assert list(claims.columns) == ["chapter", "evidence", "value", "holds"]
+    find = lambda words: claims[claims.index.str.contains(words)].iloc[0]
+    # the thesis's own numbers support these statements ...
+    assert find("nearly as well as the active").holds
+    assert find("slow-active systems perform very close").holds
+    assert find("passive damper in parallel").holds
+    assert find("about a 10 %").value == pytest.approx((1.0678 - 0.954) / 0.954)
+    assert find("unsprung mass").holds
+    # ... but not the literal dominance of the 0.125 passive systems at 2.5 cm: the semi-active and
+    # slow-active systems of highest DTL reach a lower RCP
+    assert not find("perform better than all other types").holds
+    assert find("best tyre-load control").holds
+
+
+def test_claims_skip_missing_tables():
+    results = {"table_4_3": read_thesis_table(THESIS / "table_4_3.csv")}
+    claims = evaluate_claims(results, THRESHOLDS)
+    assert {c.chapter for c in claims} <= {"8", "9"} and len(claims) == 2
+    assert evaluate_claims({}, THRESHOLDS) == []

@@ -1,0 +1,76 @@
+# Chapter 8 (comparison of all systems) and the quantitative claims of chapters 8 and 9.
+# Reads the other chapters' output tables (DESIGN.md contracts); recomputes none of their systems.
+
+COMPARE_TABLES = {
+    "table_4_1": out("tables/table_4_1.csv"),
+    "table_4_2": out("tables/table_4_2.csv"),
+    "table_5_1": out("tables/table_5_1.csv"),
+    "table_5_2": out("tables/table_5_2.csv"),
+    "table_6_1": out("tables/table_6_1.csv"),
+    "table_6_2": out("tables/table_6_2.csv"),
+    "table_6_3": out("tables/table_6_3.csv"),
+    "table_7_1": out("tables/table_7_1.csv"),
+    "absorber_gain": out("tables/absorber_gain.csv"),
+}
+
+
+rule compare_ratios:
+    input:
+        thesis=f"{THESIS}/ch8_ratios.csv",
+        table_4_1=out("tables/table_4_1.csv"),
+    output:
+        ratios=out("tables/ch8_ratios.csv"),
+        scaling=out("tables/ch8_scaling.csv"),
+    log:
+        log_path("compare_ratios"),
+    params:
+        vehicle=config["vehicle"],
+        road=config["road"],
+        band=config["band"],
+        factor=config["compare"]["scaling_factor"],
+    script:
+        f"{SCRIPTS}/compare_ratios.py"
+
+
+rule compare_claims:
+    input:
+        **COMPARE_TABLES,
+        table_4_3=out("tables/table_4_3.csv"),
+        slowactive_bandwidth=out("tables/slowactive_bandwidth.csv"),
+        ch8_ratios=out("tables/ch8_ratios.csv"),
+        ch8_scaling=out("tables/ch8_scaling.csv"),
+        adjustable_strategy=out("tables/adjustable_strategy.csv"),
+    output:
+        out("tables/claims.csv"),
+    log:
+        log_path("compare_claims"),
+    params:
+        claims=config["compare"]["claims"],
+    script:
+        f"{SCRIPTS}/compare_claims.py"
+
+
+COMPARE_FIGURES = ["fig_8_1", "fig_8_2", "fig_8_3"]
+
+
+rule compare_figures:
+    input:
+        **COMPARE_TABLES,
+    output:
+        **{name: out(f"figures/{name}.png") for name in COMPARE_FIGURES},
+    log:
+        log_path("compare_figures"),
+    script:
+        f"{SCRIPTS}/compare_figures.py"
+
+
+REPORT_INPUTS["compare"] = [
+    out("tables/ch8_ratios.csv"),
+    out("tables/ch8_scaling.csv"),
+    out("tables/claims.csv"),
+] + [out(f"figures/{name}.png") for name in COMPARE_FIGURES]
+
+
+rule compare:
+    input:
+        REPORT_INPUTS["compare"],

@@ -1,0 +1,15 @@
+"""Chapters 8 and 9: each quantitative claim as a row of tables/claims.csv, decided from the chapters' outputs."""
+
+from pathlib import Path
+
+import pandas as pd
+
+from qsusp.compare import claims_frame, evaluate_claims
+from qsusp.io import script_logger, write_csv
+
+log = script_logger(snakemake.log[0])
+results = {name: pd.read_csv(path) for name, path in snakemake.input.items()}
+claims = evaluate_claims(results, snakemake.params.claims)
+frame = claims_frame(claims)
+write_csv(frame, snakemake.output[0])
+log.info("%d claims, %d hold", len(frame), int(frame["holds"].sum()))
