@@ -29,3 +29,4 @@ rule all:
     input:
         [path for paths in REPORT_INPUTS.values() for path in paths],
         out("report/report.html"),
+        out("report/report.pdf"),

@@ -16,7 +16,7 @@ import numpy as np
 import pandas as pd
 import yaml
 
-__all__ = ["ComparedTable", "compare_table", "load_section", "build_report", "format_number"]
+__all__ = ["ComparedTable", "compare_table", "load_section", "build_report", "write_pdf", "format_number"]
 
 
 def format_number(value):
@@ -68,6 +68,15 @@ class ComparedTable:
     notes: list = field(default_factory=list)
 
 
+def _shown_class(value):
+    """Cell class of a plain (not compared) value: text left-aligned, booleans marked yes/no."""
+    if isinstance(value, (bool, np.bool_)):
+        return "yes" if value else "no"
+    if isinstance(value, str):
+        return "text"
+    return ""
+
+
 def _tolerance(spec):
     if isinstance(spec, dict):
         return ("abs", float(spec["abs"]))
@@ -105,7 +114,7 @@ def compare_table(frame, spec):
     shown = frame if spec.get("max_rows") is None else frame.head(int(spec["max_rows"]))
     for _, record in shown.iterrows():
         cells = [{"text": format_number(record[c]), "cls": "key"} for c in key]
-        cells += [{"text": format_number(record[c]), "cls": ""} for c in show]
+        cells += [{"text": format_number(record[c]), "cls": _shown_class(record[c])} for c in show]
         for column, tol_spec in compare.items():
             value, published = record[column], record[f"{column}_thesis"]
             kind, tol = _tolerance(tol_spec)
@@ -130,6 +139,13 @@ def compare_table(frame, spec):
         table.rows.append(cells)
     table.worst = max(worst, 0.0)
     return table
+
+
+def _holds(column):
+    """A claims table's ``holds`` column as booleans (accepts bools, 0/1 and true/yes strings)."""
+    if column.dtype == bool:
+        return column
+    return column.astype(str).str.strip().str.lower().isin(["true", "yes", "1", "1.0"])
 
 
 class _SectionLoader(yaml.SafeLoader):
@@ -186,8 +202,27 @@ def build_report(sections, template_path, stylesheet_path, extra=None):
     prefix = Path("..")
     summary = [(s["title"], t) for s in sections for t in s["tables"] if t.compared]
     errata = [(s["title"], e) for s in sections for e in s.get("errata", []) or []]
+    claims = [(s["title"], name, int(_holds(frame["holds"]).sum()), len(frame))
+              for s in sections for name, frame in s.get("frames", {}).items() if "holds" in frame.columns]
     env = jinja2.Environment(loader=jinja2.FileSystemLoader(str(Path(template_path).parent)),
                              autoescape=False, undefined=jinja2.StrictUndefined)
     template = env.get_template(Path(template_path).name)
-    return template.render(sections=sections, summary=summary, errata=errata, figure_prefix=str(prefix),
+    return template.render(sections=sections, summary=summary, errata=errata, claims=claims,
+                           figure_prefix=str(prefix), fmt=format_number,
                            stylesheet=Path(stylesheet_path).read_text(), **(extra or {}))
+
+
+def write_pdf(html_path, pdf_path):
+    """Render the report HTML to PDF with WeasyPrint (figures resolve relative to the HTML file).
+
+    Returns
+    -------
+    int
+        Number of pages.
+    """
+    import weasyprint
+
+    html_path = Path(html_path)
+    document = weasyprint.HTML(filename=str(html_path), base_url=str(html_path.parent)).render()
+    document.write_pdf(str(pdf_path))
+    return len(document.pages)

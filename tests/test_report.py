@@ -35,3 +35,61 @@ def test_section_keeps_a_column_named_no(tmp_path):
     loaded = load_section(section, tmp_path)
     assert loaded["tables"][0].header[:2] == ["group", "no"]
     assert loaded["method"] == "<p>1.0</p>"
+
+
+def _tiny_outdir(tmp_path):
+    from PIL import Image
+
+    (tmp_path / "tables").mkdir()
+    (tmp_path / "figures").mkdir()
+    (tmp_path / "report").mkdir()
+    pd.DataFrame({"group": ["a", "b"], "no": [1, 1], "rcp": [1.0, 1.2], "rcp_thesis": [1.0, 1.0]}).to_csv(
+        tmp_path / "tables/t.csv", index=False)
+    pd.DataFrame({"claim": ["active beats passive", "semi-active is free"], "chapter": [8, 8],
+                  "evidence": ["Table 8.1", "Table 8.2"], "value": [0.8, 1.1], "holds": [True, False]}).to_csv(
+        tmp_path / "tables/claims.csv", index=False)
+    Image.new("RGB", (300, 200), "white").save(tmp_path / "figures/fig_9_9.png")
+    section = tmp_path / "compare.yaml"
+    section.write_text(
+        "order: 80\ntitle: 'Chapter 8: Comparison'\nmethod: '<p>m</p>'\ntables:\n"
+        "  - {name: Table 8.1, file: tables/t.csv, key: [group, no], compare: {rcp: 0.01}}\n"
+        "  - {name: Claims, file: tables/claims.csv, show: [claim, chapter, evidence, value, holds]}\n"
+        "figures:\n  - {number: '9.9', file: figures/fig_9_9.png, caption: 'a figure', rule: r, script: s.py}\n"
+        "errata:\n  - 'an erratum'\n")
+    return section
+
+
+def test_report_has_summary_claims_errata_and_provenance(tmp_path):
+    from pathlib import Path
+
+    from qsusp.provenance import collect
+    from qsusp.report import build_report
+
+    root = Path(__file__).resolve().parents[1]
+    section = load_section(_tiny_outdir(tmp_path), tmp_path)
+    claims = section["tables"][1]
+    assert [row[-1]["cls"] for row in claims.rows] == ["yes", "no"]
+    assert claims.rows[0][0]["cls"] == "text"
+    provenance = collect(tmp_path, {"outdir": str(tmp_path)}, tmp_path / "benchmarks", rules=["r"], generated="T0")
+    html = build_report([section], root / "report/templates/report.html.j2", root / "report/style.css",
+                        extra={"provenance": provenance, "config_text": "outdir: <x>"})
+    assert "1 / 2" in html  # one of two Table 8.1 cells within tolerance, one of two claims holds
+    assert html.count("1 / 2") == 2
+    assert "an erratum" in html and "Fig. 9.9" in html and "../figures/fig_9_9.png" in html
+    assert provenance.config_hash in html and "outdir: &lt;x&gt;" in html
+    assert "numpy" in html and "T0" in html
+
+
+def test_pdf_is_rendered_with_the_figure(tmp_path):
+    from pathlib import Path
+
+    from qsusp.report import build_report, write_pdf
+
+    root = Path(__file__).resolve().parents[1]
+    section = load_section(_tiny_outdir(tmp_path), tmp_path)
+    html_path = tmp_path / "report/report.html"
+    html_path.write_text(build_report([section], root / "report/templates/report.html.j2", root / "report/style.css"))
+    pages = write_pdf(html_path, tmp_path / "report/report.pdf")
+    data = (tmp_path / "report/report.pdf").read_bytes()
+    assert data.startswith(b"%PDF") and pages >= 3  # title page, summary, chapter (page breaks in print)
+    assert b"/Subtype /Image" in data or b"/Subtype/Image" in data

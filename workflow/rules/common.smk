@@ -14,3 +14,8 @@ def out(path):
 
 def log_path(rule_name):
     return f"{OUTDIR}/logs/{rule_name}.log"
+
+
+def bench(rule_name):
+    """Benchmark file of a rule (wall time, memory), listed in the report's provenance."""
+    return f"{OUTDIR}/benchmarks/{rule_name}.tsv"

@@ -1,4 +1,9 @@
-# The report: reads results files only.
+# The report: reads results files only (tables, figures, json, and the rules' benchmark files).
+import sys
+
+import yaml as _yaml
+
+from snakemake.io import ReportObject as _ReportObject, flag as _flag
 
 
 rule report_html:
@@ -14,10 +19,69 @@ rule report_html:
     params:
         outdir=OUTDIR,
         chapters=list(REPORT_INPUTS),
+        benchmarks=out("benchmarks"),
+        rules=lambda wildcards: BENCHMARKED_RULES,
     script:
         f"{SCRIPTS}/report_html.py"
+
+
+rule report_pdf:
+    input:
+        html=out("report/report.html"),
+        files=lambda wildcards: [path for paths in REPORT_INPUTS.values() for path in paths],
+    output:
+        pdf=out("report/report.pdf"),
+    log:
+        log_path("report_pdf"),
+    script:
+        f"{SCRIPTS}/report_pdf.py"
 
 
 rule report:
     input:
         out("report/report.html"),
+        out("report/report.pdf"),
+
+
+# Central pass over every rule defined so far (all chapters are included before this file).
+# 1. Run times: every rule that runs code gets `benchmark: bench("<rule>")` unless it set its own, so the
+#    report's provenance lists the run time of each rule, including rules added later.
+BENCHMARKED_RULES = []
+for _rule in list(workflow.rules):
+    if _rule.norun:
+        continue
+    if _rule.benchmark is None:
+        # what the `benchmark:` directive does (Snakemake 9 internals; a failure only costs the record)
+        try:
+            _rule.benchmark_modifier = workflow.modifier.path_modifier
+            _rule.benchmark = bench(_rule.name)
+        except Exception as _error:  # noqa: BLE001
+            print(f"qsusp: no run-time record for rule {_rule.name}: {_error!r}", file=sys.stderr)
+            continue
+    BENCHMARKED_RULES.append(_rule.name)
+
+
+# 2. `snakemake --report`: every figure a report section lists is flagged report(), with the chapter as
+#    category and the thesis's figure number and caption as labels, so the chapter files need no edits.
+def _figure_flags():
+    flags = {}
+    for chapter in REPORT_INPUTS:
+        section = Path(workflow.basedir, "report", "sections", f"{chapter}.yaml")
+        if not section.exists():  # report_html then stops on the missing input
+            continue
+        spec = _yaml.safe_load(section.read_text())
+        for figure in spec.get("figures", []) or []:
+            flags[out(figure["file"])] = _ReportObject(
+                caption=workflow.current_basedir.join("../../report/snakemake/figure.rst"),
+                category=spec.get("title", chapter), subcategory=None,
+                labels={"figure": f"Fig. {figure['number']}", "caption": figure.get("caption", "")},
+                patterns=[], htmlindex=None)
+    return flags
+
+
+_FIGURE_FLAGS = _figure_flags()
+for _rule in list(workflow.rules):
+    for _file in _rule.output:
+        if str(_file) in _FIGURE_FLAGS and "report" not in _file.flags:
+            # IOFile keeps its flags on the string it wraps; what report(path, ...) in the rule would do
+            _file._file = _flag(_file._file, "report", _FIGURE_FLAGS[str(_file)])

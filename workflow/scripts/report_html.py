@@ -1,10 +1,25 @@
-"""Render the HTML report from the section files and the result files they name."""
+"""Render the HTML report from the section files, the result files they name and the run's provenance."""
 
 from pathlib import Path
 
+import yaml
+
+from qsusp.io import script_logger
+from qsusp.provenance import collect
 from qsusp.report import build_report, load_section
 
+log = script_logger(snakemake.log[0], "qsusp.report_html")
 outdir = snakemake.params.outdir
-sections = [load_section(path, outdir) for path in snakemake.input.sections]
-html = build_report(sections, snakemake.input.template, snakemake.input.stylesheet)
+sections = []
+for path in snakemake.input.sections:
+    log.info("section %s", path)
+    sections.append(load_section(path, outdir))
+provenance = collect(Path(snakemake.scriptdir).parents[1], snakemake.config, snakemake.params.benchmarks,
+                     rules=snakemake.params.rules)
+log.info("commit %s, config hash %s, %d rules timed", provenance.commit, provenance.config_hash,
+         int(provenance.timings["seconds"].notna().sum()))
+config_text = yaml.safe_dump(dict(snakemake.config), sort_keys=False, default_flow_style=None, width=110)
+html = build_report(sections, snakemake.input.template, snakemake.input.stylesheet,
+                    extra={"provenance": provenance, "config_text": config_text})
 Path(snakemake.output.html).write_text(html)
+log.info("wrote %s (%d sections)", snakemake.output.html, len(sections))

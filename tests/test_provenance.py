@@ -1,0 +1,59 @@
+import subprocess
+
+import numpy as np
+import pytest
+
+from qsusp.provenance import collect, config_hash, git_commit, package_versions, read_benchmarks
+
+BENCHMARK_HEADER = "s\th:m:s\tmax_rss\tmax_vms\tmax_uss\tmax_pss\tio_in\tio_out\tmean_load\tcpu_time\n"
+
+
+def test_config_hash_ignores_key_order_and_sees_values():
+    a = {"road": {"speed": 20.0, "roughness": 3.14e-6}, "outdir": "results"}
+    b = {"outdir": "results", "road": {"roughness": 3.14e-6, "speed": 20.0}}
+    assert config_hash(a) == config_hash(b)
+    assert len(config_hash(a)) == 16
+    assert config_hash(a) != config_hash({**a, "road": {"speed": 25.0, "roughness": 3.14e-6}})
+
+
+def test_benchmarks_read_and_missing_rules_tolerated(tmp_path):
+    (tmp_path / "passive_map.tsv").write_text(BENCHMARK_HEADER + "1.25\t0:00:01\t60.5\t1\t1\t1\t0\t0\t30\t0.9\n")
+    (tmp_path / "broken.tsv").write_text("")
+    timings = read_benchmarks(tmp_path, rules=["passive_map", "road_profiles", "broken"])
+    assert list(timings["rule"]) == ["broken", "passive_map", "road_profiles"]
+    row = timings.set_index("rule").loc["passive_map"]
+    assert (row.seconds, row.max_rss_mb, row.cpu_seconds) == (1.25, 60.5, 0.9)
+    assert np.isnan(timings.set_index("rule").loc["road_profiles", "seconds"])
+    assert read_benchmarks(tmp_path / "absent").empty
+
+
+def test_package_versions_and_unknown_package():
+    versions = package_versions(["numpy", "no-such-distribution-qsusp"])
+    assert versions["numpy"] == np.__version__
+    assert versions["no-such-distribution-qsusp"] == "not installed"
+
+
+def test_git_commit_of_a_repository_and_of_a_plain_folder(tmp_path):
+    assert git_commit(tmp_path) == "unknown"
+    repo = tmp_path / "repo"
+    repo.mkdir()
+
+    def git(*args):
+        subprocess.run(["git", "-C", str(repo), "-c", "user.name=t", "-c", "user.email=t@t", *args], check=True,
+                       capture_output=True)
+
+    git("init", "-q")
+    (repo / "a.txt").write_text("1")
+    git("add", "a.txt")
+    git("commit", "-qm", "a")
+    head = subprocess.run(["git", "-C", str(repo), "rev-parse", "HEAD"], capture_output=True, text=True).stdout.strip()
+    assert git_commit(repo) == head
+    (repo / "a.txt").write_text("2")
+    assert git_commit(repo) == head + "-dirty"
+
+
+def test_collect_sums_recorded_times(tmp_path):
+    (tmp_path / "a.tsv").write_text(BENCHMARK_HEADER + "2.0\t0:00:02\t10\t1\t1\t1\t0\t0\t30\t1.5\n")
+    prov = collect(tmp_path, {"x": 1}, tmp_path, rules=["a", "b"], generated="now")
+    assert prov.total_seconds == pytest.approx(2.0)
+    assert prov.commit == "unknown" and prov.generated == "now" and "numpy" in prov.packages
