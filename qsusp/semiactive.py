@@ -37,6 +37,7 @@ __all__ = [
     "semiactive_law",
     "refine_road",
     "one_sided_psd",
+    "spectral_metrics",
     "simulate",
     "simulate_history",
     "always_on_model",
@@ -256,6 +257,29 @@ def one_sided_psd(x, sample_rate, f):
     return 2.0 * np.abs(spectrum) ** 2 / df
 
 
+def spectral_metrics(records, sample_rate, band):
+    """R.m.s. metrics of analysed records, exactly as the linear analysis integrates its PSDs.
+
+    Parameters
+    ----------
+    records : ndarray, shape (..., 3, N)
+        Body acceleration (m/s^2), tyre load (N) and SWS (m) over a whole number of
+        road periods.
+    sample_rate : float
+    band : Band
+
+    Returns
+    -------
+    metrics : Metrics
+        Shape (...).
+    psd : ndarray, shape (..., nf, 3)
+        Weighted one-sided PSDs on the band lines (:func:`qsusp.linear.output_weights`).
+    """
+    f = band.frequencies
+    psd = np.swapaxes(one_sided_psd(records, sample_rate, f), -2, -1) * output_weights(f)
+    return metrics_from_psd(psd, f), psd
+
+
 # ---------------------------------------------------------------------------------------------
 # Integration: one code path for scalars (numba lanes) and arrays (numpy lanes)
 
@@ -304,44 +328,82 @@ def _rk4(x1, x2, v1, v2, w, r, rd, j, h, p, lag, switching):
 
 
 @register_jitable
-def _lane(par, vehicle, road, vel, h, sub, first, lag, switching, out, off):
-    """Integrate one lane (numba: one system x ensemble; numpy: rows are lanes) from rest.
+def _params(par, vehicle):
+    return (par[0], par[1], par[2], par[3], par[4], par[5], par[6],
+            1.0 / vehicle[0], 1.0 / vehicle[1], vehicle[2], vehicle[3], 1.0 / vehicle[4])
 
-    Records every ``sub`` steps from sample ``first``: channels body acceleration, tyre
-    load, SWS, and with more channels the S.A.F. demanded, the force delivered, the
-    on flag and the road. ``off`` accumulates the samples in which the damper is off.
+
+@register_jitable
+def _record(out, k, x1, x2, v1, v2, w, r0, d0, p, lag, switching):
+    """Write sample k of the channels (body acceleration, tyre load, SWS[, S.A.F. demanded,
+    force delivered, on flag, road]); return 1 where the damper is off."""
+    d = _rhs(x1, x2, v1, v2, w, r0, d0, p, lag, switching)
+    out[0, k] = d[3]
+    out[1, k] = p[9] * (r0 - x1) + p[10] * (d0 - v1)
+    out[2, k] = x1 - x2
+    if out.shape[0] > 3:
+        out[3, k] = d[5]
+        out[4, k] = d[6]
+        out[5, k] = 1.0 * d[7]
+        out[6, k] = r0
+    return 1.0 - d[7]
+
+
+@register_jitable
+def _lane(par, vehicle, road, vel, h, sub, first, lag, switching, out, off):
+    """Integrate lanes from rest; numpy engine: the last axis of every array is the lane.
+
+    Records every ``sub`` steps from sample ``first`` (see :func:`_record`); ``off``
+    accumulates the samples in which the damper is off.
     """
-    p = (par[0], par[1], par[2], par[3], par[4], par[5], par[6],
-         1.0 / vehicle[0], 1.0 / vehicle[1], vehicle[2], vehicle[3], 1.0 / vehicle[4])
-    n_ch = out.shape[0]
+    p = _params(par, vehicle)
     n_steps = (road.shape[0] - 1) // 2
     x1 = 0.0 * par[0]
     x2, v1, v2, w = x1, x1, x1, x1
     for j in range(n_steps + 1):
         if j % sub == 0 and j // sub >= first:
-            k = j // sub - first
-            r0, d0 = road[2 * j], vel[2 * j]
-            d = _rhs(x1, x2, v1, v2, w, r0, d0, p, lag, switching)
-            out[0, k] = d[3]
-            out[1, k] = vehicle[2] * (r0 - x1) + vehicle[3] * (d0 - v1)
-            out[2, k] = x1 - x2
-            off += 1.0 - d[7]
-            if n_ch > 3:
-                out[3, k] = d[5]
-                out[4, k] = d[6]
-                out[5, k] = 1.0 * d[7]
-                out[6, k] = r0
+            off += _record(out, j // sub - first, x1, x2, v1, v2, w, road[2 * j], vel[2 * j], p, lag, switching)
         if j < n_steps:
             x1, x2, v1, v2, w = _rk4(x1, x2, v1, v2, w, road, vel, j, h, p, lag, switching)
     return off
 
 
+_BLOCK = 32  # systems advanced together by one thread (same road): independent lanes LLVM can vectorise
+
+
 @numba.njit(parallel=True, cache=True, fastmath=True, error_model="numpy")
 def _kernel(par, vehicle, road, vel, h, sub, first, lag, switching, out, off):
+    """numba engine: blocks of systems on one road profile in parallel; in a block, time outside, lanes inside."""
     n_sys, n_ens = par.shape[0], road.shape[0]
-    for i in numba.prange(n_sys * n_ens):
-        s, e = i // n_ens, i % n_ens
-        off[i] = _lane(par[s], vehicle, road[e], vel[e], h, sub, first, lag, switching, out[i], 0.0)
+    n_steps = (road.shape[1] - 1) // 2
+    per_road = (n_sys + _BLOCK - 1) // _BLOCK
+    for b in numba.prange(per_road * n_ens):
+        e, lo = b // per_road, (b % per_road) * _BLOCK
+        n = min(n_sys, lo + _BLOCK) - lo
+        pb = np.empty((12, _BLOCK))
+        for m in range(n):
+            q = _params(par[lo + m], vehicle)
+            for c in range(12):
+                pb[c, m] = q[c]
+        z = np.zeros((5, _BLOCK))
+        count = np.zeros(_BLOCK)
+        r, rd = road[e], vel[e]
+        for j in range(n_steps + 1):
+            if j % sub == 0 and j // sub >= first:
+                for m in range(n):
+                    p = (pb[0, m], pb[1, m], pb[2, m], pb[3, m], pb[4, m], pb[5, m], pb[6, m], pb[7, m], pb[8, m],
+                         pb[9, m], pb[10, m], pb[11, m])
+                    count[m] += _record(out[(lo + m) * n_ens + e], j // sub - first, z[0, m], z[1, m], z[2, m],
+                                        z[3, m], z[4, m], r[2 * j], rd[2 * j], p, lag, switching)
+            if j == n_steps:
+                break
+            for m in range(n):
+                p = (pb[0, m], pb[1, m], pb[2, m], pb[3, m], pb[4, m], pb[5, m], pb[6, m], pb[7, m], pb[8, m],
+                     pb[9, m], pb[10, m], pb[11, m])
+                z[0, m], z[1, m], z[2, m], z[3, m], z[4, m] = _rk4(z[0, m], z[1, m], z[2, m], z[3, m], z[4, m],
+                                                                   r, rd, j, h, p, lag, switching)
+        for m in range(n):
+            off[(lo + m) * n_ens + e] = count[m]
 
 
 def _integrate(par, vehicle, road, vel, h, sub, first, lag, switching, n_channels, n_record, engine):
@@ -406,7 +468,7 @@ class SimulationResult:
 
 
 def simulate(vehicle, law, profiles, sample_rate, *, lag="gate", time_constant=LAG_TIME_CONSTANT,
-             switching=True, substeps=1, transient=2.0, band=Band(), engine="numba", chunk=4096):
+             switching=True, substeps=1, transient=2.0, band=Band(), engine="numba", chunk=1024):
     """Simulate every law over every road profile and analyse the steady state spectrally.
 
     Parameters
@@ -451,16 +513,17 @@ def simulate(vehicle, law, profiles, sample_rate, *, lag="gate", time_constant=L
     n_sys = par.shape[0]
     per_chunk = max(1, chunk // n_ens)
     psd = np.empty((n_sys, n_ens, f.size, 3))
+    rms = np.empty((3, n_sys, n_ens))
     off = np.empty((n_sys, n_ens))
     for start in range(0, n_sys, per_chunk):
         rows = slice(start, min(n_sys, start + per_chunk))
         out, off_count = _integrate(par[rows], veh, road, vel, h, sub, first, code, bool(switching), 3, n_record,
                                     engine)
         n = out.shape[0] // n_ens
-        psd[rows] = np.moveaxis(one_sided_psd(out, sample_rate, f), -2, -1).reshape(n, n_ens, f.size, 3)
+        metrics, chunk_psd = spectral_metrics(out, sample_rate, band)
+        psd[rows] = chunk_psd.reshape(n, n_ens, f.size, 3)
+        rms[:, rows] = np.reshape([metrics.rcp, metrics.dtl, metrics.sws], (3, n, n_ens))
         off[rows] = off_count.reshape(n, n_ens) / n_record
-    psd *= output_weights(f)
-    ensemble = metrics_from_psd(psd, f)
     shape = law.batch_shape
 
     def mean(a):
@@ -469,7 +532,7 @@ def simulate(vehicle, law, profiles, sample_rate, *, lag="gate", time_constant=L
     def spread(a):
         return (np.std(a, axis=-1, ddof=1) / np.mean(a, axis=-1)).reshape(shape) if n_ens > 1 else 0.0 * mean(a)
 
-    parts = (ensemble.rcp, ensemble.dtl, ensemble.sws)
+    parts = tuple(rms)
     return SimulationResult(
         metrics=Metrics(*(mean(a) for a in parts)),
         spread=Metrics(*(spread(a) for a in parts)),
