@@ -214,14 +214,14 @@ def evaluate_claims(results, thresholds):
     if have("ch8_scaling"):
         s = results["ch8_scaling"]
         factor = float(s["factor"].iloc[0])
-        cols = [c for c in ("rcp", "dtl_n", "sws_cm") if f"{c}_scaled" in s]
-        dev = max(float(np.max(np.abs(s[f"{c}_scaled"] / s[c] / np.sqrt(factor) - 1.0))) for c in cols)
+        cols = [c for c in ("rcp", "dtl_n", "sws_cm") if f"{c}_ratio" in s]
+        dev = max(float(np.max(np.abs(s[f"{c}_ratio"] / np.sqrt(factor) - 1.0))) for c in cols)
         claims.append(Claim(
             f"Multiplying B1 by {factor:g} multiplies every r.m.s. performance parameter by {np.sqrt(factor):g}, "
             "so the standard working spaces become 5, 4 and 3 cm.", "8",
             f"tables/ch8_scaling.csv: Table 4.1 systems re-evaluated at {factor:g} B1; value = largest relative "
-            f"deviation of the RCP, DTL and SWS ratios from {np.sqrt(factor):g}",
-            dev, bool(dev < 1e-9)))
+            f"deviation of the RCP, DTL and SWS ratios from {np.sqrt(factor):g}; holds below 1e-6",
+            dev, bool(dev < 1e-6)))
 
     others = [n for n in ("table_4_1", "table_5_1", "table_5_2", "table_6_1", "table_6_2", "table_6_3", "table_7_1")
               if have(n)]

@@ -1,5 +1,6 @@
 """Figs 8.1-8.3: RCP against DTL of every system type at 2.5, 2.0 and 1.5 cm, read from the chapters' tables."""
 
+import matplotlib.pyplot as plt
 import pandas as pd
 
 from qsusp.compare import GROUP_SWS_CM
@@ -24,9 +25,14 @@ for group, number in numbers.items():
     for name, label in LABELS.items():
         rows = tables[name][tables[name]["group"] == group].sort_values("dtl_n")
         curves[label] = (rows["rcp"].to_numpy(), rows["dtl_n"].to_numpy(), rows["no"].astype(int).tolist())
-    near = absorber[(absorber["sws_cm"] - GROUP_SWS_CM[group]).abs() < 0.05]
+    distance = (absorber["sws_cm"] - GROUP_SWS_CM[group]).abs()
+    near = absorber[distance == distance.min()] if len(absorber) and distance.min() < 0.05 else absorber.iloc[:0]
     if len(near):
         curves["three-mass, ma/mw = 0.2 (mw/mb = 0.125)"] = (near["rcp"].to_numpy(), near["dtl_n"].to_numpy())
     fig = tradeoff_figure(curves, title=f"Ride comfort and dynamic tyre load of all systems, SWS = {GROUP_SWS_CM[group]:g} cm")
-    fig.axes[0].legend(fontsize=6)
+    ax = fig.axes[0]
+    for k, line in enumerate(ax.lines):  # more types than the style's colour cycle: distinct colours and markers
+        line.set_color(plt.cm.tab10(k % 10))
+        line.set_marker("osD^v<>ph*"[k % 10])
+    ax.legend(fontsize=6)
     save_figure(fig, snakemake.output[f"fig_{number}"])

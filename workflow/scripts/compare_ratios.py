@@ -30,6 +30,7 @@ base, high = evaluate(model, road, band), evaluate(model, scaled, band)
 scaling = pd.DataFrame({"group": passive["group"], "no": passive["no"], "ks": passive["ks"], "cs": passive["cs"],
                         "factor": factor, "rcp": base.rcp, "rcp_scaled": high.rcp, "dtl_n": base.dtl,
                         "dtl_n_scaled": high.dtl, "sws_cm": base.sws_cm, "sws_cm_scaled": high.sws_cm})
-scaling["sws_ratio_scaled"] = scaling["sws_cm_scaled"] / scaling["sws_cm"]
+for column, new in (("rcp", high.rcp / base.rcp), ("dtl_n", high.dtl / base.dtl), ("sws_cm", high.sws / base.sws)):
+    scaling[f"{column}_ratio"] = new
 write_csv(scaling, snakemake.output.scaling)
-log.info("scaling run: SWS ratios %s", scaling["sws_ratio_scaled"].unique())
+log.info("scaling run: SWS ratios %s", scaling["sws_cm_ratio"].unique())
