@@ -17,12 +17,55 @@ from scipy import optimize
 
 from .design import cs_for_sws
 from .errors import InfeasibleDesignError
-from .linear import evaluate
+from .identification import VEHICLE_PARAMETERS, quarter_car
+from .linear import Band, evaluate
 from .models import two_mass
+from .road import Road
 
-__all__ = ["DampingSetting", "setting", "best_damping", "limited_damping", "switched_stiffness"]
+__all__ = ["AppendixSetup", "appendix_setup", "DampingSetting", "setting", "best_damping", "limited_damping",
+           "switched_stiffness"]
 
 _OUTPUTS = {"rcp": 0, "dtl": 1, "sws": 2}
+
+
+@dataclass(frozen=True)
+class AppendixSetup:
+    """The appendix study: vehicle, analysis band, road conditions and working-space limit.
+
+    Attributes
+    ----------
+    vehicle : QuarterCar
+    band : Band
+    roads : dict
+        Condition name -> Road.
+    sws_limit : float
+        R.m.s. working space available, m.
+    """
+
+    vehicle: object
+    band: Band
+    roads: dict
+    sws_limit: float
+
+
+def appendix_setup(section, name="appendix vehicle"):
+    """Build the appendix study from the ``adjustable`` section of the workflow configuration.
+
+    Parameters
+    ----------
+    section : dict
+        With ``vehicle`` (the four :data:`qsusp.identification.VEHICLE_PARAMETERS`), ``band``
+        (``f_min, f_max, df``), ``exponent``, ``conditions`` (name -> ``roughness, speed``) and
+        ``sws_limit_cm``.
+    name : str, optional
+
+    Returns
+    -------
+    AppendixSetup
+    """
+    vehicle = quarter_car([section["vehicle"][n] for n in VEHICLE_PARAMETERS], name=name)
+    roads = {c: Road(v["roughness"], section["exponent"], v["speed"]) for c, v in section["conditions"].items()}
+    return AppendixSetup(vehicle, Band(**section["band"]), roads, section["sws_limit_cm"] / 100.0)
 
 
 @dataclass(frozen=True)

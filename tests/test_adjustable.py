@@ -4,7 +4,7 @@ import numpy as np
 import pytest
 
 from qsusp import Band, Road
-from qsusp.adjustable import best_damping, limited_damping, setting, switched_stiffness
+from qsusp.adjustable import appendix_setup, best_damping, limited_damping, setting, switched_stiffness
 from qsusp.errors import InfeasibleDesignError
 from qsusp.identification import quarter_car
 
@@ -52,3 +52,12 @@ def test_switched_stiffness_strategy_under_condition_b():
     switched = switched_stiffness(VEHICLE, [21000.0, 10500.0], B, BAND, 0.04)
     assert switched.ks == 10500.0 and switched.limited
     assert switched.rcp / standard.rcp == pytest.approx(0.75, abs=0.01)  # "about 75 % of the standard"
+
+
+def test_appendix_setup_from_a_config_section():
+    section = {"vehicle": {"body_mass": 340.7, "wheel_mass": 44.87, "tyre_stiffness": 192500.0, "tyre_damping": 100.0},
+               "band": {"f_min": 0.25, "f_max": 15.0, "df": 0.025}, "exponent": 2.5, "sws_limit_cm": 4.0,
+               "conditions": {"a": {"roughness": 0.5e-6, "speed": 31.11}}}
+    setup = appendix_setup(section)
+    assert setup.vehicle == VEHICLE and setup.band == BAND and setup.roads == {"a": A}
+    assert setup.sws_limit == pytest.approx(0.04)

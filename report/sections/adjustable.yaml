@@ -15,7 +15,7 @@ method: |
   {{ v.band.f_min }}&ndash;{{ v.band.f_max }} Hz with lines every {{ v.band.df }} Hz: a fine grid over the band of chapters 4-7,
   not its 60 lines; with those 60 lines the cost is
   {{ "%.0f" | format(tables["Identification candidates"].cost.max() / v.cost) }} times larger, because the softest springs put
-  the body resonance (0.29 Hz) between the first two lines. Every grid finer than 0.05 Hz fits equally (the grid spacing is not
+  the body resonance ({{ "%.2f" | format(tables["Table A.1"].fn_hz.min()) }} Hz) between the first two lines. Every grid finer than 0.05 Hz fits equally (the grid spacing is not
   resolved below that); moving f<sub>min</sub> to 0.2 or 0.3 Hz, or f<sub>max</sub> to 12 or 20 Hz, is rejected.</p>
   <p>Identified: m<sub>b</sub> = {{ "%.1f" | format(v["values"].body_mass) }} &plusmn; {{ "%.1f" | format(v.std_errors.body_mass) }} kg,
   m<sub>w</sub> = {{ "%.2f" | format(v["values"].wheel_mass) }} &plusmn; {{ "%.2f" | format(v.std_errors.wheel_mass) }} kg,

@@ -3,17 +3,15 @@
 import numpy as np
 import pandas as pd
 
-from qsusp import Band, Road, damping_coefficient, evaluate, two_mass
+from qsusp import damping_coefficient, evaluate, two_mass
+from qsusp.adjustable import appendix_setup
 from qsusp.design import cs_for_sws
-from qsusp.identification import VEHICLE_PARAMETERS, quarter_car
 from qsusp.io import script_logger, write_csv
 
 log = script_logger(snakemake.log[0])
 p = snakemake.params.adjustable
-vehicle = quarter_car([p["vehicle"][n] for n in VEHICLE_PARAMETERS], name="appendix vehicle")
-band = Band(**p["band"])
-roads = {c: Road(v["roughness"], p["exponent"], v["speed"]) for c, v in p["conditions"].items()}
-limit = p["sws_limit_cm"] / 100.0
+setup = appendix_setup(p)
+vehicle, band, roads, limit = setup.vehicle, setup.band, setup.roads, setup.sws_limit
 mb = vehicle.body_mass
 ks = np.geomspace(p["map_ks"]["min"], p["map_ks"]["max"], p["map_ks"]["points"])
 gammas = np.asarray(p["map_gammas"], dtype=float)

@@ -6,18 +6,15 @@ Uses the configured appendix vehicle and band (identified by adjustable_identify
 import numpy as np
 import pandas as pd
 
-from qsusp import Band, Road
-from qsusp.adjustable import best_damping, limited_damping, setting, switched_stiffness
+from qsusp.adjustable import appendix_setup, best_damping, limited_damping, setting, switched_stiffness
 from qsusp.design import cs_for_sws
-from qsusp.identification import VEHICLE_PARAMETERS, identify, quarter_car, rounding_sigma
+from qsusp.identification import identify, rounding_sigma
 from qsusp.io import attach_thesis, read_thesis_table, script_logger, write_csv, write_json
 
 log = script_logger(snakemake.log[0])
 p = snakemake.params.adjustable
-vehicle = quarter_car([p["vehicle"][n] for n in VEHICLE_PARAMETERS], name="appendix vehicle")
-band = Band(**p["band"])
-roads = {c: Road(v["roughness"], p["exponent"], v["speed"]) for c, v in p["conditions"].items()}
-limit = p["sws_limit_cm"] / 100.0
+setup = appendix_setup(p)
+vehicle, band, roads, limit = setup.vehicle, setup.band, setup.roads, setup.sws_limit
 
 # Table A.1: for each printed Ks, the Cs giving the working-space limit, and its RCP and DTL.
 a1 = read_thesis_table(snakemake.input.table_a_1)
