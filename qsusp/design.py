@@ -189,8 +189,10 @@ def optimal_absorber(vehicle, absorber_mass, road, band, start, sws_target=None)
 # ---------------------------------------------------------------------------------------------
 from .errors import QsuspError  # noqa: E402  (this section is appended to the module)
 from .optimal import law_model, quarter_car_full_state, quarter_car_limited_state  # noqa: E402
+from .models import two_mass as _two_mass  # noqa: E402
 
-__all__ += ["WeightSearch", "weights_for_targets", "ActiveDesign", "active_law_metrics", "active_design_for_targets"]
+__all__ += ["WeightSearch", "weights_for_targets", "ActiveDesign", "active_law_metrics", "active_design_for_targets",
+            "active_sweep"]
 
 
 @dataclass(frozen=True)
@@ -209,7 +211,9 @@ class WeightSearch:
     evaluations : int
         Calls of the metric function.
     method : str
-        The scipy solver that succeeded.
+        The scipy solver that gave the answer.
+    met : bool
+        Whether the targets are met (False only for a ``closest=True`` fallback).
     """
 
     log_weights: np.ndarray
@@ -218,6 +222,7 @@ class WeightSearch:
     residual: np.ndarray
     evaluations: int
     method: str
+    met: bool = True
 
     @property
     def weights(self):
@@ -225,13 +230,14 @@ class WeightSearch:
         return np.exp(self.log_weights)
 
 
-def weights_for_targets(metrics_of_log_weights, targets, log_w0, name, rtol=1e-6, diff_step=1e-5):
+def weights_for_targets(metrics_of_log_weights, targets, log_w0, name, rtol=1e-6, diff_step=1e-5, bounds=None,
+                        closest=False):
     """Weights (in log space) at which an optimal law's metrics equal their targets.
 
     Solves log(m_i(log w) / t_i) = 0, i = 1..n, for n log-weights: first Powell's hybrid
     method (``scipy.optimize.root``), then, if that fails, a trust-region least-squares
-    search (``scipy.optimize.least_squares``) from the same start. Working in logarithms
-    keeps every weight positive and the equations well scaled.
+    search (``scipy.optimize.least_squares``, within ``bounds`` if given) from the same
+    start. Working in logarithms keeps every weight positive and the equations well scaled.
 
     Parameters
     ----------
@@ -250,6 +256,11 @@ def weights_for_targets(metrics_of_log_weights, targets, log_w0, name, rtol=1e-6
     diff_step : float, optional
         Relative finite-difference step of the Jacobian (the metrics are only as smooth as
         the inner optimisation's tolerance, so this is well above machine precision).
+    bounds : (array_like, array_like), optional
+        Lower and upper log-weights for the least-squares search and for the closest point.
+    closest : bool, optional
+        If True, targets that cannot be met return the least-squares closest point (with
+        ``met`` False) instead of raising.
 
     Returns
     -------
@@ -258,7 +269,8 @@ def weights_for_targets(metrics_of_log_weights, targets, log_w0, name, rtol=1e-6
     Raises
     ------
     InfeasibleDesignError
-        If neither solver meets ``rtol``, naming ``name`` and the closest point found.
+        If neither solver meets ``rtol`` (and ``closest`` is False), naming ``name`` and the
+        closest point found.
     """
     targets = np.asarray(targets, dtype=float)
     log_w0 = np.asarray(log_w0, dtype=float)
@@ -278,25 +290,30 @@ def weights_for_targets(metrics_of_log_weights, targets, log_w0, name, rtol=1e-6
             return np.full(targets.shape, penalty)
         return np.log(values / targets)
 
-    best = None
+    lo, hi = (np.full(targets.shape, -np.inf), np.full(targets.shape, np.inf)) if bounds is None else \
+        (np.asarray(bounds[0], dtype=float), np.asarray(bounds[1], dtype=float))
+    start = np.clip(log_w0, lo, hi)
     attempts = (
-        ("hybr", lambda: optimize.root(residual, log_w0, method="hybr",
-                                       options={"xtol": 1e-12, "eps": diff_step})),
-        ("least_squares", lambda: optimize.least_squares(residual, log_w0, diff_step=diff_step,
+        ("hybr", lambda: optimize.root(residual, start, method="hybr", options={"xtol": 1e-12, "eps": diff_step})),
+        ("least_squares", lambda: optimize.least_squares(residual, start, diff_step=diff_step, bounds=(lo, hi),
                                                          xtol=1e-14, ftol=1e-14, gtol=1e-14)),
     )
+    best = None
     for method, solve in attempts:
-        sol = solve()
-        r = residual(sol.x)
-        if best is None or np.max(np.abs(r)) < np.max(np.abs(best[1])):
-            best = (sol.x, r)
+        x = np.asarray(solve().x, dtype=float)
+        r = residual(x)
         if np.max(np.abs(r)) <= rtol:
-            values = targets * np.exp(r)
-            return WeightSearch(np.asarray(sol.x, dtype=float), values, targets, r, calls["n"], method)
+            return WeightSearch(x, targets * np.exp(r), targets, r, calls["n"], method, True)
+        inside = np.all((x >= lo) & (x <= hi))
+        if inside and (best is None or np.sum(r**2) < np.sum(best[1] ** 2)):
+            best = (x, r, method)
+    if closest and best is not None and np.all(np.abs(best[1]) < penalty):
+        x, r, method = best
+        return WeightSearch(x, targets * np.exp(r), targets, r, calls["n"], method, False)
     detail = f"; last error: {calls['error']}" if calls["error"] is not None else ""
-    raise InfeasibleDesignError(
-        name, f"targets {targets} not met: best log-weights {np.round(best[0], 4)} leave residuals "
-              f"{np.round(best[1], 5)}{detail}")
+    where = f"best log-weights {np.round(best[0], 4)} leave residuals {np.round(best[1], 5)}" if best else \
+        "no trial point inside the bounds"
+    raise InfeasibleDesignError(name, f"targets {targets} not met: {where}{detail}")
 
 
 @dataclass(frozen=True)
@@ -334,7 +351,8 @@ def active_law_metrics(vehicle, law, road, band, name="active law"):
 
 
 def active_design_for_targets(vehicle, road, band, sws_target, dtl_target, log_q0, kind="full",
-                              form="separate", K0=None, alpha=0.005, name="active design"):
+                              form="separate", K0=None, alpha=0.005, name="active design", rtol=1e-6,
+                              q_bounds=(1e4, 1e14), closest=False):
     """The (q1, q2) whose optimal active law has a given SWS and DTL (Tables 5.1, 5.2).
 
     Parameters
@@ -357,6 +375,13 @@ def active_design_for_targets(vehicle, road, band, sws_target, dtl_target, log_q
     alpha : float, optional
         Hac's road constant of the "separate" form.
     name : str, optional
+    rtol : float, optional
+        Accepted |log(metric / target)|.
+    q_bounds : (float, float), optional
+        Range of both weights for the least-squares search and the closest point.
+    closest : bool, optional
+        Return the closest reachable design (``search.met`` False) when no optimal law meets
+        both targets, instead of raising.
 
     Returns
     -------
@@ -376,9 +401,66 @@ def active_design_for_targets(vehicle, road, band, sws_target, dtl_target, log_q
         m = active_law_metrics(vehicle, law_of(log_q), road, band, name=name)
         return np.array([float(m.sws), float(m.dtl)])
 
-    search = weights_for_targets(metrics, [sws_target, dtl_target], log_q0, name)
+    bounds = (np.log([q_bounds[0]] * 2), np.log([q_bounds[1]] * 2))
+    search = weights_for_targets(metrics, [sws_target, dtl_target], log_q0, name, rtol=rtol, bounds=bounds,
+                                 closest=closest)
     law = law_of(search.log_weights)
     m = active_law_metrics(vehicle, law, road, band, name=name)
     q1, q2 = search.weights
     return ActiveDesign(float(q1), float(q2), law.gains, law.road_relative, float(m.rcp), float(m.dtl),
                         float(m.sws), float(law.J), search)
+
+
+def active_sweep(vehicle, road, band, q1_values, q2_values, kind="full", form="separate", alpha=0.005):
+    """Optimal active laws over a grid of weights and their performance (Figs 5.1, 5.2).
+
+    Limited-state searches along each row of constant q1 warm-start from the previous
+    converged law of the row (the first from the full-state law of the same weights).
+    Weights where the limited-state search has no finite minimiser are marked, not fatal.
+
+    Parameters
+    ----------
+    vehicle : QuarterCar
+    road : Road
+    band : Band
+    q1_values, q2_values : array_like
+        Grid of the weights; q2 is swept fastest, in the order given.
+    kind : {"full", "limited"}
+    form : str, optional
+        Measurement form of limited-state laws.
+    alpha : float, optional
+        Hac's road constant of the "separate" form.
+
+    Returns
+    -------
+    dict of ndarray
+        ``q1``, ``q2`` (n1, n2); ``gains`` (n1, n2, 4) printed gains; ``J``; ``ok`` (bool:
+        a converged, stable law exists); ``rcp``, ``dtl``, ``sws`` (NaN where not ok);
+        ``road_relative`` (bool scalar).
+    """
+    q1_values, q2_values = np.asarray(q1_values, dtype=float), np.asarray(q2_values, dtype=float)
+    shape = (q1_values.size, q2_values.size)
+    gains = np.full(shape + (4,), np.nan)
+    J = np.full(shape, np.nan)
+    for i, q1 in enumerate(q1_values):
+        K = None
+        for j, q2 in enumerate(q2_values):
+            try:
+                if kind == "full":
+                    law = quarter_car_full_state(vehicle, q1, q2)
+                else:
+                    law = quarter_car_limited_state(vehicle, q1, q2, form, K, alpha=alpha)
+                    K = law.K
+            except QsuspError:
+                K = None
+                continue
+            gains[i, j], J[i, j] = law.gains, law.J
+    ok = np.all(np.isfinite(gains), axis=-1)
+    road_relative = kind == "full"
+    m = evaluate(_two_mass(vehicle, gains=np.where(ok[..., None], gains, 0.0), road_relative=road_relative,
+                           name=f"{kind}-state sweep"), road, band, require_stable=False)
+    ok &= np.isfinite(m.sws)
+    q1, q2 = np.meshgrid(q1_values, q2_values, indexing="ij")
+    nan = lambda x: np.where(ok, x, np.nan)
+    return {"q1": q1, "q2": q2, "gains": gains, "J": J, "ok": ok, "rcp": nan(m.rcp), "dtl": nan(m.dtl),
+            "sws": nan(m.sws), "road_relative": road_relative}

@@ -1,0 +1,109 @@
+# Chapters 2 and 5: optimal full- and limited-state active suspensions.
+
+ACTIVE_TABLES = ["table_5_1", "table_5_2"]
+ACTIVE_FIGURES = [f"fig_5_{n}" for n in range(1, 11)]
+ACTIVE_PARAMS = dict(vehicle=config["vehicle"], road=config["road"], band=config["band"], active=config["active"])
+
+
+rule active_ch2:
+    input:
+        thesis=f"{THESIS}/ch2_examples.yaml",
+    output:
+        out("tables/ch2_examples.json"),
+    log:
+        log_path("active_ch2"),
+    params:
+        **ACTIVE_PARAMS,
+    script:
+        f"{SCRIPTS}/active_ch2.py"
+
+
+rule active_check:
+    input:
+        table_5_1=f"{THESIS}/table_5_1.csv",
+        table_5_2=f"{THESIS}/table_5_2.csv",
+    output:
+        table_5_1=out("tables/table_5_1_check.csv"),
+        table_5_2=out("tables/table_5_2_check.csv"),
+        stationarity=out("tables/table_5_2_stationarity.csv"),
+    log:
+        log_path("active_check"),
+    params:
+        **ACTIVE_PARAMS,
+    script:
+        f"{SCRIPTS}/active_check.py"
+
+
+rule active_sweep:
+    output:
+        full=out("active/sweep_full.csv"),
+        limited=out("active/sweep_limited.csv"),
+    log:
+        log_path("active_sweep"),
+    params:
+        **ACTIVE_PARAMS,
+    script:
+        f"{SCRIPTS}/active_sweep.py"
+
+
+rule active_designs:
+    input:
+        table_5_1=f"{THESIS}/table_5_1.csv",
+        table_5_2=f"{THESIS}/table_5_2.csv",
+        sweep_full=out("active/sweep_full.csv"),
+        sweep_limited=out("active/sweep_limited.csv"),
+    output:
+        table_5_1=out("tables/table_5_1.csv"),
+        table_5_2=out("tables/table_5_2.csv"),
+        notes=out("tables/active_notes.json"),
+    log:
+        log_path("active_designs"),
+    params:
+        **ACTIVE_PARAMS,
+    script:
+        f"{SCRIPTS}/active_designs.py"
+
+
+rule active_responses:
+    input:
+        table_5_1=out("tables/table_5_1.csv"),
+        table_5_2=out("tables/table_5_2.csv"),
+    output:
+        out("active/responses.csv"),
+    log:
+        log_path("active_responses"),
+    params:
+        **ACTIVE_PARAMS,
+    script:
+        f"{SCRIPTS}/active_responses.py"
+
+
+rule active_figures:
+    input:
+        sweep_full=out("active/sweep_full.csv"),
+        sweep_limited=out("active/sweep_limited.csv"),
+        table_5_1_designs=out("tables/table_5_1.csv"),
+        table_5_2_designs=out("tables/table_5_2.csv"),
+        table_5_1_check=out("tables/table_5_1_check.csv"),
+        table_5_2_check=out("tables/table_5_2_check.csv"),
+        responses=out("active/responses.csv"),
+    output:
+        **{name: out(f"figures/{name}.png") for name in ACTIVE_FIGURES},
+    log:
+        log_path("active_figures"),
+    script:
+        f"{SCRIPTS}/active_figures.py"
+
+
+REPORT_INPUTS["active"] = [
+    out("tables/ch2_examples.json"),
+    out("tables/active_notes.json"),
+    *[out(f"tables/{name}{suffix}.csv") for name in ACTIVE_TABLES for suffix in ("", "_check")],
+    out("tables/table_5_2_stationarity.csv"),
+    *[out(f"figures/{name}.png") for name in ACTIVE_FIGURES],
+]
+
+
+rule active:
+    input:
+        REPORT_INPUTS["active"],
