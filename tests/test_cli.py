@@ -1,0 +1,98 @@
+"""The qsusp command, run in-process: numbers against the library and the thesis's tables."""
+
+import json
+
+import numpy as np
+import pytest
+
+from qsusp import Band, QuarterCar, Road, evaluate, two_mass
+from qsusp import semiactive as sa
+from qsusp.cli import main
+from qsusp.io import read_thesis_table
+from qsusp.road import random_phases, sine_sum_profiles
+from qsusp.vehicle import damping_coefficient, spring_stiffness
+
+
+def run_json(capsys, *argv):
+    assert main([*argv, "--json"]) == 0
+    return json.loads(capsys.readouterr().out)
+
+
+def test_passive_by_fn_gamma_reproduces_table_4_1(capsys, thesis_dir):
+    thesis = read_thesis_table(thesis_dir / "table_4_1.csv").iloc[:5]
+    rows = run_json(capsys, "passive", "--fn", *map(str, thesis["fn_hz"]), "--gamma", *map(str, thesis["gamma"]))
+    assert len(rows) == 5
+    for row, (_, published) in zip(rows, thesis.iterrows()):
+        # the printed fn is rounded to 4 digits: 1 % on RCP and DTL, 0.5 % on SWS
+        assert row["rcp"] == pytest.approx(published["rcp"], rel=0.01)
+        assert row["dtl_n"] == pytest.approx(published["dtl_n"], rel=0.01)
+        assert row["sws_cm"] == pytest.approx(published["sws_cm"], rel=0.005)
+
+
+def test_passive_by_ks_cs_equals_the_library_on_another_car_and_road(capsys):
+    rows = run_json(capsys, "passive", "--ks", "16000", "--cs", "1200", "--body-mass", "300", "--wheel-mass", "40",
+                    "--speed", "30", "--roughness", "5e-6")
+    metrics = evaluate(two_mass(QuarterCar(300, 40), 16000, 1200), Road(5e-6, 2.5, 30), Band())
+    (row,) = rows
+    assert (row["rcp"], row["dtl_n"], row["sws_cm"]) == pytest.approx((metrics.rcp, metrics.dtl, metrics.sws_cm),
+                                                                      rel=1e-12)
+    assert row["fn_hz"] == pytest.approx(np.sqrt(16000 / 300) / (2 * np.pi))
+    assert row["gamma"] == pytest.approx(1200 / (2 * np.sqrt(16000 * 300)))
+
+
+def test_config_file_then_options(capsys, tmp_path):
+    (tmp_path / "c.yaml").write_text("vehicle: {body_mass: 250.0, wheel_mass: 31.25, tyre_stiffness: 120000.0}\n"
+                                     "road: {roughness: 3.14e-6, exponent: 2.5, speed: 20.0}\n"
+                                     "band: {f_min: 0.25, f_max: 15.0, df: 0.25}\n")
+    (row,) = run_json(capsys, "passive", "--fn", "1.2", "--gamma", "0.4", "--config", str(tmp_path / "c.yaml"),
+                      "--speed", "10")
+    ks = spring_stiffness(1.2, 250.0)
+    metrics = evaluate(two_mass(QuarterCar(250, 31.25), ks, damping_coefficient(0.4, ks, 250.0)),
+                       Road(speed=10.0), Band())
+    assert row["rcp"] == pytest.approx(float(metrics.rcp), rel=1e-12)
+
+
+def test_active_full_state_law_reproduces_table_5_1(capsys, thesis_dir):
+    # row a3's printed DTL (826 N) is 4.4 % below what its printed gains give: left out (chapter 5's erratum)
+    thesis = read_thesis_table(thesis_dir / "table_5_1.csv").iloc[[0, 1, 3, 4, 6]]
+    argv = ["active", "--road-relative"]
+    for gains in thesis[["k1", "k2", "k3", "k4"]].to_numpy():
+        argv += ["--gains", *map(str, gains)]
+    rows = run_json(capsys, *argv)
+    for row, (_, published) in zip(rows, thesis.iterrows()):
+        assert row["rcp"] == pytest.approx(published["rcp"], rel=0.005)
+        assert row["dtl_n"] == pytest.approx(published["dtl_n"], rel=0.005)
+        assert row["sws_cm"] == pytest.approx(published["sws_cm"], rel=0.005)
+
+
+def test_active_table_output_and_unstable_law(capsys):
+    gains = ["45769", "-51015", "1378", "-4939"]
+    assert main(["active", "--road-relative", "--gains", *gains]) == 0
+    text = capsys.readouterr().out
+    header, line = text.strip().splitlines()
+    assert header.split() == ["system", "ks", "cs", "k1", "k2", "k3", "k4", "rcp", "dtl_n", "sws_cm"]
+    metrics = evaluate(two_mass(QuarterCar(), 0, 0, gains=np.array(gains, float), road_relative=True), Road(), Band())
+    assert float(line.split()[-3]) == pytest.approx(float(metrics.rcp), rel=1e-4)
+    # no spring and no damping: the body floats on an undamped actuator-free wheel
+    assert main(["active", "--gains", "0", "0", "0", "0"]) == 2
+    error = capsys.readouterr().err
+    assert "active law" in error and "non-negative real part" in error
+
+
+def test_semiactive_equals_the_simulator(capsys):
+    gains = [42714.0, -44000.0, 1326.0, -4500.0]  # Table 6.2 a1
+    (row,) = run_json(capsys, "semiactive", "--family", "limited_state", "--profiles", "2", "--seed", "7",
+                      "--gains", *map(str, gains))
+    f = Band().frequencies
+    t = np.arange(3072) / 512.0
+    y = sine_sum_profiles(t, f, Road().psd(f), 0.25, random_phases(2, f.size, 7))
+    result = sa.simulate(QuarterCar(), sa.semiactive_law([gains], "limited_state"), y, 512.0, lag="gate")
+    assert row["rcp"] == pytest.approx(float(result.metrics.rcp[0]), rel=1e-12)
+    assert row["sws_cm"] == pytest.approx(float(result.metrics.sws_cm[0]), rel=1e-12)
+    assert 0 < row["off_fraction"] < 1
+    assert row["family"] == "limited_state"
+
+
+def test_passive_needs_a_complete_design():
+    with pytest.raises(SystemExit):
+        main(["passive", "--ks", "20000"])
