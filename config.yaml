@@ -66,6 +66,26 @@ semiactive:          # chapter 6: semi-active dampers (eq 6.1-6.4) simulated on 
     rtol: 1.0e-3
     diff_step: 1.0e-3
 
+slowactive:          # chapter 7: band-limited actuator in series with the spring (eq 7.1-7.6)
+  design_cutoff_hz: 4.0  # actuator bandwidth of Table 7.1 and Figs 7.6-7.11
+  filter_damping: 0.707  # eq 7.2
+  road_alpha: 0.005      # Hac's road constant (cycles/m) of the optimisation road, eq 7.4 (the only alpha the thesis gives)
+  control_weight: 1.0    # R on the squared displacement demand (m^2): negligible beside q1..q3
+  body_force_weight: 1.0 # q3 of eq 7.5 (held; q1 and q2 are searched)
+  law_form: equal_displacement   # Ks1 = Ks2 (see the report); "free" lets the index cancel the spring statically
+  gtol: 1.0e-7           # relative-gradient tolerance of the limited-state optimiser
+  start_log_weights: [10.0, 14.0, 18.0, 22.0, 26.0, 30.0]   # grid (log q1 x log q2) of starts of the weight searches
+  fallback_log_q1: [10.0, 15.0, 20.0, 25.0, 30.0]   # when SWS and DTL cannot both be met: SWS met, DTL nearest
+  filter_cutoffs_hz: [1.0, 2.0, 4.0, 8.0, 16.0]      # Fig 7.2
+  bandwidth:             # Figs 7.3-7.5: fc = 0 is the passive system
+    stiffnesses: [16000.0, 10000.0, 4000.0]
+    gammas: [0.2, 0.4]
+    cutoffs_hz: [0.0, 0.5, 1.0, 1.5, 2.0, 2.5, 3.0, 4.0, 5.0, 6.0, 7.0, 8.0, 10.0, 12.0, 15.0, 20.0, 25.0, 30.0]
+  comparison:            # Fig 7.11 and section 7.3: the conventional passive system the actuator is added to
+    ks: 16000.0
+    gamma: 0.2
+  sweep_log_q: {min: 12.0, max: 30.0, points: 19}   # Fig 7.6: q1 = q2 swept, q3 fixed, for each Table 7.1 (Ks, Cs)
+
 adjustable:          # appendix: adjustable passive systems of a production car
   vehicle:               # identified from Table A.1 and the text's hints (rule adjustable_identify; lost Fig A.1)
     body_mass: 340.7       # mb, kg       -- replace with the real values if known
@@ -115,3 +135,4 @@ compare:             # chapter 8 (comparison of all systems) and the claims of c
     about: 0.3             # "about 10 %": within 30 % of the number
     bandwidth_hz: 4.0
     nearly_all: 0.8        # "nearly all" of an unlimited actuator's gain: at least 80 %
+    stiffer: 1.5           # "much stiffer statically": median static-stiffness ratio at least 1.5

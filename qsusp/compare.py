@@ -21,6 +21,8 @@ from dataclasses import asdict, dataclass
 import numpy as np
 import pandas as pd
 
+from .models import two_mass
+
 __all__ = [
     "GROUP_SWS_CM",
     "Claim",
@@ -31,6 +33,7 @@ __all__ = [
     "rcp_gap_at_equal_dtl",
     "dominated_fraction",
     "bandwidth_fraction",
+    "static_stiffness",
     "evaluate_claims",
 ]
 
@@ -170,6 +173,36 @@ def bandwidth_fraction(fc, rcp, fc_limit):
     return float((rcp[0] - at_limit) / (rcp[0] - rcp[-1]))
 
 
+def static_stiffness(vehicle, gains, road_relative=False, ks=0.0):
+    """Static suspension stiffness of actively controlled quarter cars: body load per body-to-wheel deflection.
+
+    The steady state under a constant force F on the body, with the road still, of the
+    :func:`qsusp.models.two_mass` model with actuator law ``gains`` (velocity terms do not act):
+    K x = (0, F), stiffness = F / (x2 - x1). For a passive spring alone it is Ks.
+
+    Parameters
+    ----------
+    vehicle : QuarterCar
+    gains : array_like, shape (..., 4)
+        k1..k4 of the law (as in :func:`qsusp.models.two_mass`).
+    road_relative : bool, optional
+        Whether the displacement terms are relative to the road (full-state law).
+    ks : array_like, optional
+        A passive spring in parallel, N/m.
+
+    Returns
+    -------
+    ndarray, shape (...)
+        N/m.
+    """
+    model = two_mass(vehicle, ks, 0.0, gains=gains, road_relative=road_relative, name="static stiffness")
+    mass = np.diag([vehicle.wheel_mass, vehicle.body_mass])
+    stiffness = -(mass @ model.A[..., 2:, :2])
+    load = np.broadcast_to(np.array([0.0, 1.0]), stiffness.shape[:-1])
+    x = np.linalg.solve(stiffness, load[..., None])[..., 0]
+    return 1.0 / (x[..., 1] - x[..., 0])
+
+
 def _group(frame, group):
     return frame[frame["group"] == group]
 
@@ -178,7 +211,7 @@ def _pct(x):
     return f"{100 * x:+.1f} %"
 
 
-def evaluate_claims(results, thresholds):
+def evaluate_claims(results, thresholds, vehicle=None):
     """The quantitative claims of chapters 8 and 9 that the available results can decide.
 
     Parameters
@@ -193,7 +226,10 @@ def evaluate_claims(results, thresholds):
         mean damper-off fraction counted as "rarely"), ``small`` (relative gain counted as "small"),
         ``ratio_tol`` (absolute tolerance on the printed SWS ratios), ``about`` (relative tolerance
         on "about x %" statements), ``bandwidth_hz`` and ``nearly_all`` (share of the unlimited
-        actuator's gain counted as "nearly all").
+        actuator's gain counted as "nearly all"), ``stiffer`` (static-stiffness ratio counted as
+        "much stiffer").
+    vehicle : QuarterCar, optional
+        The chapters 4-7 vehicle, for the static-stiffness claim (skipped without it).
 
     Returns
     -------
@@ -385,6 +421,27 @@ def evaluate_claims(results, thresholds):
             + "; ".join(f"{k[0]:g} N/m, {k[1]:g}: {v:.2f}" for k, v in fracs.items())
             + f"; value = the least; holds if at least {t['nearly_all']:g}",
             worst, bool(worst >= t["nearly_all"])))
+    laws = [(n, rr) for n, rr in (("table_5_1", True), ("table_5_2", False), ("table_6_1", True), ("table_6_2", False),
+                                  ("table_6_3", False)) if have(n)]
+    if vehicle is not None and laws and have("table_4_1"):
+        passive = results["table_4_1"]
+        ks = passive["ks"] if "ks" in passive else vehicle.body_mass * (2 * np.pi * passive["fn_hz"]) ** 2
+        best_ks = {g: float(ks[passive["group"] == g].to_numpy()[np.argmin(_group(passive, g)["rcp"].to_numpy())])
+                   for g in GROUP_SWS_CM}
+        medians = {}
+        for name, road_relative in laws:
+            law = results[name]
+            k = static_stiffness(vehicle, law[["k1", "k2", "k3", "k4"]].to_numpy(dtype=float), road_relative)
+            medians[name] = float(np.median(k / law["group"].map(best_ks).to_numpy(dtype=float)))
+        worst = min(medians.values())
+        claims.append(Claim(
+            "For a given working space the active and semi-active systems are much stiffer statically than the "
+            "passive systems giving good ride comfort.", "8",
+            "static body-load stiffness of each law (k1, k2 acting with the road still) over the Ks of the least-RCP "
+            "table_4_1 system of its group, median per table: "
+            + "; ".join(f"{n}: {v:.2f}" for n, v in medians.items())
+            + f"; value = the least median; holds if at least {t['stiffer']:g}",
+            worst, bool(worst >= t["stiffer"])))
     if have("adjustable_strategy"):
         claims += _adjustable_claims(results["adjustable_strategy"], t)
     return claims

@@ -6,13 +6,14 @@ import numpy as np
 import pandas as pd
 import pytest
 
+from qsusp import QuarterCar
 from qsusp.compare import (bandwidth_fraction, claims_frame, dominated_fraction, evaluate_claims, improvement,
-                           rcp_gap_at_equal_dtl, reduction, sws_ratio)
+                           rcp_gap_at_equal_dtl, reduction, static_stiffness, sws_ratio)
 from qsusp.io import read_thesis_table
 
 THESIS = Path(__file__).resolve().parents[1] / "workflow" / "resources" / "thesis"
 THRESHOLDS = {"nearly": 0.10, "rarely": 0.25, "small": 0.10, "ratio_tol": 0.005, "about": 0.3,
-              "bandwidth_hz": 4.0, "nearly_all": 0.8}
+              "bandwidth_hz": 4.0, "nearly_all": 0.8, "stiffer": 1.5}
 
 
 def test_sws_ratio_matches_chapter_8():
@@ -52,6 +53,17 @@ def test_bandwidth_fraction():
     assert bandwidth_fraction([30, 0, 2, 4, 8], [0.8, 1.0, 0.9, 0.82, 0.81], 4.0) == pytest.approx(0.9)
 
 
+def test_static_stiffness_of_a_spring_and_of_a_law():
+    car = QuarterCar()
+    assert static_stiffness(car, np.zeros(4), ks=20000.0) == pytest.approx(20000.0)
+    # u = k2 x2 alone: body x2 = F / -k2, wheel x1 = F / Kt, so the stiffness is 1 / (1/-k2 - 1/Kt)
+    k = static_stiffness(car, [0.0, -10000.0, 0.0, 0.0])
+    assert k == pytest.approx(1.0 / (1.0 / 10000.0 - 1.0 / 120000.0))
+    # the road-relative law is the same with the road still
+    assert static_stiffness(car, [5000.0, -10000.0, 0.0, 0.0], road_relative=True) == \
+        pytest.approx(static_stiffness(car, [5000.0, -10000.0, 0.0, 0.0]))
+
+
 def _thesis_results():
     names = ["table_4_1", "table_4_2", "table_4_3", "table_5_1", "table_5_2", "table_6_1", "table_6_2",
              "table_6_3", "table_7_1"]
@@ -59,7 +71,7 @@ def _thesis_results():
 
 
 def test_claims_on_the_thesis_tables():
-    claims = claims_frame(evaluate_claims(_thesis_results(), THRESHOLDS)).set_index("claim")
+    claims = claims_frame(evaluate_claims(_thesis_results(), THRESHOLDS, QuarterCar())).set_index("claim")
     assert list(claims.columns) == ["chapter", "evidence", "value", "holds"]
     find = lambda words: claims[claims.index.str.contains(words)].iloc[0]
     # the thesis's own numbers support these statements ...
@@ -72,6 +84,7 @@ def test_claims_on_the_thesis_tables():
     # slow-active systems of highest DTL reach a lower RCP
     assert not find("perform better than all other types").holds
     assert find("best tyre-load control").holds
+    assert find("much stiffer statically").holds
 
 
 def test_claims_skip_missing_tables():

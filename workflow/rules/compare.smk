@@ -46,6 +46,7 @@ rule compare_claims:
         log_path("compare_claims"),
     params:
         claims=config["compare"]["claims"],
+        vehicle=config["vehicle"],
     script:
         f"{SCRIPTS}/compare_claims.py"
 

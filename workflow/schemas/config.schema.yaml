@@ -139,6 +139,45 @@ properties:
     required: [lag, lags_compared, time_constant, substeps, convergence_substeps, transient, histories,
                history_profile, history_window, sweep, design]
     additionalProperties: false
+  slowactive:
+    type: object
+    properties:
+      design_cutoff_hz: {$ref: "#/definitions/positive"}
+      filter_damping: {$ref: "#/definitions/positive"}
+      road_alpha: {$ref: "#/definitions/positive"}
+      control_weight: {$ref: "#/definitions/nonnegative"}
+      body_force_weight: {$ref: "#/definitions/positive"}
+      law_form: {enum: [equal_displacement, free]}
+      gtol: {$ref: "#/definitions/positive"}
+      start_log_weights: {type: array, items: {type: number}, minItems: 1}
+      fallback_log_q1: {type: array, items: {type: number}}
+      filter_cutoffs_hz: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1}
+      bandwidth:
+        type: object
+        properties:
+          stiffnesses: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1}
+          gammas: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1}
+          cutoffs_hz: {type: array, items: {$ref: "#/definitions/nonnegative"}, minItems: 2}
+        required: [stiffnesses, gammas, cutoffs_hz]
+        additionalProperties: false
+      comparison:
+        type: object
+        properties:
+          ks: {$ref: "#/definitions/positive"}
+          gamma: {$ref: "#/definitions/positive"}
+        required: [ks, gamma]
+        additionalProperties: false
+      sweep_log_q:
+        type: object
+        properties:
+          min: {type: number}
+          max: {type: number}
+          points: {type: integer, minimum: 2}
+        required: [min, max, points]
+        additionalProperties: false
+    required: [design_cutoff_hz, filter_damping, road_alpha, control_weight, body_force_weight, law_form, gtol,
+               start_log_weights, fallback_log_q1, filter_cutoffs_hz, bandwidth, comparison, sweep_log_q]
+    additionalProperties: false
   adjustable:
     type: object
     properties:
@@ -245,7 +284,8 @@ properties:
           about: {$ref: "#/definitions/positive"}
           bandwidth_hz: {$ref: "#/definitions/positive"}
           nearly_all: {type: number, exclusiveMinimum: 0, maximum: 1}
-        required: [nearly, rarely, small, ratio_tol, about, bandwidth_hz, nearly_all]
+          stiffer: {$ref: "#/definitions/positive"}
+        required: [nearly, rarely, small, ratio_tol, about, bandwidth_hz, nearly_all, stiffer]
         additionalProperties: false
     required: [scaling_factor, claims]
     additionalProperties: false

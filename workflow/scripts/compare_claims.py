@@ -1,15 +1,16 @@
 """Chapters 8 and 9: each quantitative claim as a row of tables/claims.csv, decided from the chapters' outputs."""
 
-from pathlib import Path
-
 import pandas as pd
 
+from qsusp import QuarterCar
 from qsusp.compare import claims_frame, evaluate_claims
 from qsusp.io import script_logger, write_csv
 
 log = script_logger(snakemake.log[0])
 results = {name: pd.read_csv(path) for name, path in snakemake.input.items()}
-claims = evaluate_claims(results, snakemake.params.claims)
+vc = snakemake.params.vehicle
+vehicle = QuarterCar(vc["body_mass"], vc["wheel_mass"], vc["tyre_stiffness"], name="chapters 4-7 vehicle")
+claims = evaluate_claims(results, snakemake.params.claims, vehicle)
 frame = claims_frame(claims)
 write_csv(frame, snakemake.output[0])
 log.info("%d claims, %d hold", len(frame), int(frame["holds"].sum()))
