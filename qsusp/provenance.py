@@ -12,6 +12,7 @@ from dataclasses import dataclass
 from importlib import metadata
 from pathlib import Path
 
+import numpy as np
 import pandas as pd
 
 __all__ = ["PACKAGES", "Provenance", "git_commit", "config_hash", "package_versions", "read_benchmarks",
@@ -79,40 +80,52 @@ def package_versions(names=PACKAGES):
     return versions
 
 
+def _read_tsv(path):
+    try:
+        frame = pd.read_csv(path, sep="\t", na_values=["-", "NA"])
+    except (pd.errors.EmptyDataError, pd.errors.ParserError):
+        return None
+    if not len(frame):
+        return None
+    last = frame.iloc[-1]
+    return tuple(float(last.get(column, float("nan"))) for column in ("s", "max_rss", "cpu_time"))
+
+
 def read_benchmarks(directory, rules=None):
     """Wall-clock time and peak memory of each rule from Snakemake benchmark files.
 
     Parameters
     ----------
     directory : path
-        Folder of ``<rule>.tsv`` files written by ``benchmark:`` directives.
+        Folder of ``<rule>.tsv`` files written by ``benchmark:`` directives; a rule
+        with wildcards has a folder ``<rule>/`` of one file per job.
     rules : iterable of str, optional
         Rules to list. A rule without a benchmark file is listed with empty
-        values; by default every file found is listed.
+        values; by default every rule found is listed.
 
     Returns
     -------
     DataFrame
-        Columns ``rule, seconds, max_rss_mb, cpu_seconds``, sorted by rule name.
+        Columns ``rule, jobs, seconds, max_rss_mb, cpu_seconds``, sorted by rule name;
+        times are summed over a rule's jobs and memory is their peak.
     """
     directory = Path(directory)
-    found = {p.stem: p for p in directory.glob("*.tsv")} if directory.is_dir() else {}
+    found = {}
+    if directory.is_dir():
+        found = {p.stem: [p] for p in directory.glob("*.tsv")}
+        for folder in (p for p in directory.iterdir() if p.is_dir()):
+            found.setdefault(folder.name, []).extend(sorted(folder.glob("*.tsv")))
     names = sorted(set(rules) if rules is not None else found)
     rows = []
     for name in names:
-        row = {"rule": name, "seconds": float("nan"), "max_rss_mb": float("nan"), "cpu_seconds": float("nan")}
-        if name in found:
-            try:
-                frame = pd.read_csv(found[name], sep="\t", na_values=["-", "NA"])
-            except (pd.errors.EmptyDataError, pd.errors.ParserError):
-                frame = pd.DataFrame()
-            if len(frame):
-                last = frame.iloc[-1]
-                row.update(seconds=float(last.get("s", float("nan"))),
-                           max_rss_mb=float(last.get("max_rss", float("nan"))),
-                           cpu_seconds=float(last.get("cpu_time", float("nan"))))
-        rows.append(row)
-    return pd.DataFrame(rows, columns=["rule", "seconds", "max_rss_mb", "cpu_seconds"])
+        records = [r for r in (_read_tsv(path) for path in found.get(name, [])) if r is not None]
+        if records:
+            seconds, rss, cpu = np.array(records).T
+            rows.append({"rule": name, "jobs": len(records), "seconds": seconds.sum(), "max_rss_mb": rss.max(),
+                         "cpu_seconds": cpu.sum()})
+        else:
+            rows.append({"rule": name, "jobs": 0, "seconds": np.nan, "max_rss_mb": np.nan, "cpu_seconds": np.nan})
+    return pd.DataFrame(rows, columns=["rule", "jobs", "seconds", "max_rss_mb", "cpu_seconds"])
 
 
 @dataclass(frozen=True)

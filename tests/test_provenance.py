@@ -25,6 +25,11 @@ def test_benchmarks_read_and_missing_rules_tolerated(tmp_path):
     assert (row.seconds, row.max_rss_mb, row.cpu_seconds) == (1.25, 60.5, 0.9)
     assert np.isnan(timings.set_index("rule").loc["road_profiles", "seconds"])
     assert read_benchmarks(tmp_path / "absent").empty
+    (tmp_path / "designs").mkdir()
+    for n, (sec, rss) in enumerate([(1.0, 50.0), (3.0, 80.0)]):
+        (tmp_path / f"designs/{n}.tsv").write_text(BENCHMARK_HEADER + f"{sec}\t0\t{rss}\t1\t1\t1\t0\t0\t30\t1\n")
+    row = read_benchmarks(tmp_path).set_index("rule").loc["designs"]
+    assert (row.jobs, row.seconds, row.max_rss_mb, row.cpu_seconds) == (2, 4.0, 80.0, 2.0)
 
 
 def test_package_versions_and_unknown_package():

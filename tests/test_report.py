@@ -93,3 +93,25 @@ def test_pdf_is_rendered_with_the_figure(tmp_path):
     data = (tmp_path / "report/report.pdf").read_bytes()
     assert data.startswith(b"%PDF") and pages >= 3  # title page, summary, chapter (page breaks in print)
     assert b"/Subtype /Image" in data or b"/Subtype/Image" in data
+
+
+def test_slurm_profile_plans_every_job(tmp_path):
+    """A dry run with the SLURM profile plans the report jobs with the profile's resources."""
+    import subprocess
+    import sys
+    from pathlib import Path
+
+    import yaml
+
+    root = Path(__file__).resolve().parents[1]
+    config = yaml.safe_load((root / "config.yaml").read_text())
+    config["outdir"] = str(tmp_path / "results")
+    (tmp_path / "c.yaml").write_text(yaml.safe_dump(config))
+    result = subprocess.run([sys.executable, "-m", "snakemake", "--profile", "workflow/profiles/slurm", "-n",
+                             "--nolock", "report", "--configfile", str(tmp_path / "c.yaml")],
+                            cwd=root, capture_output=True, text=True, timeout=300)
+    text = result.stdout + result.stderr
+    assert result.returncode == 0, text[-3000:]
+    for rule in ("road_profiles", "passive_map", "report_html", "report_pdf"):
+        assert f"rule {rule}:" in text
+    assert "benchmark: " in text and "mem_mb=4000" in text  # benchmarks set centrally; report_pdf's resources

@@ -16,6 +16,11 @@ def log_path(rule_name):
     return f"{OUTDIR}/logs/{rule_name}.log"
 
 
-def bench(rule_name):
-    """Benchmark file of a rule (wall time, memory), listed in the report's provenance."""
+def bench(rule_name, wildcards=()):
+    """Benchmark file of a rule (wall time, memory), listed in the report's provenance.
+
+    A rule with wildcards gets one file per job: ``benchmarks/<rule>/<wildcard values>.tsv``.
+    """
+    if wildcards:
+        return f"{OUTDIR}/benchmarks/{rule_name}/" + "_".join(f"{{{name}}}" for name in wildcards) + ".tsv"
     return f"{OUTDIR}/benchmarks/{rule_name}.tsv"

@@ -54,7 +54,7 @@ for _rule in list(workflow.rules):
         # what the `benchmark:` directive does (Snakemake 9 internals; a failure only costs the record)
         try:
             _rule.benchmark_modifier = workflow.modifier.path_modifier
-            _rule.benchmark = bench(_rule.name)
+            _rule.benchmark = bench(_rule.name, sorted(_rule.wildcard_names))
         except Exception as _error:  # noqa: BLE001
             print(f"qsusp: no run-time record for rule {_rule.name}: {_error!r}", file=sys.stderr)
             continue
