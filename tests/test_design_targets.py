@@ -51,3 +51,25 @@ def test_full_state_weights_recovered_from_their_own_performance():
     assert [design.q1, design.q2] == pytest.approx([40.5e8, 3.35e8], rel=1e-4)
     assert design.gains == pytest.approx(law.gains, rel=1e-5)
     assert design.rcp == pytest.approx(float(m.rcp), rel=1e-6)
+
+
+def test_sweep_matches_single_laws_and_marks_weights_without_minimiser():
+    from qsusp.design import active_sweep
+    from qsusp.optimal import quarter_car_limited_state
+
+    road, band = Road(), Band()
+    s = active_sweep(CAR, road, band, [4.05e9], [3.35e8, 3.16e7], kind="limited")
+    assert s["ok"].tolist() == [[True, False]]  # (4.05e9, 3.16e7): the gains diverge, no finite optimum
+    law = quarter_car_limited_state(CAR, 4.05e9, 3.35e8, "separate", None)
+    assert s["gains"][0, 0] == pytest.approx(law.gains, rel=1e-6)
+    m = evaluate(two_mass(CAR, gains=law.gains), road, band)
+    assert s["sws"][0, 0] == pytest.approx(float(m.sws), rel=1e-9)
+    assert np.isnan(s["rcp"][0, 1])
+
+
+def test_closest_design_is_flagged_when_targets_are_unreachable():
+    # 2.5 cm at 785 N (Table 5.2 row c1) lies beyond every converged limited-state optimum
+    design = active_design_for_targets(CAR, Road(), Band(), 0.025, 785.0, np.log([3e9, 1e8]), kind="limited",
+                                       K0=[-47430, 49386, -739, 9627], closest=True, name="row c1")
+    assert not design.search.met
+    assert np.abs(design.search.residual).max() > 1e-3

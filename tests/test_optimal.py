@@ -205,3 +205,11 @@ def test_stationary_weights_recover_the_weights_of_a_converged_law_and_flag_prin
 def test_diverging_limited_state_search_is_reported_as_having_no_minimiser():
     with pytest.raises(InfeasibleDesignError, match="no finite minimiser"):
         opt.quarter_car_limited_state(CAR, 3e9, 3.16e7, "separate", None)
+
+
+def test_table_5_1_row_a3_printed_dtl_has_transposed_digits(thesis_dir):
+    t = read_thesis_table(thesis_dir / "table_5_1.csv")
+    a3 = t[(t.group == "a") & (t.no == 3)][["k1", "k2", "k3", "k4"]].to_numpy(float)
+    m = evaluate(two_mass(CAR, gains=a3, road_relative=True), Road(), Band())
+    assert float(m.dtl[0]) == pytest.approx(862, rel=1e-3)  # printed 826
+    assert float(m.rcp[0]) == pytest.approx(1.390, rel=1e-3)
