@@ -16,6 +16,7 @@ Timings are wall-clock; each batch figure is the best of ``repeats`` runs after 
 import argparse
 import json
 import os
+import sys
 import time
 
 import numba
@@ -211,7 +212,16 @@ def benchmark(n_systems=1000, n_baseline=3, repeats=3, rtols=(1e-3, 1e-4, 1e-5, 
 
 
 def main(argv=None):
-    """Command line: ``python -m qsusp.bench [--json] [--systems N] [--baseline N]``."""
+    """Command line: ``python -m qsusp.bench [--json] [--systems N] [--baseline N]``.
+
+    ``--pipeline`` benchmarks the workflow instead (cold run, no-op rerun, restyled plot; see
+    :mod:`qsusp.bench_pipeline`, whose options follow it).
+    """
+    argv = list(sys.argv[1:] if argv is None else argv)
+    if "--pipeline" in argv:
+        from .bench_pipeline import main as pipeline_main
+
+        return pipeline_main([a for a in argv if a != "--pipeline"])
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--json", action="store_true", help="print one JSON line")
     parser.add_argument("--systems", type=int, default=1000, help="laws in the batch (x 5 profiles)")
