@@ -188,7 +188,7 @@ def optimal_absorber(vehicle, absorber_mass, road, band, start, sws_target=None)
 # Weight searches (chapters 5-7): the performance-index weights whose optimal law meets targets
 # ---------------------------------------------------------------------------------------------
 from .errors import QsuspError  # noqa: E402  (this section is appended to the module)
-from .optimal import law_model, quarter_car_full_state, quarter_car_limited_state  # noqa: E402
+from .optimal import law_model, quarter_car_law  # noqa: E402
 from .models import two_mass as _two_mass  # noqa: E402
 
 __all__ += ["WeightSearch", "weights_for_targets", "ActiveDesign", "active_law_metrics", "active_design_for_targets",
@@ -391,10 +391,9 @@ def active_design_for_targets(vehicle, road, band, sws_target, dtl_target, log_q
 
     def law_of(log_q):
         q1, q2 = np.exp(log_q)
-        if kind == "full":
-            return quarter_car_full_state(vehicle, q1, q2, name=name)
-        law = quarter_car_limited_state(vehicle, q1, q2, form, start["K"], alpha=alpha, name=name)
-        start["K"] = law.K
+        law = quarter_car_law(vehicle, q1, q2, kind, form, start["K"], alpha=alpha, name=name)
+        if kind == "limited":
+            start["K"] = law.K
         return law
 
     def metrics(log_q):
@@ -446,11 +445,8 @@ def active_sweep(vehicle, road, band, q1_values, q2_values, kind="full", form="s
         K = None
         for j, q2 in enumerate(q2_values):
             try:
-                if kind == "full":
-                    law = quarter_car_full_state(vehicle, q1, q2)
-                else:
-                    law = quarter_car_limited_state(vehicle, q1, q2, form, K, alpha=alpha)
-                    K = law.K
+                law = quarter_car_law(vehicle, q1, q2, kind, form, K, alpha=alpha)
+                K = law.K if kind == "limited" else None
             except QsuspError:
                 K = None
                 continue

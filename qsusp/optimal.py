@@ -70,6 +70,7 @@ __all__ = [
     "limited_state_start",
     "law_model",
     "stationary_weights",
+    "quarter_car_law",
 ]
 
 
@@ -518,7 +519,8 @@ def optimise_limited_state(problem, K0, scale=None, gtol=1e-9, maxiter=1000, met
         rel = _relative_gradient(flat, grad, scale, J)
         if rel <= gtol:
             break
-    if len(basis) and rel > gtol:
+    # Newton finishes a stalled search, unless the gains are running away (no finite minimiser)
+    if len(basis) and rel > gtol and np.max(np.abs(t)) < 100.0 * max(np.max(np.abs(theta0 / scale)), 1.0):
         t, n_newton = _newton_polish(objective, t, gtol)
         nit, nfev = nit + n_newton, nfev + n_newton * (2 * len(t) + 1)
         J, grad = _cost_and_gradient(A, B, M, gains(t), Q, R, V, N, problem.name)
@@ -969,3 +971,31 @@ def stationary_weights(vehicle, gains, form, alpha=0.005, speed=20.0):
     q = np.linalg.lstsq(G[:, :2], -G[:, 2], rcond=None)[0]
     J = float(Js[:2] @ q + Js[2])
     return q, (G[:, :2] @ q + G[:, 2]) / J, J
+
+
+def quarter_car_law(vehicle, q1, q2, kind="full", form="separate", K0=None, alpha=0.005, speed=20.0, name=None):
+    """The optimal full- or limited-state quarter-car law of weights (q1, q2), one entry point for both.
+
+    Parameters
+    ----------
+    vehicle : QuarterCar
+    q1, q2 : float
+    kind : {"full", "limited"}
+        :func:`quarter_car_full_state` or :func:`quarter_car_limited_state`.
+    form : str, optional
+        Measurement form of a limited-state law.
+    K0 : array_like, optional
+        Starting gain of a limited-state search (None: from the full-state law).
+    alpha, speed : float, optional
+        Hac's road of the "separate" form.
+    name : str, optional
+
+    Returns
+    -------
+    QuarterCarLaw
+    """
+    if kind == "full":
+        return quarter_car_full_state(vehicle, q1, q2, name=name)
+    if kind == "limited":
+        return quarter_car_limited_state(vehicle, q1, q2, form, K0, alpha=alpha, speed=speed, name=name)
+    raise ValueError(f"quarter_car_law: kind must be 'full' or 'limited', got {kind!r}")
