@@ -38,6 +38,7 @@ active:              # chapters 2 and 5: optimal full- and limited-state active 
   thesis_pi: 3.14        # the pi of the thesis's noise intensity 2 pi B U (reproduces J = 27588)
   alpha: 0.005           # Hac's road constant of the four-measurement (limited-state) laws
   limited_form: separate # measurement form of Table 5.2 (x1, x2, x1', x2' measured)
+  stationarity_alphas: [0.001, 0.002, 0.01, 0.02, 0.05]   # other Hac alphas tried on the Table 5.2 laws
   sweep:                 # weight grids of Figs 5.1, 5.2 (log-spaced); starting points of the weight searches
     q1: {min: 1.0e+8, max: 1.0e+11, points: 13}
     q2: {min: 1.0e+6, max: 3.0e+10, points: 19}
@@ -63,8 +64,9 @@ semiactive:          # chapter 6: semi-active dampers (eq 6.1-6.4) simulated on 
     q2: {min: 1.0e+6, max: 3.0e+9, points: 30}
     limited_form: separate
   design:                # own designs: semi-active SWS and DTL of each thesis row met to rtol
-    rtol: 1.0e-3
-    diff_step: 1.0e-3
+    rtol: 3.0e-3           # |log(metric / target)|, far below the ~2 % ensemble scatter
+    diff_step: 1.0e-2      # relative finite-difference step in log(q1, q2), above the simulation's noise
+    starts: 3              # searches per row (the weights-to-metrics map folds); the best comfort is kept
 
 slowactive:          # chapter 7: band-limited actuator in series with the spring (eq 7.1-7.6)
   design_cutoff_hz: 4.0  # actuator bandwidth of Table 7.1 and Figs 7.6-7.11
@@ -74,8 +76,8 @@ slowactive:          # chapter 7: band-limited actuator in series with the sprin
   body_force_weight: 1.0 # q3 of eq 7.5 (held; q1 and q2 are searched)
   law_form: equal_displacement   # Ks1 = Ks2 (see the report); "free" lets the index cancel the spring statically
   gtol: 1.0e-7           # relative-gradient tolerance of the limited-state optimiser
-  start_log_weights: [10.0, 14.0, 18.0, 22.0, 26.0, 30.0]   # grid (log q1 x log q2) of starts of the weight searches
-  fallback_log_q1: [10.0, 15.0, 20.0, 25.0, 30.0]   # when SWS and DTL cannot both be met: SWS met, DTL nearest
+  log_q1_lines: [10.0, 14.0, 18.0, 22.0, 26.0, 30.0]   # weight searches: the SWS is met on each line of constant log q1,
+  log_q2_scan: [10.0, 14.0, 18.0, 22.0, 26.0, 30.0]    # (started from the best of these log q2), then SWS and DTL together
   filter_cutoffs_hz: [1.0, 2.0, 4.0, 8.0, 16.0]      # Fig 7.2
   bandwidth:             # Figs 7.3-7.5: fc = 0 is the passive system
     stiffnesses: [16000.0, 10000.0, 4000.0]

@@ -36,20 +36,29 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .linear import LinearModel
+from .design import weights_for_targets
+from .errors import InfeasibleDesignError, UnstableSystemError
+from .linear import evaluate
 from .models import from_second_order
+from .optimal import LimitedStateProblem, optimise_limited_state
 
 __all__ = [
     "FILTER_DAMPING",
     "PLANT_STATES",
     "PROBLEM_STATES",
     "MEASURED",
+    "LAW_FORMS",
     "filter_response",
     "slow_active",
     "SlowActiveProblem",
     "slow_active_problem",
     "hac_road_rate",
     "hac_noise_intensity",
+    "SlowActiveLaw",
+    "optimal_law",
+    "optimal_laws_over_cutoff",
+    "SlowActiveDesign",
+    "design_for_targets",
 ]
 
 FILTER_DAMPING = 0.707
@@ -63,6 +72,16 @@ PROBLEM_STATES = PLANT_STATES + ("x0",)
 
 MEASURED = (0, 1, 3, 4)
 """Indices of the measured states (x1, x2, x1', x2') in ``PLANT_STATES``."""
+
+LAW_FORMS = {
+    # Ks1 = Ks2: the demand measures x1 + x2 and the two velocities; the series spring keeps its
+    # static stiffness (the form of every printed law of Table 7.1, to within its rounding).
+    "equal_displacement": np.array([[[1.0, 1.0, 0.0, 0.0]], [[0.0, 0.0, 1.0, 0.0]], [[0.0, 0.0, 0.0, 1.0]]]),
+    # four independent gains; the index then tends to its infimum at Ks1 = -Ks2 = 1, where the actuator
+    # cancels the spring statically and the closed loop has a pole at the origin.
+    "free": np.eye(4).reshape(4, 1, 4),
+}
+"""Parametrisations of the gains searched by :func:`optimal_law` (bases of u = Ks . (M x))."""
 
 
 def filter_response(f, fc, damping=FILTER_DAMPING):
@@ -266,3 +285,290 @@ def slow_active_problem(vehicle, ks, cs, fc, weights, road_rate, noise_intensity
     Mmeas[np.arange(4), list(MEASURED)] = 1.0
     return SlowActiveProblem(A=A, B=B, G=G, V=noise_intensity * (G @ G.T), Cz=Cz, Q=np.diag(q),
                              R=np.array([[float(control_weight)]]), M=Mmeas, name=name)
+
+
+@dataclass(frozen=True)
+class SlowActiveLaw:
+    """An optimal slow-active law (limited-state optimum of eq 7.4-7.6).
+
+    Attributes
+    ----------
+    gains : ndarray, shape (4,)
+        (Ks1, Ks2, Ks3, Ks4) in the thesis sign, u = +Ks . (x1, x2, x1', x2').
+    fc : float
+        Filter cut-off, Hz.
+    weights : tuple of float
+        (q1, q2, q3).
+    J : float
+        Performance index at the optimum (under the noise intensity used).
+    relative_grad : float
+        Scale-free optimality measure of :func:`qsusp.optimal.optimise_limited_state`.
+    converged : bool
+    iterations : int
+    """
+
+    gains: np.ndarray
+    fc: float
+    weights: tuple
+    J: float
+    relative_grad: float
+    converged: bool
+    iterations: int
+
+
+def optimal_law(vehicle, ks, cs, fc, weights, road_rate, noise_intensity=1.0, control_weight=1.0, start=None,
+                form="equal_displacement", gtol=1e-8, gain_scale=0.1, filter_damping=FILTER_DAMPING):
+    """The optimal 4-gain slow-active law for one design and cut-off (section 7.2).
+
+    Builds :func:`slow_active_problem` and minimises its index with the shared
+    limited-state optimiser :func:`qsusp.optimal.optimise_limited_state` (BFGS on the
+    analytic gradient of eq 2.22, closed-loop stability tested at every trial), whose
+    convention u = -K M x is converted here to the thesis's u = +Ks M x.
+
+    Parameters
+    ----------
+    vehicle : QuarterCar
+    ks, cs, fc : float
+        Series spring (N/m), damper (N s/m), filter cut-off (Hz).
+    weights : sequence of 3 float
+        (q1, q2, q3) of eq 7.5.
+    road_rate, noise_intensity, control_weight : float
+        As in :func:`slow_active_problem`.
+    start : array_like, shape (4,), optional
+        Starting gains (thesis sign); must stabilise and lie in ``form``. Default zero
+        (the passive system, stable whenever Cs > 0).
+    form : str, optional
+        A key of :data:`LAW_FORMS`: "equal_displacement" (Ks1 = Ks2, three parameters)
+        or "free" (four).
+    gtol : float, optional
+        Convergence tolerance on the relative gradient.
+    gain_scale : float, optional
+        Typical gain magnitude, scaling the search variables.
+    filter_damping : float, optional
+
+    Returns
+    -------
+    SlowActiveLaw
+
+    Raises
+    ------
+    UnstableSystemError
+        If the starting gains do not stabilise the closed loop.
+    """
+    problem = slow_active_problem(vehicle, ks, cs, fc, weights, road_rate, noise_intensity, control_weight,
+                                  filter_damping)
+    if form not in LAW_FORMS:
+        raise ValueError(f"{problem.name}: unknown law form {form!r}; use one of {sorted(LAW_FORMS)}")
+    basis = -LAW_FORMS[form]  # the optimiser's K = -Ks
+    lsp = LimitedStateProblem(A=problem.A, B=problem.B, M=problem.M, Q=problem.cost_matrix, R=problem.R,
+                              V=problem.V, basis=basis, name=problem.name)
+    K0 = -np.reshape(np.zeros(4) if start is None else np.asarray(start, dtype=float), (1, 4))
+    flat = basis.reshape(len(basis), -1)
+    if np.linalg.norm(flat.T @ np.linalg.lstsq(flat.T, K0.ravel(), rcond=None)[0] - K0.ravel()) > 1e-12:
+        raise ValueError(f"{problem.name}: starting gains {start} are not of the form {form!r}")
+    result = optimise_limited_state(lsp, K0, scale=np.full(len(basis), gain_scale), gtol=gtol)
+    return SlowActiveLaw(gains=-result.gains[0], fc=float(fc), weights=tuple(float(q) for q in weights), J=result.J,
+                         relative_grad=result.relative_grad, converged=result.converged,
+                         iterations=result.iterations)
+
+
+def optimal_laws_over_cutoff(vehicle, ks, cs, cutoffs, weights, road_rate, noise_intensity=1.0, control_weight=1.0,
+                             start=None, **options):
+    """Optimal laws along a sweep of filter cut-offs, each search started from the previous optimum.
+
+    Parameters
+    ----------
+    vehicle : QuarterCar
+    ks, cs : float
+    cutoffs : array_like
+        Positive cut-off frequencies, Hz, in increasing order (the optimum moves
+        smoothly with fc, so each is a good start for the next).
+    weights, road_rate, noise_intensity, control_weight :
+        As in :func:`optimal_law`.
+    start : array_like, shape (4,), optional
+        Starting gains at the first cut-off (default zero, the passive system).
+    **options
+        Passed to :func:`optimal_law` (``gtol``, ``gain_scale``, ``filter_damping``).
+
+    Returns
+    -------
+    list of SlowActiveLaw
+        A law that did not converge from the previous optimum is searched again from the
+        passive system; ``converged`` stays False where neither search converged (at
+        small cut-offs the index can have its infimum on the stability boundary).
+    """
+    cutoffs = np.asarray(cutoffs, dtype=float)
+    if np.any(np.diff(cutoffs) <= 0) or np.any(cutoffs <= 0):
+        raise ValueError(f"optimal_laws_over_cutoff: cut-offs must be positive and increasing, got {cutoffs}")
+    laws, previous = [], start
+    for fc in cutoffs:
+        try:
+            law = optimal_law(vehicle, ks, cs, fc, weights, road_rate, noise_intensity, control_weight,
+                              start=previous, **options)
+        except UnstableSystemError:
+            law = None  # the previous optimum does not stabilise this cut-off
+        if law is None or not law.converged:
+            # restart from the passive system; keep the better of the two searches
+            cold = optimal_law(vehicle, ks, cs, fc, weights, road_rate, noise_intensity, control_weight, **options)
+            if law is None or (cold.converged, -cold.J) > (law.converged, -law.J):
+                law = cold
+        laws.append(law)
+        previous = law.gains
+    return laws
+
+
+@dataclass(frozen=True)
+class SlowActiveDesign:
+    """A slow-active law whose performance-index weights were chosen to meet SWS and DTL targets.
+
+    Attributes
+    ----------
+    law : SlowActiveLaw
+        The optimal law at the weights found (q3 held fixed).
+    rcp, dtl, sws : float
+        Its frequency-domain performance on the evaluation road (sws in m).
+    both_met : bool
+        True when both targets are met; False when no optimal law on the searched lines
+        meets both, and the design meets the SWS target with the DTL nearest to its target.
+    lines : ndarray, shape (n, 5)
+        The SWS-meeting law on each line of constant log q1:
+        (log q1, log q2, rcp, dtl, sws), NaN where the SWS target was not met.
+    """
+
+    law: SlowActiveLaw
+    rcp: float
+    dtl: float
+    sws: float
+    both_met: bool
+    lines: np.ndarray
+
+
+def design_for_targets(vehicle, ks, cs, fc, sws_target, dtl_target, road, band, road_rate, log_q1_lines,
+                       log_q2_scan, q3=1.0, noise_intensity=1.0, control_weight=1.0, name=None, **options):
+    """Weights (q1, q2; q3 fixed) whose optimal law has the given SWS and DTL on the evaluation road.
+
+    Each trial optimises the law (:func:`optimal_law`, started from the last converged
+    gains) and evaluates it with :func:`qsusp.linear.evaluate` on ``road`` and ``band``.
+    The search runs in two stages, both by :func:`qsusp.design.weights_for_targets`:
+
+    1. on each line of constant log q1, the log q2 whose law meets the SWS target (a
+       one-equation root find, started from the best of ``log_q2_scan`` on the first
+       line and from the previous line's answer on the others); this traces the family
+       of optimal laws with the target SWS, and its DTL along log q1;
+    2. wherever that DTL crosses its target between two adjacent lines, the two-equation
+       root find in (log q1, log q2) from the interpolated point. Of several solutions
+       (the family can fold) the one of least RCP is kept.
+
+    If the DTL never crosses its target (the optimal laws of this SWS all have lower, or
+    all higher, DTL than the target: a published law that they all beat, say), the
+    line's law with the DTL nearest to the target is returned with ``both_met`` False.
+
+    Parameters
+    ----------
+    vehicle : QuarterCar
+    ks, cs, fc : float
+    sws_target : float
+        R.m.s. working space, m.
+    dtl_target : float
+        R.m.s. dynamic tyre load, N.
+    road : Road
+        Evaluation road (chapter 3 spectrum).
+    band : Band
+    road_rate : float
+        1/tau of the optimisation road (eq 7.4).
+    log_q1_lines : array_like
+        log q1 of the lines of stage 1, increasing.
+    log_q2_scan : array_like
+        Candidate log q2 starts of the first line's search.
+    q3 : float, optional
+        Fixed weight on the body force.
+    noise_intensity, control_weight : float, optional
+    name : str, optional
+        Used in errors.
+    **options
+        Passed to :func:`optimal_law` (``form``, ``gtol``, ...).
+
+    Returns
+    -------
+    SlowActiveDesign
+
+    Raises
+    ------
+    InfeasibleDesignError
+        If the SWS target is met on no line.
+    """
+    name = name or f"slow-active Ks={ks:g} Cs={cs:g} fc={fc:g} Hz, SWS={100 * sws_target:g} cm, DTL={dtl_target:g} N"
+    targets = np.array([sws_target, dtl_target], dtype=float)
+    last = {"gains": None}
+
+    def law_at(log_w):
+        if not np.all(np.abs(log_w) < 700):
+            raise InfeasibleDesignError(name, f"log-weights {log_w} out of range")
+        weights = (float(np.exp(log_w[0])), float(np.exp(log_w[1])), float(q3))
+        law = None
+        if last["gains"] is not None:
+            try:
+                law = optimal_law(vehicle, ks, cs, fc, weights, road_rate, noise_intensity, control_weight,
+                                  start=last["gains"], **options)
+            except UnstableSystemError:
+                law = None
+        if law is None or not law.converged:
+            # cold start from the passive system
+            law = optimal_law(vehicle, ks, cs, fc, weights, road_rate, noise_intensity, control_weight, **options)
+        if not law.converged:
+            raise InfeasibleDesignError(name, f"law at q = {weights} did not converge "
+                                              f"(relative gradient {law.relative_grad:.3g})")
+        last["gains"] = law.gains
+        return law
+
+    def metrics_of(log_w):
+        law = law_at(np.asarray(log_w, dtype=float))
+        m = evaluate(slow_active(vehicle, ks, cs, law.gains, fc, name=name), road, band)
+        return np.array([float(m.sws), float(m.dtl), float(m.rcp)])
+
+    # stage 1: the SWS-meeting law on each line of constant log q1
+    lines, log_q2 = [], None
+    for log_q1 in np.asarray(log_q1_lines, dtype=float):
+        if log_q2 is None:
+            misfit = []
+            for candidate in np.asarray(log_q2_scan, dtype=float):
+                try:
+                    misfit.append(abs(np.log(metrics_of([log_q1, candidate])[0] / sws_target)))
+                except InfeasibleDesignError:
+                    misfit.append(np.inf)
+            log_q2 = float(np.asarray(log_q2_scan, dtype=float)[int(np.argmin(misfit))])
+        try:
+            found = weights_for_targets(lambda lw: metrics_of([log_q1, lw[0]])[:1], targets[:1], [log_q2],
+                                        f"{name} (SWS only, log q1={log_q1:g})")
+        except InfeasibleDesignError:
+            lines.append([log_q1, np.nan, np.nan, np.nan, np.nan])
+            continue
+        log_q2 = float(found.log_weights[0])
+        sws, dtl, rcp = metrics_of([log_q1, log_q2])
+        lines.append([log_q1, log_q2, rcp, dtl, sws])
+    lines = np.array(lines)
+    ok = np.isfinite(lines[:, 1])
+    if not np.any(ok):
+        raise InfeasibleDesignError(name, f"SWS target not met on any line of log q1 in {list(log_q1_lines)}")
+
+    # stage 2: two-equation root finds where the DTL crosses its target between adjacent lines
+    solutions = []
+    valid = lines[ok]
+    excess = np.log(valid[:, 3] / dtl_target)
+    for i in np.flatnonzero(np.sign(excess[:-1]) != np.sign(excess[1:])):
+        w = excess[i] / (excess[i] - excess[i + 1])
+        start = (1 - w) * valid[i, :2] + w * valid[i + 1, :2]
+        try:
+            search = weights_for_targets(lambda lw: metrics_of(lw)[:2], targets, start, name)
+        except InfeasibleDesignError:
+            continue
+        solutions.append((metrics_of(search.log_weights)[2], search.log_weights))
+    if solutions:
+        log_w = min(solutions, key=lambda s: s[0])[1]
+    else:
+        log_w = valid[int(np.argmin(np.abs(excess))), :2]
+    last["gains"] = None
+    law = law_at(log_w)
+    m = evaluate(slow_active(vehicle, ks, cs, law.gains, fc, name=name), road, band)
+    return SlowActiveDesign(law=law, rcp=float(m.rcp), dtl=float(m.dtl), sws=float(m.sws),
+                            both_met=bool(solutions), lines=lines)

@@ -86,6 +86,7 @@ properties:
       thesis_pi: {$ref: "#/definitions/positive"}
       alpha: {$ref: "#/definitions/positive"}
       limited_form: {enum: [separate, relative_displacement, relative]}
+      stationarity_alphas: {type: array, items: {$ref: "#/definitions/positive"}}
       sweep:
         type: object
         properties:
@@ -134,7 +135,8 @@ properties:
         properties:
           rtol: {$ref: "#/definitions/positive"}
           diff_step: {$ref: "#/definitions/positive"}
-        required: [rtol, diff_step]
+          starts: {type: integer, minimum: 1}
+        required: [rtol, diff_step, starts]
         additionalProperties: false
     required: [lag, lags_compared, time_constant, substeps, convergence_substeps, transient, histories,
                history_profile, history_window, sweep, design]
@@ -149,8 +151,8 @@ properties:
       body_force_weight: {$ref: "#/definitions/positive"}
       law_form: {enum: [equal_displacement, free]}
       gtol: {$ref: "#/definitions/positive"}
-      start_log_weights: {type: array, items: {type: number}, minItems: 1}
-      fallback_log_q1: {type: array, items: {type: number}}
+      log_q1_lines: {type: array, items: {type: number}, minItems: 2}
+      log_q2_scan: {type: array, items: {type: number}, minItems: 1}
       filter_cutoffs_hz: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1}
       bandwidth:
         type: object
@@ -176,7 +178,7 @@ properties:
         required: [min, max, points]
         additionalProperties: false
     required: [design_cutoff_hz, filter_damping, road_alpha, control_weight, body_force_weight, law_form, gtol,
-               start_log_weights, fallback_log_q1, filter_cutoffs_hz, bandwidth, comparison, sweep_log_q]
+               log_q1_lines, log_q2_scan, filter_cutoffs_hz, bandwidth, comparison, sweep_log_q]
     additionalProperties: false
   adjustable:
     type: object

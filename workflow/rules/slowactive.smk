@@ -1,0 +1,107 @@
+# Chapter 7: slow-active suspensions (band-limited actuator in series with the spring).
+
+SLOWACTIVE_FIGURES = [f"fig_7_{n}" for n in range(2, 12)]
+SLOWACTIVE_PARAMS = dict(vehicle=config["vehicle"], road=config["road"], band=config["band"],
+                         slowactive=config["slowactive"])
+
+
+rule slowactive_check:
+    input:
+        table_7_1=f"{THESIS}/table_7_1.csv",
+    output:
+        check=out("tables/table_7_1_check.csv"),
+        responses=out("slowactive/responses_table_7_1.csv"),
+        filters=out("slowactive/filter_responses.csv"),
+    log:
+        log_path("slowactive_check"),
+    params:
+        **SLOWACTIVE_PARAMS,
+    script:
+        f"{SCRIPTS}/slowactive_check.py"
+
+
+rule slowactive_designs:
+    input:
+        table_7_1=f"{THESIS}/table_7_1.csv",
+    output:
+        out("tables/table_7_1.csv"),
+    log:
+        log_path("slowactive_designs"),
+    params:
+        **SLOWACTIVE_PARAMS,
+    script:
+        f"{SCRIPTS}/slowactive_designs.py"
+
+
+rule slowactive_comparison:
+    input:
+        section_7_3=f"{THESIS}/section_7_3.csv",
+    output:
+        comparison=out("tables/slowactive_comparison.csv"),
+        responses=out("slowactive/responses_comparison.csv"),
+    log:
+        log_path("slowactive_comparison"),
+    params:
+        **SLOWACTIVE_PARAMS,
+    script:
+        f"{SCRIPTS}/slowactive_comparison.py"
+
+
+rule slowactive_bandwidth:
+    input:
+        comparison=out("tables/slowactive_comparison.csv"),
+    output:
+        out("tables/slowactive_bandwidth.csv"),
+    log:
+        log_path("slowactive_bandwidth"),
+    params:
+        **SLOWACTIVE_PARAMS,
+    script:
+        f"{SCRIPTS}/slowactive_bandwidth.py"
+
+
+rule slowactive_sweep:
+    input:
+        table_7_1=f"{THESIS}/table_7_1.csv",
+    output:
+        out("slowactive/sweep_4hz.csv"),
+    log:
+        log_path("slowactive_sweep"),
+    params:
+        **SLOWACTIVE_PARAMS,
+    script:
+        f"{SCRIPTS}/slowactive_sweep.py"
+
+
+rule slowactive_figures:
+    input:
+        check=out("tables/table_7_1_check.csv"),
+        designs=out("tables/table_7_1.csv"),
+        comparison=out("tables/slowactive_comparison.csv"),
+        bandwidth=out("tables/slowactive_bandwidth.csv"),
+        sweep=out("slowactive/sweep_4hz.csv"),
+        responses=out("slowactive/responses_table_7_1.csv"),
+        comparison_responses=out("slowactive/responses_comparison.csv"),
+        filters=out("slowactive/filter_responses.csv"),
+    output:
+        **{name: out(f"figures/{name}.png") for name in SLOWACTIVE_FIGURES},
+    log:
+        log_path("slowactive_figures"),
+    params:
+        **SLOWACTIVE_PARAMS,
+    script:
+        f"{SCRIPTS}/slowactive_figures.py"
+
+
+REPORT_INPUTS["slowactive"] = [
+    out("tables/table_7_1_check.csv"),
+    out("tables/table_7_1.csv"),
+    out("tables/slowactive_comparison.csv"),
+    out("tables/slowactive_bandwidth.csv"),
+    *[out(f"figures/{name}.png") for name in SLOWACTIVE_FIGURES],
+]
+
+
+rule slowactive:
+    input:
+        REPORT_INPUTS["slowactive"],

@@ -1,0 +1,38 @@
+"""Table 7.1, own designs: for each row's Ks and Cs, the weights (q1, q2; q3 fixed) whose optimal 4 Hz law meets the
+row's SWS and DTL (or, where no optimal law meets both, its SWS with the DTL nearest to the row's)."""
+
+import numpy as np
+import pandas as pd
+
+from qsusp import Band, QuarterCar, Road
+from qsusp.io import attach_thesis, read_thesis_table, script_logger, write_csv
+from qsusp.slowactive import design_for_targets, hac_noise_intensity, hac_road_rate
+
+log = script_logger(snakemake.log[0])
+cfg, vc, rd = snakemake.params.slowactive, snakemake.params.vehicle, snakemake.params.road
+vehicle = QuarterCar(vc["body_mass"], vc["wheel_mass"], vc["tyre_stiffness"], name="quarter car")
+road, band = Road(**rd), Band(**snakemake.params.band)
+GAINS = ["k1", "k2", "k3", "k4"]
+search_options = dict(road_rate=hac_road_rate(cfg["road_alpha"], rd["speed"]), log_q1_lines=cfg["log_q1_lines"],
+                      log_q2_scan=cfg["log_q2_scan"], q3=cfg["body_force_weight"],
+                      noise_intensity=hac_noise_intensity(rd["roughness"], rd["speed"]),
+                      control_weight=cfg["control_weight"], form=cfg["law_form"], gtol=cfg["gtol"],
+                      filter_damping=cfg["filter_damping"])
+
+thesis = read_thesis_table(snakemake.input.table_7_1)
+rows = []
+for _, row in thesis.iterrows():
+    name = f"Table 7.1 row {row['group']}{row['no']}"
+    d = design_for_targets(vehicle, row["ks"], row["cs"], cfg["design_cutoff_hz"], row["sws_cm"] / 100.0,
+                           row["dtl_n"], road, band, name=name, **search_options)
+    log.info("%s: q = %s, gains %s, RCP %.3f (thesis %.3f), DTL %.1f, SWS %.3f cm, both targets met: %s", name,
+             np.array2string(np.array(d.law.weights), precision=4), np.round(d.law.gains, 4), d.rcp, row["rcp"],
+             d.dtl, 100 * d.sws, d.both_met)
+    rows.append({"group": row["group"], "no": row["no"], "ks": row["ks"], "cs": row["cs"],
+                 "q1": d.law.weights[0], "q2": d.law.weights[1], "q3": d.law.weights[2],
+                 **dict(zip(GAINS, d.law.gains)), "rcp": d.rcp, "dtl_n": d.dtl, "sws_cm": 100 * d.sws,
+                 "targets_met": d.both_met, "relative_grad": d.law.relative_grad,
+                 # range of DTL over the optimal laws meeting the row's SWS (one per line of constant q1)
+                 "dtl_n_family_min": np.nanmin(d.lines[:, 3]), "dtl_n_family_max": np.nanmax(d.lines[:, 3])})
+write_csv(attach_thesis(pd.DataFrame(rows), thesis, ["group", "no"], GAINS + ["rcp", "dtl_n", "sws_cm"]),
+          snakemake.output[0])
