@@ -10,13 +10,18 @@ from qsusp import Band, QuarterCar, Road, evaluate, two_mass
 from qsusp.io import read_thesis_table
 from qsusp.linear import frequency_response, is_stable
 from qsusp.slowactive import (
+    LAW_FORMS,
     PLANT_STATES,
+    design_for_targets,
     filter_response,
     hac_noise_intensity,
     hac_road_rate,
+    optimal_law,
+    optimal_laws_over_cutoff,
     slow_active,
     slow_active_problem,
 )
+from qsusp.optimal import limited_state_cost
 
 TABLE_7_1 = Path(__file__).resolve().parents[1] / "workflow/resources/thesis/table_7_1.csv"
 VEHICLE = QuarterCar()
@@ -142,3 +147,65 @@ def test_problem_rejects_bad_inputs():
         slow_active_problem(VEHICLE, 10000.0, 950.0, 4.0, (1, 1, 1), road_rate=0.0)
     with pytest.raises(ValueError, match="weights"):
         slow_active_problem(VEHICLE, 10000.0, 950.0, 4.0, (1, -1, 1), road_rate=1.0)
+
+
+RATE = hac_road_rate(0.005, 20.0)
+
+
+def _cost(ks, cs, fc, weights, gains):
+    p = slow_active_problem(VEHICLE, ks, cs, fc, weights, RATE)
+    return limited_state_cost(p.A, p.B, p.M, -np.reshape(gains, (1, 4)), p.cost_matrix, p.R, p.V)[0]
+
+
+def test_optimal_law_is_a_stable_local_minimum_of_its_form():
+    weights = (np.exp(20.0), np.exp(20.0), 1.0)
+    law = optimal_law(VEHICLE, 10000.0, 1260.0, 4.0, weights, RATE, gtol=1e-7)
+    assert law.converged and law.relative_grad <= 1e-7
+    assert law.gains[0] == law.gains[1]
+    p = slow_active_problem(VEHICLE, 10000.0, 1260.0, 4.0, weights, RATE)
+    assert np.all(np.linalg.eigvals(p.closed_loop(law.gains)).real < 0)
+    J0 = _cost(10000.0, 1260.0, 4.0, weights, law.gains)
+    rng = np.random.default_rng(5)
+    for _ in range(5):
+        step = LAW_FORMS["equal_displacement"][:, 0].T @ rng.normal(scale=2e-3, size=3)
+        assert _cost(10000.0, 1260.0, 4.0, weights, law.gains + step) > J0
+    # and it beats the passive system (zero gains) under its own index
+    assert J0 < _cost(10000.0, 1260.0, 4.0, weights, np.zeros(4))
+
+
+def test_free_gains_run_to_the_spring_cancelling_boundary():
+    # Finding: with four free gains the index falls towards Ks1 = -Ks2 = 1, where the actuator cancels the series
+    # spring statically and the closed loop has a pole at the origin; the equal-displacement form stays inside.
+    weights = (np.exp(20.0), np.exp(22.0), 1.0)
+    free = optimal_law(VEHICLE, 10000.0, 1260.0, 4.0, weights, RATE, form="free", gtol=1e-7)
+    assert abs(free.gains[0] - 1) < 1e-3 and abs(free.gains[1] + 1) < 1e-3
+    p = slow_active_problem(VEHICLE, 10000.0, 1260.0, 4.0, weights, RATE)
+    assert np.max(np.linalg.eigvals(p.closed_loop(free.gains)).real) > -1e-3
+    equal = optimal_law(VEHICLE, 10000.0, 1260.0, 4.0, weights, RATE, gtol=1e-7)
+    assert equal.converged and abs(equal.gains[0]) < 0.1
+
+
+def test_start_outside_the_form_is_refused():
+    with pytest.raises(ValueError, match="form"):
+        optimal_law(VEHICLE, 10000.0, 1260.0, 4.0, (1e9, 1e9, 1.0), RATE, start=[0.01, 0.02, 0.0, 0.0])
+
+
+def test_warm_started_cutoff_sweep_matches_cold_starts():
+    weights = (np.exp(18.0), np.exp(20.0), 1.0)
+    laws = optimal_laws_over_cutoff(VEHICLE, 16000.0, 800.0, [2.0, 4.0, 8.0], weights, RATE, gtol=1e-7)
+    for law in laws:
+        cold = optimal_law(VEHICLE, 16000.0, 800.0, law.fc, weights, RATE, gtol=1e-7)
+        np.testing.assert_allclose(law.gains, cold.gains, atol=1e-4)
+    with pytest.raises(ValueError, match="increasing"):
+        optimal_laws_over_cutoff(VEHICLE, 16000.0, 800.0, [4.0, 2.0], weights, RATE)
+
+
+def test_design_for_row_b1_meets_both_targets_and_the_published_rcp(table):
+    row = table[(table["group"] == "b") & (table["no"] == 1)].iloc[0]
+    grid = np.arange(10.0, 31.0, 4.0)
+    d = design_for_targets(VEHICLE, row["ks"], row["cs"], 4.0, row["sws_cm"] / 100, row["dtl_n"], ROAD, BAND, RATE,
+                           grid, grid, gtol=1e-7)
+    assert d.both_met
+    assert abs(d.sws / (row["sws_cm"] / 100) - 1) < 1e-5 and abs(d.dtl / row["dtl_n"] - 1) < 1e-5
+    assert abs(d.rcp / row["rcp"] - 1) < 0.01
+    assert d.law.gains[0] == d.law.gains[1] and d.lines.shape == (grid.size, 5)
