@@ -33,6 +33,11 @@ rows = []
 for _, row in thesis.iterrows():
     q, rel, _ = stationary_weights(vehicle, row[GAINS].to_numpy(float), cfg["limited_form"], alpha=cfg["alpha"],
                                    speed=snakemake.params.road["speed"])
-    rows.append({"group": row["group"], "no": row["no"], "q1_fit": q[0], "q2_fit": q[1],
-                 **{f"rel_grad_{g}": r for g, r in zip(GAINS, rel)}, "max_rel_grad": np.abs(rel).max()})
+    record = {"group": row["group"], "no": row["no"], "q1_fit": q[0], "q2_fit": q[1],
+              **{f"rel_grad_{g}": r for g, r in zip(GAINS, rel)}, "max_rel_grad": np.abs(rel).max()}
+    for alpha in cfg.get("stationarity_alphas", []):  # is the law an optimum for another road constant?
+        _, rel_alpha, _ = stationary_weights(vehicle, row[GAINS].to_numpy(float), cfg["limited_form"], alpha=alpha,
+                                             speed=snakemake.params.road["speed"])
+        record[f"max_rel_grad_alpha_{alpha:g}"] = np.abs(rel_alpha).max()
+    rows.append(record)
 write_csv(pd.DataFrame(rows), snakemake.output.stationarity)
