@@ -36,13 +36,48 @@ rule semiactive_histories:
         f"{SCRIPTS}/semiactive_histories.py"
 
 
-SEMIACTIVE_FIGURES = [f"fig_6_{n}" for n in range(4, 12)]
+rule semiactive_sweep:
+    input:
+        profiles=out("road/profiles.csv"),
+        sweep_full=out("active/sweep_full.csv"),
+        sweep_limited=out("active/sweep_limited.csv"),
+    output:
+        out("semiactive/sweep.csv"),
+    log:
+        log_path("semiactive_sweep"),
+    params:
+        **SEMIACTIVE_PARAMS,
+    script:
+        f"{SCRIPTS}/semiactive_sweep.py"
+
+
+rule semiactive_designs:
+    input:
+        profiles=out("road/profiles.csv"),
+        sweep=out("semiactive/sweep.csv"),
+        thesis=f"{THESIS}/table_6_{{n}}.csv",
+    output:
+        out("tables/table_6_{n}.csv"),
+    wildcard_constraints:
+        n="[123]",
+    log:
+        log_path("semiactive_designs_{n}"),
+    params:
+        **SEMIACTIVE_PARAMS,
+        active=config["active"],
+    script:
+        f"{SCRIPTS}/semiactive_designs.py"
+
+
+SEMIACTIVE_FIGURES = [f"fig_6_{n}" for n in range(1, 12)]
 
 
 rule semiactive_figures:
     input:
         **{name: out(f"tables/{name}_check.csv") for name in SEMIACTIVE_THESIS},
         histories=out("semiactive/histories.csv"),
+        sweep=out("semiactive/sweep.csv"),
+        **{f"design_table_6_{n}": out(f"tables/table_6_{n}.csv") for n in (1, 2, 3)},
     output:
         **{name: out(f"figures/{name}.png") for name in SEMIACTIVE_FIGURES},
     log:
@@ -54,6 +89,7 @@ rule semiactive_figures:
 
 
 REPORT_INPUTS["semiactive"] = [
+    *[out(f"tables/table_6_{n}.csv") for n in (1, 2, 3)],
     *[out(f"tables/{name}_check.csv") for name in SEMIACTIVE_THESIS],
     out("tables/semiactive_lags.csv"),
     out("tables/semiactive_convergence.csv"),

@@ -15,6 +15,39 @@ TITLES = {
 }
 GROUP_SWS = {"a": "1.5 cm", "b": "2.0 cm", "c": "2.5 cm"}
 
+FAMILY = {"table_6_1": "full_state", "table_6_2": "limited_state", "table_6_3": "limited_state_damper"}
+sweep = pd.read_csv(snakemake.input.sweep)
+PANELS = (("rcp", "RCP (m/s$^2$)"), ("dtl_n", "DTL (N)"), ("off_fraction", "fraction of time off"),
+          ("k1", "k1 = spring (N/m)"), ("k2", "k2 (N/m)"), ("k3", "k3 (N s/m)"), ("k4", "k4 (N s/m)"))
+for number, table in zip((1, 2, 3), TITLES):
+    family = sweep[sweep["family"] == FAMILY[table]]
+    thesis = pd.read_csv(snakemake.input[table])
+    own = pd.read_csv(snakemake.input[f"design_{table}"])
+    fig, axes = plt.subplots(2, 4, figsize=(11, 5.6), sharex=True)
+    axes = axes.ravel()
+    lines = sorted(family["q1"].unique())
+    colours = plt.cm.viridis(np.linspace(0, 0.9, len(lines)))
+    for q1, colour in zip(lines, colours):
+        line = family[family["q1"] == q1].sort_values("sws_cm")
+        for ax, (column, _) in zip(axes, PANELS):
+            ax.plot(line["sws_cm"], line[column], color=colour, lw=0.9, label=f"q1 = {q1:.2g}")
+    for ax, (column, label) in zip(axes, PANELS):
+        if column in thesis:
+            published = f"{column}_thesis" if f"{column}_thesis" in thesis else column
+            ax.plot(thesis["sws_cm_thesis"], thesis[published], "kx", ms=5, label="thesis table")
+        met = own[own["status"] == "met"]
+        ax.plot(met["sws_cm"], met[column], "o", mfc="none", color="C1", ms=5, label="own design")
+        ax.set_ylabel(label)
+    axes[-1].axis("off")
+    handles, labels = axes[0].get_legend_handles_labels()
+    axes[-1].legend(handles, labels, fontsize=6, ncol=2, loc="center")
+    for ax in axes[3:7]:
+        ax.set_xlabel("SWS, r.m.s. (cm)")
+    axes[0].set_xlim(0.8, 4.0)
+    fig.suptitle(f"Fig 6.{number}: semi-active systems from {TITLES[table]} (parent active laws over q1, q2)")
+    fig.tight_layout()
+    save_figure(fig, snakemake.output[f"fig_6_{number}"])
+
 for number, table in zip((4, 5, 6), TITLES):
     check = pd.read_csv(snakemake.input[table])
     groups = {}

@@ -1,0 +1,79 @@
+"""Own designs for one of Tables 6.1-6.3: for each row, the parent active law (weights q1, q2) whose
+semi-active version meets the row's SWS and DTL; its gains and RCP beside the thesis's."""
+
+import time
+
+import numpy as np
+import pandas as pd
+
+from qsusp import QuarterCar
+from qsusp import semiactive as sa
+from qsusp.errors import InfeasibleDesignError
+from qsusp.io import attach_thesis, read_thesis_table, script_logger, write_csv
+
+log = script_logger(snakemake.log[0])
+p, act = snakemake.params.semiactive, snakemake.params.active
+vehicle = QuarterCar(**snakemake.params.vehicle)
+profiles = pd.read_csv(snakemake.input.profiles)
+fs = 1.0 / (profiles["t"].iloc[1] - profiles["t"].iloc[0])
+y = profiles.drop(columns="t").to_numpy().T
+family = {"1": "full_state", "2": "limited_state", "3": "limited_state_damper"}[snakemake.wildcards.n]
+GAINS = ["k1", "k2", "k3", "k4"]
+thesis = read_thesis_table(snakemake.input.thesis)
+sweep = pd.read_csv(snakemake.input.sweep)
+sweep = sweep[sweep["family"] == family].reset_index(drop=True)
+log_q = np.log(sweep[["q1", "q2"]].to_numpy())
+simulation = dict(lag=p["lag"], time_constant=p["time_constant"], substeps=p["substeps"], transient=p["transient"])
+
+COLUMNS = ["q1", "q2", *GAINS, "rcp", "dtl_n", "sws_cm", "off_fraction"]
+metric_points = np.log(sweep[["sws_cm", "dtl_n"]].to_numpy())
+
+
+def starts(targets):
+    """The interpolated start, then the sweep points nearest the targets on other q1 lines (the map folds)."""
+    start, inside, nearest = sa.design_start(log_q, sweep["sws_cm"] / 100.0, sweep["dtl_n"], *targets)
+    distance = np.sum((metric_points - np.log([100.0 * targets[0], targets[1]])) ** 2, axis=1)
+    per_line = sweep.assign(distance=distance).sort_values("distance").groupby("q1", sort=False).head(1)
+    others = [i for i in per_line.index if i != nearest][: p["design"]["starts"] - 1]
+    return inside, nearest, [(start, nearest)] + [(log_q[i], i) for i in others]
+
+
+rows = []
+for _, row in thesis.iterrows():
+    name = f"Table 6.{snakemake.wildcards.n} system {row['no']}({row['group']})"
+    targets = (row["sws_cm"] / 100.0, row["dtl_n"])
+    inside, nearest, candidates = starts(targets)
+    clock = time.perf_counter()
+    record = {"group": row["group"], "no": row["no"]}
+    designs, failures = [], []
+    if inside:
+        for start, i in candidates:
+            K0 = None if family == "full_state" else -sweep.loc[i, GAINS].to_numpy(dtype=float)
+            try:
+                designs.append(sa.design_for_targets(
+                    vehicle, family, y, fs, *targets, start, form=act["limited_form"], alpha=act["alpha"], K0=K0,
+                    rtol=p["design"]["rtol"], diff_step=p["design"]["diff_step"], name=name, **simulation))
+            except InfeasibleDesignError as exc:
+                failures.append(str(exc))
+    else:
+        failures.append(f"{name}: targets outside the (SWS, DTL) range of the parent family's converged laws")
+    if designs:
+        d = min(designs, key=lambda design: float(design.result.metrics.rcp))  # the map folds: keep the best comfort
+        m = d.result
+        record.update(q1=d.q1, q2=d.q2, **dict(zip(GAINS, d.gains)), rcp=float(m.metrics.rcp),
+                      dtl_n=float(m.metrics.dtl), sws_cm=float(m.metrics.sws_cm), off_fraction=float(m.off_fraction),
+                      rcp_spread_pct=100 * float(m.spread.rcp), dtl_spread_pct=100 * float(m.spread.dtl),
+                      sws_spread_pct=100 * float(m.spread.sws), solutions=len(designs),
+                      evaluations=sum(x.search.evaluations for x in designs), status="met")
+    else:
+        # report the sweep law nearest to the targets, so the row shows how close the family comes
+        closest = sweep.loc[nearest]
+        record.update(**{c: closest[c] for c in COLUMNS}, rcp_spread_pct=closest["rcp_spread_pct"],
+                      dtl_spread_pct=np.nan, sws_spread_pct=np.nan, solutions=0, evaluations=0,
+                      status=f"not met (nearest sweep law shown): {failures[0]}")
+    log.info("%s: %s (%d solutions, RCP %s) in %.2f s", name, record["status"][:200], len(designs),
+             [round(float(x.result.metrics.rcp), 3) for x in designs], time.perf_counter() - clock)
+    rows.append(record)
+
+frame = pd.DataFrame(rows)
+write_csv(attach_thesis(frame, thesis, ["group", "no"], GAINS + ["rcp", "dtl_n", "sws_cm"]), snakemake.output[0])
