@@ -101,10 +101,11 @@ tables:
     compare: {k1: 0.05, k2: 0.05, k3: 0.05, k4: 0.05, rcp: 0.01, dtl_n: 0.01, sws_cm: 0.01}
   - name: "Table 5.2 (own designs)"
     file: tables/table_5_2.csv
-    caption: "converged limited-state laws (x1, x2, x1', x2' measured, Hac's alpha = 0.005) at the row's SWS and DTL; rcp_gain_pct is the comfort gained over the published law (the gains are expected to differ from the published ones: those searches had not converged)"
+    caption: "converged limited-state laws (x1, x2, x1', x2' measured, Hac's alpha = 0.005) at the row's SWS and DTL (the compared targets); rcp_gain_pct is the comfort gained over the published law (the gains are expected to differ from the published ones: those searches had not converged)"
     key: [group, no]
-    show: [q1, q2, k1, k1_thesis, k2, k2_thesis, k3, k3_thesis, k4, k4_thesis, targets_met, sws_miss_pct, dtl_miss_pct, rcp_gain_pct]
-    compare: {rcp: 0.01, dtl_n: 0.01, sws_cm: 0.01}
+    show: [q1, q2, k1, k1_thesis, k2, k2_thesis, k3, k3_thesis, k4, k4_thesis, targets_met, sws_miss_pct, dtl_miss_pct,
+           rcp, rcp_thesis, rcp_gain_pct]
+    compare: {dtl_n: 0.01, sws_cm: 0.01}
   - name: "Table 5.2 stationarity"
     file: tables/table_5_2_stationarity.csv
     caption: "how far each published limited-state law is from an optimum: least-squares weights (q1_fit, q2_fit) and the remaining k_i dJ/dk_i / J there (zero for an optimum; below 1e-9 for this code's converged laws), at alpha = 0.005 and, in the last columns, the largest such gradient for other values of Hac's alpha"
