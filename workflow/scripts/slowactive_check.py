@@ -21,7 +21,14 @@ thesis = read_thesis_table(snakemake.input.table_7_1)
 model = slow_active(vehicle, thesis["ks"].to_numpy(float), thesis["cs"].to_numpy(float), thesis[GAINS].to_numpy(float),
                     fc, cfg["filter_damping"], name="Table 7.1 published laws")
 m = evaluate(model, road, band)
-frame = thesis[["group", "no", "ks", "cs"] + GAINS].assign(rcp=m.rcp, dtl_n=m.dtl, sws_cm=m.sws_cm)
+# the same laws with Ks1 and Ks2 both replaced by their mean (the "equal_displacement" form of the own designs)
+gains = thesis[GAINS].to_numpy(float)
+gains[:, :2] = gains[:, :2].mean(axis=1, keepdims=True)
+e = evaluate(slow_active(vehicle, thesis["ks"].to_numpy(float), thesis["cs"].to_numpy(float), gains, fc,
+                         cfg["filter_damping"], name="Table 7.1 laws with Ks1 = Ks2"), road, band)
+change = np.max(np.abs([e.rcp / m.rcp - 1, e.dtl / m.dtl - 1, e.sws / m.sws - 1]), axis=0)
+frame = thesis[["group", "no", "ks", "cs"] + GAINS].assign(rcp=m.rcp, dtl_n=m.dtl, sws_cm=m.sws_cm,
+                                                           equal_gains_change_pct=100 * change)
 checked = attach_thesis(frame, thesis, ["group", "no"], COMPARED)
 write_csv(checked, snakemake.output.check)
 for c in COMPARED:
