@@ -14,10 +14,12 @@ rule semiactive_check:
         lags=out("tables/semiactive_lags.csv"),
         convergence=out("tables/semiactive_convergence.csv"),
         crosscheck=out("tables/semiactive_crosscheck.csv"),
+        stationarity=out("tables/semiactive_stationarity.csv"),
     log:
         log_path("semiactive_check"),
     params:
         **SEMIACTIVE_PARAMS,
+        active=config["active"],
     script:
         f"{SCRIPTS}/semiactive_check.py"
 
@@ -94,6 +96,8 @@ REPORT_INPUTS["semiactive"] = [
     out("tables/semiactive_lags.csv"),
     out("tables/semiactive_convergence.csv"),
     out("tables/semiactive_crosscheck.csv"),
+    out("tables/semiactive_stationarity.csv"),
+    out("semiactive/sweep.csv"),
     *[out(f"figures/{name}.png") for name in SEMIACTIVE_FIGURES],
 ]
 

@@ -8,7 +8,9 @@ import pandas as pd
 
 from qsusp import Band, QuarterCar, Road, evaluate
 from qsusp import semiactive as sa
+from qsusp.errors import QsuspError
 from qsusp.io import attach_thesis, read_thesis_table, script_logger, write_csv
+from qsusp.optimal import quarter_car_limited_state, stationary_weights
 
 log = script_logger(snakemake.log[0])
 p = snakemake.params.semiactive
@@ -30,7 +32,7 @@ def deviation_pct(a, b):
     return 100.0 * (np.asarray(a) / np.asarray(b) - 1.0)
 
 
-lag_rows, convergence_rows, cross_rows = [], [], []
+lag_rows, convergence_rows, cross_rows, stationarity_rows = [], [], [], []
 for name, family in FAMILY.items():
     thesis = read_thesis_table(snakemake.input[name])
     law = sa.semiactive_law(thesis[GAINS].to_numpy(), family, name=name)
@@ -81,6 +83,25 @@ for name, family in FAMILY.items():
                                                          (("rcp", sim.rcp, lin.rcp), ("dtl", sim.dtl, lin.dtl),
                                                           ("sws", sim.sws, lin.sws))}})
 
+    # are the printed limited-state laws optima of the limited-state index? (the weights closest to making them
+    # stationary, then the optimiser started from the printed law at those weights)
+    if family != "full_state":
+        for (_, row), gains in zip(thesis.iterrows(), thesis[GAINS].to_numpy(dtype=float)):
+            q, relative_grad, _ = stationary_weights(vehicle, gains, snakemake.params.active["limited_form"],
+                                                     alpha=snakemake.params.active["alpha"])
+            record = {"table": name, "group": row["group"], "no": row["no"], "q1": q[0], "q2": q[1],
+                      "relative_grad_max": np.max(np.abs(relative_grad))}
+            try:
+                law = quarter_car_limited_state(vehicle, *np.abs(q), snakemake.params.active["limited_form"], -gains,
+                                                alpha=snakemake.params.active["alpha"], gtol=1e-6)
+                record.update(optimum="converged", **{f"optimum_{k}": v for k, v in zip(GAINS, law.gains)},
+                              optimum_gain_ratio=np.max(np.abs(law.gains / gains)))
+            except QsuspError as exc:
+                record.update(optimum=f"none: {type(exc).__name__}", **{f"optimum_{k}": np.nan for k in GAINS},
+                              optimum_gain_ratio=np.nan)
+            stationarity_rows.append(record)
+
+write_csv(pd.DataFrame(stationarity_rows), snakemake.output.stationarity)
 write_csv(pd.DataFrame(lag_rows), snakemake.output.lags)
 convergence = pd.DataFrame(convergence_rows)
 write_csv(convergence.drop(columns="seconds"), snakemake.output.convergence)
