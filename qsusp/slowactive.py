@@ -54,6 +54,7 @@ __all__ = [
     "slow_active_problem",
     "hac_road_rate",
     "hac_noise_intensity",
+    "law_settings",
     "SlowActiveLaw",
     "optimal_law",
     "optimal_laws_over_cutoff",
@@ -285,6 +286,28 @@ def slow_active_problem(vehicle, ks, cs, fc, weights, road_rate, noise_intensity
     Mmeas[np.arange(4), list(MEASURED)] = 1.0
     return SlowActiveProblem(A=A, B=B, G=G, V=noise_intensity * (G @ G.T), Cz=Cz, Q=np.diag(q),
                              R=np.array([[float(control_weight)]]), M=Mmeas, name=name)
+
+
+def law_settings(section, road):
+    """Keyword arguments of :func:`optimal_law` (and the sweeps and searches built on it) from settings.
+
+    Parameters
+    ----------
+    section : mapping
+        ``road_alpha`` (Hac's road constant of eq 7.4, cycles/m), ``control_weight`` (R),
+        ``law_form``, ``gtol`` and ``filter_damping`` (the workflow's ``slowactive`` section).
+    road : mapping
+        ``roughness`` and ``speed`` of the road (B and U).
+
+    Returns
+    -------
+    dict
+        ``road_rate``, ``noise_intensity``, ``control_weight``, ``form``, ``gtol``, ``filter_damping``.
+    """
+    return dict(road_rate=hac_road_rate(section["road_alpha"], road["speed"]),
+                noise_intensity=hac_noise_intensity(road["roughness"], road["speed"]),
+                control_weight=float(section["control_weight"]), form=section["law_form"],
+                gtol=float(section["gtol"]), filter_damping=float(section["filter_damping"]))
 
 
 @dataclass(frozen=True)

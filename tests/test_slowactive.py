@@ -16,6 +16,7 @@ from qsusp.slowactive import (
     filter_response,
     hac_noise_intensity,
     hac_road_rate,
+    law_settings,
     optimal_law,
     optimal_laws_over_cutoff,
     slow_active,
@@ -209,3 +210,13 @@ def test_design_for_row_b1_meets_both_targets_and_the_published_rcp(table):
     assert abs(d.sws / (row["sws_cm"] / 100) - 1) < 1e-5 and abs(d.dtl / row["dtl_n"] - 1) < 1e-5
     assert abs(d.rcp / row["rcp"] - 1) < 0.01
     assert d.law.gains[0] == d.law.gains[1] and d.lines.shape == (grid.size, 5)
+
+
+def test_law_settings_from_a_config_section():
+    section = {"road_alpha": 0.005, "control_weight": 1.0, "law_form": "free", "gtol": 1e-7, "filter_damping": 0.707}
+    opts = law_settings(section, {"roughness": 3.14e-6, "speed": 20.0})
+    assert np.isclose(opts["road_rate"], 2 * np.pi * 20 * 0.005)
+    assert np.isclose(opts["noise_intensity"], 2 * np.pi**2 * 3.14e-6 * 20)
+    assert opts["form"] == "free" and opts["gtol"] == 1e-7
+    with pytest.raises(ValueError, match="law form"):
+        optimal_law(VEHICLE, 10000.0, 1260.0, 4.0, (1e9, 1e9, 1.0), **dict(opts, form="bogus"))

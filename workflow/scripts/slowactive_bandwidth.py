@@ -7,14 +7,14 @@ import pandas as pd
 
 from qsusp import Band, QuarterCar, Road, damping_coefficient, evaluate, two_mass
 from qsusp.io import script_logger, write_csv
-from qsusp.slowactive import hac_noise_intensity, hac_road_rate, optimal_laws_over_cutoff, slow_active
+from qsusp.slowactive import law_settings, optimal_laws_over_cutoff, slow_active
 
 log = script_logger(snakemake.log[0])
 cfg, vc, rd = snakemake.params.slowactive, snakemake.params.vehicle, snakemake.params.road
 vehicle = QuarterCar(vc["body_mass"], vc["wheel_mass"], vc["tyre_stiffness"], name="quarter car")
 road, band = Road(**rd), Band(**snakemake.params.band)
 GAINS = ["k1", "k2", "k3", "k4"]
-law_options = dict(form=cfg["law_form"], gtol=cfg["gtol"], filter_damping=cfg["filter_damping"])
+law_options = law_settings(cfg, rd)
 
 comparison = pd.read_csv(snakemake.input.comparison)
 index = comparison[comparison["system"] == "slow-active 1"].iloc[0]
@@ -27,9 +27,7 @@ rows = []
 for ks in cfg["bandwidth"]["stiffnesses"]:
     for gamma in cfg["bandwidth"]["gammas"]:
         cs = float(damping_coefficient(gamma, ks, vehicle.body_mass))
-        laws = optimal_laws_over_cutoff(vehicle, ks, cs, active, weights, hac_road_rate(cfg["road_alpha"], rd["speed"]),
-                                        hac_noise_intensity(rd["roughness"], rd["speed"]), cfg["control_weight"],
-                                        **law_options)
+        laws = optimal_laws_over_cutoff(vehicle, ks, cs, active, weights, **law_options)
         gains = np.array([law.gains for law in laws])
         m = evaluate(slow_active(vehicle, ks, cs, gains, active, cfg["filter_damping"],
                                  name=f"slow-active Ks={ks:g} gamma={gamma:g}"), road, band)

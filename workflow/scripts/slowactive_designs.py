@@ -6,18 +6,15 @@ import pandas as pd
 
 from qsusp import Band, QuarterCar, Road
 from qsusp.io import attach_thesis, read_thesis_table, script_logger, write_csv
-from qsusp.slowactive import design_for_targets, hac_noise_intensity, hac_road_rate
+from qsusp.slowactive import design_for_targets, law_settings
 
 log = script_logger(snakemake.log[0])
 cfg, vc, rd = snakemake.params.slowactive, snakemake.params.vehicle, snakemake.params.road
 vehicle = QuarterCar(vc["body_mass"], vc["wheel_mass"], vc["tyre_stiffness"], name="quarter car")
 road, band = Road(**rd), Band(**snakemake.params.band)
 GAINS = ["k1", "k2", "k3", "k4"]
-search_options = dict(road_rate=hac_road_rate(cfg["road_alpha"], rd["speed"]), log_q1_lines=cfg["log_q1_lines"],
-                      log_q2_scan=cfg["log_q2_scan"], q3=cfg["body_force_weight"],
-                      noise_intensity=hac_noise_intensity(rd["roughness"], rd["speed"]),
-                      control_weight=cfg["control_weight"], form=cfg["law_form"], gtol=cfg["gtol"],
-                      filter_damping=cfg["filter_damping"])
+search_options = dict(law_settings(cfg, rd), log_q1_lines=cfg["log_q1_lines"], log_q2_scan=cfg["log_q2_scan"],
+                      q3=cfg["body_force_weight"])
 
 thesis = read_thesis_table(snakemake.input.table_7_1)
 rows = []

@@ -7,14 +7,14 @@ import pandas as pd
 from qsusp import Band, QuarterCar, Road, evaluate
 from qsusp.errors import QsuspError
 from qsusp.io import read_thesis_table, script_logger, write_csv
-from qsusp.slowactive import hac_noise_intensity, hac_road_rate, optimal_law, slow_active
+from qsusp.slowactive import law_settings, optimal_law, slow_active
 
 log = script_logger(snakemake.log[0])
 cfg, vc, rd = snakemake.params.slowactive, snakemake.params.vehicle, snakemake.params.road
 vehicle = QuarterCar(vc["body_mass"], vc["wheel_mass"], vc["tyre_stiffness"], name="quarter car")
 road, band = Road(**rd), Band(**snakemake.params.band)
 GAINS = ["k1", "k2", "k3", "k4"]
-law_options = dict(form=cfg["law_form"], gtol=cfg["gtol"], filter_damping=cfg["filter_damping"])
+law_options = law_settings(cfg, rd)
 fc = cfg["design_cutoff_hz"]
 sweep = cfg["sweep_log_q"]
 log_q = np.linspace(sweep["min"], sweep["max"], sweep["points"])
@@ -26,9 +26,7 @@ for ks, cs in pairs:
     for lq in log_q:
         weights = (float(np.exp(lq)), float(np.exp(lq)), cfg["body_force_weight"])
         try:
-            law = optimal_law(vehicle, ks, cs, fc, weights, hac_road_rate(cfg["road_alpha"], rd["speed"]),
-                              hac_noise_intensity(rd["roughness"], rd["speed"]), cfg["control_weight"], start=start,
-                              **law_options)
+            law = optimal_law(vehicle, ks, cs, fc, weights, start=start, **law_options)
         except QsuspError as exc:
             log.info("Ks=%g Cs=%g log q=%.1f: %s", ks, cs, lq, exc)
             continue
