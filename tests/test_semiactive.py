@@ -159,3 +159,28 @@ def test_lag_on_the_force_does_not_fit_table_6_1(thesis_dir, profiles):
     gate = sa.simulate(VEHICLE, law, profiles, FS, lag="gate").metrics
     force = sa.simulate(VEHICLE, law, profiles, FS, lag="force").metrics
     assert rel(gate.rcp, table.rcp) < 0.03 < np.min(force.rcp / table.rcp - 1.0)
+
+
+def test_design_recovers_the_weights_of_a_simulated_law(profiles):
+    """A full-state law's semi-active (SWS, DTL) as targets: the search from a perturbed start finds its weights."""
+    from qsusp.optimal import quarter_car_full_state
+
+    q = np.array([2.0e9, 3.0e8])
+    law = sa.semiactive_law(quarter_car_full_state(VEHICLE, *q).gains, "full_state")
+    target = sa.simulate(VEHICLE, law, profiles, FS).metrics
+    design = sa.design_for_targets(VEHICLE, "full_state", profiles, FS, float(target.sws), float(target.dtl),
+                                   np.log(q) + [0.3, -0.3], rtol=1e-3, diff_step=1e-2)
+    assert rel(design.result.metrics.sws, target.sws) < 1e-3 and rel(design.result.metrics.dtl, target.dtl) < 1e-3
+    np.testing.assert_allclose([design.q1, design.q2], q, rtol=0.05)
+
+
+def test_design_start_interpolates_inside_and_falls_back_outside():
+    log_q = np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [1.0, 1.0]])
+    sws = np.exp(log_q[:, 0])  # log SWS = log q1, log DTL = log q2: the identity map
+    dtl = np.exp(log_q[:, 1])
+    start, inside, _ = sa.design_start(log_q, sws, dtl, np.exp(0.25), np.exp(0.5))
+    assert inside
+    np.testing.assert_allclose(start, [0.25, 0.5])
+    start, inside, nearest = sa.design_start(log_q, sws, dtl, np.exp(3.0), np.exp(-1.0))
+    assert not inside and nearest == 1
+    np.testing.assert_allclose(start, [1.0, 0.0])
