@@ -46,12 +46,16 @@ for fig_name, ks in zip(("fig_7_3", "fig_7_4", "fig_7_5"), snakemake.params.slow
                                         f"spring stiffness = {ks:g} N/m (fc = 0: passive)")
     for gamma, sel in bandwidth[bandwidth["ks"] == ks].groupby("gamma"):
         sel = sel.sort_values("fc_hz")
+        stalled = sel[~sel["converged"]]
         for ax, (column, label) in zip(panels, PERFORMANCE + GAIN_LABELS):
             ax.plot(sel["fc_hz"], sel[column], "o-", ms=3, label=f"damping ratio {gamma:g}")
+            ax.plot(stalled["fc_hz"], stalled[column], "kx", ms=6,
+                    label="search not converged" if gamma == sel["gamma"].iloc[0] and ax is panels[0] else None)
             ax.set_ylabel(label)
             ax.set_xlabel("filter cut-off frequency (Hz)")
     handles, labels = panels[0].get_legend_handles_labels()
-    axes[3].legend(handles, labels, loc="center")
+    unique = dict(zip(labels, handles))
+    axes[3].legend(unique.values(), unique.keys(), loc="center")
     fig.tight_layout()
     save_figure(fig, out[fig_name])
 
