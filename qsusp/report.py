@@ -29,6 +29,8 @@ def format_number(value):
         return str(int(value))
     if isinstance(value, (float, np.floating)):
         magnitude = abs(float(value))
+        if magnitude >= 1e7:
+            return f"{value:.4g}"
         if magnitude >= 1000:
             return f"{value:.0f}"
         if magnitude >= 1e-3 or magnitude == 0:
