@@ -377,8 +377,7 @@ def _lane(par, vehicle, road, vel, h, sub, first, lag, switching, out, off):
 _BLOCK = 32  # systems advanced together by one thread (same road): independent lanes LLVM can vectorise
 
 
-@numba.njit(parallel=True, cache=True, fastmath=True, error_model="numpy")
-def _kernel(par, vehicle, road, vel, h, sub, first, lag, switching, out, off):
+def _kernel_body(par, vehicle, road, vel, h, sub, first, lag, switching, out, off):
     """numba engine: blocks of systems on one road profile in parallel; in a block, time outside, lanes inside."""
     n_sys, n_ens = par.shape[0], road.shape[0]
     n_steps = (road.shape[1] - 1) // 2
@@ -412,13 +411,21 @@ def _kernel(par, vehicle, road, vel, h, sub, first, lag, switching, out, off):
             off[(lo + m) * n_ens + e] = count[m]
 
 
+_JIT = dict(cache=True, fastmath=True, error_model="numpy")
+_kernel = numba.njit(parallel=True, **_JIT)(_kernel_body)
+# small batches run on one thread: waking a second thread on a shared core costs more than it saves
+_kernel_serial = numba.njit(**_JIT)(_kernel_body)
+_SERIAL_BELOW = 8 * _BLOCK  # lanes
+
+
 def _integrate(par, vehicle, road, vel, h, sub, first, lag, switching, n_channels, n_record, engine):
     """Records (n_sys * n_ens, n_channels, n_record) and off counts of every lane."""
     n_lanes = par.shape[0] * road.shape[0]
     if engine == "numba":
         out = np.empty((n_lanes, n_channels, n_record))
         off = np.empty(n_lanes)
-        _kernel(par, vehicle, road, vel, h, sub, first, lag, switching, out, off)
+        kernel = _kernel_serial if n_lanes < _SERIAL_BELOW else _kernel
+        kernel(par, vehicle, road, vel, h, sub, first, lag, switching, out, off)
         return out, off
     if engine != "numpy":
         raise ValueError(f"engine must be 'numba' or 'numpy', got {engine!r}")
