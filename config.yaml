@@ -138,3 +138,4 @@ compare:             # chapter 8 (comparison of all systems) and the claims of c
     bandwidth_hz: 4.0
     nearly_all: 0.8        # "nearly all" of an unlimited actuator's gain: at least 80 %
     stiffer: 1.5           # "much stiffer statically": median static-stiffness ratio at least 1.5
+    sws_tol: 0.03          # systems whose SWS misses their group's 1.5/2.0/2.5 cm by more are left out (Figs 8.x: hollow)

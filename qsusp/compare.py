@@ -16,7 +16,7 @@ Conventions
   and a lower (or equal) DTL.
 """
 
-from dataclasses import asdict, dataclass
+from dataclasses import asdict, dataclass, replace
 
 import numpy as np
 import pandas as pd
@@ -33,12 +33,72 @@ __all__ = [
     "rcp_gap_at_equal_dtl",
     "dominated_fraction",
     "bandwidth_fraction",
+    "SYSTEM_TABLES",
+    "on_target",
+    "collect_systems",
     "static_stiffness",
     "evaluate_claims",
 ]
 
 #: Working space of each group, cm.
 GROUP_SWS_CM = {"a": 1.5, "b": 2.0, "c": 2.5}
+
+#: The chapters' own-design tables of systems at the three working spaces, with their type labels.
+SYSTEM_TABLES = {
+    "table_4_1": "passive, mw/mb = 0.2",
+    "table_4_2": "passive, mw/mb = 0.125",
+    "table_5_1": "active, full state",
+    "table_5_2": "active, limited state",
+    "table_6_1": "semi-active, full state",
+    "table_6_2": "semi-active, limited state",
+    "table_6_3": "semi-active, limited state + damper",
+    "table_7_1": "slow-active (4 Hz)",
+}
+
+
+def on_target(frame, tolerance):
+    """Boolean mask of the systems whose r.m.s. working space is within ``tolerance`` of their group's.
+
+    Parameters
+    ----------
+    frame : DataFrame
+        With ``group`` and ``sws_cm``.
+    tolerance : float
+        Relative tolerance (0.03 = 3 %).
+
+    Returns
+    -------
+    ndarray of bool
+    """
+    target = frame["group"].map(GROUP_SWS_CM).to_numpy(dtype=float)
+    return np.abs(frame["sws_cm"].to_numpy(dtype=float) / target - 1.0) <= tolerance
+
+
+def collect_systems(tables, tolerance):
+    """All systems of the chapter tables in one long table, for Figs 8.1-8.3 and the claims.
+
+    Parameters
+    ----------
+    tables : dict
+        Table name (a key of :data:`SYSTEM_TABLES`) -> DataFrame with ``group, no, rcp, dtl_n, sws_cm``.
+    tolerance : float
+        Relative working-space tolerance of :func:`on_target`.
+
+    Returns
+    -------
+    DataFrame
+        Columns ``table, type, group, no, rcp, dtl_n, sws_cm, sws_target_cm, on_target``.
+    """
+    frames = []
+    for name, frame in tables.items():
+        rows = frame[["group", "no", "rcp", "dtl_n", "sws_cm"]].copy()
+        rows.insert(0, "type", SYSTEM_TABLES.get(name, name))
+        rows.insert(0, "table", name)
+        rows["sws_target_cm"] = rows["group"].map(GROUP_SWS_CM)
+        rows["on_target"] = on_target(rows, tolerance)
+        frames.append(rows)
+    return pd.concat(frames, ignore_index=True) if frames else pd.DataFrame(
+        columns=["table", "type", "group", "no", "rcp", "dtl_n", "sws_cm", "sws_target_cm", "on_target"])
 
 
 @dataclass(frozen=True)
@@ -118,10 +178,12 @@ def rcp_gap_at_equal_dtl(candidate, reference):
     float
         Mean of (RCP_candidate - RCP_reference) / RCP_reference over the systems' DTL values
         inside both DTL ranges; positive when the candidate is worse. NaN if the ranges do
-        not overlap.
+        not overlap or either type has no system.
     """
     d_c, r_c = _curve(candidate)
     d_r, r_r = _curve(reference)
+    if d_c.size == 0 or d_r.size == 0:
+        return float("nan")
     lo, hi = max(d_c.min(), d_r.min()), min(d_c.max(), d_r.max())
     points = np.unique(np.concatenate([d_c, d_r]))
     points = points[(points >= lo) & (points <= hi)]
@@ -203,6 +265,14 @@ def static_stiffness(vehicle, gains, road_relative=False, ks=0.0):
     return 1.0 / (x[..., 1] - x[..., 0])
 
 
+def _dropped_note(dropped, names, t):
+    left_out = {n: dropped[n] for n in dict.fromkeys(names) if dropped.get(n)}
+    if not left_out:
+        return ""
+    return (f" (left out, working space more than {100 * t['sws_tol']:g} % off target: "
+            + ", ".join(f"{n}: {v} rows" for n, v in left_out.items()) + ")")
+
+
 def _group(frame, group):
     return frame[frame["group"] == group]
 
@@ -227,7 +297,8 @@ def evaluate_claims(results, thresholds, vehicle=None):
         ``ratio_tol`` (absolute tolerance on the printed SWS ratios), ``about`` (relative tolerance
         on "about x %" statements), ``bandwidth_hz`` and ``nearly_all`` (share of the unlimited
         actuator's gain counted as "nearly all"), ``stiffer`` (static-stiffness ratio counted as
-        "much stiffer").
+        "much stiffer") and ``sws_tol`` (systems of the chapter tables whose working space misses
+        their group's by more than this relative amount are left out, see :func:`on_target`).
     vehicle : QuarterCar, optional
         The chapters 4-7 vehicle, for the static-stiffness claim (skipped without it).
 
@@ -236,6 +307,13 @@ def evaluate_claims(results, thresholds, vehicle=None):
     list of Claim
     """
     t = thresholds
+    results = dict(results)
+    dropped = {}
+    for name in SYSTEM_TABLES:
+        if name in results and results[name] is not None and "sws_cm" in results[name]:
+            keep = on_target(results[name], t["sws_tol"])
+            dropped[name] = int((~keep).sum())
+            results[name] = results[name][keep]
     have = lambda *names: all(n in results and results[n] is not None and len(results[n]) for n in names)
     claims = []
 
@@ -291,9 +369,10 @@ def evaluate_claims(results, thresholds, vehicle=None):
             "The benefits of a practically dimensioned dynamic absorber are very small.", "9",
             f"same row; value = the larger of its two gains (%); holds if below {100 * t['small']:g} %",
             best, bool(best < 100 * t["small"])))
-    if have("table_4_1", "table_5_1"):
-        passive = results["table_4_1"]
-        p3 = passive[(passive["group"] == "c") & (passive["no"] == 3)].iloc[0]
+    p3 = results["table_4_1"] if have("table_4_1") else None
+    p3 = p3[(p3["group"] == "c") & (p3["no"] == 3)] if p3 is not None else []
+    if have("table_5_1") and len(p3):
+        p3 = p3.iloc[0]
         full = _group(results["table_5_1"], "c")
         better_tyre = full[full["dtl_n"] <= p3["dtl_n"]]
         gain = float(improvement(p3["rcp"], better_tyre["rcp"].min())) if len(better_tyre) else float("nan")
@@ -340,15 +419,19 @@ def evaluate_claims(results, thresholds, vehicle=None):
         adv, parts = {}, {}
         for g in GROUP_SWS_CM:
             p, a = _group(results["table_4_1"], g), _group(results["table_5_1"], g)
-            parts[g] = (float(improvement(p["rcp"].min(), a["rcp"].min())), float(improvement(p["dtl_n"].min(), a["dtl_n"].min())))
-            adv[g] = float(np.mean(parts[g]))
+            if len(p) and len(a):
+                parts[g] = (float(improvement(p["rcp"].min(), a["rcp"].min())),
+                            float(improvement(p["dtl_n"].min(), a["dtl_n"].min())))
+                adv[g] = float(np.mean(parts[g]))
+        order = list(adv.values())  # from the smallest working space to the largest
         claims.append(Claim(
             "As the working space becomes more restricted the advantage of active over passive systems increases.", "8, 9",
             "improvement of the best table_5_1 RCP and DTL over the best table_4_1 ones per group (RCP, DTL): "
-            + "; ".join(f"{g} ({GROUP_SWS_CM[g]:g} cm): {_pct(parts[g][0])}, {_pct(parts[g][1])}" for g in GROUP_SWS_CM)
-            + "; value = mean advantage at 1.5 cm minus at 2.5 cm; holds if the mean advantage grows monotonically "
-              "from 2.5 to 1.5 cm",
-            adv["a"] - adv["c"], bool(adv["a"] > adv["b"] > adv["c"])))
+            + "; ".join(f"{g} ({GROUP_SWS_CM[g]:g} cm): {_pct(v[0])}, {_pct(v[1])}" for g, v in parts.items())
+            + "; value = mean advantage at the smallest working space minus at the largest; holds if the mean "
+              "advantage grows monotonically as the working space shrinks",
+            order[0] - order[-1] if order else float("nan"),
+            bool(len(order) >= 2 and all(x > y for x, y in zip(order, order[1:])))))
     if have("table_4_3"):
         t43 = results["table_4_3"]
         mean = t43.groupby("group")[["rcp_pct", "dtl_pct"]].mean()
@@ -390,14 +473,15 @@ def evaluate_claims(results, thresholds, vehicle=None):
         gaps = {g: rcp_gap_at_equal_dtl(_group(results["table_6_3"], g), _group(results["table_6_2"], g))
                 for g in GROUP_SWS_CM}
         finite = [v for v in gaps.values() if np.isfinite(v)]
-        best = min(finite) if finite else float("nan")
+        beaten = float(np.mean([dominated_fraction(_group(results["table_6_2"], g), _group(results["table_6_3"], g))
+                                for g in GROUP_SWS_CM if len(_group(results["table_6_2"], g))]))
         claims.append(Claim(
             "Adding a passive damper in parallel with the semi-active one adds nothing to the performance.", "8",
             "RCP gap at equal DTL of table_6_3 (with damper) to table_6_2 (without): "
             + "; ".join(f"{g}: {_pct(v)}" if np.isfinite(v) else f"{g}: no DTL overlap" for g, v in gaps.items())
-            + f"; value = the most favourable gap; holds if the damper never improves RCP by more than "
-              f"{100 * t['small'] / 2:g} %",
-            best, bool(np.isfinite(best) and best >= -t["small"] / 2)))
+            + "; value = fraction of table_6_2 systems beaten in both RCP and DTL by a table_6_3 one of the same "
+              f"group; holds if that is 0 and no equal-DTL gap favours the damper by more than {100 * t['small'] / 2:g} %",
+            beaten, bool(beaten == 0 and all(v >= -t["small"] / 2 for v in finite))))
     semi_all = [n for n in ("table_6_1", "table_6_2", "table_6_3") if have(n)]
     if semi_all and have("table_4_1"):
         fracs = {g: dominated_fraction(_group(results["table_4_1"], g),
@@ -412,6 +496,8 @@ def evaluate_claims(results, thresholds, vehicle=None):
         b = results["slowactive_bandwidth"]
         fracs = {k: bandwidth_fraction(rows["fc_hz"], rows["rcp"], t["bandwidth_hz"])
                  for k, rows in b.groupby(["ks", "gamma"])}
+        dtl = {k: bandwidth_fraction(rows["fc_hz"], rows["dtl_n"], t["bandwidth_hz"])
+               for k, rows in b.groupby(["ks", "gamma"])}
         worst = float(min(fracs.values()))
         claims.append(Claim(
             f"A {t['bandwidth_hz']:g} Hz actuator gains nearly all that an unlimited one does; no significant gains "
@@ -419,7 +505,8 @@ def evaluate_claims(results, thresholds, vehicle=None):
             f"tables/slowactive_bandwidth.csv: share of the RCP gain from the lowest to the highest cut-off reached at "
             f"{t['bandwidth_hz']:g} Hz per (Ks, gamma): "
             + "; ".join(f"{k[0]:g} N/m, {k[1]:g}: {v:.2f}" for k, v in fracs.items())
-            + f"; value = the least; holds if at least {t['nearly_all']:g}",
+            + " (the same share for DTL: " + "; ".join(f"{v:.2f}" for v in dtl.values())
+            + f"); value = the least RCP share; holds if at least {t['nearly_all']:g}",
             worst, bool(worst >= t["nearly_all"])))
     laws = [(n, rr) for n, rr in (("table_5_1", True), ("table_5_2", False), ("table_6_1", True), ("table_6_2", False),
                                   ("table_6_3", False)) if have(n)]
@@ -444,7 +531,8 @@ def evaluate_claims(results, thresholds, vehicle=None):
             worst, bool(worst >= t["stiffer"])))
     if have("adjustable_strategy"):
         claims += _adjustable_claims(results["adjustable_strategy"], t)
-    return claims
+    return [replace(c, evidence=c.evidence + _dropped_note(dropped, [n for n in dropped if n in c.evidence], t))
+            for c in claims]
 
 
 def _adjustable_claims(s, t):

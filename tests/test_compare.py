@@ -7,13 +7,13 @@ import pandas as pd
 import pytest
 
 from qsusp import QuarterCar
-from qsusp.compare import (bandwidth_fraction, claims_frame, dominated_fraction, evaluate_claims, improvement,
-                           rcp_gap_at_equal_dtl, reduction, static_stiffness, sws_ratio)
+from qsusp.compare import (bandwidth_fraction, claims_frame, collect_systems, dominated_fraction, evaluate_claims,
+                           improvement, on_target, rcp_gap_at_equal_dtl, reduction, static_stiffness, sws_ratio)
 from qsusp.io import read_thesis_table
 
 THESIS = Path(__file__).resolve().parents[1] / "workflow" / "resources" / "thesis"
 THRESHOLDS = {"nearly": 0.10, "rarely": 0.25, "small": 0.10, "ratio_tol": 0.005, "about": 0.3,
-              "bandwidth_hz": 4.0, "nearly_all": 0.8, "stiffer": 1.5}
+              "bandwidth_hz": 4.0, "nearly_all": 0.8, "stiffer": 1.5, "sws_tol": 0.03}
 
 
 def test_sws_ratio_matches_chapter_8():
@@ -41,6 +41,7 @@ def test_gap_at_equal_dtl_of_a_scaled_curve():
     assert rcp_gap_at_equal_dtl(_frame([1.1 * r for r in (1.2, 1.0, 0.9)], [700.0, 800.0, 900.0]), ref) \
         == pytest.approx(0.1)
     assert np.isnan(rcp_gap_at_equal_dtl(_frame([1.0, 0.9], [1000.0, 1100.0]), ref))
+    assert np.isnan(rcp_gap_at_equal_dtl(ref.iloc[:0], ref))
 
 
 def test_dominated_fraction_counts_systems_beaten_in_both():
@@ -62,6 +63,19 @@ def test_static_stiffness_of_a_spring_and_of_a_law():
     # the road-relative law is the same with the road still
     assert static_stiffness(car, [5000.0, -10000.0, 0.0, 0.0], road_relative=True) == \
         pytest.approx(static_stiffness(car, [5000.0, -10000.0, 0.0, 0.0]))
+
+
+def test_off_target_systems_are_marked_and_left_out_of_the_claims():
+    table = _frame([1.0, 0.9, 0.8], [800.0, 850.0, 900.0])
+    table["sws_cm"] = [2.5, 2.45, 2.3]  # group c: 0 %, -2 %, -8 %
+    np.testing.assert_array_equal(on_target(table, 0.03), [True, True, False])
+    systems = collect_systems({"table_5_1": table}, 0.03)
+    assert list(systems["type"].unique()) == ["active, full state"] and systems["on_target"].sum() == 2
+    results = {"table_4_1": _frame([1.1, 1.05], [820.0, 840.0]).assign(sws_cm=2.5, fn_hz=1.0),
+               "table_5_1": table.assign(k1=0.0, k2=0.0, k3=0.0, k4=0.0)}
+    claim = [c for c in evaluate_claims(results, THRESHOLDS) if "advantage of active" in c.claim][0]
+    assert "table_5_1: 1 rows" in claim.evidence  # the -8 % system did not count: best RCP is 0.9, not 0.8
+    assert "+16.7 %" in claim.evidence or "+16.6 %" in claim.evidence
 
 
 def _thesis_results():

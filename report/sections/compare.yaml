@@ -4,7 +4,10 @@ method: |
   {% set c = tables["Claims of chapters 8 and 9"] %}{% set r = tables["Working-space ratios"] %}{% set s = tables["Scaling run"] %}
   <p><b>Figures 8.1-8.3</b> plot RCP against DTL of every system type at 2.5, 2.0 and 1.5 cm working space, read from the
   chapters' own-design tables (Tables 4.1, 4.2, 5.1, 5.2, 6.1-6.3, 7.1 and the three-mass system of
-  <code>tables/absorber_gain.csv</code>, at 2.5 cm only); nothing is recomputed here (rule <code>compare_figures</code>).</p>
+  <code>tables/absorber_gain.csv</code>, at 2.5 cm only); nothing is recomputed here (rules <code>compare_systems</code>,
+  <code>compare_figures</code>). {% set sy = tables["Systems compared"] %}{{ (~sy.on_target).sum() }} of {{ sy | length }}
+  systems miss their group's working space by more than the configured tolerance (their searches did not meet the
+  target); they are drawn hollow and left out of the claims.</p>
   <p><b>Scaling.</b> For a one-slope road every r.m.s. value is proportional to &radic;(B<sub>1</sub>U<sup>n<sub>1</sub>-1</sup>),
   so the parameter that matters is SWS / &radic;(B<sub>1</sub>U<sup>1.5</sup>):
   {% for _, row in r.iterrows() %}{{ "%.3f" | format(row.ratio) }} at {{ row.sws_cm }} cm{{ ", " if not loop.last }}{% endfor %}
@@ -33,13 +36,18 @@ tables:
     caption: "the Table 4.1 systems at B1 and at 4 B1: ratios of every r.m.s. value"
     key: [group, no]
     show: [ks, cs, rcp, rcp_scaled, dtl_n, dtl_n_scaled, sws_cm, sws_cm_scaled, rcp_ratio, dtl_n_ratio, sws_cm_ratio]
+  - name: "Systems compared"
+    file: tables/ch8_systems.csv
+    caption: "every system of the chapters' own-design tables plotted in Figs 8.1-8.3; on_target: working space within the configured tolerance of its group's (the others are hollow in the figures and left out of the claims)"
+    key: [table, group, no]
+    show: [type, rcp, dtl_n, sws_cm, sws_target_cm, on_target]
   - name: "Claims of chapters 8 and 9"
     file: tables/claims.csv
     caption: "each quantitative claim, the evidence and rule deciding it, the deciding number and whether it holds"
     show: [claim, chapter, evidence, value, holds]
 figures:
   - {number: "8.1", file: figures/fig_8_1.png, rule: compare_figures, script: workflow/scripts/compare_figures.py,
-     caption: "Ride comfort and dynamic tyre load variation of different suspension systems, SWS = 2.5 cm (numbers: row of each chapter's table)."}
+     caption: "Ride comfort and dynamic tyre load variation of different suspension systems, SWS = 2.5 cm (numbers: row of each chapter's table; hollow markers: own designs whose search missed the working space)."}
   - {number: "8.2", file: figures/fig_8_2.png, rule: compare_figures, script: workflow/scripts/compare_figures.py,
      caption: "As Fig 8.1, SWS = 2.0 cm."}
   - {number: "8.3", file: figures/fig_8_3.png, rule: compare_figures, script: workflow/scripts/compare_figures.py,

@@ -51,12 +51,26 @@ rule compare_claims:
         f"{SCRIPTS}/compare_claims.py"
 
 
+rule compare_systems:
+    input:
+        **COMPARE_TABLES,
+    output:
+        out("tables/ch8_systems.csv"),
+    log:
+        log_path("compare_systems"),
+    params:
+        sws_tol=config["compare"]["claims"]["sws_tol"],
+    script:
+        f"{SCRIPTS}/compare_systems.py"
+
+
 COMPARE_FIGURES = ["fig_8_1", "fig_8_2", "fig_8_3"]
 
 
 rule compare_figures:
     input:
-        **COMPARE_TABLES,
+        systems=out("tables/ch8_systems.csv"),
+        absorber_gain=out("tables/absorber_gain.csv"),
     output:
         **{name: out(f"figures/{name}.png") for name in COMPARE_FIGURES},
     log:
@@ -66,6 +80,7 @@ rule compare_figures:
 
 
 REPORT_INPUTS["compare"] = [
+    out("tables/ch8_systems.csv"),
     out("tables/ch8_ratios.csv"),
     out("tables/ch8_scaling.csv"),
     out("tables/claims.csv"),

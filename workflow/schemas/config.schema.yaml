@@ -287,7 +287,8 @@ properties:
           bandwidth_hz: {$ref: "#/definitions/positive"}
           nearly_all: {type: number, exclusiveMinimum: 0, maximum: 1}
           stiffer: {$ref: "#/definitions/positive"}
-        required: [nearly, rarely, small, ratio_tol, about, bandwidth_hz, nearly_all, stiffer]
+          sws_tol: {$ref: "#/definitions/positive"}
+        required: [nearly, rarely, small, ratio_tol, about, bandwidth_hz, nearly_all, stiffer, sws_tol]
         additionalProperties: false
     required: [scaling_factor, claims]
     additionalProperties: false

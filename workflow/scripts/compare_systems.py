@@ -1,0 +1,12 @@
+"""Chapter 8: every system of the chapters' own-design tables in one table (type, group, RCP, DTL, SWS, on target)."""
+
+import pandas as pd
+
+from qsusp.compare import SYSTEM_TABLES, collect_systems
+from qsusp.io import script_logger, write_csv
+
+log = script_logger(snakemake.log[0])
+tables = {name: pd.read_csv(snakemake.input[name]) for name in SYSTEM_TABLES}
+systems = collect_systems(tables, snakemake.params.sws_tol)
+write_csv(systems, snakemake.output[0])
+log.info("%d systems, %d on target", len(systems), int(systems["on_target"].sum()))
