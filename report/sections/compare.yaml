@@ -5,7 +5,7 @@ method: |
   <p><b>Figures 8.1-8.3</b> plot RCP against DTL of every system type at 2.5, 2.0 and 1.5 cm working space, read from the
   chapters' own-design tables (Tables 4.1, 4.2, 5.1, 5.2, 6.1-6.3, 7.1 and the three-mass system of
   <code>tables/absorber_gain.csv</code>, at 2.5 cm only); nothing is recomputed here (rules <code>compare_systems</code>,
-  <code>compare_figures</code>). {% set sy = tables["Systems compared"] %}{{ (~sy.on_target).sum() }} of {{ sy | length }}
+  <code>compare_figures</code>). {% set sy = tables["Systems compared"] %}{{ (sy | length) - sy.on_target.sum() }} of {{ sy | length }}
   systems miss their group's working space by more than the configured tolerance (their searches did not meet the
   target); they are drawn hollow and left out of the claims.</p>
   <p><b>Scaling.</b> For a one-slope road every r.m.s. value is proportional to &radic;(B<sub>1</sub>U<sup>n<sub>1</sub>-1</sup>),
