@@ -38,6 +38,12 @@ for number, table in zip((1, 2, 3), TITLES):
         met = own[own["status"] == "met"]
         ax.plot(met["sws_cm"], met[column], "o", mfc="none", color="C1", ms=5, label="own design")
         ax.set_ylabel(label)
+        # a few sweep laws of the limited-state optimiser have outlying gains: scale to the bulk and the tables
+        shown = family.loc[family["sws_cm"].between(0.8, 4.0), column]
+        values = np.concatenate([shown.quantile([0.03, 0.97]).to_numpy(), own[column].dropna().to_numpy(),
+                                 thesis[published if column in thesis else column].to_numpy() if column in thesis else []])
+        lo, hi = np.nanmin(values), np.nanmax(values)
+        ax.set_ylim(lo - 0.08 * (hi - lo), hi + 0.08 * (hi - lo))
     axes[-1].axis("off")
     handles, labels = axes[0].get_legend_handles_labels()
     axes[-1].legend(handles, labels, fontsize=6, ncol=2, loc="center")
