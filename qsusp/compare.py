@@ -290,7 +290,7 @@ def evaluate_claims(results, thresholds, vehicle=None):
         Result tables by contract name; any may be missing (its claims are then skipped):
         ``table_4_1``, ``table_4_2``, ``table_4_3``, ``absorber_gain``, ``table_5_1``, ``table_5_2``,
         ``table_6_1``, ``table_6_2``, ``table_6_3``, ``table_7_1``, ``slowactive_bandwidth``,
-        ``ch8_ratios``, ``ch8_scaling``, ``adjustable_strategy``.
+        ``slowactive_comparison``, ``ch8_ratios``, ``ch8_scaling``, ``adjustable_strategy``.
     thresholds : dict
         ``nearly`` (relative RCP gap counted as "nearly as well", e.g. 0.10), ``rarely`` (largest
         mean damper-off fraction counted as "rarely"), ``small`` (relative gain counted as "small"),
@@ -508,6 +508,22 @@ def evaluate_claims(results, thresholds, vehicle=None):
             + " (the same share for DTL: " + "; ".join(f"{v:.2f}" for v in dtl.values())
             + f"); value = the least RCP share; holds if at least {t['nearly_all']:g}",
             worst, bool(worst >= t["nearly_all"])))
+    if have("slowactive_comparison"):
+        sc = results["slowactive_comparison"]
+        cols = [c for c in ("rcp", "dtl", "sws") if f"{c}_reduction_pct_thesis" in sc]
+        first = sc[sc[[f"{c}_reduction_pct_thesis" for c in cols]].notna().all(axis=1)].head(1)
+        if len(first):
+            row = first.iloc[0]
+            rel = {c: abs(row[f"{c}_reduction_pct"] / row[f"{c}_reduction_pct_thesis"] - 1.0) for c in cols}
+            worst = float(max(rel.values()))
+            claims.append(Claim(
+                "A 4 Hz actuator added to a conventional spring and damper gives typical improvements of 13 %, 8 % and "
+                "30 % in RCP, DTL and SWS.", "9",
+                f"tables/slowactive_comparison.csv, '{row['system']}' against '{sc['system'].iloc[0]}': reductions "
+                + ", ".join(f"{c.upper()} {row[f'{c}_reduction_pct']:.1f} % (printed {row[f'{c}_reduction_pct_thesis']:g} %)"
+                            for c in cols)
+                + f"; value = the largest relative difference; holds if within {100 * t['about']:g} %",
+                worst, bool(worst <= t["about"])))
     laws = [(n, rr) for n, rr in (("table_5_1", True), ("table_5_2", False), ("table_6_1", True), ("table_6_2", False),
                                   ("table_6_3", False)) if have(n)]
     if vehicle is not None and laws and have("table_4_1"):

@@ -78,6 +78,14 @@ def test_off_target_systems_are_marked_and_left_out_of_the_claims():
     assert "+16.7 %" in claim.evidence or "+16.6 %" in claim.evidence
 
 
+def test_slow_active_comparison_claim():
+    table = pd.DataFrame({"system": ["passive", "slow-active 1"], "rcp_reduction_pct": [0.0, 14.0],
+                          "rcp_reduction_pct_thesis": [np.nan, 13.0], "dtl_reduction_pct": [0.0, 12.0],
+                          "dtl_reduction_pct_thesis": [np.nan, 8.0]})
+    claim = evaluate_claims({"slowactive_comparison": table}, THRESHOLDS)[0]
+    assert claim.value == pytest.approx(0.5) and not claim.holds  # DTL 12 % against the printed 8 %
+
+
 def _thesis_results():
     names = ["table_4_1", "table_4_2", "table_4_3", "table_5_1", "table_5_2", "table_6_1", "table_6_2",
              "table_6_3", "table_7_1"]

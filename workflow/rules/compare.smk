@@ -37,6 +37,7 @@ rule compare_claims:
         **COMPARE_TABLES,
         table_4_3=out("tables/table_4_3.csv"),
         slowactive_bandwidth=out("tables/slowactive_bandwidth.csv"),
+        slowactive_comparison=out("tables/slowactive_comparison.csv"),
         ch8_ratios=out("tables/ch8_ratios.csv"),
         ch8_scaling=out("tables/ch8_scaling.csv"),
         adjustable_strategy=out("tables/adjustable_strategy.csv"),
