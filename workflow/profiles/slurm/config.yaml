@@ -9,7 +9,7 @@ latency-wait: 60             # s to wait for outputs on a shared file system
 retries: 1
 printshellcmds: true
 rerun-incomplete: true
-# the chapter target rules and `all` do no work; the report is light: keep them on the login node
+# the chapter target rules and `all` only collect files and run where snakemake runs
 local-cores: 1
 
 default-resources:
@@ -17,19 +17,21 @@ default-resources:
   # slurm_partition: "compute"
   runtime: 15                # minutes of wall time per job
   mem_mb: 2000
-  cpus_per_task: 1
 
-# Rules that use more: threads become --cpus-per-task; runtime in minutes.
+# Rules that use more. Threads become --cpus-per-task; runtime is in minutes. The semi-active simulator's
+# numba kernel runs its lanes in parallel threads, so its rules get two CPUs. Measured on 2 cores (report's
+# provenance table): semi-active designs about 15 s per table, active and slow-active designs 12-18 s each,
+# the PDF about 14 s; every job fits the default 15 minutes with a wide margin.
 set-threads:
   semiactive_check: 2
-  semiactive_histories: 1
+  semiactive_designs: 2
+  semiactive_sweep: 2
+  semiactive_histories: 2
 set-resources:
-  adjustable_identify:       # least squares over candidate bands (about 20 s on one core)
+  adjustable_identify:       # least squares over candidate bands
     runtime: 20
-    mem_mb: 2000
-  semiactive_check:          # batch simulations (numba) of every table law over every lag placement
+  semiactive_designs:        # one job per table (6.1, 6.2, 6.3): weight searches over batch simulations
     runtime: 30
     mem_mb: 4000
-    cpus_per_task: 2
   report_pdf:                # WeasyPrint keeps every page's images in memory
     mem_mb: 4000
