@@ -32,6 +32,8 @@ from .optimal import quarter_car_full_state, quarter_car_limited_state
 
 __all__ = [
     "FAMILIES",
+    "TABLE_FAMILIES",
+    "profile_arrays",
     "LAGS",
     "LAG_TIME_CONSTANT",
     "SemiActiveLaw",
@@ -51,6 +53,9 @@ __all__ = [
 
 #: Law families: eq 6.2 (full state), 6.3 (limited state), 6.4 (limited state with a passive damper).
 FAMILIES = ("full_state", "limited_state", "limited_state_damper")
+
+#: The law family of each of the thesis's tables 6.1-6.3.
+TABLE_FAMILIES = {"table_6_1": "full_state", "table_6_2": "limited_state", "table_6_3": "limited_state_damper"}
 
 #: Where the switching lag sits: on the delivered force, on the on/off gate, on the force command
 #: (before the damper's sign constraint), or nowhere (instantaneous switching).
@@ -190,6 +195,26 @@ def _lag_code(lag):
 
 # ---------------------------------------------------------------------------------------------
 # Road between samples
+
+
+def profile_arrays(frame):
+    """Road profiles and their sample rate from a table with a column ``t`` and one column per profile.
+
+    Parameters
+    ----------
+    frame : DataFrame
+        As the ``road/profiles.csv`` output (``t``, then the profiles, m).
+
+    Returns
+    -------
+    profiles : ndarray, shape (n_profiles, nt)
+    sample_rate : float
+    """
+    t = frame["t"].to_numpy(dtype=float)
+    rate = 1.0 / (t[1] - t[0])
+    if not np.allclose(np.diff(t), 1.0 / rate, rtol=1e-6) or abs(t[0]) > 1e-12:
+        raise ValueError("profile_arrays: times must start at 0 and be evenly spaced")
+    return frame.drop(columns="t").to_numpy(dtype=float).T, rate
 
 
 def refine_road(profiles, sample_rate, factor, period=None):

@@ -184,3 +184,14 @@ def test_design_start_interpolates_inside_and_falls_back_outside():
     start, inside, nearest = sa.design_start(log_q, sws, dtl, np.exp(3.0), np.exp(-1.0))
     assert not inside and nearest == 1
     np.testing.assert_allclose(start, [1.0, 0.0])
+
+
+def test_profile_arrays_from_the_road_table(profiles):
+    import pandas as pd
+
+    frame = pd.DataFrame({"t": np.arange(3072) / FS, **{f"profile_{k + 1}": y for k, y in enumerate(profiles)}})
+    y, rate = sa.profile_arrays(frame)
+    assert rate == pytest.approx(FS) and y.shape == (5, 3072)
+    np.testing.assert_array_equal(y, profiles)
+    with pytest.raises(ValueError, match="evenly"):
+        sa.profile_arrays(frame.iloc[[0, 1, 3]])

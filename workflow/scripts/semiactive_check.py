@@ -16,11 +16,9 @@ log = script_logger(snakemake.log[0])
 p = snakemake.params.semiactive
 vehicle = QuarterCar(**snakemake.params.vehicle)
 road, band = Road(**snakemake.params.road), Band(**snakemake.params.band)
-profiles = pd.read_csv(snakemake.input.profiles)
-fs = 1.0 / (profiles["t"].iloc[1] - profiles["t"].iloc[0])
-y = profiles.drop(columns="t").to_numpy().T
+y, fs = sa.profile_arrays(pd.read_csv(snakemake.input.profiles))
 GAINS = ["k1", "k2", "k3", "k4"]
-FAMILY = {"table_6_1": "full_state", "table_6_2": "limited_state", "table_6_3": "limited_state_damper"}
+FAMILY = sa.TABLE_FAMILIES
 options = dict(time_constant=p["time_constant"], transient=p["transient"])
 
 

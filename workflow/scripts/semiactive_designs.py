@@ -14,10 +14,8 @@ from qsusp.io import attach_thesis, read_thesis_table, script_logger, write_csv
 log = script_logger(snakemake.log[0])
 p, act = snakemake.params.semiactive, snakemake.params.active
 vehicle = QuarterCar(**snakemake.params.vehicle)
-profiles = pd.read_csv(snakemake.input.profiles)
-fs = 1.0 / (profiles["t"].iloc[1] - profiles["t"].iloc[0])
-y = profiles.drop(columns="t").to_numpy().T
-family = {"1": "full_state", "2": "limited_state", "3": "limited_state_damper"}[snakemake.wildcards.n]
+y, fs = sa.profile_arrays(pd.read_csv(snakemake.input.profiles))
+family = sa.TABLE_FAMILIES[f"table_6_{snakemake.wildcards.n}"]
 GAINS = ["k1", "k2", "k3", "k4"]
 thesis = read_thesis_table(snakemake.input.thesis)
 sweep = pd.read_csv(snakemake.input.sweep)

@@ -5,6 +5,7 @@ import numpy as np
 import pandas as pd
 
 from qsusp.plotting import apply_style, save_figure, tradeoff_figure
+from qsusp.semiactive import TABLE_FAMILIES
 
 apply_style()
 p = snakemake.params.semiactive
@@ -15,7 +16,7 @@ TITLES = {
 }
 GROUP_SWS = {"a": "1.5 cm", "b": "2.0 cm", "c": "2.5 cm"}
 
-FAMILY = {"table_6_1": "full_state", "table_6_2": "limited_state", "table_6_3": "limited_state_damper"}
+FAMILY = TABLE_FAMILIES
 sweep = pd.read_csv(snakemake.input.sweep)
 PANELS = (("rcp", "RCP (m/s$^2$)"), ("dtl_n", "DTL (N)"), ("off_fraction", "fraction of time off"),
           ("k1", "k1 = spring (N/m)"), ("k2", "k2 (N/m)"), ("k3", "k3 (N s/m)"), ("k4", "k4 (N s/m)"))

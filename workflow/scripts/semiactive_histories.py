@@ -9,10 +9,9 @@ from qsusp.io import read_thesis_table, script_logger, write_csv
 log = script_logger(snakemake.log[0])
 p = snakemake.params.semiactive
 vehicle = QuarterCar(**snakemake.params.vehicle)
-profiles = pd.read_csv(snakemake.input.profiles)
-fs = 1.0 / (profiles["t"].iloc[1] - profiles["t"].iloc[0])
-y = profiles.drop(columns="t").to_numpy().T[p["history_profile"] - 1]
-FAMILY = {"table_6_1": "full_state", "table_6_2": "limited_state", "table_6_3": "limited_state_damper"}
+profiles, fs = sa.profile_arrays(pd.read_csv(snakemake.input.profiles))
+y = profiles[p["history_profile"] - 1]
+FAMILY = sa.TABLE_FAMILIES
 frames = []
 for figure, (table, group, no) in p["histories"].items():
     thesis = read_thesis_table(snakemake.input[table])

@@ -12,9 +12,7 @@ from qsusp.io import script_logger, write_csv
 log = script_logger(snakemake.log[0])
 p = snakemake.params.semiactive
 vehicle = QuarterCar(**snakemake.params.vehicle)
-profiles = pd.read_csv(snakemake.input.profiles)
-fs = 1.0 / (profiles["t"].iloc[1] - profiles["t"].iloc[0])
-y = profiles.drop(columns="t").to_numpy().T
+y, fs = sa.profile_arrays(pd.read_csv(snakemake.input.profiles))
 PARENT = {"full_state": "sweep_full", "limited_state": "sweep_limited", "limited_state_damper": "sweep_limited"}
 GAINS = ["k1", "k2", "k3", "k4"]
 frames = []
