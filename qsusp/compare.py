@@ -499,9 +499,21 @@ def evaluate_claims(results, thresholds, vehicle=None):
         dtl = {k: bandwidth_fraction(rows["fc_hz"], rows["dtl_n"], t["bandwidth_hz"])
                for k, rows in b.groupby(["ks", "gamma"])}
         worst = float(min(fracs.values()))
+        beaten = {}
+        for k, rows in b.groupby(["ks", "gamma"]):
+            at = rows.iloc[np.argmin(np.abs(rows["fc_hz"].to_numpy() - t["bandwidth_hz"]))]
+            above = rows[rows["fc_hz"] > at["fc_hz"]]
+            margin = 1.0 - t["small"] / 2
+            beaten[k] = bool(((above["rcp"] < margin * at["rcp"]) & (above["dtl_n"] < margin * at["dtl_n"])).any())
         claims.append(Claim(
-            f"A {t['bandwidth_hz']:g} Hz actuator gains nearly all that an unlimited one does; no significant gains "
-            "occur beyond this limit.", "9",
+            f"No significant gains occur beyond a {t['bandwidth_hz']:g} Hz actuator bandwidth.", "9",
+            f"tables/slowactive_bandwidth.csv: per (Ks, gamma), whether a higher cut-off improves both RCP and DTL by "
+            f"more than {50 * t['small']:g} % over {t['bandwidth_hz']:g} Hz (beyond it RCP falls only as DTL rises, see "
+            "the next claim): " + "; ".join(f"{k[0]:g} N/m, {k[1]:g}: {'yes' if v else 'no'}" for k, v in beaten.items())
+            + "; value = number of families where it does; holds if 0",
+            float(sum(beaten.values())), not any(beaten.values())))
+        claims.append(Claim(
+            f"A {t['bandwidth_hz']:g} Hz actuator gains nearly all that an unlimited one does.", "9",
             f"tables/slowactive_bandwidth.csv: share of the RCP gain from the lowest to the highest cut-off reached at "
             f"{t['bandwidth_hz']:g} Hz per (Ks, gamma): "
             + "; ".join(f"{k[0]:g} N/m, {k[1]:g}: {v:.2f}" for k, v in fracs.items())
