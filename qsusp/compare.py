@@ -508,8 +508,8 @@ def evaluate_claims(results, thresholds, vehicle=None):
         claims.append(Claim(
             f"No significant gains occur beyond a {t['bandwidth_hz']:g} Hz actuator bandwidth.", "9",
             f"tables/slowactive_bandwidth.csv: per (Ks, gamma), whether a higher cut-off improves both RCP and DTL by "
-            f"more than {50 * t['small']:g} % over {t['bandwidth_hz']:g} Hz (beyond it RCP falls only as DTL rises, see "
-            "the next claim): " + "; ".join(f"{k[0]:g} N/m, {k[1]:g}: {'yes' if v else 'no'}" for k, v in beaten.items())
+            f"more than {50 * t['small']:g} % over {t['bandwidth_hz']:g} Hz (RCP alone: see the next claim): "
+            + "; ".join(f"{k[0]:g} N/m, {k[1]:g}: {'yes' if v else 'no'}" for k, v in beaten.items())
             + "; value = number of families where it does; holds if 0",
             float(sum(beaten.values())), not any(beaten.values())))
         claims.append(Claim(
