@@ -16,11 +16,16 @@ method: |
   (&tau; = 9.764 ms). Four readings were simulated: <i>gate</i> (the on/off switch s &isin; {0, 1} passes through the lag,
   g&#775; = (s - g)/&tau;, delivered force g&middot;S.A.F.); <i>force</i> (the gated demand s&middot;S.A.F. passes through the lag);
   <i>command</i> (the S.A.F. command is lagged, then the sign constraint applied to the lagged force); <i>none</i>
-  (instantaneous). The table "Lag placement" compares each with Tables 6.1-6.3: only the gate reading reproduces all three
-  tables (worst |deviation| {{ "%.1f" | format(chosen[["rcp_worst_pct", "dtl_worst_pct", "sws_worst_pct"]].max().max()) }} %,
-  mean RCP deviation {{ "%.1f" | format(chosen.rcp_mean_pct.abs().max()) }} % at most); lagging the force or the command filters
-  the whole control force at 16 Hz and raises RCP by
-  {{ "%.0f" | format(lags.query("lag == 'force' and table != 'table_6_3'").rcp_mean_pct.min()) }}-{{ "%.0f" | format(lags.query("lag == 'force' and table != 'table_6_3'").rcp_mean_pct.max()) }} %
+  (instantaneous). The table "Lag placement" compares each with Tables 6.1-6.3. The gate reading has the most rows with RCP, DTL and SWS all
+  within 4 % ({{ lags.query("lag == 'gate'").rows_within_4pct.sum() }} of 27, against
+  {{ lags.query("lag == 'none'").rows_within_4pct.sum() }} for instantaneous switching,
+  {{ lags.query("lag == 'force'").rows_within_4pct.sum() }} for the force lag and
+  {{ lags.query("lag == 'command'").rows_within_4pct.sum() }} for the command lag), worst |deviation|
+  {{ "%.1f" | format(chosen[["rcp_worst_pct", "dtl_worst_pct", "sws_worst_pct"]].max().max()) }} % (Table 6.3 group (a) SWS, see
+  below) and mean deviations within {{ "%.1f" | format(chosen[["rcp_mean_pct", "dtl_mean_pct", "sws_mean_pct"]].abs().max().max()) }} %.
+  Lagging the force or the command filters the whole control force at 16 Hz and raises RCP by
+  {{ "%.1f" | format(lags.query("lag == 'force' and table != 'table_6_3'").rcp_mean_pct.mean()) }} % (force) and
+  {{ "%.1f" | format(lags.query("lag == 'command' and table != 'table_6_3'").rcp_mean_pct.mean()) }} % (command)
   on average for Tables 6.1 and 6.2; instantaneous switching is close to the gate in RCP and SWS but worse in DTL. The gate is
   used throughout (<code>semiactive.lag</code> in <code>config.yaml</code>).</p>
   <p><b>Simulation.</b> All laws of a table (or of a sweep) times the five road profiles of chapter 3 (rule
@@ -154,6 +159,6 @@ figures:
   - {number: "6.11", file: figures/fig_6_11.png, rule: semiactive_figures, script: workflow/scripts/semiactive_figures.py,
      caption: "As Fig 6.7, Table 6.1 system 2(c) (full-state law, SWS 2.5 cm, DTL nearest Fig 6.9's)."}
 errata:
-  - "Section 6.2: where the 16.3 Hz switching lag sits is not stated. Only a lag on the on/off gate (delivered force = gate &times; S.A.F.) reproduces Tables 6.1-6.3; a lag on the delivered force or on the force command raises RCP well beyond the thesis's 2 % scatter (table 'Lag placement')."
+  - "Section 6.2: where the 16.3 Hz switching lag sits is not stated. A lag on the on/off gate (delivered force = gate &times; S.A.F.) fits Tables 6.1-6.3 best; a lag on the delivered force or on the force command raises RCP well beyond the thesis's 2 % scatter (table 'Lag placement')."
   - "Table 6.3 group (a): the printed gains give a working space 5-7 % below the nominal 1.5 cm under every lag reading (gains read off Fig 6.3)."
   - "Tables 6.2 and 6.3 groups (b) and (c): the printed limited-state laws are not converged optima of the limited-state index (table 'Stationarity of the printed limited-state laws')."
