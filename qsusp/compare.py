@@ -432,6 +432,22 @@ def evaluate_claims(results, thresholds, vehicle=None):
               "advantage grows monotonically as the working space shrinks",
             order[0] - order[-1] if order else float("nan"),
             bool(len(order) >= 2 and all(x > y for x, y in zip(order, order[1:])))))
+    if have("table_4_1") and "fn_hz" in results["table_4_1"]:
+        gains = {}
+        for g in GROUP_SWS_CM:
+            rows = _group(results["table_4_1"], g)
+            if len(rows) >= 2:
+                stiff, best = rows.loc[rows["fn_hz"].idxmax()], rows.loc[rows["rcp"].idxmin()]
+                gains[g] = (float(improvement(stiff["rcp"], best["rcp"])), float(improvement(stiff["dtl_n"], best["dtl_n"])))
+        if gains:
+            least = min(min(v) for v in gains.values())
+            claims.append(Claim(
+                "With self-levelling, a softer spring and more damping bring substantial improvements in comfort and "
+                "tyre-load control for a given working space.", "9",
+                "table_4_1, per group the stiffest system against the most comfortable one at the same SWS (RCP, DTL): "
+                + "; ".join(f"{g}: {_pct(v[0])}, {_pct(v[1])}" for g, v in gains.items())
+                + f"; value = the least improvement; holds if above {100 * t['small']:g} %",
+                least, bool(least > t["small"])))
     if have("table_4_3"):
         t43 = results["table_4_3"]
         mean = t43.groupby("group")[["rcp_pct", "dtl_pct"]].mean()

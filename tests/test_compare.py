@@ -107,6 +107,7 @@ def test_claims_on_the_thesis_tables():
     assert not find("perform better than all other types").holds
     assert find("best tyre-load control").holds
     assert find("much stiffer statically").holds
+    assert find("self-levelling").value == pytest.approx((890 - 791) / 791)  # least: group b, DTL of rows 1 and 3
 
 
 def test_claims_skip_missing_tables():
