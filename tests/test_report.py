@@ -108,10 +108,11 @@ def test_slurm_profile_plans_every_job(tmp_path):
     config["outdir"] = str(tmp_path / "results")
     (tmp_path / "c.yaml").write_text(yaml.safe_dump(config))
     result = subprocess.run([sys.executable, "-m", "snakemake", "--profile", "workflow/profiles/slurm", "-n",
-                             "--nolock", "report", "--configfile", str(tmp_path / "c.yaml")],
+                             "--nolock", "report", "semiactive", "--configfile", str(tmp_path / "c.yaml")],
                             cwd=root, capture_output=True, text=True, timeout=300)
     text = result.stdout + result.stderr
     assert result.returncode == 0, text[-3000:]
     for rule in ("road_profiles", "passive_map", "report_html", "report_pdf"):
         assert f"rule {rule}:" in text
     assert "benchmark: " in text and "mem_mb=4000" in text  # benchmarks set centrally; report_pdf's resources
+    assert "threads: 2" in text  # the semi-active rules' two CPUs are not capped

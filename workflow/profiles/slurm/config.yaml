@@ -5,6 +5,7 @@
 # --default-resources slurm_account=... slurm_partition=...); omitted, SLURM uses your defaults.
 executor: slurm
 jobs: 50                     # jobs queued at once
+cores: 64                    # caps a job's threads (without it Snakemake caps them at 1); not the cluster's size
 latency-wait: 60             # s to wait for outputs on a shared file system
 retries: 1
 printshellcmds: true
