@@ -52,7 +52,7 @@ method: |
   SWS and DTL (<code>qsusp.semiactive.design_for_targets</code> through <code>qsusp.design.weights_for_targets</code>, tolerance
   0.3 %). Starts come from the semi-active simulation of the chapter 5 weight sweeps (Figs 6.1-6.3); the map from weights to
   (SWS, DTL) folds, so several starts are run and the best-comfort solution kept. A row whose (SWS, DTL) lies outside the
-  range reached by the family's converged laws is marked and shows the nearest sweep law.</p>
+  range reached by the family's converged laws is marked "outside family" (no values; the nearest sweep law is given).</p>
   <p><b>Findings.</b>
   {% set t3 = tables["Table 6.3"] %}{% set t2 = tables["Table 6.2"] %}{% set t1 = tables["Table 6.1"] %}
   {% set o1 = tables["Table 6.1 (own designs)"] %}{% set o1c1 = o1.query("group == 'c' and no == 1").iloc[0] %}
@@ -62,7 +62,7 @@ method: |
   {{ "%.1f" | format(100 * [(t3.rcp / t3.rcp_thesis - 1).abs().max(), (t3.dtl_n / t3.dtl_n_thesis - 1).abs().max()] | max) }} %.
   The rows were read off the thesis's Figs 6.1-6.3, so their gains are interpolations between simulated laws.
   (2) Table 6.1 row 1(c) (DTL 761 N at 2.5 cm) lies just outside the full-state family's semi-active laws (nearest sweep law
-  {{ "%.0f" | format(o1c1.dtl_n) }} N at {{ "%.2f" | format(o1c1.sws_cm) }} cm); its printed gains, simulated, give
+  {{ "%.0f" | format(o1c1.nearest_dtl_n) }} N at {{ "%.2f" | format(o1c1.nearest_sws_cm) }} cm); its printed gains, simulated, give
   {{ "%.0f" | format(t1.query("group == 'c' and no == 1").dtl_n.iloc[0]) }} N. Where the full-state search succeeds, the own
   designs' RCP in groups (b) and (c) is within
   {{ "%.1f" | format(100 * (o1.query("status == 'met' and group != 'a'").rcp / o1.query("status == 'met' and group != 'a'").rcp_thesis - 1).abs().max()) }} %
@@ -117,19 +117,19 @@ tables:
     file: tables/table_6_1.csv
     caption: "full-state parent laws whose semi-active versions meet each row's SWS and DTL; gains and RCP beside the thesis (tolerance 4 % on RCP, 10 % on gains)"
     key: [group, no]
-    show: [status, q1, q2, sws_cm, dtl_n, off_fraction, solutions]
+    show: [status, q1, q2, sws_cm, dtl_n, off_fraction, solutions, nearest_sws_cm, nearest_dtl_n, nearest_rcp]
     compare: {rcp: 0.04, k1: 0.1, k2: 0.1, k3: 0.1, k4: 0.1}
   - name: "Table 6.2 (own designs)"
     file: tables/table_6_2.csv
-    caption: "limited-state parent laws (no passive damper); rows outside the converged family show the nearest sweep law"
+    caption: "limited-state parent laws (no passive damper); nearest_* = the sweep law nearest the row's (SWS, DTL), for rows outside the converged family"
     key: [group, no]
-    show: [status, q1, q2, sws_cm, dtl_n, off_fraction, solutions]
+    show: [status, q1, q2, sws_cm, dtl_n, off_fraction, solutions, nearest_sws_cm, nearest_dtl_n, nearest_rcp]
     compare: {rcp: 0.04, k1: 0.1, k2: 0.1, k3: 0.1, k4: 0.1}
   - name: "Table 6.3 (own designs)"
     file: tables/table_6_3.csv
-    caption: "limited-state parent laws with the passive damper k3; rows outside the converged family show the nearest sweep law"
+    caption: "limited-state parent laws with the passive damper k3; nearest_* = the sweep law nearest the row's (SWS, DTL)"
     key: [group, no]
-    show: [status, q1, q2, sws_cm, dtl_n, off_fraction, solutions]
+    show: [status, q1, q2, sws_cm, dtl_n, off_fraction, solutions, nearest_sws_cm, nearest_dtl_n, nearest_rcp]
     compare: {rcp: 0.04, k1: 0.1, k2: 0.1, k3: 0.1, k4: 0.1}
   - name: "Stationarity of the printed limited-state laws"
     file: tables/semiactive_stationarity.csv

@@ -64,12 +64,13 @@ for _, row in thesis.iterrows():
                       sws_spread_pct=100 * float(m.spread.sws), solutions=len(designs),
                       evaluations=sum(x.search.evaluations for x in designs), status="met", detail="")
     else:
-        # report the sweep law nearest to the targets, so the row shows how close the family comes
+        # no design: the sweep law nearest to the targets shows how close the family comes
         closest = sweep.loc[nearest]
-        record.update(**{c: closest[c] for c in COLUMNS}, rcp_spread_pct=closest["rcp_spread_pct"],
-                      dtl_spread_pct=np.nan, sws_spread_pct=np.nan, solutions=0, evaluations=0,
-                      status="outside family" if not inside else "not met",
-                      detail=f"nearest sweep law shown; {failures[0]}")
+        record.update(**{c: np.nan for c in COLUMNS}, rcp_spread_pct=np.nan, dtl_spread_pct=np.nan,
+                      sws_spread_pct=np.nan, solutions=0, evaluations=0,
+                      status="outside family" if not inside else "not met", detail=failures[0])
+    closest = sweep.loc[nearest]
+    record.update(**{f"nearest_{c}": closest[c] for c in ("q1", "q2", "sws_cm", "dtl_n", "rcp")})
     log.info("%s: %s %s (%d solutions, RCP %s) in %.2f s", name, record["status"], record["detail"][:200], len(designs),
              [round(float(x.result.metrics.rcp), 3) for x in designs], time.perf_counter() - clock)
     rows.append(record)
