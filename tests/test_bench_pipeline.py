@@ -26,3 +26,13 @@ def test_restyling_a_plot_reruns_only_that_plot(tmp_path):
     assert result["restyle_planned"] == ["road", "road_figures"] and result["restyle_only_plots"]
     assert (tmp_path / "wf/results/figures/fig_3_1.png").exists()
     assert not (root / "workflow/scripts/road_figures.py").read_text().endswith("qsusp.bench_pipeline\n")
+    # the figures of the report sections are flagged for Snakemake's own report
+    import subprocess
+    import sys
+    import zipfile
+
+    done = subprocess.run([sys.executable, "-m", "snakemake", "--nolock", "--report", "sm.zip", "road"],
+                          cwd=tmp_path / "wf", capture_output=True, text=True, timeout=300)
+    assert done.returncode == 0, done.stderr[-2000:]
+    names = zipfile.ZipFile(tmp_path / "wf/sm.zip").namelist()
+    assert any(n.endswith("fig_3_1.png") for n in names) and any(n.endswith("fig_3_2.png") for n in names)
