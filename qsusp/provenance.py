@@ -5,6 +5,7 @@ provenance section. Nothing here touches the numerics; the only I/O is reading
 benchmark files (Snakemake's ``benchmark:`` TSVs) and asking git for the commit.
 """
 
+import ast
 import hashlib
 import json
 import subprocess
@@ -16,7 +17,7 @@ import numpy as np
 import pandas as pd
 
 __all__ = ["PACKAGES", "Provenance", "git_commit", "config_hash", "package_versions", "read_benchmarks",
-           "collect"]
+           "collect", "library_modules", "code_hash"]
 
 #: Packages whose versions the report records.
 PACKAGES = ("qsusp", "numpy", "scipy", "control", "pandas", "matplotlib", "numba", "jinja2", "snakemake",
@@ -179,3 +180,63 @@ def collect(root, config, benchmark_dir, rules=None, generated=None):
         generated = datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M:%S UTC")
     return Provenance(generated=generated, commit=git_commit(root), config_hash=config_hash(config),
                       packages=package_versions(), timings=read_benchmarks(benchmark_dir, rules))
+
+
+def _imported(tree, package, current=None):
+    """Module names of ``package`` that a parsed source imports (``current``: its own module, for relative imports)."""
+    found = set()
+    for node in ast.walk(tree):
+        if isinstance(node, ast.Import):
+            found |= {alias.name.split(".")[1] for alias in node.names if alias.name.startswith(package + ".")}
+        elif isinstance(node, ast.ImportFrom):
+            if node.level == 0 and node.module == package or node.level == 1 and current and not node.module:
+                found |= {alias.name for alias in node.names}  # from qsusp import x / from . import x
+            elif node.level == 0 and node.module and node.module.startswith(package + "."):
+                found.add(node.module.split(".")[1])
+            elif node.level == 1 and current and node.module:
+                found.add(node.module.split(".")[0])
+    return found
+
+
+def library_modules(script, package_dir, cache=None):
+    """The modules of a package that a script uses, directly or through the modules it imports.
+
+    Parameters
+    ----------
+    script : path
+        A Python source file (a workflow script).
+    package_dir : path
+        The package's folder (``qsusp/``).
+    cache : dict, optional
+        Module name -> the package modules it imports; pass the same dict for many scripts
+        so that each module is parsed once.
+
+    Returns
+    -------
+    list of Path
+        Source files of the package, sorted; names that are not modules (``from qsusp import Band``)
+        are left out, and so is the package's ``__init__``.
+    """
+    package_dir = Path(package_dir)
+    package = package_dir.name
+    cache = {} if cache is None else cache
+    pending = _imported(ast.parse(Path(script).read_text()), package)
+    seen = set()
+    while pending:
+        name = pending.pop()
+        path = package_dir / f"{name}.py"
+        if name in seen or not path.exists():
+            continue
+        seen.add(name)
+        if name not in cache:
+            cache[name] = _imported(ast.parse(path.read_text()), package, current=name)
+        pending |= cache[name]
+    return sorted(package_dir / f"{name}.py" for name in seen)
+
+
+def code_hash(paths):
+    """SHA-256 (first 16 hex digits) of the contents of source files, in the order given."""
+    digest = hashlib.sha256()
+    for path in paths:
+        digest.update(Path(path).name.encode() + b"\0" + Path(path).read_bytes() + b"\0")
+    return digest.hexdigest()[:16]

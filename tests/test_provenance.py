@@ -62,3 +62,27 @@ def test_collect_sums_recorded_times(tmp_path):
     prov = collect(tmp_path, {"x": 1}, tmp_path, rules=["a", "b"], generated="now")
     assert prov.total_seconds == pytest.approx(2.0)
     assert prov.commit == "unknown" and prov.generated == "now" and "numpy" in prov.packages
+
+
+def test_library_modules_follow_imports_transitively(tmp_path):
+    from qsusp.provenance import code_hash, library_modules
+
+    pkg = tmp_path / "pkg"
+    pkg.mkdir()
+    (pkg / "__init__.py").write_text("from .a import f\nBand = 1\n")
+    (pkg / "a.py").write_text("from .b import g\n")
+    (pkg / "b.py").write_text("from . import c\nimport numpy\n")
+    (pkg / "c.py").write_text("x = 1\n")
+    (pkg / "d.py").write_text("from .c import x\n")
+    (pkg / "e.py").write_text("")
+    script = tmp_path / "script.py"
+    script.write_text("import pkg.e\nfrom pkg import a, Band\nimport numpy\n")
+    cache = {}
+    found = library_modules(script, pkg, cache)
+    assert [p.name for p in found] == ["a.py", "b.py", "c.py", "e.py"]
+    assert set(cache) == {"a", "b", "c", "e"}
+    before = code_hash(found)
+    (pkg / "d.py").write_text("y = 2\n")  # not used by the script
+    assert code_hash(library_modules(script, pkg)) == before
+    (pkg / "c.py").write_text("x = 2\n")
+    assert code_hash(library_modules(script, pkg)) != before

@@ -85,3 +85,26 @@ for _rule in list(workflow.rules):
         if str(_file) in _FIGURE_FLAGS and "report" not in _file.flags:
             # IOFile keeps its flags on the string it wraps; what report(path, ...) in the rule would do
             _file._file = _flag(_file._file, "report", _FIGURE_FLAGS[str(_file)])
+
+
+# 3. Library code as a rerun trigger. Snakemake reruns a rule when its script changes, but not when the qsusp
+#    modules the script imports change. Each script rule gets a parameter `qsusp_code`: a hash of the sources of
+#    the modules its script uses (from its import statements, transitively), so a change to the numerics reruns
+#    exactly the rules that use them (Snakemake's "params" trigger), and a fresh clone reruns nothing.
+def _add_library_trigger():
+    import qsusp as _qsusp
+    from qsusp.provenance import code_hash, library_modules
+
+    package, parsed = Path(_qsusp.__file__).parent, {}
+    for rule_ in list(workflow.rules):
+        if not rule_.script or "qsusp_code" in rule_.params._names:
+            continue
+        script = Path(rule_.basedir.get_path_or_uri(secret_free=True), rule_.script)
+        if script.exists():
+            rule_.set_params(qsusp_code=code_hash(library_modules(script, package, parsed)))
+
+
+try:
+    _add_library_trigger()
+except Exception as _error:  # noqa: BLE001  (a failure only loses the trigger)
+    print(f"qsusp: library changes will not rerun rules: {_error!r}", file=sys.stderr)
