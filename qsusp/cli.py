@@ -19,6 +19,7 @@ be changed one by one.
 import argparse
 import json
 import sys
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
@@ -92,7 +93,7 @@ def build_parser():
 
 def _settings(args):
     """Vehicle, road, band, profile and semi-active settings: defaults < config file < options."""
-    config = yaml.safe_load(open(args.config)) if args.config else {}
+    config = yaml.safe_load(Path(args.config).read_text()) if args.config else {}
     vehicle = {k: v for k, v in (config.get("vehicle") or {}).items()}
     road = dict(config.get("road") or {})
     band = dict(config.get("band") or {})
