@@ -73,8 +73,8 @@ def test_report_has_summary_claims_errata_and_provenance(tmp_path):
     provenance = collect(tmp_path, {"outdir": str(tmp_path)}, tmp_path / "benchmarks", rules=["r"], generated="T0")
     html = build_report([section], root / "report/templates/report.html.j2", root / "report/style.css",
                         extra={"provenance": provenance, "config_text": "outdir: <x>"})
-    assert "1 / 2" in html  # one of two Table 8.1 cells within tolerance, one of two claims holds
-    assert html.count("1 / 2") == 2
+    # one of two Table 8.1 cells within tolerance (its row and the total row), one of two claims holds
+    assert html.count("1 / 2") == 3 and "1 tables" in html
     assert "an erratum" in html and "Fig. 9.9" in html and "../figures/fig_9_9.png" in html
     assert provenance.config_hash in html and "outdir: &lt;x&gt;" in html
     assert "numpy" in html and "T0" in html
