@@ -72,12 +72,15 @@ def test_report_has_summary_claims_errata_and_provenance(tmp_path):
     assert claims.rows[0][0]["cls"] == "text"
     provenance = collect(tmp_path, {"outdir": str(tmp_path)}, tmp_path / "benchmarks", rules=["r"], generated="T0")
     html = build_report([section], root / "report/templates/report.html.j2", root / "report/style.css",
-                        extra={"provenance": provenance, "config_text": "outdir: <x>"})
+                        extra={"provenance": provenance, "config_text": "outdir: <x>",
+                               "config": {"vehicle": {"body_mass": 250.0, "wheel_mass": 50.0, "tyre_stiffness": 1.2e5},
+                                          "road": {"roughness": 3.14e-6, "exponent": 2.5, "speed": 27.5},
+                                          "band": {"f_min": 0.25, "f_max": 15.0, "df": 0.25}}})
     # one of two Table 8.1 cells within tolerance (its row and the total row), one of two claims holds
     assert html.count("1 / 2") == 3 and "1 tables" in html
     assert "an erratum" in html and "Fig. 9.9" in html and "../figures/fig_9_9.png" in html
     assert provenance.config_hash in html and "outdir: &lt;x&gt;" in html
-    assert "numpy" in html and "T0" in html
+    assert "numpy" in html and "T0" in html and "U = 27.5 m/s" in html
 
 
 def test_pdf_is_rendered_with_the_figure(tmp_path):

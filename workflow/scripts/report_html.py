@@ -20,6 +20,6 @@ log.info("commit %s, config hash %s, %d rules timed", provenance.commit, provena
          int(provenance.timings["seconds"].notna().sum()))
 config_text = yaml.safe_dump(dict(snakemake.config), sort_keys=False, default_flow_style=None, width=110)
 html = build_report(sections, snakemake.input.template, snakemake.input.stylesheet,
-                    extra={"provenance": provenance, "config_text": config_text})
+                    extra={"provenance": provenance, "config_text": config_text, "config": dict(snakemake.config)})
 Path(snakemake.output.html).write_text(html)
 log.info("wrote %s (%d sections)", snakemake.output.html, len(sections))
