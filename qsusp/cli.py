@@ -58,6 +58,9 @@ def build_parser():
     parser = argparse.ArgumentParser(prog="qsusp", description="RCP (weighted r.m.s. body acceleration, m/s^2), "
                                      "DTL (r.m.s. dynamic tyre load, N) and SWS (r.m.s. working space, cm) of "
                                      "quarter-car suspension designs on a random road.")
+    from . import __version__
+
+    parser.add_argument("--version", action="version", version=f"qsusp {__version__}")
     sub = parser.add_subparsers(dest="kind", required=True)
 
     passive = sub.add_parser("passive", help="spring and damper: --ks/--cs or --fn/--gamma (several values "
