@@ -79,12 +79,19 @@ def _figure_flags():
     return flags
 
 
-_FIGURE_FLAGS = _figure_flags()
-for _rule in list(workflow.rules):
-    for _file in _rule.output:
-        if str(_file) in _FIGURE_FLAGS and "report" not in _file.flags:
-            # IOFile keeps its flags on the string it wraps; what report(path, ...) in the rule would do
-            _file._file = _flag(_file._file, "report", _FIGURE_FLAGS[str(_file)])
+def _flag_figures():
+    flags = _figure_flags()
+    for rule_ in list(workflow.rules):
+        for file_ in rule_.output:
+            if str(file_) in flags and "report" not in file_.flags:
+                # IOFile keeps its flags on the string it wraps; what report(path, ...) in the rule would do
+                file_._file = _flag(file_._file, "report", flags[str(file_)])
+
+
+try:
+    _flag_figures()
+except Exception as _error:  # noqa: BLE001  (a failure only leaves snakemake --report without figures)
+    print(f"qsusp: figures not flagged for snakemake --report: {_error!r}", file=sys.stderr)
 
 
 # 3. Library code as a rerun trigger. Snakemake reruns a rule when its script changes, but not when the qsusp
