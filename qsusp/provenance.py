@@ -8,6 +8,7 @@ benchmark files (Snakemake's ``benchmark:`` TSVs) and asking git for the commit.
 import ast
 import hashlib
 import json
+import platform
 import subprocess
 from dataclasses import dataclass
 from importlib import metadata
@@ -65,14 +66,14 @@ def config_hash(config):
 
 
 def package_versions(names=PACKAGES):
-    """Installed version of each named distribution (``"not installed"`` when absent).
+    """Python's version and the installed version of each named distribution (``"not installed"`` when absent).
 
     Returns
     -------
     dict
-        name -> version string, in the order given.
+        ``python`` (with the platform), then name -> version string, in the order given.
     """
-    versions = {}
+    versions = {"python": f"{platform.python_version()} ({platform.platform(terse=True)})"}
     for name in names:
         try:
             versions[name] = metadata.version(name)
