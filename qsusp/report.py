@@ -176,7 +176,10 @@ def load_section(path, outdir):
     frames = {t["name"]: pd.read_csv(outdir / t["file"]) for t in spec.get("tables", [])}
     data = {d["name"]: json.loads((outdir / d["file"]).read_text()) for d in spec.get("data", [])}
     tables = [compare_table(frames[t["name"]], t) for t in spec.get("tables", [])]
-    method = jinja2.Template(spec.get("method", "")).render(tables=frames, data=data, np=np)
+    try:
+        method = jinja2.Template(spec.get("method", "")).render(tables=frames, data=data, np=np)
+    except Exception as error:  # a template error names the section whose method text failed
+        raise ValueError(f"{path}: the method text does not render: {type(error).__name__}: {error}") from error
     for figure in spec.get("figures", []):
         if not (outdir / figure["file"]).exists():
             raise FileNotFoundError(f"{path}: figure {figure['file']} is not in {outdir}")

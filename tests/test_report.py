@@ -119,3 +119,10 @@ def test_slurm_profile_plans_every_job(tmp_path):
         assert f"rule {rule}:" in text
     assert "benchmark: " in text and "mem_mb=4000" in text  # benchmarks set centrally; report_pdf's resources
     assert "threads: 2" in text  # the semi-active rules' two CPUs are not capped
+
+
+def test_a_broken_method_text_names_its_section(tmp_path):
+    section = tmp_path / "broken.yaml"
+    section.write_text("title: T\nmethod: '<p>{{ tables.Missing.x[0] }}</p>'\n")
+    with pytest.raises(ValueError, match="broken.yaml: the method text does not render"):
+        load_section(section, tmp_path)
