@@ -34,7 +34,8 @@ def test_passive_by_ks_cs_equals_the_library_on_another_car_and_road(capsys):
                     "--speed", "30", "--roughness", "5e-6")
     metrics = evaluate(two_mass(QuarterCar(300, 40), 16000, 1200), Road(5e-6, 2.5, 30), Band())
     (row,) = rows
-    assert (row["rcp"], row["dtl_n"], row["sws_cm"]) == pytest.approx((metrics.rcp, metrics.dtl, metrics.sws_cm),
+    expected = (float(metrics.rcp), float(metrics.dtl), float(metrics.sws_cm))  # pytest 9.2 refuses 0-d arrays
+    assert (row["rcp"], row["dtl_n"], row["sws_cm"]) == pytest.approx(expected,
                                                                       rel=1e-12)
     assert row["fn_hz"] == pytest.approx(np.sqrt(16000 / 300) / (2 * np.pi))
     assert row["gamma"] == pytest.approx(1200 / (2 * np.sqrt(16000 * 300)))
