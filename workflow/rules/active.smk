@@ -10,6 +10,8 @@ rule active_ch2:
         thesis=f"{THESIS}/ch2_examples.yaml",
     output:
         out("tables/ch2_examples.json"),
+    benchmark:
+        bench("active_ch2"),
     log:
         log_path("active_ch2"),
     params:
@@ -26,6 +28,8 @@ rule active_check:
         table_5_1=out("tables/table_5_1_check.csv"),
         table_5_2=out("tables/table_5_2_check.csv"),
         stationarity=out("tables/table_5_2_stationarity.csv"),
+    benchmark:
+        bench("active_check"),
     log:
         log_path("active_check"),
     params:
@@ -38,6 +42,8 @@ rule active_sweep:
     output:
         full=out("active/sweep_full.csv"),
         limited=out("active/sweep_limited.csv"),
+    benchmark:
+        bench("active_sweep"),
     log:
         log_path("active_sweep"),
     params:
@@ -56,6 +62,8 @@ rule active_designs:
         table_5_1=out("tables/table_5_1.csv"),
         table_5_2=out("tables/table_5_2.csv"),
         notes=out("tables/active_notes.json"),
+    benchmark:
+        bench("active_designs"),
     log:
         log_path("active_designs"),
     params:
@@ -70,6 +78,8 @@ rule active_responses:
         table_5_2=out("tables/table_5_2.csv"),
     output:
         out("active/responses.csv"),
+    benchmark:
+        bench("active_responses"),
     log:
         log_path("active_responses"),
     params:
@@ -89,6 +99,8 @@ rule active_figures:
         responses=out("active/responses.csv"),
     output:
         **{name: out(f"figures/{name}.png") for name in ACTIVE_FIGURES},
+    benchmark:
+        bench("active_figures"),
     log:
         log_path("active_figures"),
     script:

@@ -8,6 +8,8 @@ rule adjustable_identify:
         candidates=out("tables/adjustable_identification.csv"),
         residuals=out("tables/adjustable_fit_residuals.csv"),
         vehicle=out("tables/adjustable_vehicle.json"),
+    benchmark:
+        bench("adjustable_identify"),
     log:
         log_path("adjustable_identify"),
     params:
@@ -26,6 +28,8 @@ rule adjustable_tables:
         best_damping=out("tables/adjustable_best_damping.csv"),
         strategy=out("tables/adjustable_strategy.csv"),
         summary=out("tables/adjustable_summary.json"),
+    benchmark:
+        bench("adjustable_tables"),
     log:
         log_path("adjustable_tables"),
     params:
@@ -39,6 +43,8 @@ rule adjustable_maps:
         map=out("tables/adjustable_map.csv"),
         sws_limit=out("tables/adjustable_sws_limit.csv"),
         fig_a_8=out("tables/adjustable_fig_a_8.csv"),
+    benchmark:
+        bench("adjustable_maps"),
     log:
         log_path("adjustable_maps"),
     params:
@@ -59,6 +65,8 @@ rule adjustable_figures:
         best_damping=out("tables/adjustable_best_damping.csv"),
     output:
         **{name: out(f"figures/{name}.png") for name in ADJUSTABLE_FIGURES},
+    benchmark:
+        bench("adjustable_figures"),
     log:
         log_path("adjustable_figures"),
     params:

@@ -21,6 +21,8 @@ rule compare_ratios:
     output:
         ratios=out("tables/ch8_ratios.csv"),
         scaling=out("tables/ch8_scaling.csv"),
+    benchmark:
+        bench("compare_ratios"),
     log:
         log_path("compare_ratios"),
     params:
@@ -43,6 +45,8 @@ rule compare_claims:
         adjustable_strategy=out("tables/adjustable_strategy.csv"),
     output:
         out("tables/claims.csv"),
+    benchmark:
+        bench("compare_claims"),
     log:
         log_path("compare_claims"),
     params:
@@ -57,6 +61,8 @@ rule compare_systems:
         **COMPARE_TABLES,
     output:
         out("tables/ch8_systems.csv"),
+    benchmark:
+        bench("compare_systems"),
     log:
         log_path("compare_systems"),
     params:
@@ -74,6 +80,8 @@ rule compare_figures:
         absorber_gain=out("tables/absorber_gain.csv"),
     output:
         **{name: out(f"figures/{name}.png") for name in COMPARE_FIGURES},
+    benchmark:
+        bench("compare_figures"),
     log:
         log_path("compare_figures"),
     script:

@@ -6,6 +6,8 @@ PASSIVE_TABLES = ["table_4_1", "table_4_2", "table_4_3"]
 rule passive_map:
     output:
         out("tables/passive_map.csv"),
+    benchmark:
+        bench("passive_map"),
     log:
         log_path("passive_map"),
     params:
@@ -27,6 +29,8 @@ rule passive_tables:
         table_4_2=out("tables/table_4_2.csv"),
         table_4_3=out("tables/table_4_3.csv"),
         responses=out("passive/responses_two_mass.csv"),
+    benchmark:
+        bench("passive_tables"),
     log:
         log_path("passive_tables"),
     params:
@@ -45,6 +49,8 @@ rule passive_absorber:
         optima=out("tables/absorber_optima.csv"),
         gain=out("tables/absorber_gain.csv"),
         responses=out("passive/responses_absorber.csv"),
+    benchmark:
+        bench("passive_absorber"),
     log:
         log_path("passive_absorber"),
     params:
@@ -69,6 +75,8 @@ rule passive_figures:
         absorber_responses=out("passive/responses_absorber.csv"),
     output:
         **{name: out(f"figures/{name}.png") for name in PASSIVE_FIGURES},
+    benchmark:
+        bench("passive_figures"),
     log:
         log_path("passive_figures"),
     params:

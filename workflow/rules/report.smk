@@ -14,6 +14,8 @@ rule report_html:
         stylesheet="report/style.css",
     output:
         html=out("report/report.html"),
+    benchmark:
+        bench("report_html"),
     log:
         log_path("report_html"),
     params:
@@ -31,6 +33,8 @@ rule report_pdf:
         files=lambda wildcards: [path for paths in REPORT_INPUTS.values() for path in paths],
     output:
         pdf=out("report/report.pdf"),
+    benchmark:
+        bench("report_pdf"),
     log:
         log_path("report_pdf"),
     script:
@@ -43,22 +47,12 @@ rule report:
         out("report/report.pdf"),
 
 
-# Central pass over every rule defined so far (all chapters are included before this file).
-# 1. Run times: every rule that runs code gets `benchmark: bench("<rule>")` unless it set its own, so the
-#    report's provenance lists the run time of each rule, including rules added later.
-BENCHMARKED_RULES = []
-for _rule in list(workflow.rules):
-    if _rule.norun:
-        continue
-    if _rule.benchmark is None:
-        # what the `benchmark:` directive does (Snakemake 9 internals; a failure only costs the record)
-        try:
-            _rule.benchmark_modifier = workflow.modifier.path_modifier
-            _rule.benchmark = bench(_rule.name, sorted(_rule.wildcard_names))
-        except Exception as _error:  # noqa: BLE001
-            print(f"qsusp: no run-time record for rule {_rule.name}: {_error!r}", file=sys.stderr)
-            continue
-    BENCHMARKED_RULES.append(_rule.name)
+# Central passes over every rule defined so far (all chapters are included before this file).
+# 1. Run times: each rule that runs code declares `benchmark: bench("<rule>")`; the report's provenance lists them.
+BENCHMARKED_RULES = [_rule.name for _rule in workflow.rules if not _rule.norun]
+_unbenchmarked = [_rule.name for _rule in workflow.rules if not _rule.norun and _rule.benchmark is None]
+if _unbenchmarked:
+    raise WorkflowError(f"rules without a benchmark: directive (add bench(\"<rule>\")): {_unbenchmarked}")
 
 
 # 2. `snakemake --report`: every figure a report section lists is flagged report(), with the chapter as

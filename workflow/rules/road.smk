@@ -4,6 +4,8 @@
 rule road_profiles:
     output:
         out("road/profiles.csv"),
+    benchmark:
+        bench("road_profiles"),
     log:
         log_path("road_profiles"),
     params:
@@ -20,6 +22,8 @@ rule road_figures:
     output:
         fig_3_1=out("figures/fig_3_1.png"),
         fig_3_2=out("figures/fig_3_2.png"),
+    benchmark:
+        bench("road_figures"),
     log:
         log_path("road_figures"),
     params:

@@ -15,6 +15,8 @@ rule semiactive_check:
         convergence=out("tables/semiactive_convergence.csv"),
         crosscheck=out("tables/semiactive_crosscheck.csv"),
         stationarity=out("tables/semiactive_stationarity.csv"),
+    benchmark:
+        bench("semiactive_check"),
     log:
         log_path("semiactive_check"),
     params:
@@ -30,6 +32,8 @@ rule semiactive_histories:
         **SEMIACTIVE_THESIS,
     output:
         out("semiactive/histories.csv"),
+    benchmark:
+        bench("semiactive_histories"),
     log:
         log_path("semiactive_histories"),
     params:
@@ -45,6 +49,8 @@ rule semiactive_sweep:
         sweep_limited=out("active/sweep_limited.csv"),
     output:
         out("semiactive/sweep.csv"),
+    benchmark:
+        bench("semiactive_sweep"),
     log:
         log_path("semiactive_sweep"),
     params:
@@ -62,6 +68,8 @@ rule semiactive_designs:
         out("tables/table_6_{n}.csv"),
     wildcard_constraints:
         n="[123]",
+    benchmark:
+        bench("semiactive_designs", ["n"]),
     log:
         log_path("semiactive_designs_{n}"),
     params:
@@ -82,6 +90,8 @@ rule semiactive_figures:
         **{f"design_table_6_{n}": out(f"tables/table_6_{n}.csv") for n in (1, 2, 3)},
     output:
         **{name: out(f"figures/{name}.png") for name in SEMIACTIVE_FIGURES},
+    benchmark:
+        bench("semiactive_figures"),
     log:
         log_path("semiactive_figures"),
     params:

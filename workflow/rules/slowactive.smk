@@ -12,6 +12,8 @@ rule slowactive_check:
         check=out("tables/table_7_1_check.csv"),
         responses=out("slowactive/responses_table_7_1.csv"),
         filters=out("slowactive/filter_responses.csv"),
+    benchmark:
+        bench("slowactive_check"),
     log:
         log_path("slowactive_check"),
     params:
@@ -25,6 +27,8 @@ rule slowactive_designs:
         table_7_1=f"{THESIS}/table_7_1.csv",
     output:
         out("tables/table_7_1.csv"),
+    benchmark:
+        bench("slowactive_designs"),
     log:
         log_path("slowactive_designs"),
     params:
@@ -39,6 +43,8 @@ rule slowactive_comparison:
     output:
         comparison=out("tables/slowactive_comparison.csv"),
         responses=out("slowactive/responses_comparison.csv"),
+    benchmark:
+        bench("slowactive_comparison"),
     log:
         log_path("slowactive_comparison"),
     params:
@@ -52,6 +58,8 @@ rule slowactive_bandwidth:
         comparison=out("tables/slowactive_comparison.csv"),
     output:
         out("tables/slowactive_bandwidth.csv"),
+    benchmark:
+        bench("slowactive_bandwidth"),
     log:
         log_path("slowactive_bandwidth"),
     params:
@@ -65,6 +73,8 @@ rule slowactive_sweep:
         table_7_1=f"{THESIS}/table_7_1.csv",
     output:
         out("slowactive/sweep_4hz.csv"),
+    benchmark:
+        bench("slowactive_sweep"),
     log:
         log_path("slowactive_sweep"),
     params:
@@ -85,6 +95,8 @@ rule slowactive_figures:
         filters=out("slowactive/filter_responses.csv"),
     output:
         **{name: out(f"figures/{name}.png") for name in SLOWACTIVE_FIGURES},
+    benchmark:
+        bench("slowactive_figures"),
     log:
         log_path("slowactive_figures"),
     params:
