@@ -14,7 +14,6 @@ Timings are wall-clock; each batch figure is the best of ``repeats`` runs after 
 """
 
 import argparse
-import json
 import os
 import sys
 import time
@@ -24,6 +23,7 @@ import numpy as np
 from scipy.integrate import solve_ivp
 
 from . import semiactive as sa
+from .bench_pipeline import print_result
 from .linear import Band
 from .optimal import quarter_car_full_state
 from .road import Road, random_phases, sine_sum_profiles
@@ -230,11 +230,7 @@ def main(argv=None):
     parser.add_argument("--lag", default="gate", choices=sa.LAGS)
     args = parser.parse_args(argv)
     result = benchmark(n_systems=args.systems, n_baseline=args.baseline, repeats=args.repeats, lag=args.lag)
-    if args.json:
-        print(json.dumps(result, sort_keys=True))
-    else:
-        for key, value in result.items():
-            print(f"{key:35s} {value}")
+    print_result(result, args.json)
     return result
 
 

@@ -127,12 +127,18 @@ def main(argv=None):
     parser.add_argument("targets", nargs="*", help="snakemake targets (default: everything)")
     args = parser.parse_args(argv)
     result = benchmark_pipeline(args.root, args.cores, args.plot_script, args.plot_rule, args.workdir, args.targets)
-    if args.json:
-        print(json.dumps(result, sort_keys=True))
-    else:
-        for key, value in result.items():
-            print(f"{key:22s} {value}")
+    print_result(result, args.json)
     return result
+
+
+def print_result(result, as_json):
+    """Print a benchmark's result as one sorted JSON line or as aligned ``key value`` lines."""
+    if as_json:
+        print(json.dumps(result, sort_keys=True))
+        return
+    width = max(len(key) for key in result) + 2
+    for key, value in result.items():
+        print(f"{key:{width}s} {value}")
 
 
 if __name__ == "__main__":

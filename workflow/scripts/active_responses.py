@@ -1,7 +1,6 @@
 """Figs 5.3-5.8 data: frequency responses and output PSDs of each group's systems, for the published laws and
 this project's converged designs."""
 
-import numpy as np
 import pandas as pd
 
 from qsusp import Band, QuarterCar, Road, two_mass

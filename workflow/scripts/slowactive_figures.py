@@ -1,7 +1,6 @@
 """Figures 7.2-7.11 from the chapter 7 result tables."""
 
 import matplotlib.pyplot as plt
-import numpy as np
 import pandas as pd
 
 from qsusp.io import response_arrays
