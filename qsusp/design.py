@@ -281,6 +281,8 @@ def weights_for_targets(metrics_of_log_weights, targets, log_w0, name, rtol=1e-6
 
     def residual(lw):
         calls["n"] += 1
+        if not np.all(np.isfinite(lw)):
+            return np.full(targets.shape, penalty)
         try:
             values = np.asarray(metrics_of_log_weights(np.asarray(lw, dtype=float)), dtype=float)
         except QsuspError as exc:

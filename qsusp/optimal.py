@@ -340,6 +340,8 @@ def _as_problem_arrays(A, B, M, K, Q, R, V, N):
 def _cost_and_gradient(A, B, M, K, Q, R, V, N, name):
     KM = K @ M
     Acl = A - B @ KM
+    if not (np.all(np.isfinite(Acl)) and np.all(np.isfinite(Q)) and np.all(np.isfinite(R))):
+        raise InfeasibleDesignError(name, "closed loop or weights not finite (weights or gains diverged)")
     eig = np.linalg.eigvals(Acl)
     if np.any(eig.real >= 0):
         worst = eig[np.argmax(eig.real)]

@@ -83,3 +83,50 @@ def test_reruns_are_byte_identical(tmp_path):
     first = {p: (outdir / p).read_bytes() for p in ("road/profiles.csv", "tables/table_4_2.csv")}
     assert snakemake(config, "--forceall", "road_profiles", "passive_tables").returncode == 0
     assert first == {p: (outdir / p).read_bytes() for p in first}
+
+
+# Every output contract of DESIGN.md, checked on a whole run for another car, road speed and tyre.
+CONTRACTS = {
+    "road/profiles.csv": ["t"],
+    "tables/passive_map.csv": ["mass_ratio", "fn_hz", "gamma", "ks", "cs", "rcp", "dtl_n", "sws_cm"],
+    "tables/table_4_1.csv": ["group", "no", "sws_cm", "rcp", "dtl_n", "fn_hz", "gamma"],
+    "tables/table_4_2.csv": ["group", "no", "sws_cm", "rcp", "dtl_n", "fn_hz", "gamma"],
+    "tables/table_4_3.csv": ["group", "no", "rcp_pct", "dtl_pct", "fn_pct", "gamma"],
+    "tables/absorber_gain.csv": ["rcp_gain_pct", "dtl_gain_pct"],
+    "tables/table_5_1_check.csv": ["group", "no", "k1", "k2", "k3", "k4", "rcp", "dtl_n", "sws_cm"],
+    "tables/table_5_2_check.csv": ["group", "no", "k1", "k2", "k3", "k4", "rcp", "dtl_n", "sws_cm"],
+    "tables/table_5_1.csv": ["group", "no", "q1", "q2", "k1", "k2", "k3", "k4", "rcp", "dtl_n", "sws_cm"],
+    "tables/table_5_2.csv": ["group", "no", "q1", "q2", "k1", "k2", "k3", "k4", "rcp", "dtl_n", "sws_cm"],
+    **{f"tables/table_6_{n}{s}.csv": ["group", "no", "k1", "k2", "k3", "k4", "rcp", "dtl_n", "sws_cm"]
+       for n in (1, 2, 3) for s in ("", "_check")},
+    "tables/slowactive_bandwidth.csv": ["ks", "gamma", "fc_hz", "rcp", "dtl_n", "sws_cm", "k1", "k2", "k3", "k4"],
+    "tables/table_7_1_check.csv": ["group", "no", "ks", "cs", "k1", "k2", "k3", "k4", "rcp", "dtl_n", "sws_cm"],
+    "tables/table_7_1.csv": ["group", "no", "ks", "cs", "k1", "k2", "k3", "k4", "rcp", "dtl_n", "sws_cm"],
+    "tables/table_a_1.csv": ["group", "no", "rcp", "dtl_n", "ks", "cs"],
+    "tables/table_a_2.csv": ["system", "condition", "rcp", "dtl_n", "sws_cm"],
+    "tables/ch8_ratios.csv": ["sws_cm", "ratio"],
+    "tables/claims.csv": ["claim", "chapter", "evidence", "value", "holds"],
+}
+
+
+def test_whole_study_for_another_car(tmp_path):
+    config = {"outdir": str(tmp_path / "results"), "road": {"speed": 30.0},
+              "vehicle": {"body_mass": 300.0, "wheel_mass": 40.0, "tyre_stiffness": 150000.0}}
+    path = tmp_path / "car.yaml"
+    path.write_text(yaml.safe_dump(config))
+    result = snakemake(path)
+    assert result.returncode == 0, result.stderr[-4000:]
+    outdir = tmp_path / "results"
+    for name, columns in CONTRACTS.items():
+        frame = pd.read_csv(outdir / name)
+        assert set(columns) <= set(frame.columns), (name, set(columns) - set(frame.columns))
+        assert len(frame) > 0, name
+    figures = {p.name for p in (outdir / "figures").glob("fig_*.png")}
+    assert {"fig_3_1.png", "fig_4_15.png", "fig_5_10.png", "fig_6_11.png", "fig_7_11.png", "fig_8_3.png",
+            "fig_a_8.png"} <= figures
+    html = (outdir / "report/report.html").read_text()
+    assert "Table 4.1" in html and "Table A.2" in html
+    assert (outdir / "report/report.pdf").read_bytes()[:5] == b"%PDF-"
+    # the variant really is another car: its passive table differs from the thesis's
+    table = pd.read_csv(outdir / "tables/table_4_1.csv")
+    assert not (abs(table["rcp"] / table["rcp_thesis"] - 1) < 0.01).all()

@@ -64,7 +64,7 @@ method: |
   Table 5.2 uses the four-measurement form with Hac's road (its gains have k<sub>1</sub> &ne; -k<sub>2</sub>).
   The full-state designs reproduce the published gains to {{ "%.1f" | format(100 * ((tables["Table 5.1 (own designs)"].k1 / tables["Table 5.1 (own designs)"].k1_thesis - 1).abs().drop(2).max())) }} % in K<sub>f1</sub>
   (row a3 aside, see errata: at 862 N, the DTL its printed gains give, the design has gains
-  {% for g in data["notes"]["table_5_1_a3_at_862N"]["gains"] %}{{ "%.0f" | format(g) }}{{ ", " if not loop.last }}{% endfor %}
+  {% if "gains" in data["notes"]["table_5_1_a3_at_862N"] %}{% for g in data["notes"]["table_5_1_a3_at_862N"]["gains"] %}{{ "%.0f" | format(g) }}{{ ", " if not loop.last }}{% endfor %}{% else %}(unreachable in this configuration){% endif %}
   against the printed 22280, -49749, 920, -4380).
   For Table 5.2 the converged optima at the rows' SWS and DTL have different gains from the published laws (in groups b and c larger
   K<sub>l1</sub>, -K<sub>l2</sub> and -K<sub>l4</sub>, smaller K<sub>l3</sub>) and better comfort (RCP lower than the published law's by

@@ -61,7 +61,11 @@ for table, kind in (("table_5_1", "full"), ("table_5_2", "limited")):
 # the design for 862 N shows which printed values belong together.
 thesis = read_thesis_table(snakemake.input.table_5_1)
 a3 = thesis[(thesis["group"] == "a") & (thesis["no"] == 3)].iloc[0]
-d = design(a3, "full", pd.read_csv(snakemake.input.sweep_full), dtl=862.0)
-notes["table_5_1_a3_at_862N"] = {"q1": d.q1, "q2": d.q2, "gains": d.gains, "gains_thesis": a3[GAINS].to_numpy(float),
-                                 "rcp": d.rcp, "rcp_thesis": a3["rcp"], "dtl_n": d.dtl, "sws_cm": 100 * d.sws}
+try:
+    d = design(a3, "full", pd.read_csv(snakemake.input.sweep_full), dtl=862.0)
+    notes["table_5_1_a3_at_862N"] = {"q1": d.q1, "q2": d.q2, "gains": d.gains, "gains_thesis": a3[GAINS].to_numpy(float),
+                                     "rcp": d.rcp, "rcp_thesis": a3["rcp"], "dtl_n": d.dtl, "sws_cm": 100 * d.sws}
+except InfeasibleDesignError as exc:  # another car or road: the thesis's 1.5 cm, 862 N point may be out of reach
+    log.warning("%s", exc)
+    notes["table_5_1_a3_at_862N"] = {"unreachable": exc.reason}
 write_json(notes, snakemake.output.notes)

@@ -4,7 +4,7 @@ row's SWS and DTL (or, where no optimal law meets both, its SWS with the DTL nea
 import numpy as np
 import pandas as pd
 
-from qsusp import Band, QuarterCar, Road
+from qsusp import Band, InfeasibleDesignError, QuarterCar, Road
 from qsusp.io import attach_thesis, read_thesis_table, script_logger, write_csv
 from qsusp.slowactive import design_for_targets, law_settings
 
@@ -20,8 +20,14 @@ thesis = read_thesis_table(snakemake.input.table_7_1)
 rows = []
 for _, row in thesis.iterrows():
     name = f"Table 7.1 row {row['group']}{row['no']}"
-    d = design_for_targets(vehicle, row["ks"], row["cs"], cfg["design_cutoff_hz"], row["sws_cm"] / 100.0,
-                           row["dtl_n"], road, band, name=name, **search_options)
+    try:
+        d = design_for_targets(vehicle, row["ks"], row["cs"], cfg["design_cutoff_hz"], row["sws_cm"] / 100.0,
+                               row["dtl_n"], road, band, name=name, **search_options)
+    except InfeasibleDesignError as exc:  # another car or road: the row's working space may be out of reach
+        log.warning("%s", exc)
+        rows.append({"group": row["group"], "no": row["no"], "ks": row["ks"], "cs": row["cs"], "targets_met": False,
+                     "note": exc.reason})
+        continue
     log.info("%s: q = %s, gains %s, RCP %.3f (thesis %.3f), DTL %.1f, SWS %.3f cm, both targets met: %s", name,
              np.array2string(np.array(d.law.weights), precision=4), np.round(d.law.gains, 4), d.rcp, row["rcp"],
              d.dtl, 100 * d.sws, d.both_met)
@@ -30,6 +36,9 @@ for _, row in thesis.iterrows():
                  **dict(zip(GAINS, d.law.gains)), "rcp": d.rcp, "dtl_n": d.dtl, "sws_cm": 100 * d.sws,
                  "targets_met": d.both_met, "relative_grad": d.law.relative_grad,
                  # range of DTL over the optimal laws meeting the row's SWS (one per line of constant q1)
-                 "dtl_n_family_min": np.nanmin(d.lines[:, 3]), "dtl_n_family_max": np.nanmax(d.lines[:, 3])})
-write_csv(attach_thesis(pd.DataFrame(rows), thesis, ["group", "no"], GAINS + ["rcp", "dtl_n", "sws_cm"]),
+                 "dtl_n_family_min": np.nanmin(d.lines[:, 3]), "dtl_n_family_max": np.nanmax(d.lines[:, 3]),
+                 "note": ""})
+columns = ["group", "no", "ks", "cs", "q1", "q2", "q3", *GAINS, "rcp", "dtl_n", "sws_cm", "targets_met", "relative_grad",
+           "dtl_n_family_min", "dtl_n_family_max", "note"]
+write_csv(attach_thesis(pd.DataFrame(rows, columns=columns), thesis, ["group", "no"], GAINS + ["rcp", "dtl_n", "sws_cm"]),
           snakemake.output[0])
