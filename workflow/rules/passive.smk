@@ -45,6 +45,7 @@ rule passive_tables:
 rule passive_absorber:
     input:
         table_4_2=out("tables/table_4_2.csv"),
+        thesis_gain=f"{THESIS}/absorber_gain.csv",
     output:
         optima=out("tables/absorber_optima.csv"),
         gain=out("tables/absorber_gain.csv"),

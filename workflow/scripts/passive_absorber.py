@@ -5,7 +5,7 @@ import pandas as pd
 
 from qsusp import Band, QuarterCar, Road, three_mass, two_mass
 from qsusp.design import optimal_absorber
-from qsusp.io import response_frame, script_logger, write_csv
+from qsusp.io import read_thesis_table, response_frame, script_logger, write_csv
 from qsusp.linear import frequency_response, output_psd
 
 log = script_logger(snakemake.log[0])
@@ -67,9 +67,10 @@ gain = pd.DataFrame(systems, columns=["system", "rcp", "dtl_n", "sws_cm", "ks", 
 gain.insert(1, "absorber_ratio", [0.0, cmp["absorber_ratio"], cmp["absorber_ratio"]])
 # Percentages relative to the improved system, the convention of Table 4.3 (NOTES: 9 % and 4 % come out so).
 gain["rcp_gain_pct"] = 100 * (base["rcp"] - gain["rcp"]) / gain["rcp"]
-gain["rcp_gain_pct_thesis"] = [np.nan, 9.0, 9.0]
+published = read_thesis_table(snakemake.input.thesis_gain).iloc[0]
+gain["rcp_gain_pct_thesis"] = [np.nan, published["rcp_gain_pct"], published["rcp_gain_pct"]]
 gain["dtl_gain_pct"] = 100 * (base["dtl_n"] - gain["dtl_n"]) / gain["dtl_n"]
-gain["dtl_gain_pct_thesis"] = [np.nan, 4.0, 4.0]
+gain["dtl_gain_pct_thesis"] = [np.nan, published["dtl_gain_pct"], published["dtl_gain_pct"]]
 write_csv(gain, snakemake.output.gain)
 
 f = band.frequencies
