@@ -22,6 +22,8 @@ rule adjustable_tables:
     input:
         table_a_1=f"{THESIS}/table_a_1.csv",
         table_a_2=f"{THESIS}/table_a_2.csv",
+        best_damping=f"{THESIS}/appendix_best_damping.csv",
+        strategy=f"{THESIS}/appendix_strategy.csv",
     output:
         table_a_1=out("tables/table_a_1.csv"),
         table_a_2=out("tables/table_a_2.csv"),

@@ -62,20 +62,21 @@ write_csv(table_a_2, snakemake.output.table_a_2)
 
 # Fig A.8 optima: comfort-best and tyre-load-best damping of each switchable stiffness (road-independent).
 first = next(iter(roads))
-thesis_best = {(21000.0, "rcp"): 950.0, (21000.0, "dtl"): 2050.0, (10500.0, "rcp"): 378.0}
+thesis_best = read_thesis_table(snakemake.input.best_damping).set_index(["ks", "criterion"])
 rows = []
 for ks in p["switch_stiffnesses"]:
     for output in ("rcp", "dtl"):
         b = best_damping(vehicle, ks, roads[first], band, output)
-        rows.append({"ks": ks, "criterion": output, "cs": b.cs, "cs_thesis": thesis_best.get((float(ks), output), np.nan),
+        published = thesis_best.loc[(ks, output)] if (ks, output) in thesis_best.index else {"cs": np.nan, "sws_cm": np.nan}
+        rows.append({"ks": ks, "criterion": output, "cs": b.cs, "cs_thesis": published["cs"],
                      "gamma": b.cs / (2 * np.sqrt(ks * vehicle.body_mass)), "rcp": b.rcp, "dtl_n": b.dtl,
-                     "sws_cm": b.sws_cm, "sws_cm_thesis": 1.68 if (float(ks), output) == (21000.0, "rcp") else np.nan,
+                     "sws_cm": b.sws_cm, "sws_cm_thesis": published["sws_cm"],
                      "condition": first})
 best = pd.DataFrame(rows)
 write_csv(best, snakemake.output.best_damping)
 
 # Strategies under each condition: fixed standard, adjustable damping at the standard stiffness, switched stiffness.
-ratio_thesis = {"a": 0.70, "b": 0.75, "c": 0.50}
+ratio_thesis = read_thesis_table(snakemake.input.strategy).set_index(["condition", "strategy"])["rcp_ratio"]
 rows = []
 for condition, road in roads.items():
     std = setting(vehicle, std_ks, std_cs, road, band)
@@ -86,7 +87,7 @@ for condition, road in roads.items():
     for name, s in strategies.items():
         rows.append({"condition": condition, "strategy": name, "ks": s.ks, "cs": s.cs, "rcp": s.rcp, "dtl_n": s.dtl,
                      "sws_cm": s.sws_cm, "sws_limited": s.limited, "rcp_ratio": s.rcp / std.rcp,
-                     "rcp_ratio_thesis": ratio_thesis.get(condition, np.nan) if name == "switched stiffness" else np.nan,
+                     "rcp_ratio_thesis": ratio_thesis.get((condition, name), np.nan),
                      "cs_over_standard": s.cs / std_cs})
 strategy = pd.DataFrame(rows)
 write_csv(strategy, snakemake.output.strategy)
