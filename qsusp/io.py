@@ -10,8 +10,11 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
-__all__ = ["read_thesis_table", "attach_thesis", "write_csv", "write_json", "deviation", "response_frame",
-           "response_arrays", "script_logger"]
+# table columns of a four-gain control law (k1..k4 as the thesis prints them)
+GAIN_COLUMNS = ["k1", "k2", "k3", "k4"]
+
+__all__ = ["GAIN_COLUMNS", "read_thesis_table", "attach_thesis", "write_csv", "write_json", "deviation",
+           "response_frame", "response_arrays", "script_logger"]
 
 
 def read_thesis_table(path):

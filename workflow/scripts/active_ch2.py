@@ -11,7 +11,7 @@ from qsusp.io import script_logger, write_json
 log = script_logger(snakemake.log[0])
 cfg, vc = snakemake.params.active, snakemake.params.vehicle
 thesis = yaml.safe_load(open(snakemake.input.thesis))
-vehicle = QuarterCar(vc["body_mass"], vc["wheel_mass"], vc["tyre_stiffness"], name="quarter car")
+vehicle = QuarterCar(**vc, name="quarter car")
 road, band = Road(**snakemake.params.road), Band(**snakemake.params.band)
 q1, q2 = cfg["example_weights"]
 B, U = cfg["example_road"]["roughness"], cfg["example_road"]["speed"]

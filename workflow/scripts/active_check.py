@@ -6,14 +6,14 @@ import numpy as np
 import pandas as pd
 
 from qsusp import Band, QuarterCar, Road, evaluate, two_mass
+from qsusp.io import GAIN_COLUMNS as GAINS
 from qsusp.io import attach_thesis, read_thesis_table, script_logger, write_csv
 from qsusp.optimal import stationary_weights
 
 log = script_logger(snakemake.log[0])
 cfg, vc = snakemake.params.active, snakemake.params.vehicle
-vehicle = QuarterCar(vc["body_mass"], vc["wheel_mass"], vc["tyre_stiffness"], name="quarter car")
+vehicle = QuarterCar(**vc, name="quarter car")
 road, band = Road(**snakemake.params.road), Band(**snakemake.params.band)
-GAINS = ["k1", "k2", "k3", "k4"]
 COMPARED = ["rcp", "dtl_n", "sws_cm"]
 
 for table, road_relative in (("table_5_1", True), ("table_5_2", False)):

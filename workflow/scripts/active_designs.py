@@ -7,13 +7,13 @@ import pandas as pd
 from qsusp import Band, QuarterCar, Road
 from qsusp.design import active_design_for_targets
 from qsusp.errors import InfeasibleDesignError
+from qsusp.io import GAIN_COLUMNS as GAINS
 from qsusp.io import attach_thesis, read_thesis_table, script_logger, write_csv, write_json
 
 log = script_logger(snakemake.log[0])
 cfg, vc = snakemake.params.active, snakemake.params.vehicle
-vehicle = QuarterCar(vc["body_mass"], vc["wheel_mass"], vc["tyre_stiffness"], name="quarter car")
+vehicle = QuarterCar(**vc, name="quarter car")
 road, band = Road(**snakemake.params.road), Band(**snakemake.params.band)
-GAINS = ["k1", "k2", "k3", "k4"]
 
 
 def nearest(sweep, sws_cm, dtl):

@@ -4,15 +4,15 @@ this project's converged designs."""
 import pandas as pd
 
 from qsusp import Band, QuarterCar, Road, two_mass
+from qsusp.io import GAIN_COLUMNS as GAINS
 from qsusp.io import response_frame, script_logger, write_csv
 from qsusp.linear import frequency_response, output_psd
 
 log = script_logger(snakemake.log[0])
 vc = snakemake.params.vehicle
-vehicle = QuarterCar(vc["body_mass"], vc["wheel_mass"], vc["tyre_stiffness"], name="quarter car")
+vehicle = QuarterCar(**vc, name="quarter car")
 road, band = Road(**snakemake.params.road), Band(**snakemake.params.band)
 f = band.frequencies
-GAINS = ["k1", "k2", "k3", "k4"]
 frames = []
 for table, road_relative in (("table_5_1", True), ("table_5_2", False)):
     designs = pd.read_csv(snakemake.input[table])

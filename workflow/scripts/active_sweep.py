@@ -9,7 +9,7 @@ from qsusp.io import script_logger, write_csv
 
 log = script_logger(snakemake.log[0])
 cfg, vc = snakemake.params.active, snakemake.params.vehicle
-vehicle = QuarterCar(vc["body_mass"], vc["wheel_mass"], vc["tyre_stiffness"], name="quarter car")
+vehicle = QuarterCar(**vc, name="quarter car")
 road, band = Road(**snakemake.params.road), Band(**snakemake.params.band)
 grid = {k: np.geomspace(v["min"], v["max"], v["points"]) for k, v in cfg["sweep"].items()}
 q2_descending = grid["q2"][::-1]  # warm starts run from stiff (small SWS) to soft laws

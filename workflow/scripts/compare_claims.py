@@ -9,7 +9,7 @@ from qsusp.io import script_logger, write_csv
 log = script_logger(snakemake.log[0])
 results = {name: pd.read_csv(path) for name, path in snakemake.input.items()}
 vc = snakemake.params.vehicle
-vehicle = QuarterCar(vc["body_mass"], vc["wheel_mass"], vc["tyre_stiffness"], name="chapters 4-7 vehicle")
+vehicle = QuarterCar(**vc, name="chapters 4-7 vehicle")
 claims = evaluate_claims(results, snakemake.params.claims, vehicle)
 frame = claims_frame(claims)
 write_csv(frame, snakemake.output[0])

@@ -24,7 +24,7 @@ write_csv(attach_thesis(ratios, read_thesis_table(snakemake.input.thesis), ["sws
 
 passive = pd.read_csv(snakemake.input.table_4_1)
 vc = snakemake.params.vehicle
-vehicle = QuarterCar(vc["body_mass"], vc["wheel_mass"], vc["tyre_stiffness"], name="Table 4.1 vehicle")
+vehicle = QuarterCar(**vc, name="Table 4.1 vehicle")
 model = two_mass(vehicle, passive["ks"].to_numpy(), passive["cs"].to_numpy(), name="Table 4.1 systems")
 base, high = evaluate(model, road, band), evaluate(model, scaled, band)
 scaling = pd.DataFrame({"group": passive["group"], "no": passive["no"], "ks": passive["ks"], "cs": passive["cs"],

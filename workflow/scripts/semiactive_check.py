@@ -9,6 +9,7 @@ import pandas as pd
 from qsusp import Band, QuarterCar, Road, evaluate
 from qsusp import semiactive as sa
 from qsusp.errors import QsuspError
+from qsusp.io import GAIN_COLUMNS as GAINS
 from qsusp.io import attach_thesis, read_thesis_table, script_logger, write_csv
 from qsusp.optimal import quarter_car_limited_state, stationary_weights
 
@@ -17,7 +18,6 @@ p = snakemake.params.semiactive
 vehicle = QuarterCar(**snakemake.params.vehicle)
 road, band = Road(**snakemake.params.road), Band(**snakemake.params.band)
 y, fs = sa.profile_arrays(pd.read_csv(snakemake.input.profiles))
-GAINS = ["k1", "k2", "k3", "k4"]
 FAMILY = sa.TABLE_FAMILIES
 options = dict(time_constant=p["time_constant"], transient=p["transient"])
 

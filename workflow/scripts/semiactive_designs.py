@@ -9,6 +9,7 @@ import pandas as pd
 from qsusp import QuarterCar
 from qsusp import semiactive as sa
 from qsusp.errors import InfeasibleDesignError
+from qsusp.io import GAIN_COLUMNS as GAINS
 from qsusp.io import attach_thesis, read_thesis_table, script_logger, write_csv
 
 log = script_logger(snakemake.log[0])
@@ -16,7 +17,6 @@ p, act = snakemake.params.semiactive, snakemake.params.active
 vehicle = QuarterCar(**snakemake.params.vehicle)
 y, fs = sa.profile_arrays(pd.read_csv(snakemake.input.profiles))
 family = sa.TABLE_FAMILIES[f"table_6_{snakemake.wildcards.n}"]
-GAINS = ["k1", "k2", "k3", "k4"]
 thesis = read_thesis_table(snakemake.input.thesis)
 sweep = pd.read_csv(snakemake.input.sweep)
 sweep = sweep[sweep["family"] == family].reset_index(drop=True)

@@ -6,6 +6,7 @@ import pandas as pd
 
 from qsusp import QuarterCar
 from qsusp import semiactive as sa
+from qsusp.io import GAIN_COLUMNS as GAINS
 from qsusp.io import script_logger, write_csv
 
 log = script_logger(snakemake.log[0])
@@ -13,7 +14,6 @@ p = snakemake.params.semiactive
 vehicle = QuarterCar(**snakemake.params.vehicle)
 y, fs = sa.profile_arrays(pd.read_csv(snakemake.input.profiles))
 PARENT = {"full_state": "sweep_full", "limited_state": "sweep_limited", "limited_state_damper": "sweep_limited"}
-GAINS = ["k1", "k2", "k3", "k4"]
 frames = []
 for family, parent in PARENT.items():
     sweep = pd.read_csv(snakemake.input[parent])

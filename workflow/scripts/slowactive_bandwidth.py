@@ -6,14 +6,14 @@ import numpy as np
 import pandas as pd
 
 from qsusp import Band, QuarterCar, Road, damping_coefficient, evaluate, two_mass
+from qsusp.io import GAIN_COLUMNS as GAINS
 from qsusp.io import script_logger, write_csv
 from qsusp.slowactive import law_settings, optimal_laws_over_cutoff, slow_active
 
 log = script_logger(snakemake.log[0])
 cfg, vc, rd = snakemake.params.slowactive, snakemake.params.vehicle, snakemake.params.road
-vehicle = QuarterCar(vc["body_mass"], vc["wheel_mass"], vc["tyre_stiffness"], name="quarter car")
+vehicle = QuarterCar(**vc, name="quarter car")
 road, band = Road(**rd), Band(**snakemake.params.band)
-GAINS = ["k1", "k2", "k3", "k4"]
 law_options = law_settings(cfg, rd)
 
 comparison = pd.read_csv(snakemake.input.comparison)

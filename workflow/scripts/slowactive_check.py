@@ -5,15 +5,15 @@ import numpy as np
 import pandas as pd
 
 from qsusp import Band, QuarterCar, Road, evaluate
+from qsusp.io import GAIN_COLUMNS as GAINS
 from qsusp.io import attach_thesis, read_thesis_table, response_frame, script_logger, write_csv
 from qsusp.linear import frequency_response, output_psd
 from qsusp.slowactive import filter_response, slow_active
 
 log = script_logger(snakemake.log[0])
 cfg, vc = snakemake.params.slowactive, snakemake.params.vehicle
-vehicle = QuarterCar(vc["body_mass"], vc["wheel_mass"], vc["tyre_stiffness"], name="quarter car")
+vehicle = QuarterCar(**vc, name="quarter car")
 road, band = Road(**snakemake.params.road), Band(**snakemake.params.band)
-GAINS = ["k1", "k2", "k3", "k4"]
 COMPARED = ["rcp", "dtl_n", "sws_cm"]
 fc = cfg["design_cutoff_hz"]
 

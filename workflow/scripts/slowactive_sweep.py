@@ -6,14 +6,14 @@ import pandas as pd
 
 from qsusp import Band, QuarterCar, Road, evaluate
 from qsusp.errors import QsuspError
+from qsusp.io import GAIN_COLUMNS as GAINS
 from qsusp.io import read_thesis_table, script_logger, write_csv
 from qsusp.slowactive import law_settings, optimal_law, slow_active
 
 log = script_logger(snakemake.log[0])
 cfg, vc, rd = snakemake.params.slowactive, snakemake.params.vehicle, snakemake.params.road
-vehicle = QuarterCar(vc["body_mass"], vc["wheel_mass"], vc["tyre_stiffness"], name="quarter car")
+vehicle = QuarterCar(**vc, name="quarter car")
 road, band = Road(**rd), Band(**snakemake.params.band)
-GAINS = ["k1", "k2", "k3", "k4"]
 law_options = law_settings(cfg, rd)
 fc = cfg["design_cutoff_hz"]
 sweep = cfg["sweep_log_q"]
