@@ -16,7 +16,7 @@ import numpy as np
 import pandas as pd
 import yaml
 
-__all__ = ["ComparedTable", "compare_table", "load_section", "build_report", "write_pdf", "format_number"]
+__all__ = ["ComparedTable", "compare_table", "read_section_spec", "load_section", "build_report", "write_pdf", "format_number"]
 
 
 def format_number(value):
@@ -162,6 +162,11 @@ _SectionLoader.add_implicit_resolver("tag:yaml.org,2002:bool", re.compile(r"^(?:
                                      list("tTfF"))
 
 
+def read_section_spec(path):
+    """The parsed section file alone (no result files read); ``no`` stays a column name, not False."""
+    return yaml.load(Path(path).read_text(), Loader=_SectionLoader)
+
+
 def load_section(path, outdir):
     """Read a section file and the result files it names.
 
@@ -171,7 +176,7 @@ def load_section(path, outdir):
         The section with ``tables`` as :class:`ComparedTable`, ``frames`` (name -> DataFrame),
         ``data`` (name -> parsed JSON) and rendered ``method`` HTML.
     """
-    spec = yaml.load(Path(path).read_text(), Loader=_SectionLoader)
+    spec = read_section_spec(path)
     outdir = Path(outdir)
     frames = {t["name"]: pd.read_csv(outdir / t["file"]) for t in spec.get("tables", [])}
     data = {d["name"]: json.loads((outdir / d["file"]).read_text()) for d in spec.get("data", [])}

@@ -1,9 +1,9 @@
 # The report: reads results files only (tables, figures, json, and the rules' benchmark files).
 import sys
 
-import yaml as _yaml
-
 from snakemake.io import ReportObject as _ReportObject, flag as _flag
+
+from qsusp.report import read_section_spec as _read_section_spec
 
 
 rule report_html:
@@ -63,7 +63,7 @@ def _figure_flags():
         section = Path(workflow.basedir, "report", "sections", f"{chapter}.yaml")
         if not section.exists():  # report_html then stops on the missing input
             continue
-        spec = _yaml.safe_load(section.read_text())
+        spec = _read_section_spec(section)
         for figure in spec.get("figures", []) or []:
             flags[out(figure["file"])] = _ReportObject(
                 caption=workflow.current_basedir.join("../../report/snakemake/figure.rst"),
