@@ -118,6 +118,8 @@ data:
   - name: notes
     file: tables/active_notes.json
 figures:
+  - {number: "2.1", file: figures/fig_2_1.png, rule: active_diagrams, script: workflow/scripts/model_diagrams.py,
+     caption: "Quarter car active suspension system (eq 2.23): an ideal actuator force u between wheel and body; the run's vehicle and road."}
   - {number: "5.1", file: figures/fig_5_1.png, rule: active_figures, script: workflow/scripts/active_figures.py,
      caption: "Performance and design properties of full state feedback active systems against SWS (lines of constant q1; circles: own designs, crosses: published laws)."}
   - {number: "5.2", file: figures/fig_5_2.png, rule: active_figures, script: workflow/scripts/active_figures.py,

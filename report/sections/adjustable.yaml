@@ -91,6 +91,8 @@ tables:
     show: [ks, cs, rcp, dtl_n, sws_cm, sws_limited, cs_over_standard]
     compare: {rcp_ratio: {abs: 0.06}}
 figures:
+  - {number: "A.1", file: figures/fig_a_1.png, rule: adjustable_diagrams, script: workflow/scripts/model_diagrams.py,
+     caption: "Quarter car model with base parameter values (eq A.1): the lost figure's vehicle as identified from Table A.1 (tables/adjustable_vehicle.json), with standard errors and the configured rounded values."}
   - {number: "A.2", file: figures/fig_a_2.png, rule: adjustable_figures, script: workflow/scripts/adjustable_figures.py,
      caption: "Performance properties of passive systems as functions of stiffness and damping for condition (a) (identified vehicle)."}
   - {number: "A.3", file: figures/fig_a_3.png, rule: adjustable_figures, script: workflow/scripts/adjustable_figures.py,

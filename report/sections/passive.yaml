@@ -49,6 +49,8 @@ tables:
     caption: "raw simplex results and cubic least-squares fits (Figs 4.13, 4.14)"
     show: [mass_ratio, absorber_ratio, ks, cs, ka, ca, rcp, dtl_n, sws_cm, dtl_n_fit, converged]
 figures:
+  - {number: "4.1", file: figures/fig_4_1.png, rule: passive_diagrams, script: workflow/scripts/model_diagrams.py,
+     caption: "Quarter car passive suspension system (eq 4.1) with the run's vehicle, mass ratios and road."}
   - {number: "4.2", file: figures/fig_4_2.png, rule: passive_figures, script: workflow/scripts/passive_figures.py,
      caption: "Performance and design properties of two mass passive systems, mw/mb = 0.200."}
   - {number: "4.3", file: figures/fig_4_3.png, rule: passive_figures, script: workflow/scripts/passive_figures.py,
@@ -69,6 +71,8 @@ figures:
      caption: "Ride comfort and dynamic tyre load variation of two mass passive systems, mw/mb = 0.200."}
   - {number: "4.11", file: figures/fig_4_11.png, rule: passive_figures, script: workflow/scripts/passive_figures.py,
      caption: "Ride comfort and dynamic tyre load variation of two mass passive systems, mw/mb = 0.125."}
+  - {number: "4.12", file: figures/fig_4_12.png, rule: passive_diagrams, script: workflow/scripts/model_diagrams.py,
+     caption: "Three mass passive suspension system (eq 4.5): a damped absorber on the wheel, with the run's least-DTL design at the comparison working space (tables/absorber_gain.csv)."}
   - {number: "4.13", file: figures/fig_4_13.png, rule: passive_figures, script: workflow/scripts/passive_figures.py,
      caption: "Performance and design properties of least-DTL three mass passive systems, mw/mb = 0.2: search results and cubic fits."}
   - {number: "4.14", file: figures/fig_4_14.png, rule: passive_figures, script: workflow/scripts/passive_figures.py,

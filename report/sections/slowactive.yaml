@@ -102,6 +102,8 @@ tables:
     caption: "Figs 7.3-7.5: optimal laws against the cut-off frequency (fc = 0: passive), weights of slow-active system 1"
     show: [ks, gamma, cs, fc_hz, rcp, dtl_n, sws_cm, k1, k2, k3, k4, converged]
 figures:
+  - {number: "7.1", file: figures/fig_7_1.png, rule: slowactive_diagrams, script: workflow/scripts/model_diagrams.py,
+     caption: "Quarter car slow-active suspension system (eq 7.1, 7.2): actuator in series with the spring Ks, damper Cs, second-order band-limiting filter; the run's cut-off and the conventional system of section 7.3."}
   - {number: "7.2", file: figures/fig_7_2.png, rule: slowactive_figures, script: workflow/scripts/slowactive_figures.py,
      caption: "Frequency responses of second order low-pass filters (damping ratio 0.707) of several cut-off frequencies."}
   - {number: "7.3", file: figures/fig_7_3.png, rule: slowactive_figures, script: workflow/scripts/slowactive_figures.py,

@@ -107,11 +107,26 @@ rule active_figures:
         f"{SCRIPTS}/active_figures.py"
 
 
+rule active_diagrams:
+    output:
+        fig_2_1=out("figures/fig_2_1.png"),
+    benchmark:
+        bench("active_diagrams"),
+    log:
+        log_path("active_diagrams"),
+    params:
+        vehicle=config["vehicle"],
+        road=config["road"],
+    script:
+        f"{SCRIPTS}/model_diagrams.py"
+
+
 REPORT_INPUTS["active"] = [
     out("tables/ch2_examples.json"),
     out("tables/active_notes.json"),
     *[out(f"tables/{name}{suffix}.csv") for name in ACTIVE_TABLES for suffix in ("", "_check")],
     out("tables/table_5_2_stationarity.csv"),
+    out("figures/fig_2_1.png"),
     *[out(f"figures/{name}.png") for name in ACTIVE_FIGURES],
 ]
 

@@ -77,6 +77,21 @@ rule adjustable_figures:
         f"{SCRIPTS}/adjustable_figures.py"
 
 
+rule adjustable_diagrams:
+    input:
+        vehicle=out("tables/adjustable_vehicle.json"),
+    output:
+        fig_a_1=out("figures/fig_a_1.png"),
+    benchmark:
+        bench("adjustable_diagrams"),
+    log:
+        log_path("adjustable_diagrams"),
+    params:
+        adjustable=config["adjustable"],
+    script:
+        f"{SCRIPTS}/model_diagrams.py"
+
+
 REPORT_INPUTS["adjustable"] = [
     out("tables/adjustable_identification.csv"),
     out("tables/adjustable_fit_residuals.csv"),
@@ -86,6 +101,7 @@ REPORT_INPUTS["adjustable"] = [
     out("tables/adjustable_best_damping.csv"),
     out("tables/adjustable_strategy.csv"),
     out("tables/adjustable_summary.json"),
+    out("figures/fig_a_1.png"),
 ] + [out(f"figures/{name}.png") for name in ADJUSTABLE_FIGURES]
 
 

@@ -86,11 +86,31 @@ rule passive_figures:
         f"{SCRIPTS}/passive_figures.py"
 
 
+rule passive_diagrams:
+    input:
+        absorber_gain=out("tables/absorber_gain.csv"),
+    output:
+        fig_4_1=out("figures/fig_4_1.png"),
+        fig_4_12=out("figures/fig_4_12.png"),
+    benchmark:
+        bench("passive_diagrams"),
+    log:
+        log_path("passive_diagrams"),
+    params:
+        vehicle=config["vehicle"],
+        road=config["road"],
+        passive=config["passive"],
+    script:
+        f"{SCRIPTS}/model_diagrams.py"
+
+
 REPORT_INPUTS["passive"] = [
     out("tables/passive_map.csv"),
     *[out(f"tables/{name}.csv") for name in PASSIVE_TABLES],
     out("tables/absorber_optima.csv"),
     out("tables/absorber_gain.csv"),
+    out("figures/fig_4_1.png"),
+    out("figures/fig_4_12.png"),
     *[out(f"figures/{name}.png") for name in PASSIVE_FIGURES],
 ]
 

@@ -105,11 +105,27 @@ rule slowactive_figures:
         f"{SCRIPTS}/slowactive_figures.py"
 
 
+rule slowactive_diagrams:
+    output:
+        fig_7_1=out("figures/fig_7_1.png"),
+    benchmark:
+        bench("slowactive_diagrams"),
+    log:
+        log_path("slowactive_diagrams"),
+    params:
+        vehicle=config["vehicle"],
+        road=config["road"],
+        slowactive=config["slowactive"],
+    script:
+        f"{SCRIPTS}/model_diagrams.py"
+
+
 REPORT_INPUTS["slowactive"] = [
     out("tables/table_7_1_check.csv"),
     out("tables/table_7_1.csv"),
     out("tables/slowactive_comparison.csv"),
     out("tables/slowactive_bandwidth.csv"),
+    out("figures/fig_7_1.png"),
     *[out(f"figures/{name}.png") for name in SLOWACTIVE_FIGURES],
 ]
 
