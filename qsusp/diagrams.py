@@ -28,7 +28,8 @@ from .plotting import apply_style  # noqa: E402
 __all__ = [
     "Mass", "Element", "FilterBlock", "ModelDiagram", "draw_model", "diagram_labels",
     "active_diagram", "passive_diagram", "absorber_diagram", "slow_active_diagram", "appendix_diagram",
-    "ELEMENT_KINDS",
+    "FlowStep", "draw_flowchart", "RuleGraph", "parse_rulegraph", "layered_layout", "draw_graph",
+    "linear_analysis_steps", "nonlinear_analysis_steps", "analysis_figure", "ELEMENT_KINDS",
 ]
 
 ELEMENT_KINDS = ("spring", "damper", "actuator", "spring+actuator")
@@ -427,3 +428,284 @@ def appendix_diagram(values, std_errors, configured=None, band=None, ks_range=No
     if band is not None:
         notes.append(f"band: {_num(band['f_min'])}-{_num(band['f_max'])} Hz, lines every {_num(band['df'])} Hz")
     return ModelDiagram("Quarter car model with base parameter values (eq A.1)", masses, elements, notes=tuple(notes))
+
+
+# ---------------------------------------------------------------------------------------------------- flowcharts
+
+
+@dataclass(frozen=True)
+class FlowStep:
+    """One box of a flowchart: what is done, and where in qsusp (module, function or rule)."""
+
+    text: str
+    where: str = ""
+
+
+def draw_flowchart(steps, title, ax=None):
+    """A vertical flowchart of :class:`FlowStep` boxes joined by arrows.
+
+    Parameters
+    ----------
+    steps : sequence of FlowStep
+    title : str
+    ax : matplotlib Axes, optional
+        Drawn into (a new figure otherwise).
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    apply_style()
+    if ax is None:
+        fig, ax = plt.subplots(figsize=(4.0, 0.95 * len(steps) + 0.6))
+    fig = ax.figure
+    ax.set_axis_off()
+    n = len(steps)
+    ax.set_xlim(0, 1)
+    ax.set_ylim(-0.6, n - 0.3)
+    for i, step in enumerate(steps):
+        y = n - 1 - i
+        ax.add_patch(FancyBboxPatch((0.04, y - 0.34), 0.92, 0.68, boxstyle="round,pad=0.01,rounding_size=0.05",
+                                    facecolor="#dfe8f1" if i not in (0, n - 1) else "#f3e5c8", edgecolor=_INK, lw=1.0))
+        ax.text(0.5, y + (0.09 if step.where else 0.0), step.text, ha="center", va="center", fontsize=7.5, wrap=True)
+        if step.where:
+            ax.text(0.5, y - 0.2, step.where, ha="center", va="center", fontsize=6.5, family="monospace",
+                    color=_VALUE)
+        if i < n - 1:
+            ax.annotate("", xy=(0.5, y - 0.66), xytext=(0.5, y - 0.34),
+                        arrowprops=dict(arrowstyle="-|>", color=_INK, lw=1.0))
+    ax.set_title(title, fontsize=9)
+    return fig
+
+
+@dataclass(frozen=True)
+class RuleGraph:
+    """The workflow's rules and the files passed between them (from ``snakemake --rulegraph`` and ``--filegraph``).
+
+    Attributes
+    ----------
+    rules : tuple of str
+    outputs : dict
+        Rule -> tuple of the files it writes.
+    edges : tuple of (str, str, tuple of str)
+        (upstream rule, downstream rule, the files the downstream rule reads from the upstream one).
+    """
+
+    rules: tuple
+    outputs: dict
+    edges: tuple
+
+    def subgraph(self, keep):
+        """The graph of the rules in ``keep`` only (aggregate targets such as ``all`` left out)."""
+        keep = [r for r in self.rules if r in set(keep)]
+        return RuleGraph(tuple(keep), {r: self.outputs[r] for r in keep},
+                         tuple(e for e in self.edges if e[0] in keep and e[1] in keep))
+
+
+_NODE = re.compile(r"^(\d+) \[ shape=none.*?<b><font point-size=\"18\">([^<]+)</font></b>(.*?)</table>>\]",
+                   re.S | re.M)
+_FILE = re.compile(r"<font face=\"monospace\">([^<]+)</font>")
+_RULE_NODE = re.compile(r"^\s*(\d+)\s*\[label = \"([^\"]+)\"", re.M)
+_RULE_EDGE = re.compile(r"^\s*(\d+)\s*->\s*(\d+)", re.M)
+_WILDCARD = re.compile(r"\{([A-Za-z_]\w*)(?:,([^{}]*(?:\{[^{}]*\}[^{}]*)*))?\}")
+
+
+def _pattern(path):
+    """A file pattern of the file graph (``table_6_{n,[123]}.csv``) as a regular expression."""
+    parts, last = [], 0
+    for match in _WILDCARD.finditer(path):
+        parts += [re.escape(path[last:match.start()]), f"(?:{match.group(2) or '.+'})"]
+        last = match.end()
+    return re.compile("".join(parts + [re.escape(path[last:])]) + "$")
+
+
+def parse_rulegraph(rulegraph, filegraph=None):
+    """The :class:`RuleGraph` of ``snakemake --rulegraph`` output (Graphviz text; Graphviz itself not needed).
+
+    Parameters
+    ----------
+    rulegraph : str
+        ``snakemake --rulegraph`` output: the rules and which rule needs which.
+    filegraph : str, optional
+        ``snakemake --filegraph`` output of the same workflow: each rule's input and output files (patterns for
+        rules with wildcards). With it every edge lists the files passed; an edge whose files come from an input
+        function (which the file graph does not expand) has none.
+    """
+    names = dict(_RULE_NODE.findall(rulegraph))
+    if not names:
+        raise ValueError("no rules found (is it snakemake --rulegraph output?)")
+    pairs = sorted({(names[a], names[b]) for a, b in _RULE_EDGE.findall(rulegraph)})
+    order = tuple(sorted(set(names.values()), key=lambda n: int(next(k for k, v in names.items() if v == n))))
+    inputs, outputs = {n: set() for n in order}, {n: set() for n in order}
+    for _, name, body in _NODE.findall(filegraph or ""):
+        head, _, tail = body.partition("output &rarr;")
+        inputs.setdefault(name, set()).update(p for p in _FILE.findall(head) if not p.startswith("&lt;"))
+        outputs.setdefault(name, set()).update(_FILE.findall(tail))
+    edges = []
+    for a, b in pairs:
+        patterns = [_pattern(p) for p in outputs.get(a, ())]
+        files = tuple(sorted(p for p in inputs.get(b, ()) if any(r.match(p) for r in patterns)))
+        edges.append((a, b, files))
+    return RuleGraph(order, {n: tuple(sorted(outputs.get(n, ()))) for n in order}, tuple(edges))
+
+
+def layered_layout(nodes, edges, sweeps=8):
+    """Layers and positions of a directed acyclic graph (longest-path layering, barycentre ordering).
+
+    Parameters
+    ----------
+    nodes : sequence of str
+    edges : sequence of (str, str)
+    sweeps : int
+        Down-and-up passes of the barycentre heuristic that reduce edge crossings.
+
+    Returns
+    -------
+    dict
+        Node -> (layer, position in layer), both integers from 0; every edge goes to a later layer.
+    """
+    nodes = list(nodes)
+    parents = {n: [a for a, b in edges if b == n] for n in nodes}
+    children = {n: [b for a, b in edges if a == n] for n in nodes}
+    layer = {}
+
+    def depth(n, stack=()):
+        if n in stack:
+            raise ValueError(f"the graph has a cycle through {n!r}")
+        if n not in layer:
+            layer[n] = 1 + max((depth(p, stack + (n,)) for p in parents[n]), default=-1)
+        return layer[n]
+
+    for n in nodes:
+        depth(n)
+    layers = [[n for n in nodes if layer[n] == k] for k in range(max(layer.values()) + 1)]
+    position = {n: i for members in layers for i, n in enumerate(members)}
+    for sweep in range(sweeps):
+        order = range(1, len(layers)) if sweep % 2 == 0 else range(len(layers) - 2, -1, -1)
+        for k in order:
+            neighbours = parents if sweep % 2 == 0 else children
+
+            def barycentre(n):
+                linked = [position[m] for m in neighbours[n]]
+                return (np.mean(linked) if linked else position[n], position[n])
+
+            layers[k].sort(key=barycentre)
+            position.update({n: i for i, n in enumerate(layers[k])})
+    return {n: (layer[n], position[n]) for n in nodes}
+
+
+def _chapter(rule):
+    return rule.split("_", 1)[0]
+
+
+_CHAPTER_COLOURS = {"road": "#8e44ad", "passive": "#2e8b57", "active": "#1f4e79", "semiactive": "#c0392b",
+                    "slowactive": "#d35400", "adjustable": "#b8860b", "compare": "#17becf", "report": "#555555"}
+
+
+def draw_graph(graph, highlight=(), ax=None, title=""):
+    """Draw a :class:`RuleGraph` left to right in layers; rules in ``highlight`` in their chapter's colour.
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    apply_style()
+    if ax is None:
+        _, ax = plt.subplots(figsize=(8, 7))
+    fig = ax.figure
+    ax.set_axis_off()
+    pairs = [(a, b) for a, b, _ in graph.edges]
+    place = layered_layout(graph.rules, pairs)
+    sizes = {}
+    for layer_, _ in place.values():
+        sizes[layer_] = sizes.get(layer_, 0) + 1
+    tallest = max(sizes.values())
+
+    def xy(rule):
+        layer_, index = place[rule]
+        return layer_, (tallest - 1) / 2 - (index - (sizes[layer_] - 1) / 2)
+
+    highlight = set(highlight)
+    for a, b, files in graph.edges:
+        (x0, y0), (x1, y1) = xy(a), xy(b)
+        strong = a in highlight and b in highlight
+        # an edge through an input function (no files resolved) is dotted and faint
+        ax.annotate("", xy=(x1 - 0.45, y1), xytext=(x0 + 0.45, y0),
+                    arrowprops=dict(arrowstyle="-|>", lw=0.5 + 0.15 * min(len(files), 6),
+                                    linestyle="-" if files else ":",
+                                    color="#444444" if strong else "#bbbbbb",
+                                    alpha=(0.9 if strong else 0.5) if files else 0.3, shrinkA=0, shrinkB=0))
+    for rule in graph.rules:
+        x, y = xy(rule)
+        colour = _CHAPTER_COLOURS.get(_chapter(rule), "#555555")
+        on = rule in highlight
+        ax.add_patch(FancyBboxPatch((x - 0.45, y - 0.3), 0.9, 0.6, boxstyle="round,pad=0.01,rounding_size=0.1",
+                                    facecolor=colour if on else "#f2f2f2", edgecolor=colour, lw=1.0))
+        ax.text(x, y + 0.06, rule, ha="center", va="center", fontsize=4.8, color="white" if on else "#333333")
+        ax.text(x, y - 0.17, f"{len(graph.outputs[rule])} output{'s' if len(graph.outputs[rule]) != 1 else ''}", ha="center", va="center", fontsize=4.2,
+                color="white" if on else "#777777")
+    chapters = [c for c in _CHAPTER_COLOURS if any(_chapter(r) == c for r in graph.rules)]
+    ax.legend(handles=[Rectangle((0, 0), 1, 1, facecolor=_CHAPTER_COLOURS[c]) for c in chapters], labels=chapters,
+              loc="lower right", fontsize=6, ncol=len(chapters), frameon=False, handlelength=1.0,
+              bbox_to_anchor=(1.0, -0.04))
+    ax.set_xlim(-0.5, max(sizes) + 0.5)
+    ax.set_ylim(-0.6, tallest - 0.4)
+    if title:
+        ax.set_title(title, fontsize=9)
+    return fig
+
+
+def linear_analysis_steps(road, band):
+    """The steps of the linear analysis (Fig 3.3) as qsusp does them, with the run's road and band."""
+    lines = int(round((band.f_max - band.f_min) / band.df)) + 1
+    return (
+        FlowStep("vehicle, road and band from the configuration", "config.yaml -> qsusp.config"),
+        FlowStep("state space of the model (eq 4.1, 4.5, A.1)\nor of a closed control loop (eq 2.24, 7.1)",
+                 "qsusp.models / optimal / slowactive"),
+        FlowStep(f"road spectrum D(f) = B1 U^(n1-1) / f^n1 (eq 3.2)\nB1 = {_num(road.roughness, 3)}, "
+                 f"n1 = {_num(road.exponent, 3)}, U = {_num(road.speed)} m/s", "qsusp.road.Road.psd"),
+        FlowStep(f"frequency responses H(j\u03c9) on {lines} lines,\n{_num(band.f_min)} to {_num(band.f_max)} Hz "
+                 f"every {_num(band.df)} Hz (eq 3.9, 4.3, 4.4)", "qsusp.linear.frequency_response"),
+        FlowStep("output PSDs |H|\u00b2 D(f); comfort weighting W2 (Fig 3.2)", "qsusp.linear.output_psd"),
+        FlowStep("trapezoidal integration (eq 3.13):\nRCP, DTL, SWS (r.m.s.)", "qsusp.linear.evaluate"),
+        FlowStep("tables and figures beside the thesis's; report", "rules <chapter>_tables, _figures, report_html"),
+    )
+
+
+def nonlinear_analysis_steps(road, profiles, transient_s):
+    """The steps of the non-linear (semi-active) analysis (Fig 3.4) as qsusp does them, with the run's values.
+
+    Parameters
+    ----------
+    road : qsusp.road.Road
+    profiles : dict
+        ``n_profiles``, ``duration`` (s), ``sample_rate`` (Hz), ``seed`` (the ``road_profiles`` section).
+    transient_s : float
+        Seconds dropped before the analysis.
+    """
+    analysed = profiles["duration"] - transient_s
+    return (
+        FlowStep("vehicle, road, profiles and law from the configuration", "config.yaml -> qsusp.config"),
+        FlowStep(f"{profiles['n_profiles']} road profiles: sums of sines, random phases (eq 3.3)\n"
+                 f"{_num(profiles['duration'])} s at {_num(profiles['sample_rate'])} Hz, seed {profiles['seed']}, "
+                 f"U = {_num(road.speed)} m/s", "qsusp.road.sine_sum_profiles"),
+        FlowStep("control law split into passive part and\nsemi-active force, delivered when (x1'-x2') S.A.F. > 0",
+                 "qsusp.semiactive.semiactive_law"),
+        FlowStep("fixed-step Runge-Kutta integration of eq 3.14,\nevery law x profile in one batch, switching lag",
+                 "qsusp.semiactive.simulate"),
+        FlowStep(f"drop the first {_num(transient_s)} s; FFT of the last {_num(analysed)} s\n"
+                 "to one-sided PSDs on the band's lines", "qsusp.semiactive.one_sided_psd"),
+        FlowStep("W2 weighting, trapezoidal integration; RCP, DTL, SWS\naveraged over the profiles",
+                 "qsusp.linear.metrics_from_psd"),
+        FlowStep("tables and figures beside the thesis's; report", "rules semiactive_*, report_html"),
+    )
+
+
+def analysis_figure(steps, title, graph, highlight, graph_title):
+    """A flowchart (left) beside the workflow's rule graph with the rules doing that analysis highlighted (right)."""
+    apply_style()
+    fig, (left, right) = plt.subplots(1, 2, figsize=(11.5, 6.6), gridspec_kw={"width_ratios": [0.9, 2.1]})
+    draw_flowchart(steps, title, ax=left)
+    draw_graph(graph, highlight, ax=right, title=graph_title)
+    fig.tight_layout()
+    return fig

@@ -33,7 +33,68 @@ rule road_figures:
         f"{SCRIPTS}/road_figures.py"
 
 
-REPORT_INPUTS["road"] = [out("road/profiles.csv"), out("figures/fig_3_1.png"), out("figures/fig_3_2.png")]
+def _rule_modules(wildcards):
+    """The qsusp modules each rule's script uses (directly or through other modules), by rule name."""
+    import qsusp as _qsusp
+    from qsusp.provenance import library_modules
+
+    package, cache, modules = Path(_qsusp.__file__).parent, {}, {}
+    for rule_ in workflow.rules:
+        if rule_.script:
+            script = Path(rule_.basedir.get_path_or_uri(secret_free=True), rule_.script)
+            if script.exists():
+                modules[rule_.name] = [path.stem for path in library_modules(script, package, cache)]
+    return modules
+
+
+# The workflow's own rule graph (snakemake --rulegraph/--filegraph, read-only and without the lock): reruns when
+# a rule file changes, so Figs 3.3 and 3.4 never show a stale pipeline.
+rule road_rulegraph:
+    input:
+        snakefile="Snakefile",
+        rules=sorted(str(path) for path in Path("workflow/rules").glob("*.smk")),
+    output:
+        rules=out("road/rules.csv"),
+        edges=out("road/rule_edges.csv"),
+    benchmark:
+        bench("road_rulegraph"),
+    log:
+        log_path("road_rulegraph"),
+    params:
+        rules=lambda wildcards: BENCHMARKED_RULES,
+        modules=_rule_modules,
+    script:
+        f"{SCRIPTS}/road_rulegraph.py"
+
+
+rule road_flowcharts:
+    input:
+        rules=out("road/rules.csv"),
+        edges=out("road/rule_edges.csv"),
+    output:
+        fig_3_3=out("figures/fig_3_3.png"),
+        fig_3_4=out("figures/fig_3_4.png"),
+    benchmark:
+        bench("road_flowcharts"),
+    log:
+        log_path("road_flowcharts"),
+    params:
+        road=config["road"],
+        band=config["band"],
+        road_profiles=config["road_profiles"],
+        transient=config["semiactive"]["transient"],
+    script:
+        f"{SCRIPTS}/road_flowcharts.py"
+
+
+REPORT_INPUTS["road"] = [
+    out("road/profiles.csv"),
+    out("road/rules.csv"),
+    out("figures/fig_3_1.png"),
+    out("figures/fig_3_2.png"),
+    out("figures/fig_3_3.png"),
+    out("figures/fig_3_4.png"),
+]
 
 
 rule road:
