@@ -137,15 +137,17 @@ def _label(symbol, value):
 
 
 def diagram_labels(diagram):
-    """Every 'symbol = value' label a diagram shows (what :func:`draw_model` writes), in drawing order."""
-    labels = [_label(m.symbol, m.value) for m in diagram.masses]
+    """The 'symbol = value' lines listed beside a diagram (what :func:`draw_model` writes), in order."""
+    lines = [_label(m.symbol, m.value) + (f"  ({m.name})" if m.name else "") for m in diagram.masses]
     for e in diagram.elements:
-        labels.append(_label(e.symbol, e.value))
+        lines.append(_label(e.symbol, e.value))
         if e.kind == "spring+actuator":
-            labels.append(_label(e.actuator_symbol, e.actuator_value))
-    if diagram.filter is not None:
-        labels.append(diagram.filter.value)
-    return [label for label in labels if label]
+            lines.append(_label(e.actuator_symbol, e.actuator_value))
+    if diagram.filter is not None and diagram.filter.value:
+        lines.append(diagram.filter.value)
+    if diagram.road_value:
+        lines.append(f"road {_m(diagram.road)}: {diagram.road_value}")
+    return lines
 
 
 # ---------------------------------------------------------------------------------------------------- drawing
@@ -277,16 +279,7 @@ def draw_model(diagram):
     ax.set_ylim(-0.4, top_level * _LEVEL + 0.7)
     ax.set_aspect("equal")
 
-    lines = [_label(m.symbol, m.value) + (f"  ({m.name})" if m.name else "") for m in diagram.masses]
-    for e in diagram.elements:
-        lines.append(_label(e.symbol, e.value))
-        if e.kind == "spring+actuator":
-            lines.append(_label(e.actuator_symbol, e.actuator_value))
-    if diagram.filter is not None and diagram.filter.value:
-        lines.append(diagram.filter.value)
-    if diagram.road_value:
-        lines.append(f"road {_m(diagram.road)}: {diagram.road_value}")
-    side.text(0.0, 1.0, "\n".join(lines), ha="left", va="top", fontsize=8.5, color=_VALUE, linespacing=1.6,
+    side.text(0.0, 1.0, "\n".join(diagram_labels(diagram)), ha="left", va="top", fontsize=8.5, color=_VALUE, linespacing=1.6,
               transform=side.transAxes)
     if diagram.notes:
         side.text(0.0, 0.0, "\n".join(diagram.notes), ha="left", va="bottom", fontsize=7.5, color="#444444",

@@ -16,7 +16,8 @@ import numpy as np
 import pandas as pd
 import yaml
 
-__all__ = ["ComparedTable", "compare_table", "read_section_spec", "load_section", "build_report", "write_pdf", "format_number"]
+__all__ = ["ComparedTable", "compare_table", "read_section_spec", "load_section", "build_report", "write_pdf", "format_number",
+           "Finding", "FINDING_READERS", "finding_reader", "build_findings"]
 
 
 def format_number(value):
@@ -191,7 +192,177 @@ def load_section(path, outdir):
     return {**spec, "key": Path(path).stem, "method": method, "tables": tables, "frames": frames, "data": data}
 
 
-def build_report(sections, template_path, stylesheet_path, extra=None):
+@dataclass(frozen=True)
+class Finding:
+    """One line of the report's findings page.
+
+    Attributes
+    ----------
+    topic : str
+        The group it is listed under ("Tables reproduced", "Errata", ...).
+    text : str
+        The line (HTML), every number in it read from a results file.
+    source : str
+        The results file (relative to the output directory) or section it was read from.
+    bad : bool
+        Marks a deviation, a claim that does not hold, and so on.
+    """
+
+    topic: str
+    text: str
+    source: str = ""
+    bad: bool = False
+
+
+# Results files that add findings when they are among the report's inputs: regular expression on the path
+# relative to the output directory -> function(frame, match, path) returning a list of Finding. A chapter adds a
+# finding by writing its file and registering a reader with @finding_reader.
+FINDING_READERS = {}
+
+
+def finding_reader(pattern):
+    """Register ``function(frame, match, path) -> list of Finding`` for the results files matching ``pattern``."""
+    def register(function):
+        FINDING_READERS[re.compile(pattern)] = function
+        return function
+    return register
+
+
+def _pct(value):
+    return f"{value:+.1f} %"
+
+
+@finding_reader(r"(?:^|/)tables/table_(?P<table>\w+?)_best\.csv$")
+def _best_design_findings(frame, match, path):
+    """Own best designs of one thesis table: rows meeting their targets and beating the published RCP."""
+    name = "Table " + match.group("table").replace("_", ".")
+    met = _holds(frame["targets_met"])
+    better = met & (frame["rcp"] < frame["rcp_thesis"])
+    text = f"{name}: the best designs meet their targets in {int(met.sum())} of {len(frame)} rows"
+    if better.any():
+        gains = frame.loc[better, "rcp_gain_pct"]
+        top = frame.loc[gains.idxmax()]
+        row = "".join(str(top[c]) for c in ("group", "no") if c in frame.columns)
+        text += (f"; {int(better.sum())} of them beat the published RCP, by {gains.mean():.1f} % on average "
+                 f"(at most {gains.max():.1f} %{f', row {row}' if row else ''})")
+    else:
+        text += "; none beats the published RCP"
+    if met.any():
+        text += f"; mean RCP gain over the rows meeting their targets {frame.loc[met, 'rcp_gain_pct'].mean():.1f} %"
+    return [Finding("Best designs", text + ".", path, bad=not better.any())]
+
+
+@finding_reader(r"(?:^|/)tables/envelope\.csv$")
+def _envelope_findings(frame, match, path):
+    """The operating envelope: how many cases, the comfort verdicts, the worst tyre load and travel."""
+    cases = (f"{len(frame)} cases ({frame['system'].nunique()} systems, {frame['road'].nunique()} roads, "
+             f"{frame['speed_ms'].nunique()} speeds)")
+    verdicts = frame["comfort"].astype(str).value_counts()
+    text = f"Envelope: {cases}; comfort " + ", ".join(f"{v}: {n}" for v, n in verdicts.items())
+    for column, what, fmt in (("dtl_ratio", "largest DTL ratio", "{:.3g}"), ("p_travel", "largest travel probability",
+                                                                              "{:.3g}")):
+        if column in frame.columns and frame[column].notna().any():
+            worst = frame.loc[frame[column].idxmax()]
+            text += (f"; {what} {fmt.format(worst[column])} ({worst['system']}, {worst['road']}, "
+                     f"{format_number(worst['speed_ms'])} m/s)")
+    return [Finding("Envelope", text + ".", path)]
+
+
+_ABBREVIATIONS = ("Fig", "Figs", "eq", "eqs", "Eq", "e.g", "i.e", "vs", "approx", "No", "cf", "al", "r.m.s", "m.p.h")
+
+
+def _first_sentence(text, limit=260):
+    """The first sentence of an erratum (HTML kept); past ``limit`` characters the plain text is cut at a word."""
+    end = len(text)
+    for match in re.finditer(r"[.;](?=\s+[A-Z(<'\"])", text):
+        before = re.search(r"(&?[\w.#]+)$", text[:match.start()])
+        if before and (before.group(1) in _ABBREVIATIONS or before.group(1).startswith("&")):
+            continue  # an abbreviation, or the ';' of an HTML entity
+        end = match.start() + 1
+        break
+    sentence = text[:end].strip()
+    if len(re.sub(r"<[^>]+>", "", sentence)) > limit:
+        plain = re.sub(r"<[^>]+>", "", sentence)
+        sentence = plain[:limit].rsplit(" ", 1)[0] + " &hellip;"
+    return sentence
+
+
+def _claim_margin(evidence):
+    """'the deciding number, holds if ...' from a claims table's evidence text."""
+    match = re.search(r"value = (?P<what>[^;]+?); holds if (?P<rule>.+?)(?: \(left out|$)", str(evidence))
+    if match:
+        return match.group("what"), match.group("rule")
+    match = re.search(r"holds if (?P<rule>.+?)(?: \(left out|$)", str(evidence))
+    return ("value", match.group("rule")) if match else (None, None)
+
+
+def build_findings(sections, files=(), outdir=None):
+    """The findings page: what the reproduction found, every number read from results files.
+
+    Parameters
+    ----------
+    sections : list of dict
+        As returned by :func:`load_section` (their compared tables, errata and claims tables).
+    files : sequence of path, optional
+        The report's input files; each one a reader of :data:`FINDING_READERS` matches adds its findings
+        (read from ``outdir``).
+    outdir : path, optional
+        The output directory the relative paths are under (default: paths as given).
+
+    Returns
+    -------
+    list of Finding
+        Tables reproduced and the worst deviations, the claims that do not hold and by how much, one line per
+        erratum, then the findings of the matched files, in that order.
+    """
+    sections = sorted(sections, key=lambda s: s.get("order", 0))
+    findings = []
+    tables = [(s["title"], t) for s in sections for t in s["tables"] if t.compared]
+    if tables:
+        exact = sum(t.within == t.cells for _, t in tables)
+        within, cells = sum(t.within for _, t in tables), sum(t.cells for _, t in tables)
+        findings.append(Finding("Tables reproduced", (
+            f"{len(tables)} tables compared with the thesis: {exact} entirely within tolerance; {within} of {cells} "
+            f"compared cells ({100 * within / cells:.1f} %) within tolerance." if cells else
+            f"{len(tables)} tables compared."), "summary"))
+        off = sorted((t for _, t in tables if t.within < t.cells), key=lambda t: (t.within - t.cells, -t.worst))
+        for t in off:
+            findings.append(Finding("Tables reproduced", (
+                f"<a href=\"#{t.name.replace(' ', '-')}\">{t.name}</a>: {t.cells - t.within} of {t.cells} cells beyond "
+                f"tolerance, worst deviation {t.worst_label}."), t.file, bad=True))
+    for s in sections:
+        for name, frame in s.get("frames", {}).items():
+            if "holds" not in frame.columns:
+                continue
+            holds = _holds(frame["holds"])
+            spec = next((t for t in s.get("tables", []) if t.name == name), None)
+            findings.append(Finding("Claims", f"{name}: {int(holds.sum())} of {len(frame)} claims hold.",
+                                    spec.file if spec else name))
+            for _, row in frame[~holds].iterrows():
+                what, rule = _claim_margin(row.get("evidence", ""))
+                text = f"Does not hold: {str(row['claim']).rstrip('.')}"
+                if what is not None:
+                    text += f" ({what} = {format_number(row['value'])}; holds if {rule})."
+                elif "value" in frame.columns:
+                    text += f" (value {format_number(row['value'])})."
+                findings.append(Finding("Claims", text, spec.file if spec else name, bad=True))
+    for s in sections:
+        for erratum in s.get("errata", []) or []:
+            findings.append(Finding("Errata", _first_sentence(str(erratum)), s.get("key", s["title"])))
+    root = Path(outdir) if outdir is not None else None
+    relative = {}
+    for path in sorted({str(p) for p in files}):
+        inside = root is not None and Path(path).is_relative_to(root)
+        relative[str(Path(path).relative_to(root)) if inside else path] = path
+    for pattern, reader in FINDING_READERS.items():  # in the order the readers were registered
+        for name, path in relative.items():
+            match = pattern.search(name)
+            if match:
+                findings.extend(reader(pd.read_csv(path), match, name))
+    return findings
+
+
+def build_report(sections, template_path, stylesheet_path, extra=None, findings=None):
     """Render the report HTML.
 
     Parameters
@@ -201,6 +372,8 @@ def build_report(sections, template_path, stylesheet_path, extra=None):
     template_path, stylesheet_path : path
     extra : dict, optional
         Further template variables (provenance and so on).
+    findings : list of Finding, optional
+        The findings page (default: :func:`build_findings` of the sections alone).
 
     Returns
     -------
@@ -214,10 +387,14 @@ def build_report(sections, template_path, stylesheet_path, extra=None):
     errata = [(s["title"], e) for s in sections for e in s.get("errata", []) or []]
     claims = [(s["title"], name, int(_holds(frame["holds"]).sum()), len(frame))
               for s in sections for name, frame in s.get("frames", {}).items() if "holds" in frame.columns]
+    grouped = {}
+    for finding in (build_findings(sections) if findings is None else findings):
+        grouped.setdefault(finding.topic, []).append(finding)
     env = jinja2.Environment(loader=jinja2.FileSystemLoader(str(Path(template_path).parent)),
                              autoescape=False, undefined=jinja2.StrictUndefined)
     template = env.get_template(Path(template_path).name)
     return template.render(sections=sections, summary=summary, errata=errata, claims=claims,
+                           findings=list(grouped.items()),
                            figure_prefix=str(prefix), fmt=format_number,
                            stylesheet=Path(stylesheet_path).read_text(), **(extra or {}))
 

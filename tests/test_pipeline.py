@@ -77,6 +77,18 @@ def test_bad_config_stops_before_any_job_and_keeps_outputs(chapter_run):
     assert (table.stat().st_mtime_ns, table.read_bytes()) == before
 
 
+def test_model_diagrams_of_a_variant_car_show_its_values(tmp_path):
+    config, outdir = small_config(tmp_path, {("vehicle", "body_mass"): 321.0, ("vehicle", "wheel_mass"): 43.0,
+                                             ("slowactive", "design_cutoff_hz"): 3.0})
+    result = snakemake(config, "active_diagrams", "slowactive_diagrams")
+    assert result.returncode == 0, result.stderr[-3000:]
+    for rule, figure in (("active_diagrams", "fig_2_1"), ("slowactive_diagrams", "fig_7_1")):
+        assert (outdir / f"figures/{figure}.png").stat().st_size > 10000
+        labels = (outdir / f"logs/{rule}.log").read_text()
+        assert "$m_b$ = 321 kg" in labels and "$m_w$ = 43 kg" in labels and "250 kg" not in labels
+    assert "$f_c$ = 3 Hz" in (outdir / "logs/slowactive_diagrams.log").read_text()
+
+
 def test_reruns_are_byte_identical(tmp_path):
     config, outdir = small_config(tmp_path)
     assert snakemake(config, "road_profiles", "passive_tables").returncode == 0
@@ -123,9 +135,10 @@ def test_whole_study_for_another_car(tmp_path):
         assert len(frame) > 0, name
     figures = {p.name for p in (outdir / "figures").glob("fig_*.png")}
     assert {"fig_3_1.png", "fig_4_15.png", "fig_5_10.png", "fig_6_11.png", "fig_7_11.png", "fig_8_3.png",
-            "fig_a_8.png"} <= figures
+            "fig_a_8.png", "fig_2_1.png", "fig_3_3.png", "fig_3_4.png", "fig_4_1.png", "fig_4_12.png", "fig_7_1.png",
+            "fig_a_1.png"} <= figures
     html = (outdir / "report/report.html").read_text()
-    assert "Table 4.1" in html and "Table A.2" in html
+    assert "Table 4.1" in html and "Table A.2" in html and 'id="findings"' in html
     assert (outdir / "report/report.pdf").read_bytes()[:5] == b"%PDF-"
     # the variant really is another car: its passive table differs from the thesis's
     table = pd.read_csv(outdir / "tables/table_4_1.csv")

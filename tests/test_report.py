@@ -126,3 +126,64 @@ def test_a_broken_method_text_names_its_section(tmp_path):
     section.write_text("title: T\nmethod: '<p>{{ tables.Missing.x[0] }}</p>'\n")
     with pytest.raises(ValueError, match="broken.yaml: the method text does not render"):
         load_section(section, tmp_path)
+
+
+def _best_and_envelope(tmp_path):
+    pd.DataFrame({"group": ["a", "a", "b"], "no": [1, 2, 1], "rcp": [0.95, 1.10, 0.90], "rcp_thesis": [1.0, 1.0, 1.0],
+                  "rcp_gain_pct": [5.0, -10.0, 10.0], "targets_met": [True, True, False]}).to_csv(
+        tmp_path / "tables/table_5_1_best.csv", index=False)
+    pd.DataFrame({"system": ["passive", "passive", "active", "active"], "road": ["A", "B", "A", "B"],
+                  "speed_ms": [20.0, 20.0, 20.0, 20.0], "tuning": ["t"] * 4, "rcp": [1.0, 2.0, 0.8, 1.6],
+                  "aw_wk_ms2": [0.5, 1.0, 0.4, 0.8], "comfort": ["fair", "poor", "good", "fair"],
+                  "dtl_n": [800.0, 1600.0, 700.0, 1400.0], "dtl_ratio": [0.3, 0.6, 0.25, 0.55],
+                  "sws_cm": [2.0, 4.0, 1.8, 3.6], "p_travel": [0.01, 0.2, 0.005, 0.15]}).to_csv(
+        tmp_path / "tables/envelope.csv", index=False)
+    return [tmp_path / "tables/t.csv", tmp_path / "tables/table_5_1_best.csv", tmp_path / "tables/envelope.csv"]
+
+
+def test_findings_read_tables_claims_errata_and_dropped_in_files(tmp_path):
+    from qsusp.report import build_findings
+
+    section = load_section(_tiny_outdir(tmp_path), tmp_path)
+    plain = build_findings([section])
+    topics = [f.topic for f in plain]
+    assert topics == ["Tables reproduced", "Tables reproduced", "Claims", "Claims", "Errata"]
+    assert "1 tables compared with the thesis: 0 entirely within tolerance; 1 of 2 compared cells" in plain[0].text
+    assert "1 of 2 cells beyond tolerance, worst deviation +20.00 %" in plain[1].text and plain[1].bad
+    assert plain[3].text == "Does not hold: semi-active is free (value 1.1)." and plain[3].bad
+    assert plain[4].text == "an erratum"
+
+    files = _best_and_envelope(tmp_path)
+    found = build_findings([section], files, tmp_path)
+    best = [f for f in found if f.topic == "Best designs"]
+    # rows a1, a2 meet the targets, a1 also beats the published RCP (by 5 %); b1 is better but misses its targets
+    assert [f.text for f in best] == ["Table 5.1: the best designs meet their targets in 2 of 3 rows; 1 of them beat "
+                                      "the published RCP, by 5.0 % on average (at most 5.0 %, row a1); mean RCP gain "
+                                      "over the rows meeting their targets -2.5 %."]
+    assert best[0].source == "tables/table_5_1_best.csv"
+    envelope = [f.text for f in found if f.topic == "Envelope"]
+    assert envelope == ["Envelope: 4 cases (2 systems, 2 roads, 1 speeds); comfort fair: 2, poor: 1, good: 1; "
+                        "largest DTL ratio 0.6 (passive, B, 20 m/s); largest travel probability 0.2 (passive, B, 20 m/s)."]
+    assert [f.topic for f in found][-2:] == ["Best designs", "Envelope"]
+
+
+def test_findings_page_follows_the_summary(tmp_path):
+    from pathlib import Path
+
+    from qsusp.report import build_findings, build_report
+
+    root = Path(__file__).resolve().parents[1]
+    section = load_section(_tiny_outdir(tmp_path), tmp_path)
+    html = build_report([section], root / "report/templates/report.html.j2", root / "report/style.css",
+                        findings=build_findings([section], _best_and_envelope(tmp_path), tmp_path))
+    assert html.index('id="summary"') < html.index('id="findings"') < html.index('class="chapter"')
+    assert 'href="#findings"' in html and "beat the published RCP" in html and "Envelope: 4 cases" in html
+
+
+def test_an_erratum_is_listed_by_its_first_sentence():
+    from qsusp.report import _first_sentence
+
+    assert _first_sentence("Fig. 4.2 and eq. 3.1: the r.m.s. SWS is 2.4 cm, not 2.5 cm. The DTL agrees.") == \
+        "Fig. 4.2 and eq. 3.1: the r.m.s. SWS is 2.4 cm, not 2.5 cm."
+    assert _first_sentence("with &pi; rounded; The rest.") == "with &pi; rounded;"
+    assert _first_sentence("x " * 200).endswith("&hellip;")

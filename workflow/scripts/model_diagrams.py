@@ -5,8 +5,8 @@ import json
 import pandas as pd
 
 from qsusp import QuarterCar, Road, damping_coefficient
-from qsusp.diagrams import (absorber_diagram, active_diagram, appendix_diagram, draw_model, passive_diagram,
-                            slow_active_diagram)
+from qsusp.diagrams import (absorber_diagram, active_diagram, appendix_diagram, diagram_labels, draw_model,
+                            passive_diagram, slow_active_diagram)
 from qsusp.io import script_logger
 from qsusp.plotting import save_figure
 
@@ -50,5 +50,6 @@ def fig_a_1():
 
 
 for name in snakemake.output.keys():
-    save_figure(draw_model(globals()[name]()), snakemake.output[name])
-    log.info("wrote %s", snakemake.output[name])
+    diagram = globals()[name]()
+    save_figure(draw_model(diagram), snakemake.output[name])
+    log.info("wrote %s: %s", snakemake.output[name], "; ".join(diagram_labels(diagram)))

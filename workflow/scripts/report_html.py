@@ -6,7 +6,7 @@ import yaml
 
 from qsusp.io import script_logger
 from qsusp.provenance import collect
-from qsusp.report import build_report, load_section
+from qsusp.report import build_findings, build_report, load_section
 
 log = script_logger(snakemake.log[0], "qsusp.report_html")
 outdir = snakemake.params.outdir
@@ -19,7 +19,11 @@ provenance = collect(Path(snakemake.scriptdir).parents[1], snakemake.config, sna
 log.info("commit %s, config hash %s, %d rules timed", provenance.commit, provenance.config_hash,
          int(provenance.timings["seconds"].notna().sum()))
 config_text = yaml.safe_dump(dict(snakemake.config), sort_keys=False, default_flow_style=None, width=110)
+# findings: the sections' tables, claims and errata, and every input file a finding reader knows
+findings = build_findings(sections, snakemake.input.files, outdir)
+log.info("%d findings", len(findings))
 html = build_report(sections, snakemake.input.template, snakemake.input.stylesheet,
-                    extra={"provenance": provenance, "config_text": config_text, "config": dict(snakemake.config)})
+                    extra={"provenance": provenance, "config_text": config_text, "config": dict(snakemake.config)},
+                    findings=findings)
 Path(snakemake.output.html).write_text(html)
 log.info("wrote %s (%d sections)", snakemake.output.html, len(sections))
