@@ -21,7 +21,7 @@ def test_restyling_a_plot_reruns_only_that_plot(tmp_path):
     root = Path(__file__).resolve().parents[1]
     result = benchmark_pipeline(root, cores=2, plot_script="workflow/scripts/road_figures.py",
                                 plot_rule="road_figures", workdir=tmp_path / "wf", targets=["road"])
-    assert result["cold_jobs"] == 3  # road_profiles, road_figures, road
+    assert result["cold_jobs"] == 5  # road_profiles, road_figures, road_rulegraph, road_flowcharts, road
     assert result["noop_nothing_to_do"]
     assert result["restyle_planned"] == ["road", "road_figures"] and result["restyle_only_plots"]
     assert (tmp_path / "wf/results/figures/fig_3_1.png").exists()
@@ -35,4 +35,4 @@ def test_restyling_a_plot_reruns_only_that_plot(tmp_path):
                           cwd=tmp_path / "wf", capture_output=True, text=True, timeout=300)
     assert done.returncode == 0, done.stderr[-2000:]
     names = zipfile.ZipFile(tmp_path / "wf/sm.zip").namelist()
-    assert any(n.endswith("fig_3_1.png") for n in names) and any(n.endswith("fig_3_2.png") for n in names)
+    assert all(any(n.endswith(f"fig_3_{k}.png") for n in names) for k in (1, 2, 3, 4))
