@@ -348,7 +348,8 @@ def build_findings(sections, files=(), outdir=None):
                 findings.append(Finding("Claims", text, spec.file if spec else name, bad=True))
     for s in sections:
         for erratum in s.get("errata", []) or []:
-            findings.append(Finding("Errata", _first_sentence(str(erratum)), s.get("key", s["title"])))
+            findings.append(Finding("Errata", _first_sentence(str(erratum)),
+                                    f"report/sections/{s['key']}.yaml" if "key" in s else s["title"]))
     root = Path(outdir) if outdir is not None else None
     relative = {}
     for path in sorted({str(p) for p in files}):

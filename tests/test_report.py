@@ -151,7 +151,7 @@ def test_findings_read_tables_claims_errata_and_dropped_in_files(tmp_path):
     assert "1 tables compared with the thesis: 0 entirely within tolerance; 1 of 2 compared cells" in plain[0].text
     assert "1 of 2 cells beyond tolerance, worst deviation +20.00 %" in plain[1].text and plain[1].bad
     assert plain[3].text == "Does not hold: semi-active is free (value 1.1)." and plain[3].bad
-    assert plain[4].text == "an erratum"
+    assert plain[4].text == "an erratum" and plain[4].source == "report/sections/compare.yaml"
 
     files = _best_and_envelope(tmp_path)
     found = build_findings([section], files, tmp_path)
