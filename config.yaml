@@ -127,6 +127,39 @@ adjustable:          # appendix: adjustable passive systems of a production car
   map_ks: {min: 1000.0, max: 60000.0, points: 40}
   map_gammas: [0.1, 0.14, 0.2, 0.283, 0.4, 0.566, 0.8, 1.131, 1.6]
 
+best:                # best designs: for every design row of Tables 5.1-7.1, the least-RCP law of the row's structure
+                     # with the row's SWS (equality) and at most its DTL, by constrained optimisation within bounds
+  sws_rtol: 0.005        # accepted |SWS / target - 1|
+  dtl_rtol: 0.005        # accepted DTL / target - 1
+  corrected_targets:     # printed targets the errata show to be wrong
+    - {table: table_5_1, row: a3, dtl_n: 862.0}   # its printed gains give 862 N; 826 is a transposition
+  bounds:                # |gain| limits; every published law lies well inside them (at most a quarter of each)
+    active: {displacement: 2.5e+5, velocity: 2.0e+4}     # N/m and N s/m: Tables 5.1-6.3 (and the semi-active parents)
+    slowactive: {displacement: 0.2, velocity: 2.5}       # dimensionless and s: Table 7.1 (Ks, Cs as printed)
+  starts: {spread: 1, sigma: 0.2, seed: 20261216}   # seeded log-normal starts around each published law, besides
+                                                    # the published laws of the row's group and its weight-family design
+  linear:                # Tables 5.1, 5.2, 7.1: SLSQP with batched central differences
+    method: slsqp
+    population: 200        # screened candidates around each start (one batched evaluation)
+    spread: 0.3
+    polish: 4
+    fd_step: 1.0e-6
+    maxiter: 200
+    ftol: 1.0e-10
+    seed: 20261216
+    select_tol: 1.0e-4
+    bound_rtol: 1.0e-3
+  semiactive:            # Tables 6.1-6.3: batched trust-region quadratic surrogate on the five road profiles
+    method: surrogate
+    iterations: 12
+    samples: 24
+    radius: 0.1
+    penalty: 20.0
+    seed: 20261216
+    select_tol: 1.0e-3
+    bound_rtol: 1.0e-3
+  confidence: 0.95       # of the semi-active RCP's interval over the road ensembles (rcp_ci_pct)
+
 compare:             # chapter 8 (comparison of all systems) and the claims of chapters 8 and 9
   scaling_factor: 4.0    # roughness multiple of the scaling run (B1 x 4 -> every r.m.s. value x 2)
   claims:                # how the words of the claims are read (see qsusp.compare.evaluate_claims)

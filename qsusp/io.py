@@ -14,7 +14,7 @@ import pandas as pd
 GAIN_COLUMNS = ["k1", "k2", "k3", "k4"]
 
 __all__ = ["GAIN_COLUMNS", "read_thesis_table", "attach_thesis", "write_csv", "write_json", "deviation",
-           "response_frame", "response_arrays", "script_logger"]
+           "response_frame", "response_arrays", "script_logger", "best_design_table"]
 
 
 def read_thesis_table(path):
@@ -136,3 +136,47 @@ def script_logger(log_file, name="qsusp"):
     handler.setFormatter(logging.Formatter("%(asctime)s %(levelname)s %(message)s"))
     logger.handlers[:] = [handler]
     return logger
+
+
+def best_design_table(thesis, outcomes, notes, parameters, fixed=(), weight_family=None):
+    """The best-designs table of a published table (``table_<t>_best.csv``).
+
+    Parameters
+    ----------
+    thesis : DataFrame
+        The published table (``group``, ``no``, ``sws_cm``, ``dtl_n``, ``rcp`` and the parameters).
+    outcomes : sequence of qsusp.search.DesignOutcome
+        One per row, in the table's order.
+    notes : sequence of str
+        Per row, the corrected target (empty if the printed one is used).
+    parameters : sequence of str
+        The design's parameter columns.
+    fixed : sequence of str, optional
+        Published columns held fixed in the design (e.g. ``ks``, ``cs`` of Table 7.1), copied.
+    weight_family : DataFrame, optional
+        The table's weight-family designs; their RCP where they met the targets is put beside
+        (``rcp_weight_family``).
+
+    Returns
+    -------
+    DataFrame
+        ``group, no``, fixed columns, each parameter and ``rcp, dtl_n, sws_cm`` beside its
+        ``_thesis``, then ``rcp_gain_pct`` = (thesis - best) / thesis x 100, ``targets_met``,
+        ``on_bound``, ``evaluations``, ``seconds`` and the rest of the outcome.
+    """
+    rows = []
+    for (_, row), outcome, note in zip(thesis.iterrows(), outcomes, notes):
+        record = outcome.record()
+        rows.append({"group": row["group"], "no": row["no"], **{c: row[c] for c in fixed},
+                     **{c: record[c] for c in parameters}, "rcp": record["rcp"], "dtl_n": record["dtl_n"],
+                     "sws_cm": record["sws_cm"], "targets_met": record["targets_met"], "on_bound": record["on_bound"],
+                     "evaluations": record["evaluations"], "seconds": record["seconds"],
+                     "target_note": note, "status": record["status"], "start": record["start"],
+                     "reason": record["reason"], **outcome.details})
+    frame = attach_thesis(pd.DataFrame(rows), thesis, ["group", "no"], list(parameters) + ["rcp", "dtl_n", "sws_cm"])
+    position = frame.columns.get_loc("sws_cm_thesis") + 1
+    frame.insert(position, "rcp_gain_pct", 100.0 * (frame["rcp_thesis"] - frame["rcp"]) / frame["rcp_thesis"])
+    if weight_family is not None:
+        met = weight_family[weight_family["targets_met"].astype(bool)][["group", "no", "rcp"]]
+        frame = frame.merge(met.rename(columns={"rcp": "rcp_weight_family"}), on=["group", "no"], how="left")
+    return frame

@@ -49,6 +49,8 @@ __all__ = [
     "SemiActiveDesign",
     "design_start",
     "design_for_targets",
+    "DIVERGED_RCP",
+    "law_structure",
 ]
 
 #: Law families: eq 6.2 (full state), 6.3 (limited state), 6.4 (limited state with a passive damper).
@@ -625,6 +627,39 @@ def simulate_history(vehicle, law, profiles, sample_rate, *, lag="gate", time_co
     acc, tyre, sws, demanded, delivered, on, x0 = (out[..., i, :] for i in range(7))
     return History(t=np.arange(nt) / sample_rate, road=x0, body_acceleration=acc, tyre_load=tyre, sws=sws,
                    demanded=demanded, delivered=delivered, on=on)
+
+
+#: An ensemble-mean RCP above this (m/s^2, some 100 times any suspension's) means the simulation diverged.
+DIVERGED_RCP = 100.0
+
+
+def law_structure(vehicle, family, profiles, sample_rate, **simulation):
+    """A batch evaluator of a law family's gains for the design searches of :mod:`qsusp.search`.
+
+    Parameters
+    ----------
+    vehicle : QuarterCar
+    family : str
+        One of :data:`FAMILIES`.
+    profiles : array_like, shape (n_ensembles, nt)
+    sample_rate : float
+    **simulation
+        Passed to :func:`simulate` (lag, time_constant, substeps, transient, band).
+
+    Returns
+    -------
+    callable
+        Gains X (n, 4) -> ensemble-mean Metrics of shape (n,), NaN for laws whose simulation
+        diverges (non-finite, or RCP above :data:`DIVERGED_RCP`). All n laws and every
+        ensemble are simulated in one call.
+    """
+    def structure(X):
+        m = simulate(vehicle, semiactive_law(X, family), profiles, sample_rate, **simulation).metrics
+        with np.errstate(invalid="ignore"):
+            diverged = ~(np.isfinite(m.rcp) & np.isfinite(m.dtl) & np.isfinite(m.sws) & (m.rcp < DIVERGED_RCP))
+        return Metrics(*(np.where(diverged, np.nan, a) for a in (m.rcp, m.dtl, m.sws)))
+
+    return structure
 
 
 # ---------------------------------------------------------------------------------------------

@@ -3,6 +3,13 @@ description: qsusp workflow configuration
 type: object
 definitions:
   positive: {type: number, exclusiveMinimum: 0}
+  gain_bounds:
+    type: object
+    properties:
+      displacement: {type: number, exclusiveMinimum: 0}
+      velocity: {type: number, exclusiveMinimum: 0}
+    required: [displacement, velocity]
+    additionalProperties: false
   nonnegative: {type: number, minimum: 0}
   log_range:
     type: object
@@ -271,6 +278,69 @@ properties:
       map_gammas: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1}
     required: [vehicle, band, exponent, conditions, sws_limit_cm, identification, standard, systems,
                switch_stiffnesses, wide_stiffnesses, damping_range, map_ks, map_gammas]
+    additionalProperties: false
+  best:
+    type: object
+    properties:
+      sws_rtol: {$ref: "#/definitions/positive"}
+      dtl_rtol: {$ref: "#/definitions/positive"}
+      corrected_targets:
+        type: array
+        items:
+          type: object
+          properties:
+            table: {enum: [table_5_1, table_5_2, table_6_1, table_6_2, table_6_3, table_7_1]}
+            row: {type: string, pattern: "^[abc][1-9]$"}
+            sws_cm: {$ref: "#/definitions/positive"}
+            dtl_n: {$ref: "#/definitions/positive"}
+          required: [table, row]
+          minProperties: 3
+          additionalProperties: false
+      bounds:
+        type: object
+        properties:
+          active: {$ref: "#/definitions/gain_bounds"}
+          slowactive: {$ref: "#/definitions/gain_bounds"}
+        required: [active, slowactive]
+        additionalProperties: false
+      starts:
+        type: object
+        properties:
+          spread: {type: integer, minimum: 0}
+          sigma: {$ref: "#/definitions/positive"}
+          seed: {type: integer, minimum: 0}
+        required: [spread, sigma, seed]
+        additionalProperties: false
+      linear:
+        type: object
+        properties:
+          method: {const: slsqp}
+          population: {type: integer, minimum: 0}
+          spread: {$ref: "#/definitions/positive"}
+          polish: {type: integer, minimum: 1}
+          fd_step: {$ref: "#/definitions/positive"}
+          maxiter: {type: integer, minimum: 1}
+          ftol: {$ref: "#/definitions/positive"}
+          seed: {type: integer, minimum: 0}
+          select_tol: {$ref: "#/definitions/positive"}
+          bound_rtol: {$ref: "#/definitions/positive"}
+        required: [method, population, spread, polish, fd_step, maxiter, ftol, seed, select_tol, bound_rtol]
+        additionalProperties: false
+      semiactive:
+        type: object
+        properties:
+          method: {const: surrogate}
+          iterations: {type: integer, minimum: 1}
+          samples: {type: integer, minimum: 15}
+          radius: {$ref: "#/definitions/positive"}
+          penalty: {$ref: "#/definitions/positive"}
+          seed: {type: integer, minimum: 0}
+          select_tol: {$ref: "#/definitions/positive"}
+          bound_rtol: {$ref: "#/definitions/positive"}
+        required: [method, iterations, samples, radius, penalty, seed, select_tol, bound_rtol]
+        additionalProperties: false
+      confidence: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
+    required: [sws_rtol, dtl_rtol, corrected_targets, bounds, starts, linear, semiactive, confidence]
     additionalProperties: false
   compare:
     type: object

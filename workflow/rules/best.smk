@@ -1,0 +1,60 @@
+# Best designs: for every design row of Tables 5.1-7.1, the least-RCP law of the row's structure that meets the
+# row's SWS and DTL, by constrained optimisation within physical bounds (beyond the thesis's weight families).
+
+BEST_LINEAR = ["5_1", "5_2", "7_1"]
+BEST_SEMIACTIVE = ["1", "2", "3"]
+#: table id -> its best-designs table (read by the envelope and compare chapters)
+BEST_TABLES = {t: out(f"tables/table_{t}_best.csv") for t in BEST_LINEAR[:2] + [f"6_{n}" for n in BEST_SEMIACTIVE]
+               + BEST_LINEAR[2:]}
+
+
+rule best_linear:
+    input:
+        thesis=f"{THESIS}/table_{{t}}.csv",
+        weight_family=out("tables/table_{t}.csv"),
+    output:
+        out("tables/table_{t}_best.csv"),
+    wildcard_constraints:
+        t="5_1|5_2|7_1",
+    benchmark:
+        bench("best_linear", ["t"]),
+    log:
+        log_path("best_linear_{t}"),
+    params:
+        vehicle=config["vehicle"],
+        road=config["road"],
+        band=config["band"],
+        best=config["best"],
+        filter={k: config["slowactive"][k] for k in ("design_cutoff_hz", "filter_damping")},
+    script:
+        f"{SCRIPTS}/best_linear.py"
+
+
+rule best_semiactive:
+    input:
+        profiles=out("road/profiles.csv"),
+        thesis=f"{THESIS}/table_6_{{n}}.csv",
+        weight_family=out("tables/table_6_{n}.csv"),
+    output:
+        out("tables/table_6_{n}_best.csv"),
+    wildcard_constraints:
+        n="[123]",
+    benchmark:
+        bench("best_semiactive", ["n"]),
+    log:
+        log_path("best_semiactive_{n}"),
+    params:
+        vehicle=config["vehicle"],
+        band=config["band"],
+        best=config["best"],
+        simulation={k: config["semiactive"][k] for k in ("lag", "time_constant", "substeps", "transient")},
+    script:
+        f"{SCRIPTS}/best_semiactive.py"
+
+
+REPORT_INPUTS["best"] = list(BEST_TABLES.values())
+
+
+rule best:
+    input:
+        REPORT_INPUTS["best"],
