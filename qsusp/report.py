@@ -191,6 +191,39 @@ def load_section(path, outdir):
     return {**spec, "key": Path(path).stem, "method": method, "tables": tables, "frames": frames, "data": data}
 
 
+@dataclass
+class BestDesignLine:
+    """Summary of one best-designs table: rows met and at least as good as the published row, mean improvement."""
+
+    name: str
+    rows: int
+    met: int
+    as_good: int
+    beat_1pct: int
+    mean_gain_pct: float
+    on_bound: int
+
+
+def best_design_lines(frames):
+    """A :class:`BestDesignLine` per best-designs table among ``frames`` (name -> DataFrame).
+
+    A best-designs table is one with ``targets_met`` and ``rcp_gain_pct`` (= (published - best)
+    / published x 100); a row counts as at least as good when it meets its targets and its gain
+    is not negative. The mean improvement is over the rows that meet their targets.
+    """
+    lines = []
+    for name, frame in frames.items():
+        if not {"targets_met", "rcp_gain_pct"} <= set(frame.columns):
+            continue
+        met = _holds(frame["targets_met"])
+        gain = frame["rcp_gain_pct"].where(met)
+        bound = frame["on_bound"].fillna("").astype(str).str.strip() if "on_bound" in frame.columns else None
+        lines.append(BestDesignLine(name, len(frame), int(met.sum()), int((gain >= 0).sum()), int((gain > 1).sum()),
+                                    float(gain.mean()) if met.any() else float("nan"),
+                                    int((bound != "").sum()) if bound is not None else 0))
+    return lines
+
+
 def build_report(sections, template_path, stylesheet_path, extra=None):
     """Render the report HTML.
 
@@ -214,10 +247,12 @@ def build_report(sections, template_path, stylesheet_path, extra=None):
     errata = [(s["title"], e) for s in sections for e in s.get("errata", []) or []]
     claims = [(s["title"], name, int(_holds(frame["holds"]).sum()), len(frame))
               for s in sections for name, frame in s.get("frames", {}).items() if "holds" in frame.columns]
+    best = [(s["title"], line) for s in sections for line in best_design_lines(
+        {t.name: s["frames"][t.name] for t in s["tables"] if t.file.endswith("_best.csv")})]
     env = jinja2.Environment(loader=jinja2.FileSystemLoader(str(Path(template_path).parent)),
                              autoescape=False, undefined=jinja2.StrictUndefined)
     template = env.get_template(Path(template_path).name)
-    return template.render(sections=sections, summary=summary, errata=errata, claims=claims,
+    return template.render(sections=sections, summary=summary, errata=errata, claims=claims, best=best,
                            figure_prefix=str(prefix), fmt=format_number,
                            stylesheet=Path(stylesheet_path).read_text(), **(extra or {}))
 

@@ -18,7 +18,7 @@ Every search returns one :class:`DesignOutcome` (design, metrics, ``targets_met`
 """
 
 import time
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
 from scipy import optimize
@@ -35,6 +35,7 @@ __all__ = [
     "DesignOutcome",
     "METHODS",
     "best_designs",
+    "dtl_floors",
     "slsqp_designs",
     "surrogate_designs",
     "linear_structure",
@@ -750,3 +751,40 @@ def best_designs(structure, problems, bounds, settings, method):
     if not isinstance(settings, kind):
         raise TypeError(f"best_designs: method {method!r} needs {kind.__name__}, got {type(settings).__name__}")
     return function(structure, problems, bounds, settings)
+
+
+def dtl_floors(structure, problems, bounds, settings, method):
+    """The least DTL each problem's structure reaches at its SWS target (why a row cannot be met).
+
+    The same search on the structure with DTL in the objective's place and no DTL limit:
+    minimise DTL subject to SWS = target, within the bounds.
+
+    Parameters
+    ----------
+    structure, problems, bounds, settings, method
+        As for :func:`best_designs`.
+
+    Returns
+    -------
+    list of DesignOutcome
+        The least-DTL design of each problem with its true RCP, DTL and SWS; ``targets_met``
+        says whether it meets the SWS target (its DTL limit is not applied).
+    """
+    def dtl_as_objective(X):
+        m = structure(X)
+        return Metrics(rcp=m.dtl, dtl=np.full(np.shape(m.dtl), 0.5), sws=m.sws)  # DTL slot: always within 1 N
+
+    relaxed = [DesignProblem(f"{p.name} (least DTL)", Targets(p.targets.sws, 1.0, p.targets.sws_rtol, 0.0), p.starts,
+                             p.start_labels) for p in problems]
+    floors = best_designs(dtl_as_objective, relaxed, bounds, settings, method)
+    X = np.array([[o.parameters[name] for name in bounds.names] for o in floors])
+    found = np.all(np.isfinite(X), axis=1)
+    true = structure(X[found]) if found.any() else None
+    outcomes, k = [], 0
+    for o, ok in zip(floors, found):
+        if ok:
+            o = replace(o, rcp=float(np.asarray(true.rcp)[k]), dtl=float(np.asarray(true.dtl)[k]),
+                        sws=float(np.asarray(true.sws)[k]))
+            k += 1
+        outcomes.append(o)
+    return outcomes

@@ -1,3 +1,4 @@
+import numpy as np
 import pandas as pd
 import pytest
 
@@ -126,3 +127,13 @@ def test_a_broken_method_text_names_its_section(tmp_path):
     section.write_text("title: T\nmethod: '<p>{{ tables.Missing.x[0] }}</p>'\n")
     with pytest.raises(ValueError, match="broken.yaml: the method text does not render"):
         load_section(section, tmp_path)
+
+
+def test_best_design_lines_count_rows_met_and_as_good():
+    from qsusp.report import best_design_lines
+
+    frame = pd.DataFrame({"group": ["a", "a", "b", "b"], "no": [1, 2, 1, 2], "targets_met": [True, True, False, True],
+                          "rcp_gain_pct": [2.5, -0.5, 4.0, 0.0], "on_bound": [np.nan, "k4", np.nan, np.nan]})
+    line, = best_design_lines({"Table X (best)": frame, "other": pd.DataFrame({"x": [1]})})
+    assert (line.rows, line.met, line.as_good, line.beat_1pct, line.on_bound) == (4, 3, 2, 1, 1)
+    assert line.mean_gain_pct == pytest.approx((2.5 - 0.5 + 0.0) / 3)

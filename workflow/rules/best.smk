@@ -52,7 +52,20 @@ rule best_semiactive:
         f"{SCRIPTS}/best_semiactive.py"
 
 
-REPORT_INPUTS["best"] = list(BEST_TABLES.values())
+rule best_bounds:
+    output:
+        out("tables/best_bounds.csv"),
+    benchmark:
+        bench("best_bounds"),
+    log:
+        log_path("best_bounds"),
+    params:
+        bounds=config["best"]["bounds"],
+    script:
+        f"{SCRIPTS}/best_bounds.py"
+
+
+REPORT_INPUTS["best"] = list(BEST_TABLES.values()) + [out("tables/best_bounds.csv"), out("tables/table_6_3_check.csv")]
 
 
 rule best:

@@ -9,8 +9,8 @@ from qsusp import Band, QuarterCar
 from qsusp import semiactive as sa
 from qsusp.io import GAIN_COLUMNS as GAINS
 from qsusp.io import best_design_table, read_thesis_table, script_logger, write_csv
-from qsusp.search import (Targets, best_designs, corrections_for, ensemble_ci_pct, gain_bounds, settings_from_config,
-                          table_problems)
+from qsusp.search import (Targets, best_designs, corrections_for, dtl_floors, ensemble_ci_pct, gain_bounds,
+                          settings_from_config, table_problems)
 
 log = script_logger(snakemake.log[0])
 table = f"table_6_{snakemake.wildcards.n}"
@@ -30,6 +30,11 @@ problems, notes = table_problems(
     best["starts"]["sigma"], best["starts"]["seed"], table=table)
 structure = sa.law_structure(vehicle, family, y, fs, band=band, **simulation)
 outcomes = best_designs(structure, problems, bounds, settings, method)
+# where a row is not met: the least DTL the family reaches at the row's SWS (all such rows in one search)
+unmet = [k for k, o in enumerate(outcomes) if not o.targets_met]
+floors = np.full(len(outcomes), np.nan)
+if unmet:
+    floors[unmet] = [o.dtl for o in dtl_floors(structure, [problems[k] for k in unmet], bounds, settings, method)]
 
 # the chosen laws once more, for their ensemble confidence intervals and off fractions
 gains = np.array([[o.parameters[g] for g in GAINS] for o in outcomes])
@@ -46,4 +51,5 @@ for o in outcomes:
 frame = best_design_table(thesis, outcomes, notes, GAINS, weight_family=weight_family)
 frame.insert(frame.columns.get_loc("seconds") + 1, "rcp_ci_pct", ci)
 frame.insert(frame.columns.get_loc("rcp_ci_pct") + 1, "off_fraction", off)
+frame["dtl_floor_n"] = floors
 write_csv(frame, snakemake.output[0])
