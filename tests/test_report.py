@@ -1,3 +1,4 @@
+import numpy as np
 import pandas as pd
 import pytest
 
@@ -187,3 +188,12 @@ def test_an_erratum_is_listed_by_its_first_sentence():
         "Fig. 4.2 and eq. 3.1: the r.m.s. SWS is 2.4 cm, not 2.5 cm."
     assert _first_sentence("with &pi; rounded; The rest.") == "with &pi; rounded;"
     assert _first_sentence("x " * 200).endswith("&hellip;")
+
+def test_best_design_lines_count_rows_met_and_as_good():
+    from qsusp.report import best_design_lines
+
+    frame = pd.DataFrame({"group": ["a", "a", "b", "b"], "no": [1, 2, 1, 2], "targets_met": [True, True, False, True],
+                          "rcp_gain_pct": [2.5, -0.5, 4.0, 0.0], "on_bound": [np.nan, "k4", np.nan, np.nan]})
+    line, = best_design_lines({"Table X (best)": frame, "other": pd.DataFrame({"x": [1]})})
+    assert (line.rows, line.met, line.as_good, line.beat_1pct, line.on_bound) == (4, 3, 2, 1, 1)
+    assert line.mean_gain_pct == pytest.approx((2.5 - 0.5 + 0.0) / 3)
