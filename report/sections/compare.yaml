@@ -47,7 +47,7 @@ tables:
     show: [claim, chapter, evidence, value, holds]
 figures:
   - {number: "8.1", file: figures/fig_8_1.png, rule: compare_figures, script: workflow/scripts/compare_figures.py,
-     caption: "Ride comfort and dynamic tyre load variation of different suspension systems, SWS = 2.5 cm (numbers: row of each chapter's table; hollow markers: own designs whose search missed the working space)."}
+     caption: "Ride comfort and dynamic tyre load variation of different suspension systems, SWS = 2.5 cm (numbers: row of each chapter's table; hollow markers: own designs whose search missed the working space; stars: qsusp's best designs of Tables 5.1-7.1 at the same rows, in the colour of their type)."}
   - {number: "8.2", file: figures/fig_8_2.png, rule: compare_figures, script: workflow/scripts/compare_figures.py,
      caption: "As Fig 8.1, SWS = 2.0 cm."}
   - {number: "8.3", file: figures/fig_8_3.png, rule: compare_figures, script: workflow/scripts/compare_figures.py,

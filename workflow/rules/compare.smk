@@ -12,6 +12,8 @@ COMPARE_TABLES = {
     "table_7_1": out("tables/table_7_1.csv"),
     "absorber_gain": out("tables/absorber_gain.csv"),
 }
+#: The same systems with qsusp's best designs (best chapter) in place of the chapters' weight-family designs.
+COMPARE_BEST_TABLES = {**COMPARE_TABLES, **{f"table_{t}": path for t, path in BEST_TABLES.items()}}
 
 
 rule compare_ratios:
@@ -71,12 +73,24 @@ rule compare_systems:
         f"{SCRIPTS}/compare_systems.py"
 
 
+use rule compare_systems as compare_systems_best with:
+    input:
+        **COMPARE_BEST_TABLES,
+    output:
+        out("tables/ch8_systems_best.csv"),
+    benchmark:
+        bench("compare_systems_best")
+    log:
+        log_path("compare_systems_best"),
+
+
 COMPARE_FIGURES = ["fig_8_1", "fig_8_2", "fig_8_3"]
 
 
 rule compare_figures:
     input:
         systems=out("tables/ch8_systems.csv"),
+        systems_best=out("tables/ch8_systems_best.csv"),
         absorber_gain=out("tables/absorber_gain.csv"),
     output:
         **{name: out(f"figures/{name}.png") for name in COMPARE_FIGURES},
@@ -90,6 +104,7 @@ rule compare_figures:
 
 REPORT_INPUTS["compare"] = [
     out("tables/ch8_systems.csv"),
+    out("tables/ch8_systems_best.csv"),
     out("tables/ch8_ratios.csv"),
     out("tables/ch8_scaling.csv"),
     out("tables/claims.csv"),

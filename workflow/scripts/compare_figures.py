@@ -1,6 +1,7 @@
 """Figs 8.1-8.3: RCP against DTL of every system type at 2.5, 2.0 and 1.5 cm, read from the chapters' tables.
 
 Filled markers: systems whose working space is on their group's target; hollow: off target (left out of the claims).
+Grey-edged stars: qsusp's best designs of Tables 5.1-7.1 (best chapter), in the colour of their type.
 """
 
 import matplotlib.pyplot as plt
@@ -10,6 +11,8 @@ from qsusp.compare import GROUP_SWS_CM
 from qsusp.plotting import save_figure, tradeoff_figure
 
 systems = pd.read_csv(snakemake.input.systems)
+best = pd.read_csv(snakemake.input.systems_best)
+best = best[best["table"].isin(["table_5_1", "table_5_2", "table_6_1", "table_6_2", "table_6_3", "table_7_1"])]
 absorber = pd.read_csv(snakemake.input.absorber_gain)
 absorber = absorber[absorber["absorber_ratio"] > 0]
 numbers = {"c": "8_1", "b": "8_2", "a": "8_3"}
@@ -34,5 +37,10 @@ for group, number in numbers.items():
         off = rows[(rows["type"] == label) & ~rows["on_target"]]
         if len(off):
             ax.plot(off["dtl_n"], off["rcp"], MARKERS[k % 10], mfc="none", color=plt.cm.tab10(k % 10))
-    ax.legend(fontsize=6, title="hollow: SWS off target", title_fontsize=6)
+    for k, label in enumerate(types):
+        mine = best[(best["group"] == group) & (best["type"] == label) & best["on_target"]].sort_values("dtl_n")
+        if len(mine):
+            ax.plot(mine["dtl_n"], mine["rcp"], "*", ms=9, color=plt.cm.tab10(k % 10), mec="0.3", mew=0.6,
+                    label=f"best: {label}")
+    ax.legend(fontsize=6, title="hollow: SWS off target; stars: qsusp's best designs", title_fontsize=6, ncol=2)
     save_figure(fig, snakemake.output[f"fig_{number}"])
