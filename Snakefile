@@ -1,6 +1,7 @@
 # qsusp: reproduce the thesis's tables and figures, then the report.
 #   snakemake --cores 2            everything
 #   snakemake --cores 2 passive    one chapter (road, passive, active, semiactive, slowactive, adjustable, compare)
+import sys
 from pathlib import Path
 
 from qsusp.config import load_schema, validate_config
@@ -9,8 +10,13 @@ from qsusp.config import load_schema, validate_config
 configfile: "config.yaml"
 
 
-# Validated at parse time: a bad config stops snakemake before any job, touching no output.
-validate_config(config, load_schema(workflow.source_path("workflow/schemas/config.schema.yaml")))
+# Validated at parse time: a bad config (NaN, unknown key, too much work, unwritable outdir) stops snakemake before
+# any job, touching no output. Numbers YAML 1.1 reads as text (1.0e6) are read as numbers, with a note.
+_notes = []
+config.update(validate_config(config, load_schema(workflow.source_path("workflow/schemas/config.schema.yaml")),
+                              notes=_notes))
+for _note in _notes:
+    print(f"config: {_note}", file=sys.stderr)
 
 
 include: "workflow/rules/common.smk"

@@ -3,6 +3,11 @@
 # to repeat the whole study for another vehicle, road or speed (use another outdir).
 outdir: results
 
+limits:              # work-size guard, checked before any job: a config asking for more is refused, saying how much
+  max_lines: 20000           # analysis lines of any band ((f_max - f_min) / df + 1)
+  max_profile_samples: 2000000   # road-profile samples (n_profiles x duration x sample_rate)
+  max_batch_elements: 2000000    # largest batch: designs x lines of one evaluation, lines x samples of the profiles
+
 vehicle:             # base quarter car of chapters 4-7
   body_mass: 250.0       # mb, kg
   wheel_mass: 50.0       # mw, kg (mass ratio 0.2)

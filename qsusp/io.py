@@ -3,8 +3,10 @@
 Kept apart from the numerics: only workflow scripts and the report call these.
 """
 
+import contextlib
 import json
 import logging
+import os
 from pathlib import Path
 
 import numpy as np
@@ -13,8 +15,8 @@ import pandas as pd
 # table columns of a four-gain control law (k1..k4 as the thesis prints them)
 GAIN_COLUMNS = ["k1", "k2", "k3", "k4"]
 
-__all__ = ["GAIN_COLUMNS", "read_thesis_table", "attach_thesis", "write_csv", "write_json", "deviation",
-           "response_frame", "response_arrays", "script_logger"]
+__all__ = ["GAIN_COLUMNS", "read_thesis_table", "attach_thesis", "atomic_path", "write_csv", "write_json",
+           "write_text", "deviation", "response_frame", "response_arrays", "script_logger"]
 
 
 def read_thesis_table(path):
@@ -59,15 +61,43 @@ def deviation(reproduced, published):
     return (reproduced - published) / np.abs(published)
 
 
-def write_csv(frame, path, digits=6):
-    """Write a table with fixed significant digits so that reruns are byte-identical."""
+@contextlib.contextmanager
+def atomic_path(path):
+    """A temporary file beside ``path`` to write to; renamed onto ``path`` only when the block succeeds.
+
+    No reader ever sees a half-written file: ``path`` is either absent, the old file or the
+    complete new one (``os.replace`` is atomic on one file system). On an error the
+    temporary file is removed and ``path`` is left as it was. The temporary name keeps the
+    suffix, so writers that choose the format by extension (``savefig``) still work.
+
+    Yields
+    ------
+    Path
+    """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
-    frame.to_csv(path, index=False, float_format=f"%.{digits}g", lineterminator="\n")
+    temporary = path.with_name(f".{path.name}.{os.getpid()}.tmp{path.suffix}")
+    try:
+        yield temporary
+        os.replace(temporary, path)
+    finally:
+        temporary.unlink(missing_ok=True)
+
+
+def write_text(text, path):
+    """Write a text file through :func:`atomic_path`."""
+    with atomic_path(path) as temporary:
+        temporary.write_text(text)
+
+
+def write_csv(frame, path, digits=6):
+    """Write a table with fixed significant digits so that reruns are byte-identical (atomically)."""
+    with atomic_path(path) as temporary:
+        frame.to_csv(temporary, index=False, float_format=f"%.{digits}g", lineterminator="\n")
 
 
 def write_json(data, path, digits=8):
-    """Write JSON with floats rounded to fixed significant digits and sorted keys."""
+    """Write JSON with floats rounded to fixed significant digits and sorted keys (atomically)."""
     def clean(value):
         if isinstance(value, dict):
             return {str(k): clean(v) for k, v in value.items()}
@@ -81,9 +111,7 @@ def write_json(data, path, digits=8):
             return bool(value)
         return value
 
-    path = Path(path)
-    path.parent.mkdir(parents=True, exist_ok=True)
-    path.write_text(json.dumps(clean(data), indent=2, sort_keys=True) + "\n")
+    write_text(json.dumps(clean(data), indent=2, sort_keys=True) + "\n", path)
 
 
 def response_frame(f, response, psd, systems):

@@ -110,6 +110,11 @@ def tradeoff_figure(groups, title=None):
 
 
 def save_figure(fig, path):
-    """Save a figure as PNG without time-stamped metadata (reruns are byte-identical), and close it."""
-    fig.savefig(path, metadata={"Software": None})
-    plt.close(fig)
+    """Save a figure as PNG without time-stamped metadata (reruns are byte-identical) atomically, and close it."""
+    from .io import atomic_path
+
+    try:
+        with atomic_path(path) as temporary:
+            fig.savefig(temporary, metadata={"Software": None})
+    finally:
+        plt.close(fig)

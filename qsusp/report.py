@@ -16,6 +16,8 @@ import numpy as np
 import pandas as pd
 import yaml
 
+from .io import atomic_path
+
 __all__ = ["ComparedTable", "compare_table", "read_section_spec", "load_section", "build_report", "write_pdf", "format_number"]
 
 
@@ -234,5 +236,6 @@ def write_pdf(html_path, pdf_path):
 
     html_path = Path(html_path)
     document = weasyprint.HTML(filename=str(html_path), base_url=str(html_path.parent)).render()
-    document.write_pdf(str(pdf_path))
+    with atomic_path(pdf_path) as temporary:  # no reader sees a half-written PDF
+        document.write_pdf(str(temporary))
     return len(document.pages)

@@ -1,9 +1,22 @@
 $schema: "https://json-schema.org/draft/2020-12/schema"
 description: qsusp workflow configuration
+# Every object forbids unknown keys (additionalProperties: false), the root included: a new section or key
+# is added under `properties` here. NaN and infinity are refused by qsusp.config before this schema is applied.
 type: object
+additionalProperties: false
 definitions:
   positive: {type: number, exclusiveMinimum: 0}
   nonnegative: {type: number, minimum: 0}
+  count: {type: integer, minimum: 1}
+  frequency: {type: number, exclusiveMinimum: 0, maximum: 10000}   # Hz
+  band:
+    type: object
+    properties:
+      f_min: {$ref: "#/definitions/frequency"}
+      f_max: {$ref: "#/definitions/frequency"}
+      df: {$ref: "#/definitions/frequency"}
+    required: [f_min, f_max, df]
+    additionalProperties: false
   log_range:
     type: object
     properties:
@@ -14,36 +27,37 @@ definitions:
     additionalProperties: false
 properties:
   outdir: {type: string, minLength: 1}
-  vehicle:
+  limits:            # work-size guard (qsusp.config.work_size): refused above these, before any job
     type: object
     properties:
-      body_mass: {$ref: "#/definitions/positive"}
-      wheel_mass: {$ref: "#/definitions/positive"}
-      tyre_stiffness: {$ref: "#/definitions/positive"}
+      max_lines: {$ref: "#/definitions/count"}
+      max_profile_samples: {$ref: "#/definitions/count"}
+      max_batch_elements: {$ref: "#/definitions/count"}
+    required: [max_lines, max_profile_samples, max_batch_elements]
+    additionalProperties: false
+  vehicle:           # a quarter car: physical ranges, generous
+    type: object
+    properties:
+      body_mass: {type: number, exclusiveMinimum: 0, maximum: 100000}       # kg
+      wheel_mass: {type: number, exclusiveMinimum: 0, maximum: 10000}       # kg
+      tyre_stiffness: {type: number, exclusiveMinimum: 0, maximum: 1.0e+9}  # N/m
     required: [body_mass, wheel_mass, tyre_stiffness]
     additionalProperties: false
   road:
     type: object
     properties:
-      roughness: {$ref: "#/definitions/positive"}
-      exponent: {type: number, exclusiveMinimum: 0}
-      speed: {$ref: "#/definitions/positive"}
+      roughness: {type: number, exclusiveMinimum: 0, maximum: 1}     # B1
+      exponent: {type: number, exclusiveMinimum: 0, maximum: 10}     # n1
+      speed: {type: number, exclusiveMinimum: 0, maximum: 150}       # m/s (540 km/h)
     required: [roughness, exponent, speed]
     additionalProperties: false
-  band:
-    type: object
-    properties:
-      f_min: {$ref: "#/definitions/positive"}
-      f_max: {$ref: "#/definitions/positive"}
-      df: {$ref: "#/definitions/positive"}
-    required: [f_min, f_max, df]
-    additionalProperties: false
+  band: {$ref: "#/definitions/band"}
   road_profiles:
     type: object
     properties:
       n_profiles: {type: integer, minimum: 1}
       duration: {$ref: "#/definitions/positive"}
-      sample_rate: {$ref: "#/definitions/positive"}
+      sample_rate: {type: number, exclusiveMinimum: 0, maximum: 1000000}   # Hz
       seed: {type: integer, minimum: 0}
       plot_duration: {$ref: "#/definitions/positive"}
     required: [n_profiles, duration, sample_rate, seed]
@@ -192,14 +206,7 @@ properties:
           tyre_damping: {$ref: "#/definitions/nonnegative"}
         required: [body_mass, wheel_mass, tyre_stiffness, tyre_damping]
         additionalProperties: false
-      band:
-        type: object
-        properties:
-          f_min: {$ref: "#/definitions/positive"}
-          f_max: {$ref: "#/definitions/positive"}
-          df: {$ref: "#/definitions/positive"}
-        required: [f_min, f_max, df]
-        additionalProperties: false
+      band: {$ref: "#/definitions/band"}
       exponent: {type: number, exclusiveMinimum: 0}
       conditions:
         type: object
@@ -292,4 +299,4 @@ properties:
         additionalProperties: false
     required: [scaling_factor, claims]
     additionalProperties: false
-required: [outdir, vehicle, road, band, road_profiles, passive]
+required: [outdir, limits, vehicle, road, band, road_profiles, passive]

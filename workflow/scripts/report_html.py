@@ -4,7 +4,7 @@ from pathlib import Path
 
 import yaml
 
-from qsusp.io import script_logger
+from qsusp.io import script_logger, write_text
 from qsusp.provenance import collect
 from qsusp.report import build_report, load_section
 
@@ -21,5 +21,5 @@ log.info("commit %s, config hash %s, %d rules timed", provenance.commit, provena
 config_text = yaml.safe_dump(dict(snakemake.config), sort_keys=False, default_flow_style=None, width=110)
 html = build_report(sections, snakemake.input.template, snakemake.input.stylesheet,
                     extra={"provenance": provenance, "config_text": config_text, "config": dict(snakemake.config)})
-Path(snakemake.output.html).write_text(html)
+write_text(html, snakemake.output.html)
 log.info("wrote %s (%d sections)", snakemake.output.html, len(sections))
