@@ -9,33 +9,56 @@ Examples
     qsusp active --gains 60526 -53339 1605 -5317 --road-relative
     qsusp semiactive --gains 42714 -44000 1326 -4500 --family limited_state
 
+    qsusp check config.yaml my_car.yaml
+
 Passive and active designs are evaluated in the frequency domain by
 :func:`qsusp.linear.evaluate`; semi-active designs are simulated over eq 3.3 road
 profiles by :func:`qsusp.semiactive.simulate` and analysed spectrally. Vehicle, road
 and band default to the thesis's (or come from a workflow ``--config`` file) and can
-be changed one by one.
+be changed one by one. ``--config`` files and options go through the workflow's own
+validation (:func:`qsusp.config.validate_config`). Large batches are evaluated in chunks.
+
+Exit status: 0 success; 2 bad input (usage, a non-physical or non-finite value, a bad
+config file, too much work), one line on stderr; 3 an unstable design (naming the
+eigenvalue) or a diverging simulation (naming the step and time).
 """
 
 import argparse
 import json
+import math
 import sys
-from pathlib import Path
 
 import numpy as np
 import pandas as pd
-import yaml
 
 from . import semiactive as sa
-from .errors import QsuspError
+from .config import load_yaml, merge_configs, validate_config, work_size
+from .errors import ConfigError, QsuspError, UnstableSystemError
 from .linear import Band, evaluate
 from .models import two_mass
 from .road import Road, random_phases, sine_sum_profiles
 from .vehicle import QuarterCar, damping_coefficient, natural_frequency, damping_ratio, spring_stiffness
 
-__all__ = ["main", "build_parser", "run"]
+__all__ = ["main", "build_parser", "run", "check", "EXIT_BAD_INPUT", "EXIT_UNSTABLE"]
 
 #: Road-profile settings of a semi-active simulation when no config file gives them (chapter 3's).
 PROFILE_DEFAULTS = {"n_profiles": 5, "duration": 6.0, "sample_rate": 512.0, "seed": 19880601}
+
+#: Exit status of bad input (usage, non-physical values, bad config) and of an unstable or diverging design.
+EXIT_BAD_INPUT, EXIT_UNSTABLE = 2, 3
+
+#: Designs x analysis lines evaluated per call (about 60 MB); larger batches are evaluated in chunks.
+CHUNK_ELEMENTS = 100_000
+
+#: Semi-active laws simulated per call (the simulator bounds its own integration memory).
+CHUNK_LAWS = 1024
+
+# option -> config key it sets
+_OPTIONS = {"body_mass": ("vehicle", "body_mass"), "wheel_mass": ("vehicle", "wheel_mass"),
+            "tyre_stiffness": ("vehicle", "tyre_stiffness"), "roughness": ("road", "roughness"),
+            "exponent": ("road", "exponent"), "speed": ("road", "speed"), "f_min": ("band", "f_min"),
+            "f_max": ("band", "f_max"), "df": ("band", "df"), "profiles": ("road_profiles", "n_profiles"),
+            "seed": ("road_profiles", "seed"), "lag": ("semiactive", "lag")}
 
 
 def _common(parser):
@@ -91,44 +114,105 @@ def build_parser():
     semi.add_argument("--lag", choices=sa.LAGS, help="where the switching lag sits (config or 'gate')")
     semi.add_argument("--profiles", type=int, help="number of road profiles averaged (5)")
     semi.add_argument("--seed", type=int, help="phase seed of the road profiles (19880601)")
+
+    check = sub.add_parser("check", help="validate workflow config files merged in order, as snakemake "
+                           "--configfile merges them (for example: config.yaml my_car.yaml), before running")
+    check.add_argument("configs", nargs="+", help="YAML config files")
     return parser
 
 
+def _defaults():
+    vehicle, road, band = QuarterCar(), Road(), Band()
+    return {"vehicle": {k: getattr(vehicle, k) for k in ("body_mass", "wheel_mass", "tyre_stiffness")},
+            "road": {k: getattr(road, k) for k in ("roughness", "exponent", "speed")},
+            "band": {k: getattr(band, k) for k in ("f_min", "f_max", "df")},
+            "road_profiles": dict(PROFILE_DEFAULTS)}
+
+
 def _settings(args):
-    """Vehicle, road, band, profile and semi-active settings: defaults < config file < options."""
-    config = yaml.safe_load(Path(args.config).read_text()) if args.config else {}
-    vehicle = {k: v for k, v in (config.get("vehicle") or {}).items()}
-    road = dict(config.get("road") or {})
-    band = dict(config.get("band") or {})
-    profiles = {**PROFILE_DEFAULTS, **(config.get("road_profiles") or {})}
-    semi = dict(config.get("semiactive") or {})
-    for target, key, option in ((vehicle, "body_mass", "body_mass"), (vehicle, "wheel_mass", "wheel_mass"),
-                                (vehicle, "tyre_stiffness", "tyre_stiffness"), (road, "roughness", "roughness"),
-                                (road, "exponent", "exponent"), (road, "speed", "speed"),
-                                (band, "f_min", "f_min"), (band, "f_max", "f_max"), (band, "df", "df")):
-        if getattr(args, option) is not None:
-            target[key] = getattr(args, option)
-    if getattr(args, "profiles", None) is not None:
-        profiles["n_profiles"] = args.profiles
-    if getattr(args, "seed", None) is not None:
-        profiles["seed"] = args.seed
-    if getattr(args, "lag", None) is not None:
-        semi["lag"] = args.lag
-    return QuarterCar(**vehicle), Road(**road), Band(**band), profiles, semi
+    """Vehicle, road, band, profile and semi-active settings: defaults < config file < options, validated.
+
+    Raises
+    ------
+    ConfigError
+        Naming the config file and key, or the option, and the reason.
+    """
+    config = {}
+    if args.config:
+        config = load_yaml(args.config)
+        try:
+            config = validate_config(merge_configs(_defaults(), config), partial=True)
+        except ConfigError as error:
+            raise ConfigError(f"{args.config}: {error.system}", error.reason) from None
+    options = {}
+    for option, (section, key) in _OPTIONS.items():
+        value = getattr(args, option, None)
+        if value is not None:
+            options.setdefault(section, {})[key] = value
+    # --lag without a config's semiactive section sets only the lag (the simulator's defaults do the rest)
+    lag_only = options.pop("semiactive", None) if "semiactive" not in config else None
+    try:
+        merged = validate_config(merge_configs(_defaults(), config, options), partial=True)
+    except ConfigError as error:
+        names = {f"{section}.{key}": "--" + option.replace("_", "-") for option, (section, key) in _OPTIONS.items()
+                 if getattr(args, option, None) is not None}
+        raise ConfigError(names.get(error.system, error.system), error.reason) from None
+    semi = {**(merged.get("semiactive") or {}), **(lag_only or {})}
+    return (QuarterCar(**merged["vehicle"]), Road(**merged["road"]), Band(**merged["band"]),
+            merged["road_profiles"], semi)
+
+
+def _require(name, values, *, positive=True, allow_zero=False):
+    """Refuse design values that are non-finite, or not positive (``allow_zero``: negative)."""
+    for value in map(float, np.ravel(np.asarray(values, dtype=float))):
+        if not math.isfinite(value):
+            raise ConfigError(name, f"must be a finite number, got {value!r}")
+        if positive and (value < 0 or (value == 0 and not allow_zero)):
+            raise ConfigError(name, f"must be {'non-negative' if allow_zero else 'positive'}, got {value!r}")
+
+
+def _chunks(n, size):
+    return [slice(i, min(n, i + size)) for i in range(0, n, max(1, size))]
+
+
+def _evaluate_chunked(make_model, n, road, band):
+    """Metrics of n designs, evaluated CHUNK_ELEMENTS design-lines at a time; ``make_model(rows)`` builds a batch."""
+    parts = [evaluate(make_model(rows), road, band) for rows in _chunks(n, CHUNK_ELEMENTS // band.frequencies.size)]
+    return tuple(np.concatenate([np.ravel(getattr(m, k)) for m in parts]) for k in ("rcp", "dtl", "sws_cm"))
 
 
 def _passive_design(args, vehicle):
     given = {k for k in ("ks", "cs", "fn", "gamma") if getattr(args, k) is not None}
     if given == {"ks", "cs"}:
+        _require("--ks", args.ks)
+        _require("--cs", args.cs, allow_zero=True)
         ks, cs = np.broadcast_arrays(np.asarray(args.ks), np.asarray(args.cs))
         fn, gamma = natural_frequency(ks, vehicle.body_mass), damping_ratio(cs, ks, vehicle.body_mass)
     elif given == {"fn", "gamma"}:
+        _require("--fn", args.fn)
+        _require("--gamma", args.gamma, allow_zero=True)
         fn, gamma = np.broadcast_arrays(np.asarray(args.fn), np.asarray(args.gamma))
         ks = spring_stiffness(fn, vehicle.body_mass)
         cs = damping_coefficient(gamma, ks, vehicle.body_mass)
     else:
-        raise SystemExit("qsusp passive: give either --ks and --cs, or --fn and --gamma")
+        raise ConfigError("design", "give either --ks and --cs, or --fn and --gamma")
     return pd.DataFrame({"ks": np.ravel(ks), "cs": np.ravel(cs), "fn_hz": np.ravel(fn), "gamma": np.ravel(gamma)})
+
+
+def _simulate_chunked(vehicle, gains, family, road, band, profiles, semi):
+    f = band.frequencies
+    t = np.arange(int(round(profiles["duration"] * profiles["sample_rate"]))) / profiles["sample_rate"]
+    phases = random_phases(int(profiles["n_profiles"]), f.size, profiles["seed"])
+    y = sine_sum_profiles(t, f, road.psd(f), band.df, phases)
+    parts = []
+    for rows in _chunks(len(gains), CHUNK_LAWS):
+        law = sa.semiactive_law(gains[rows], family, name=f"semi-active {family} law")
+        result = sa.simulate(vehicle, law, y, profiles["sample_rate"], lag=semi.get("lag", "gate"),
+                             time_constant=semi.get("time_constant", sa.LAG_TIME_CONSTANT),
+                             substeps=semi.get("substeps", 1), transient=semi.get("transient", 2.0), band=band)
+        parts.append(result)
+    metrics = tuple(np.concatenate([getattr(r.metrics, k) for r in parts]) for k in ("rcp", "dtl", "sws_cm"))
+    return metrics, np.concatenate([r.off_fraction for r in parts])
 
 
 def run(args):
@@ -142,49 +226,79 @@ def run(args):
 
     Raises
     ------
-    QsuspError
-        For an unstable passive or active design (naming it) and the like.
+    ConfigError
+        For a bad config file or option, a non-physical or non-finite value, or too much work.
+    UnstableSystemError
+        For an unstable passive or active design (naming its eigenvalue) or a diverging
+        semi-active simulation (:class:`qsusp.errors.SimulationDivergedError`).
     """
     vehicle, road, band, profiles, semi = _settings(args)
     if args.kind == "passive":
         frame = _passive_design(args, vehicle)
-        metrics = evaluate(two_mass(vehicle, frame["ks"].to_numpy(), frame["cs"].to_numpy(), name="passive design"),
-                           road, band)
+        ks, cs = frame["ks"].to_numpy(), frame["cs"].to_numpy()
+        metrics = _evaluate_chunked(lambda rows: two_mass(vehicle, ks[rows], cs[rows], name="passive design"),
+                                    len(frame), road, band)
     else:
         gains = np.asarray(args.gains, dtype=float)
+        _require("--gains", gains, positive=False)
         frame = pd.DataFrame(gains, columns=["k1", "k2", "k3", "k4"])
         if args.kind == "active":
+            _require("--ks", args.ks, allow_zero=True)
+            _require("--cs", args.cs, allow_zero=True)
             frame.insert(0, "cs", args.cs)
             frame.insert(0, "ks", args.ks)
-            model = two_mass(vehicle, args.ks, args.cs, gains=gains, road_relative=args.road_relative,
-                             name="active law" + (" (road-relative)" if args.road_relative else ""))
-            metrics = evaluate(model, road, band)
+            name = "active law" + (" (road-relative)" if args.road_relative else "")
+            metrics = _evaluate_chunked(lambda rows: two_mass(vehicle, args.ks, args.cs, gains=gains[rows],
+                                                              road_relative=args.road_relative, name=name),
+                                        len(frame), road, band)
         else:
-            law = sa.semiactive_law(gains, args.family, name=f"semi-active {args.family} law")
-            f = band.frequencies
-            t = np.arange(int(round(profiles["duration"] * profiles["sample_rate"]))) / profiles["sample_rate"]
-            phases = random_phases(int(profiles["n_profiles"]), f.size, profiles["seed"])
-            y = sine_sum_profiles(t, f, road.psd(f), band.df, phases)
-            result = sa.simulate(vehicle, law, y, profiles["sample_rate"], lag=semi.get("lag", "gate"),
-                                 time_constant=semi.get("time_constant", sa.LAG_TIME_CONSTANT),
-                                 substeps=semi.get("substeps", 1), transient=semi.get("transient", 2.0), band=band)
-            metrics = result.metrics
+            metrics, off = _simulate_chunked(vehicle, gains, args.family, road, band, profiles, semi)
             frame.insert(0, "family", args.family)
-            frame["off_fraction"] = result.off_fraction
+            frame["off_fraction"] = off
     frame.insert(0, "system", [f"{args.kind} {i + 1}" for i in range(len(frame))])
-    return frame.assign(rcp=np.ravel(metrics.rcp), dtl_n=np.ravel(metrics.dtl), sws_cm=np.ravel(metrics.sws_cm))
+    rcp, dtl, sws_cm = metrics
+    return frame.assign(rcp=rcp, dtl_n=dtl, sws_cm=sws_cm)
+
+
+def _strict(value):
+    """A JSON value: non-finite floats become null (strict JSON has no NaN or Infinity)."""
+    return None if isinstance(value, float) and not math.isfinite(value) else value
+
+
+def check(paths):
+    """Validate workflow config files merged in order; return one line describing the work they ask for.
+
+    Raises
+    ------
+    ConfigError
+    """
+    config = merge_configs({}, *(load_yaml(path) for path in paths))
+    config = validate_config(config)
+    sizes = work_size(config)
+    largest = max((size for what, size, key in sizes if key == "max_batch_elements"), default=0)
+    lines = max((size for what, size, key in sizes if key == "max_lines"), default=0)
+    samples = next((size for what, size, key in sizes if key == "max_profile_samples"), 0)
+    return (f"{' + '.join(map(str, paths))}: valid; outdir {config['outdir']}; at most {lines:,} analysis lines, "
+            f"{samples:,} profile samples, largest batch {largest:,} elements")
 
 
 def main(argv=None):
-    """Entry point of the ``qsusp`` console script; returns the exit status."""
+    """Entry point of the ``qsusp`` console script; returns the exit status (see the module docstring)."""
     args = build_parser().parse_args(argv)
     try:
+        if args.kind == "check":
+            print(check(args.configs))
+            return 0
         frame = run(args)
+    except UnstableSystemError as error:
+        print(f"qsusp {args.kind}: {error}", file=sys.stderr)
+        return EXIT_UNSTABLE
     except (QsuspError, ValueError) as error:
         print(f"qsusp {args.kind}: {error}", file=sys.stderr)
-        return 2
+        return EXIT_BAD_INPUT
     if args.json:
-        print(json.dumps(frame.to_dict(orient="records"), indent=2))
+        records = [{k: _strict(v) for k, v in row.items()} for row in frame.to_dict(orient="records")]
+        print(json.dumps(records, indent=2, allow_nan=False))
     else:
         print(frame.to_string(index=False, float_format=lambda v: f"{v:.5g}"))
     return 0

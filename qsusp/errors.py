@@ -4,7 +4,7 @@ Every error carries the name of the system it concerns, so that a failing
 pipeline step can say *which* design failed and *why*.
 """
 
-__all__ = ["QsuspError", "UnstableSystemError", "InfeasibleDesignError", "ConfigError"]
+__all__ = ["QsuspError", "UnstableSystemError", "SimulationDivergedError", "InfeasibleDesignError", "ConfigError"]
 
 
 class QsuspError(Exception):
@@ -26,6 +26,10 @@ class QsuspError(Exception):
 
 class UnstableSystemError(QsuspError):
     """A closed-loop or passive system has an eigenvalue with non-negative real part."""
+
+
+class SimulationDivergedError(UnstableSystemError):
+    """A simulated (for example semi-active) system diverged: its states became non-finite or absurdly large."""
 
 
 class InfeasibleDesignError(QsuspError):

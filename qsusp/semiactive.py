@@ -26,7 +26,7 @@ from numba.extending import register_jitable
 from scipy.interpolate import CubicSpline, LinearNDInterpolator
 
 from .design import weights_for_targets
-from .errors import InfeasibleDesignError
+from .errors import InfeasibleDesignError, SimulationDivergedError
 from .linear import Band, LinearModel, Metrics, metrics_from_psd, output_weights
 from .optimal import quarter_car_full_state, quarter_car_limited_state
 
@@ -36,6 +36,7 @@ __all__ = [
     "profile_arrays",
     "LAGS",
     "LAG_TIME_CONSTANT",
+    "DIVERGENCE_FACTOR",
     "SemiActiveLaw",
     "SimulationResult",
     "History",
@@ -477,6 +478,35 @@ def _prepare(vehicle, law, profiles, sample_rate, lag, time_constant, substeps):
     return code, y, np.ascontiguousarray(par), veh, int(substeps)
 
 
+#: A simulation has diverged when its working space exceeds this multiple of the largest road displacement.
+DIVERGENCE_FACTOR = 1000.0
+_RECORD_ELEMENTS = 8_000_000  # recorded samples per integration call (64 MB); 1024 lanes of the thesis's 4 s
+
+
+def _first_unbounded(out, bound):
+    """(lane, sample) of the first record that is non-finite or whose |SWS| exceeds ``bound``, or None.
+
+    ``out`` holds records (lanes, channels, samples); NaN compares False, hence the explicit test.
+    """
+    bad = ~np.isfinite(out).all(axis=1) | (np.abs(out[:, 2]) > bound)
+    if not bad.any():
+        return None
+    lanes = np.flatnonzero(bad.any(axis=1))
+    lane = int(lanes[0])
+    return lane, int(np.argmax(bad[lane]))
+
+
+def _diverged(law, index, profile, out, sample, bound, sample_rate, sub):
+    """The error for lane records ``out`` (channels, samples from t = 0) first unbounded at ``sample``."""
+    x = out[:, sample]
+    what = "non-finite states" if not np.isfinite(x).all() else \
+        f"|SWS| = {abs(x[2]):.3g} m, over {bound:.3g} m ({DIVERGENCE_FACTOR:g} x the largest road displacement)"
+    return SimulationDivergedError(
+        f"{law.name}{list(index) if index else ''}",
+        f"the simulation diverges on road profile {profile}: {what} at sample {sample} "
+        f"(t = {sample / sample_rate:.4g} s, Runge-Kutta step {sample * sub})")
+
+
 @dataclass(frozen=True)
 class SimulationResult:
     """Semi-active performance of a batch of laws over road ensembles.
@@ -538,6 +568,13 @@ def simulate(vehicle, law, profiles, sample_rate, *, lag="gate", time_constant=L
     Returns
     -------
     SimulationResult
+
+    Raises
+    ------
+    SimulationDivergedError
+        If a law's simulation diverges (non-finite states, or a working space over
+        :data:`DIVERGENCE_FACTOR` times the largest road displacement, within the
+        analysed window), naming the law, the profile and the sample where it was found.
     """
     code, y, par, veh, sub = _prepare(vehicle, law, profiles, sample_rate, lag, time_constant, substeps)
     n_ens, nt = y.shape
@@ -549,7 +586,9 @@ def simulate(vehicle, law, profiles, sample_rate, *, lag="gate", time_constant=L
     f = band.frequencies
     h = 1.0 / (sample_rate * sub)
     n_sys = par.shape[0]
-    per_chunk = max(1, chunk // n_ens)
+    # lanes per call: at most `chunk`, and few enough that the records stay within _RECORD_ELEMENTS
+    per_chunk = max(1, min(chunk, _RECORD_ELEMENTS // (3 * n_record)) // n_ens)
+    bound = DIVERGENCE_FACTOR * max(float(np.max(np.abs(y))), 1e-12)
     psd = np.empty((n_sys, n_ens, f.size, 3))
     rms = np.empty((3, n_sys, n_ens))
     off = np.empty((n_sys, n_ens))
@@ -558,6 +597,15 @@ def simulate(vehicle, law, profiles, sample_rate, *, lag="gate", time_constant=L
         out, off_count = _integrate(par[rows], veh, road, vel, h, sub, first, code, bool(switching), 3, n_record,
                                     engine)
         n = out.shape[0] // n_ens
+        found = _first_unbounded(out, bound)
+        if found is not None:  # integrate that lane again from t = 0 to find where it first left the bound
+            lane = found[0]
+            s, e = start + lane // n_ens, lane % n_ens
+            whole, _ = _integrate(par[s:s + 1], veh, road[e:e + 1], vel[e:e + 1], h, sub, 0, code, bool(switching),
+                                  3, nt, engine)
+            sample = (_first_unbounded(whole, bound) or (0, first + found[1]))[1]
+            index = tuple(int(i) for i in np.unravel_index(s, law.batch_shape)) if law.batch_shape else ()
+            raise _diverged(law, index, e + 1, whole[0], sample, bound, sample_rate, sub)
         metrics, chunk_psd = spectral_metrics(out, sample_rate, band)
         psd[rows] = chunk_psd.reshape(n, n_ens, f.size, 3)
         rms[:, rows] = np.reshape([metrics.rcp, metrics.dtl, metrics.sws], (3, n, n_ens))

@@ -75,7 +75,7 @@ def test_active_table_output_and_unstable_law(capsys):
     metrics = evaluate(two_mass(QuarterCar(), 0, 0, gains=np.array(gains, float), road_relative=True), Road(), Band())
     assert float(line.split()[-3]) == pytest.approx(float(metrics.rcp), rel=1e-4)
     # no spring and no damping: the body floats on an undamped actuator-free wheel
-    assert main(["active", "--gains", "0", "0", "0", "0"]) == 2
+    assert main(["active", "--gains", "0", "0", "0", "0"]) == 3
     error = capsys.readouterr().err
     assert "active law" in error and "non-negative real part" in error
 
@@ -94,6 +94,6 @@ def test_semiactive_equals_the_simulator(capsys):
     assert row["family"] == "limited_state"
 
 
-def test_passive_needs_a_complete_design():
-    with pytest.raises(SystemExit):
-        main(["passive", "--ks", "20000"])
+def test_passive_needs_a_complete_design(capsys):
+    assert main(["passive", "--ks", "20000"]) == 2
+    assert "give either --ks and --cs, or --fn and --gamma" in capsys.readouterr().err
