@@ -1,6 +1,7 @@
 """The qsusp command, run in-process: numbers against the library and the thesis's tables."""
 
 import json
+from pathlib import Path
 
 import numpy as np
 import pytest
@@ -97,3 +98,82 @@ def test_semiactive_equals_the_simulator(capsys):
 def test_passive_needs_a_complete_design(capsys):
     assert main(["passive", "--ks", "20000"]) == 2
     assert "give either --ks and --cs, or --fn and --gamma" in capsys.readouterr().err
+
+
+@pytest.mark.parametrize("argv, message", [
+    (["passive", "--fn", "-1", "--gamma", "0.4"], "--fn: must be positive, got -1.0"),
+    (["passive", "--fn", "nan", "--gamma", "0.4"], "--fn: must be a finite number, got nan"),
+    (["passive", "--fn", "1", "--gamma", "0.4", "--speed", "inf", "--json"], "--speed: must be a finite number"),
+    (["passive", "--fn", "1", "--gamma", "0.4", "--f-max", "inf"], "--f-max: must be a finite number"),
+    (["passive", "--ks", "20000", "--cs", "-5"], "--cs: must be non-negative"),
+    (["passive", "--fn", "1", "--gamma", "0.4", "--body-mass", "-250"], "--body-mass: "),
+    (["passive", "--fn", "1", "--gamma", "0.4", "--df", "1e-7"],
+     "limits.max_lines: the analysis lines of band would be 147,500,001"),
+    (["semiactive", "--family", "limited_state", "--gains", "nan", "44000", "1326", "4500"],
+     "--gains: must be a finite number"),
+])
+def test_non_physical_input_is_one_line_and_exit_2(capsys, argv, message):
+    assert main(argv) == 2
+    captured = capsys.readouterr()
+    assert captured.out == ""
+    (line,) = captured.err.strip().splitlines()
+    assert message in line
+
+
+@pytest.mark.parametrize("text, message", [
+    (None, "missing.yaml: cannot read the config file"),
+    ("vehicle: {body_mass: 250\n  wheel: [1,\n", "c.yaml:2:8: YAML syntax error"),
+    ("vehicle: {body_mas: 300}\n", "c.yaml: vehicle.body_mas: unknown key; did you mean 'body_mass'?"),
+    ("vehicel: {body_mass: 300}\n", "c.yaml: vehicel: unknown key; did you mean 'vehicle'?"),
+    ("road: {speed: .nan}\n", "c.yaml: road.speed: must be a finite number"),
+    ("- 1\n- 2\n", "c.yaml: a config file must be a mapping"),
+])
+def test_bad_config_file_is_one_line_and_exit_2(capsys, tmp_path, text, message):
+    path = tmp_path / ("missing.yaml" if text is None else "c.yaml")
+    if text is not None:
+        path.write_text(text)
+    assert main(["passive", "--fn", "1", "--gamma", "0.4", "--config", str(path)]) == 2
+    (line,) = capsys.readouterr().err.strip().splitlines()
+    assert message in line
+
+
+def test_partial_config_with_yaml_1_2_numbers(capsys, tmp_path):
+    (tmp_path / "c.yaml").write_text("vehicle: {body_mass: 3e+2}\nroad: {roughness: 5e-6}\n")
+    (row,) = run_json(capsys, "passive", "--ks", "16000", "--cs", "1200", "--config", str(tmp_path / "c.yaml"))
+    metrics = evaluate(two_mass(QuarterCar(300, 50), 16000, 1200), Road(5e-6), Band())
+    assert row["rcp"] == pytest.approx(float(metrics.rcp), rel=1e-12)
+
+
+def test_diverging_semiactive_law_exits_3_naming_where(capsys):
+    # Table 6.2 a1 with every sign flipped: a negative spring, the body runs away
+    argv = ["semiactive", "--family", "limited_state", "--profiles", "2", "--gains", "42714", "-44000", "1326",
+            "-4500", "--gains", "-42714", "44000", "-1326", "4500"]
+    assert main(argv) == 3
+    captured = capsys.readouterr()
+    assert captured.out == ""
+    (line,) = captured.err.strip().splitlines()
+    assert "semi-active limited_state law[1]: the simulation diverges on road profile" in line
+    assert " at sample " in line and "t = " in line
+
+
+def test_json_is_strict_and_batches_are_chunked(capsys, monkeypatch):
+    import qsusp.cli as cli
+
+    monkeypatch.setattr(cli, "CHUNK_ELEMENTS", 120)  # two designs per evaluation on the 60 lines
+    fn = [f"{1 + 0.01 * i:.2f}" for i in range(5)]
+    text = (main(["passive", "--fn", *fn, "--gamma", "0.4", "--json"]), capsys.readouterr().out)[1]
+    rows = json.loads(text, parse_constant=lambda name: pytest.fail(f"non-strict JSON constant {name}"))
+    whole = evaluate(two_mass(QuarterCar(), spring_stiffness(np.array(fn, float), 250.0),
+                              damping_coefficient(0.4, spring_stiffness(np.array(fn, float), 250.0), 250.0)),
+                     Road(), Band())
+    assert [r["rcp"] for r in rows] == pytest.approx(whole.rcp, rel=1e-12)
+
+
+def test_check_validates_merged_files(capsys, tmp_path):
+    root = Path(__file__).resolve().parents[1]
+    (tmp_path / "v.yaml").write_text(f"outdir: {tmp_path / 'out'}\nroad: {{speed: 30.0}}\n")
+    assert main(["check", str(root / "config.yaml"), str(tmp_path / "v.yaml")]) == 0
+    assert "valid" in capsys.readouterr().out
+    (tmp_path / "bad.yaml").write_text("road: {speed: .inf}\n")
+    assert main(["check", str(root / "config.yaml"), str(tmp_path / "bad.yaml")]) == 2
+    assert "road.speed: must be a finite number" in capsys.readouterr().err

@@ -1,3 +1,5 @@
+from pathlib import Path
+
 import numpy as np
 import pandas as pd
 import pytest
@@ -36,3 +38,22 @@ def test_response_frame_round_trip():
     frame = response_frame(f, h, psd, pd.DataFrame({"no": [1, 3]}))
     f2, gain, psd2, keys = response_arrays(frame, ["no"])
     assert keys == [1, 3] and np.allclose(f2, f) and np.allclose(gain, np.abs(h)) and np.allclose(psd2, psd)
+
+
+def test_a_failed_write_leaves_the_old_file_and_no_temporary(tmp_path):
+    path = tmp_path / "tables" / "t.csv"
+    write_csv(pd.DataFrame({"a": [1.0]}), path)
+    before = path.read_bytes()
+
+    class Broken(pd.DataFrame):
+        def to_csv(self, target, **kwargs):
+            Path(target).write_text("a\n1")  # half a table, then the writer dies
+            raise OSError("disk full")
+
+    with pytest.raises(OSError, match="disk full"):
+        write_csv(Broken({"a": [2.0]}), path)
+    assert path.read_bytes() == before
+    assert sorted(p.name for p in path.parent.iterdir()) == ["t.csv"]
+    write_json({"x": 1.5}, tmp_path / "d.json")
+    assert (tmp_path / "d.json").read_text() == '{\n  "x": 1.5\n}\n'
+    assert sorted(p.name for p in tmp_path.iterdir()) == ["d.json", "tables"]

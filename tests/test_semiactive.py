@@ -195,3 +195,18 @@ def test_profile_arrays_from_the_road_table(profiles):
     np.testing.assert_array_equal(y, profiles)
     with pytest.raises(ValueError, match="evenly"):
         sa.profile_arrays(frame.iloc[[0, 1, 3]])
+
+
+def test_a_diverging_law_is_reported_not_returned():
+    from qsusp.errors import SimulationDivergedError, UnstableSystemError
+
+    f = Band().frequencies
+    y = sine_sum_profiles(np.arange(3072) / 512.0, f, Road().psd(f), 0.25, random_phases(2, f.size, 7))
+    gains = [[42714.0, -44000.0, 1326.0, -4500.0], [-42714.0, 44000.0, -1326.0, 4500.0]]  # a1, then a negative spring
+    with pytest.raises(SimulationDivergedError, match=r"negative spring\[1\]: the simulation diverges on road "
+                                                      r"profile 1: .* at sample \d+ \(t = [0-9.]+ s") as caught:
+        sa.simulate(QuarterCar(), sa.semiactive_law(gains, "limited_state", name="negative spring"), y, 512.0)
+    assert isinstance(caught.value, UnstableSystemError)
+    # the stable law alone still simulates, with finite metrics
+    result = sa.simulate(QuarterCar(), sa.semiactive_law(gains[:1], "limited_state"), y, 512.0)
+    assert np.isfinite(result.metrics.rcp).all()
