@@ -1,7 +1,11 @@
 """End-to-end runs of the workflow on a small configuration."""
 
+import hashlib
+import os
+import signal
 import subprocess
 import sys
+import time
 from pathlib import Path
 
 import pandas as pd
@@ -15,6 +19,22 @@ def snakemake(config, *args, cwd=ROOT):
     # targets go before --configfile, which takes several values
     cmd = [sys.executable, "-m", "snakemake", "--cores", "2", "--nolock", *args, "--configfile", str(config)]
     return subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=600)
+
+
+def snakemake_files(configs, *args, cwd=ROOT, lock=False):
+    """snakemake with several --configfile files merged in order; ``lock``: without --nolock."""
+    cmd = [sys.executable, "-m", "snakemake", "--cores", "2", *([] if lock else ["--nolock"]), *args,
+           "--configfile", *map(str, configs)]
+    return subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=600)
+
+
+def tree_sha256(folder, files=None):
+    """One sha256 over the relative paths and bytes of every file under ``folder`` (or of ``files`` in it)."""
+    digest = hashlib.sha256()
+    paths = [folder / f for f in files] if files else [p for p in folder.rglob("*") if p.is_file()]
+    for path in sorted(paths):
+        digest.update(str(path.relative_to(folder)).encode() + b"\0" + path.read_bytes())
+    return digest.hexdigest()
 
 
 def small_config(tmp_path, changes=None):
@@ -75,6 +95,78 @@ def test_bad_config_stops_before_any_job_and_keeps_outputs(chapter_run):
     assert result.returncode != 0
     assert "vehicle.body_mass" in result.stderr + result.stdout
     assert (table.stat().st_mtime_ns, table.read_bytes()) == before
+
+
+# Each bad variant of the issue "bad input never starts work": (variant file, the one-line reason printed).
+BAD_VARIANTS = {
+    "nan_body_mass": ("vehicle: {body_mass: .nan}\n", "vehicle.body_mass: must be a finite number, got nan"),
+    "inf_speed": ("road: {speed: .inf}\n", "road.speed: must be a finite number, got inf"),
+    "nan_roughness": ("road: {roughness: .nan}\n", "road.roughness: must be a finite number"),
+    "inf_f_max": ("band: {f_max: .inf}\n", "band.f_max: must be a finite number"),
+    "nan_in_map_gammas": ("passive: {map_gammas: [0.2, .nan]}\n", "passive.map_gammas[1]: must be a finite number"),
+    "unknown_top_level_key": ("vehicel: {body_mass: 300}\n", "vehicel: unknown key; did you mean 'vehicle'?"),
+    "huge_band": ("band: {df: 1.0e-7}\n", "limits.max_lines: the analysis lines of band would be 147,500,001"),
+}
+
+
+@pytest.mark.parametrize("case", sorted(BAD_VARIANTS))
+def test_bad_variant_starts_no_job_and_results_stay_byte_identical(chapter_run, case):
+    tmp_path, config, outdir = chapter_run
+    text, message = BAD_VARIANTS[case]
+    variant = tmp_path / f"{case}.yaml"
+    variant.write_text(text)
+    before = tree_sha256(outdir)
+    result = snakemake_files([config, variant], "road", "passive")
+    output = result.stdout + result.stderr
+    assert result.returncode != 0
+    assert message in output
+    assert "Job stats" not in output and "rule " not in output  # no plan was made, no job started
+    assert tree_sha256(outdir) == before
+
+
+def test_readme_command_forces_one_rule(chapter_run):
+    from qsusp.bench_pipeline import planned_jobs
+
+    _, config, _ = chapter_run
+    command = "snakemake --cores 2 passive --forcerun passive_figures"
+    assert f"`{command}`" in (ROOT / "README.md").read_text()
+    result = snakemake(config, "-n", "passive", "--forcerun", "passive_figures")
+    assert result.returncode == 0, result.stderr[-2000:]
+    assert planned_jobs(result.stdout + result.stderr) == {"passive_figures": 1, "passive": 1}
+
+
+def test_interrupted_run_recovers_byte_identical_with_locks(chapter_run, tmp_path):
+    """A run killed mid-job (SIGKILL, so its lock and incomplete markers stay) is recovered with --unlock and
+    --rerun-incomplete; the workflow runs with Snakemake's locking (no --nolock) in a private copy."""
+    from qsusp.bench_pipeline import copy_workflow
+
+    _, reference_config, reference = chapter_run
+    workdir = tmp_path / "wf"
+    copy_workflow(ROOT, workdir)
+    config = yaml.safe_load(reference_config.read_text())
+    config["outdir"] = "results"
+    (workdir / "small.yaml").write_text(yaml.safe_dump(config))
+    cmd = [sys.executable, "-m", "snakemake", "--cores", "1", "road", "--configfile", "small.yaml"]
+    run = subprocess.Popen(cmd, cwd=workdir, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
+                           start_new_session=True)
+    incomplete, profiles = workdir / ".snakemake/incomplete", workdir / "results/road/profiles.csv"
+    deadline = time.monotonic() + 120
+    # kill while road_figures runs, after road_profiles has finished
+    while not (profiles.exists() and incomplete.is_dir() and any(incomplete.iterdir())):
+        assert run.poll() is None and time.monotonic() < deadline, "the run ended before it could be interrupted"
+        time.sleep(0.05)
+    os.killpg(run.pid, signal.SIGKILL)
+    run.wait()
+    again = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=600)
+    # refused: the killed job's output is marked incomplete (and the dead run's lock may remain)
+    assert again.returncode != 0 and "--rerun-incomplete" in again.stdout + again.stderr
+    assert subprocess.run(cmd + ["--unlock"], cwd=workdir, capture_output=True, timeout=300).returncode == 0
+    recovered = subprocess.run(cmd + ["--rerun-incomplete"], cwd=workdir, capture_output=True, text=True,
+                               timeout=600)
+    assert recovered.returncode == 0, recovered.stderr[-3000:]
+    parts = ["road/profiles.csv", "figures/fig_3_1.png", "figures/fig_3_2.png"]
+    assert tree_sha256(workdir / "results", parts) == tree_sha256(reference, parts)
+    assert not list((workdir / "results").rglob(".*.tmp*"))  # no temporary file is left behind
 
 
 def test_reruns_are_byte_identical(tmp_path):
