@@ -27,9 +27,10 @@ import jsonschema
 import yaml
 
 from .errors import ConfigError
+from .linear import line_count
 
 __all__ = ["SCHEMA_PATH", "DEFAULT_LIMITS", "ConfigLoader", "load_schema", "load_yaml", "merge_configs",
-           "band_lines", "work_size", "check_work_size", "check_outdir", "validate_config"]
+           "work_size", "check_work_size", "check_outdir", "validate_config"]
 
 #: The schema of the workflow config (also used by the ``qsusp`` command).
 SCHEMA_PATH = Path(__file__).resolve().parents[1] / "workflow" / "schemas" / "config.schema.yaml"
@@ -170,11 +171,6 @@ def _require_increasing(config, section, low, high):
                                                f"(got {block[high]!r} <= {block[low]!r})")
 
 
-def band_lines(f_min, f_max, df):
-    """Number of analysis lines f_min, f_min + df, ..., f_max (as :class:`qsusp.linear.Band` makes them)."""
-    return int(round((f_max - f_min) / df)) + 1
-
-
 def _samples(profiles):
     return int(round(profiles["duration"] * profiles["sample_rate"]))
 
@@ -196,14 +192,14 @@ def work_size(config):
     """
     sizes = []
     band = config.get("band")
-    lines = band_lines(**band) if band else None
+    lines = line_count(**band) if band else None
     if band:
         sizes.append(("analysis lines of band", lines, "max_lines"))
     adjustable = config.get("adjustable") or {}
     if "band" in adjustable:
-        sizes.append(("analysis lines of adjustable.band", band_lines(**adjustable["band"]), "max_lines"))
+        sizes.append(("analysis lines of adjustable.band", line_count(**adjustable["band"]), "max_lines"))
     for i, candidate in enumerate((adjustable.get("identification") or {}).get("candidate_bands", [])):
-        sizes.append((f"analysis lines of adjustable.identification.candidate_bands[{i}]", band_lines(*candidate),
+        sizes.append((f"analysis lines of adjustable.identification.candidate_bands[{i}]", line_count(*candidate),
                       "max_lines"))
     profiles = config.get("road_profiles")
     if profiles:
@@ -224,7 +220,7 @@ def work_size(config):
     if "map_ks" in adjustable and "band" in adjustable:
         sizes.append(("adjustable map elements (ks points x gammas x lines)",
                       adjustable["map_ks"]["points"] * len(adjustable["map_gammas"])
-                      * band_lines(**adjustable["band"]), "max_batch_elements"))
+                      * line_count(**adjustable["band"]), "max_batch_elements"))
     return sizes
 
 

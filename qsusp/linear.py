@@ -21,6 +21,7 @@ from .weighting import comfort_weighting
 __all__ = [
     "OUTPUTS",
     "Band",
+    "line_count",
     "LinearModel",
     "Metrics",
     "frequency_response",
@@ -33,6 +34,11 @@ __all__ = [
 ]
 
 OUTPUTS = ("body_acceleration", "tyre_load", "sws")
+
+
+def line_count(f_min, f_max, df):
+    """Number of lines f_min, f_min + df, ..., f_max of a band (computed without building them)."""
+    return int(round((f_max - f_min) / df)) + 1
 
 
 @dataclass(frozen=True)
@@ -54,8 +60,7 @@ class Band:
     @property
     def frequencies(self):
         """The band's lines, Hz."""
-        n = int(round((self.f_max - self.f_min) / self.df))
-        return self.f_min + self.df * np.arange(n + 1)
+        return self.f_min + self.df * np.arange(line_count(self.f_min, self.f_max, self.df))
 
 
 @dataclass(frozen=True)
