@@ -21,6 +21,7 @@ import difflib
 import math
 import os
 import re
+import tempfile
 from pathlib import Path
 
 import jsonschema
@@ -251,6 +252,13 @@ def check_outdir(outdir):
         raise ConfigError("outdir", f"{outdir!r} cannot be created: {str(existing)!r} is a file")
     if not os.access(existing, os.W_OK | os.X_OK):
         raise ConfigError("outdir", f"{outdir!r} is not writable ({str(existing)!r} does not allow writing)")
+    try:  # permissions are not the whole story (root, read-only or special file systems): try, leaving nothing
+        descriptor, probe = tempfile.mkstemp(prefix=".qsusp-write-test-", dir=existing)
+        os.close(descriptor)
+        os.unlink(probe)
+    except OSError as error:
+        raise ConfigError("outdir", f"{outdir!r} is not writable ({str(existing)!r}: {error.strerror or error})") \
+            from None
 
 
 def validate_config(config, schema=None, *, partial=False, notes=None):

@@ -164,3 +164,18 @@ def test_outdir_that_is_a_file_or_unwritable(tmp_path, monkeypatch):
     monkeypatch.setattr(os, "access", lambda path, mode: Path(path) != tmp_path)
     with pytest.raises(ConfigError, match=f"outdir: .* is not writable \\('{tmp_path}' does not allow writing"):
         validate_config(config, SCHEMA)
+
+
+def test_outdir_on_a_read_only_file_system(tmp_path, monkeypatch):
+    import errno
+    import tempfile
+
+    config = copy.deepcopy(CONFIG)
+    config["outdir"] = str(tmp_path / "results")
+
+    def read_only(*args, **kwargs):
+        raise OSError(errno.EROFS, os.strerror(errno.EROFS))
+
+    monkeypatch.setattr(tempfile, "mkstemp", read_only)
+    with pytest.raises(ConfigError, match="outdir: .* is not writable .*Read-only file system"):
+        validate_config(config, SCHEMA)
