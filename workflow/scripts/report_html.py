@@ -4,7 +4,7 @@ from pathlib import Path
 
 import yaml
 
-from qsusp.io import script_logger
+from qsusp.io import script_logger, write_text
 from qsusp.provenance import collect
 from qsusp.report import build_findings, build_report, load_section
 
@@ -25,5 +25,5 @@ log.info("%d findings", len(findings))
 html = build_report(sections, snakemake.input.template, snakemake.input.stylesheet,
                     extra={"provenance": provenance, "config_text": config_text, "config": dict(snakemake.config)},
                     findings=findings)
-Path(snakemake.output.html).write_text(html)
+write_text(html, snakemake.output.html)
 log.info("wrote %s (%d sections)", snakemake.output.html, len(sections))
