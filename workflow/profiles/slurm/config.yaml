@@ -3,7 +3,15 @@
 #   snakemake --profile workflow/profiles/slurm -n         # plan only
 # Each rule is one job. Set your site's account and partition below (or pass
 # --default-resources slurm_account=... slurm_partition=...); omitted, SLURM uses your defaults.
+# workflow/profiles/slurm/local-cluster.sh starts a one-node SLURM on this machine to try it on.
 executor: slurm
+# Job states come from squeue. The plugin would pick sacct whenever the binary exists, and on a cluster without
+# job accounting (AccountingStorageType=accounting_storage/none) sacct answers "Slurm accounting storage is
+# disabled": the jobs run, but snakemake never learns that they finished and waits for ever. squeue works on
+# every cluster as long as it lists finished jobs for MinJobAge >= 180 s (SLURM's default is 300 s; check with
+# `scontrol show config | grep MinJobAge`); below 120 s the plugin falls back to sacct by itself. Where job
+# accounting is set up, `--slurm-status-command sacct` works as well.
+slurm-status-command: squeue
 jobs: 50                     # jobs queued at once
 cores: 64                    # caps a job's threads (without it Snakemake caps them at 1); not the cluster's size
 latency-wait: 60             # s to wait for outputs on a shared file system
