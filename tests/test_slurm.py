@@ -15,6 +15,7 @@ from collections import Counter
 from pathlib import Path
 
 import pytest
+import yaml
 
 from qsusp.bench_pipeline import copy_workflow, planned_jobs
 from test_pipeline import small_config
@@ -85,6 +86,8 @@ def _run_chapters(tmp_path, name, args, env):
     workdir = tmp_path / name
     copy_workflow(ROOT, workdir)
     config, outdir = small_config(workdir)
+    # the same relative outdir in both copies, so that tables listing output paths compare equal
+    config.write_text(yaml.safe_dump({**yaml.safe_load(config.read_text()), "outdir": "results"}))
     seconds, jobs, log = {}, Counter(), ""
     for chapter in CHAPTERS:
         cmd = [sys.executable, "-m", "snakemake", *args, chapter, "--configfile", str(config)]
