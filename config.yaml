@@ -156,8 +156,8 @@ best:                # best designs: for every design row of Tables 5.1-7.1, the
     bound_rtol: 1.0e-3
   semiactive:            # Tables 6.1-6.3: batched trust-region quadratic surrogate on the five road profiles
     method: surrogate
-    iterations: 12
-    samples: 24
+    iterations: 10
+    samples: 20
     radius: 0.1
     penalty: 20.0
     seed: 20261216
