@@ -30,6 +30,7 @@ __all__ = [
     "metrics_from_psd",
     "is_stable",
     "check_stable",
+    "stack_models",
 ]
 
 OUTPUTS = ("body_acceleration", "tyre_load", "sws")
@@ -123,11 +124,15 @@ class Metrics:
         R.m.s. dynamic tyre load, N.
     sws : ndarray
         R.m.s. suspension working space, m.
+    aw : ndarray or None
+        Body acceleration weighted by a second weighting (ISO 2631-1 Wk for a_w), m/s^2,
+        when :func:`evaluate` was given one.
     """
 
     rcp: np.ndarray
     dtl: np.ndarray
     sws: np.ndarray
+    aw: np.ndarray = None
 
     @property
     def sws_cm(self):
@@ -168,7 +173,8 @@ def output_psd(model, road, f):
     ----------
     model : LinearModel
     road : Road
-        Provides ``psd(f)``.
+        Provides ``psd(f)``; a batch of roads (``psd(f)`` of shape road_batch + (nf,))
+        broadcasts against the design batch.
     f : array_like
         Frequencies, Hz.
 
@@ -178,7 +184,16 @@ def output_psd(model, road, f):
         Weighted body acceleration ((m/s^2)^2/Hz), tyre load (N^2/Hz) and SWS (m^2/Hz).
     """
     f = np.asarray(f, dtype=float)
-    return np.abs(frequency_response(model, f)) ** 2 * (road.psd(f)[:, None] * output_weights(f))
+    return _response_psd(model, road, f) * output_weights(f)
+
+
+def _response_psd(model, road, f):
+    """Unweighted output PSDs |H|^2 D(f), shape broadcast(design batch, road batch) + (nf, 3)."""
+    h2 = np.abs(frequency_response(model, f)) ** 2
+    road_psd = np.asarray(road.psd(f), dtype=float)
+    batch = road_psd.shape[:-1]
+    h2 = h2.reshape(h2.shape[:-2] + (1,) * len(batch) + h2.shape[-2:]) if batch else h2
+    return h2 * road_psd[..., None]
 
 
 def output_weights(f):
@@ -237,18 +252,24 @@ def check_stable(model):
         )
 
 
-def evaluate(model, road, band, require_stable=True):
+def evaluate(model, road, band, require_stable=True, aw_weighting=None):
     """R.m.s. RCP, DTL and SWS by trapezoidal integration of the output PSDs over a band.
 
     Parameters
     ----------
     model : LinearModel
     road : Road
+        One road, or a batch of roads (array fields): the result then has shape
+        design batch + road batch, the frequency response being computed once per design
+        (give the design batch trailing unit axes to keep the two apart).
     band : Band or array_like
         A Band, or explicit frequencies (Hz) to integrate over.
     require_stable : bool, optional
         If True (default) an unstable design raises UnstableSystemError; otherwise
         its metrics are NaN.
+    aw_weighting : callable, optional
+        f -> amplitude factor of a second acceleration weighting (``qsusp.weighting.wk``
+        for the ISO 2631-1 a_w); its weighted r.m.s. is returned as ``Metrics.aw``.
 
     Returns
     -------
@@ -257,8 +278,48 @@ def evaluate(model, road, band, require_stable=True):
     f = band.frequencies if isinstance(band, Band) else np.asarray(band, dtype=float)
     if require_stable:
         check_stable(model)
-    metrics = metrics_from_psd(output_psd(model, road, f), f)
+    raw = _response_psd(model, road, f)
+    metrics = metrics_from_psd(raw * output_weights(f), f)
+    aw = None
+    if aw_weighting is not None:
+        aw = np.sqrt(np.trapezoid(raw[..., 0] * aw_weighting(f) ** 2, f, axis=-1))
+    values = [metrics.rcp, metrics.dtl, metrics.sws] + ([aw] if aw is not None else [])
     if not require_stable:
         stable = is_stable(model)
-        metrics = Metrics(*(np.where(stable, m, np.nan) for m in (metrics.rcp, metrics.dtl, metrics.sws)))
-    return metrics
+        stable = stable.reshape(stable.shape + (1,) * (values[0].ndim - stable.ndim))
+        values = [np.where(stable, m, np.nan) for m in values]
+    return Metrics(*values)
+
+
+def stack_models(models, name="stacked models"):
+    """One batch of linear models of different sizes, for one call of the evaluator.
+
+    Each model's batch is flattened and its state space padded to the largest state
+    count with decoupled, stable states (x' = -x, not driven, not observed), which
+    change no output.
+
+    Parameters
+    ----------
+    models : sequence of LinearModel
+    name : str, optional
+
+    Returns
+    -------
+    LinearModel
+        Batch shape (N,), N the total number of designs, in the order given.
+    """
+    n = max(m.n_states for m in models)
+    parts = {key: [] for key in "ABCD"}
+    for m in models:
+        shape, k = m.batch_shape, m.n_states
+        count = int(np.prod(shape)) if shape else 1
+        A = np.broadcast_to(-np.eye(n), (count, n, n)).copy()
+        A[:, :k, :k] = np.broadcast_to(m.A, shape + (k, k)).reshape(count, k, k)
+        B = np.zeros((count, n, 2))
+        B[:, :k] = np.broadcast_to(m.B, shape + (k, 2)).reshape(count, k, 2)
+        C = np.zeros((count, 3, n))
+        C[:, :, :k] = np.broadcast_to(m.C, shape + (3, k)).reshape(count, 3, k)
+        D = np.broadcast_to(m.D, shape + (3, 2)).reshape(count, 3, 2)
+        for key, value in zip("ABCD", (A, B, C, D)):
+            parts[key].append(value)
+    return LinearModel(*(np.concatenate(parts[key]) for key in "ABCD"), name=name)
