@@ -139,3 +139,28 @@ compare:             # chapter 8 (comparison of all systems) and the claims of c
     nearly_all: 0.8        # "nearly all" of an unlimited actuator's gain: at least 80 %
     stiffer: 1.5           # "much stiffer statically": median static-stiffness ratio at least 1.5
     sws_tol: 0.03          # systems whose SWS misses their group's 1.5/2.0/2.5 cm by more are left out (Figs 8.x: hollow)
+
+envelope:            # beyond the thesis: every system over ISO 8608 road classes and speeds, fixed against adaptive
+  classes: [A, B, C, D, E]   # ISO 8608 classes, each at its geometric-mean Gd(n0) (n0 = 0.1 cycles/m)
+  speeds: [10.0, 15.0, 20.0, 25.0, 30.0, 40.0]   # m/s
+  waviness: 2.0          # w of the ISO roads (2: white road velocity)
+  thesis_road: true      # also the configured road (section road) at every speed
+  sws_limit_cm: 2.5      # r.m.s. working space the adaptive tunings are held to (the designs' 2.5 cm)
+  travel_limit_cm: 7.5   # suspension travel available (3 x 2.5 cm): p_travel = P(|x1 - x2| > limit)
+  hold_dtl: true         # adaptive tunings may not raise the DTL above the fixed design's in the same condition
+  candidates:            # grids of the adaptive passive tunings (damping ratio; body frequency when the spring adapts)
+    gamma: {min: 0.05, max: 2.0, points: 80}
+    fn_hz: {min: 0.3, max: 3.0, points: 46}
+  systems:               # the published 2.5 cm designs (row [group, no] of a thesis table) and the appendix cars
+    - {name: "passive 4.1 (c)3", type: passive, table: table_4_1, row: [c, 3], mass_ratio: 0.2, adapt: damping}
+    - {name: "passive 4.1 (c)3, spring adapts", type: passive, table: table_4_1, row: [c, 3], mass_ratio: 0.2, adapt: spring_damping}
+    - {name: "passive 4.2 (c)3", type: passive, table: table_4_2, row: [c, 3], mass_ratio: 0.125, adapt: damping}
+    - {name: "passive 4.2 (c)3, spring adapts", type: passive, table: table_4_2, row: [c, 3], mass_ratio: 0.125, adapt: spring_damping}
+    - {name: "absorber (least DTL at 2.5 cm)", type: absorber}
+    - {name: "active 5.1 (c)2", type: active_full, table: table_5_1, row: [c, 2]}
+    - {name: "active 5.2 (c)2", type: active_limited, table: table_5_2, row: [c, 2]}
+    - {name: "semi-active 6.1 (c)2", type: semiactive, table: table_6_1, row: [c, 2]}
+    - {name: "semi-active 6.2 (c)2", type: semiactive, table: table_6_2, row: [c, 2]}
+    - {name: "slow-active 7.1 (c)2", type: slowactive, table: table_7_1, row: [c, 2]}
+    - {name: "standard car (appendix)", type: standard}
+    - {name: "switched-stiffness car (appendix)", type: switched}

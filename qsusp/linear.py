@@ -260,8 +260,7 @@ def evaluate(model, road, band, require_stable=True, aw_weighting=None):
     model : LinearModel
     road : Road
         One road, or a batch of roads (array fields): the result then has shape
-        design batch + road batch, the frequency response being computed once per design
-        (give the design batch trailing unit axes to keep the two apart).
+        design batch + road batch, the frequency response being computed once per design.
     band : Band or array_like
         A Band, or explicit frequencies (Hz) to integrate over.
     require_stable : bool, optional

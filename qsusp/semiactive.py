@@ -288,7 +288,7 @@ def one_sided_psd(x, sample_rate, f):
     return 2.0 * np.abs(spectrum) ** 2 / df
 
 
-def spectral_metrics(records, sample_rate, band):
+def spectral_metrics(records, sample_rate, band, aw_weighting=None):
     """R.m.s. metrics of analysed records, exactly as the linear analysis integrates its PSDs.
 
     Parameters
@@ -298,6 +298,9 @@ def spectral_metrics(records, sample_rate, band):
         road periods.
     sample_rate : float
     band : Band
+    aw_weighting : callable, optional
+        f -> amplitude factor of a second acceleration weighting (``qsusp.weighting.wk``);
+        its weighted r.m.s. is ``metrics.aw``, integrated as :func:`qsusp.linear.evaluate` does.
 
     Returns
     -------
@@ -307,8 +310,13 @@ def spectral_metrics(records, sample_rate, band):
         Weighted one-sided PSDs on the band lines (:func:`qsusp.linear.output_weights`).
     """
     f = band.frequencies
-    psd = np.swapaxes(one_sided_psd(records, sample_rate, f), -2, -1) * output_weights(f)
-    return metrics_from_psd(psd, f), psd
+    raw = np.swapaxes(one_sided_psd(records, sample_rate, f), -2, -1)
+    psd = raw * output_weights(f)
+    metrics = metrics_from_psd(psd, f)
+    if aw_weighting is not None:
+        aw = np.sqrt(np.trapezoid(raw[..., 0] * aw_weighting(f) ** 2, f, axis=-1))
+        metrics = Metrics(metrics.rcp, metrics.dtl, metrics.sws, aw)
+    return metrics, psd
 
 
 # ---------------------------------------------------------------------------------------------
@@ -506,7 +514,7 @@ class SimulationResult:
 
 
 def simulate(vehicle, law, profiles, sample_rate, *, lag="gate", time_constant=LAG_TIME_CONSTANT,
-             switching=True, substeps=1, transient=2.0, band=Band(), engine="numba", chunk=1024):
+             switching=True, substeps=1, transient=2.0, band=Band(), engine="numba", chunk=1024, aw_weighting=None):
     """Simulate every law over every road profile and analyse the steady state spectrally.
 
     Parameters
@@ -534,6 +542,9 @@ def simulate(vehicle, law, profiles, sample_rate, *, lag="gate", time_constant=L
     engine : {'numba', 'numpy'}, optional
     chunk : int, optional
         Lanes (system x ensemble) integrated together, bounding memory.
+    aw_weighting : callable, optional
+        A second acceleration weighting (``qsusp.weighting.wk``): its weighted r.m.s. is
+        returned as ``metrics.aw`` and ``ensemble.aw`` (a_w).
 
     Returns
     -------
@@ -551,16 +562,18 @@ def simulate(vehicle, law, profiles, sample_rate, *, lag="gate", time_constant=L
     n_sys = par.shape[0]
     per_chunk = max(1, chunk // n_ens)
     psd = np.empty((n_sys, n_ens, f.size, 3))
-    rms = np.empty((3, n_sys, n_ens))
+    n_out = 3 if aw_weighting is None else 4
+    rms = np.empty((n_out, n_sys, n_ens))
     off = np.empty((n_sys, n_ens))
     for start in range(0, n_sys, per_chunk):
         rows = slice(start, min(n_sys, start + per_chunk))
         out, off_count = _integrate(par[rows], veh, road, vel, h, sub, first, code, bool(switching), 3, n_record,
                                     engine)
         n = out.shape[0] // n_ens
-        metrics, chunk_psd = spectral_metrics(out, sample_rate, band)
+        metrics, chunk_psd = spectral_metrics(out, sample_rate, band, aw_weighting)
         psd[rows] = chunk_psd.reshape(n, n_ens, f.size, 3)
-        rms[:, rows] = np.reshape([metrics.rcp, metrics.dtl, metrics.sws], (3, n, n_ens))
+        parts = [metrics.rcp, metrics.dtl, metrics.sws] + ([metrics.aw] if aw_weighting is not None else [])
+        rms[:, rows] = np.reshape(parts, (n_out, n, n_ens))
         off[rows] = off_count.reshape(n, n_ens) / n_record
     shape = law.batch_shape
 

@@ -162,4 +162,4 @@ def comfort_reaction(aw):
     lower = np.array([b for b, _ in COMFORT_REACTIONS])
     words = np.array([w for _, w in COMFORT_REACTIONS], dtype=object)
     result = words[np.searchsorted(lower, aw, side="right") - 1]
-    return str(result) if result.ndim == 0 else result
+    return str(result) if aw.ndim == 0 else result

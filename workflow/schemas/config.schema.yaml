@@ -292,4 +292,45 @@ properties:
         additionalProperties: false
     required: [scaling_factor, claims]
     additionalProperties: false
+  envelope:
+    type: object
+    properties:
+      classes:
+        type: array
+        items: {enum: [A, B, C, D, E, F, G, H]}
+        minItems: 1
+        uniqueItems: true
+      speeds: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1, uniqueItems: true}
+      waviness: {$ref: "#/definitions/positive"}
+      thesis_road: {type: boolean}
+      sws_limit_cm: {$ref: "#/definitions/positive"}
+      travel_limit_cm: {$ref: "#/definitions/positive"}
+      hold_dtl: {type: boolean}
+      candidates:
+        type: object
+        properties:
+          gamma: {$ref: "#/definitions/log_range"}
+          fn_hz: {$ref: "#/definitions/log_range"}
+        required: [gamma, fn_hz]
+        additionalProperties: false
+      systems:
+        type: array
+        minItems: 1
+        items:
+          type: object
+          properties:
+            name: {type: string, minLength: 1}
+            type: {enum: [passive, absorber, active_full, active_limited, semiactive, slowactive, standard, switched]}
+            table: {enum: [table_4_1, table_4_2, table_5_1, table_5_2, table_6_1, table_6_2, table_6_3, table_7_1]}
+            row:
+              type: array
+              prefixItems: [{enum: [a, b, c]}, {type: integer, minimum: 1}]
+              minItems: 2
+              maxItems: 2
+            mass_ratio: {$ref: "#/definitions/positive"}
+            adapt: {enum: [damping, spring_damping]}
+          required: [name, type]
+          additionalProperties: false
+    required: [classes, speeds, waviness, thesis_road, sws_limit_cm, travel_limit_cm, hold_dtl, candidates, systems]
+    additionalProperties: false
 required: [outdir, vehicle, road, band, road_profiles, passive]

@@ -1,0 +1,21 @@
+"""ISO 2631-1 Wk, BS 6841 Wb and the thesis's W2 on the analysis band; the ISO 8608 classes and the thesis's road."""
+
+import pandas as pd
+
+from qsusp import Band, Road
+from qsusp.io import write_csv
+from qsusp.road import ISO_CLASSES, gd_n0, iso_class_bounds, iso_class_of, iso_gd_n0
+from qsusp.weighting import w2_amplitude, wb, wk
+
+f = Band(**snakemake.params.band).frequencies
+write_csv(pd.DataFrame({"f_hz": f, "w2": w2_amplitude(f), "wk": wk(f), "wb": wb(f)}), snakemake.output.weightings)
+
+rows = [{"road_class": c, "gd_n0_m3": iso_gd_n0(c), "gd_lower_m3": iso_class_bounds(c)[0],
+         "gd_upper_m3": iso_class_bounds(c)[1], "iso_class": c, "waviness": 2.0} for c in ISO_CLASSES]
+road = Road(**snakemake.params.road)
+gd = gd_n0(road)
+thesis_class = iso_class_of(gd)
+lower, upper = iso_class_bounds(thesis_class)
+rows.append({"road_class": "thesis", "gd_n0_m3": gd, "gd_lower_m3": lower, "gd_upper_m3": upper,
+             "iso_class": thesis_class, "waviness": road.exponent})
+write_csv(pd.DataFrame(rows), snakemake.output.road_classes, digits=8)
