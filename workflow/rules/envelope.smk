@@ -8,8 +8,11 @@ ENVELOPE_BEST = {f"best_{t}": path for t, path in BEST_TABLES.items()} if "BEST_
 
 
 rule envelope_standards:
+    input:
+        tabulated="workflow/resources/standards/weighting_values.csv",
     output:
         weightings=out("tables/weightings.csv"),
+        check=out("tables/weighting_check.csv"),
         road_classes=out("tables/road_classes.csv"),
     benchmark:
         bench("envelope_standards"),
@@ -37,6 +40,7 @@ rule envelope_study:
         choices=out("envelope/adaptive_choices.csv"),
         summary=out("tables/envelope_summary.json"),
         systems=out("tables/envelope_systems.csv"),
+        gains=out("tables/envelope_gains.csv"),
     benchmark:
         bench("envelope_study"),
     log:
@@ -78,8 +82,10 @@ rule envelope_figures:
 
 REPORT_INPUTS["envelope"] = [
     out("tables/weightings.csv"),
+    out("tables/weighting_check.csv"),
     out("tables/road_classes.csv"),
     out("tables/envelope.csv"),
+    out("tables/envelope_gains.csv"),
     out("tables/envelope_summary.json"),
     out("tables/envelope_systems.csv"),
     *[out(f"figures/{name}.png") for name in ENVELOPE_FIGURES],

@@ -249,6 +249,10 @@ for tuning, table in (("fixed", fx), ("adaptive", ad)):
                     "cells": [{"road": r, "speed_ms": float(u), "system": sy, "aw_wk_ms2": float(a)}
                               for r, u, sy, a in winners[["road", "speed_ms", "system", "aw_wk_ms2"]].values],
                     "conditions_without": int(n_conditions - len(winners))}
+SHORT = dict(zip(RULES.values(), ("rule_both_limits", "rule_sws_only", "rule_least_sws")))
+flat = [{k: v for k, v in p.items() if k != "rules"} | {SHORT[n]: p["rules"].get(n, 0) for n in RULES.values()}
+        for p in per_system]
+write_csv(pd.DataFrame(flat), snakemake.output.gains)
 gd = gd_n0(thesis_road)
 within_all = [p for p in per_system if p["rcp_gain_pct_mean_within"] is not None]
 write_json({
