@@ -263,7 +263,8 @@ write_json({
     "linear_scaling_min": float(np.min(linear_ratios)), "linear_scaling_max": float(np.max(linear_ratios)),
     "semiactive_scaling_min": float(np.min(semi_ratios)) if len(semi_ratios) else None,
     "semiactive_scaling_max": float(np.max(semi_ratios)) if len(semi_ratios) else None,
-    "sws_limit_cm": cfg["sws_limit_cm"], "hold_dtl": cfg["hold_dtl"], "travel_limit_cm": cfg["travel_limit_cm"],
+    "sws_limit_cm": cfg["sws_limit_cm"], "hold_dtl": cfg["hold_dtl"], "candidates": cfg["candidates"],
+    "switch_stiffnesses": appendix["switch_stiffnesses"], "travel_limit_cm": cfg["travel_limit_cm"],
     "systems": per_system, "best": best,
     "mean_gain_within_pct": float(np.mean([p["rcp_gain_pct_mean_within"] for p in within_all])) if within_all else None,
 }, snakemake.output.summary)
