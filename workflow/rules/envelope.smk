@@ -25,16 +25,27 @@ rule envelope_standards:
         f"{SCRIPTS}/envelope_standards.py"
 
 
+# The other chapters' outputs the configured system types need (candidate laws, the absorber, the appendix car).
+_ENVELOPE_TYPES = {system["type"] for system in config["envelope"]["systems"]}
+_ENVELOPE_NEEDS = {
+    "sweep_full": ({"active_full"}, out("active/sweep_full.csv")),
+    "sweep_limited": ({"active_limited"}, out("active/sweep_limited.csv")),
+    "semiactive_sweep": ({"semiactive"}, out("semiactive/sweep.csv")),
+    "slowactive_sweep": ({"slowactive"}, out("slowactive/sweep_4hz.csv")),
+    "absorber": ({"absorber"}, out("tables/absorber_gain.csv")),
+    "appendix": ({"standard", "switched"}, out("tables/adjustable_summary.json")),
+}
+_BEST_NEEDS = {"5_1": "sweep_full", "5_2": "sweep_limited", "6_1": "semiactive_sweep", "6_2": "semiactive_sweep",
+               "6_3": "semiactive_sweep", "7_1": "slowactive_sweep"}
+ENVELOPE_INPUTS = {name: path for name, (types, path) in _ENVELOPE_NEEDS.items()
+                   if types & _ENVELOPE_TYPES or any(_BEST_NEEDS[key[len("best_"):]] == name for key in ENVELOPE_BEST)}
+
+
 rule envelope_study:
     input:
         **ENVELOPE_THESIS,
         **ENVELOPE_BEST,
-        sweep_full=out("active/sweep_full.csv"),
-        sweep_limited=out("active/sweep_limited.csv"),
-        semiactive_sweep=out("semiactive/sweep.csv"),
-        slowactive_sweep=out("slowactive/sweep_4hz.csv"),
-        absorber=out("tables/absorber_gain.csv"),
-        appendix=out("tables/adjustable_summary.json"),
+        **ENVELOPE_INPUTS,
     output:
         envelope=out("tables/envelope.csv"),
         choices=out("envelope/adaptive_choices.csv"),

@@ -64,8 +64,9 @@ def slowactive_candidates(ks, cs):
 
 appendix = snakemake.params.adjustable
 appendix_car = quarter_car([appendix["vehicle"][n] for n in VEHICLE_PARAMETERS], name="appendix car")
-appendix_summary = json.loads(open(snakemake.input.appendix).read())
-std_ks, std_cs = appendix_summary["standard_ks"], appendix_summary["standard_cs"]
+if "appendix" in snakemake.input.keys():
+    appendix_summary = json.loads(open(snakemake.input.appendix).read())
+    std_ks, std_cs = appendix_summary["standard_ks"], appendix_summary["standard_cs"]
 
 linear, semi = [], []
 for spec in cfg["systems"]:
