@@ -5,14 +5,10 @@ import pandas as pd
 
 from qsusp.io import write_csv
 from qsusp.linear import Band
-from qsusp.road import Road, random_phases, sine_sum_profiles
+from qsusp.road import Road, road_profiles
 
 p = snakemake.params.profiles
-band = Band(**snakemake.params.band)
-road = Road(**snakemake.params.road)
-f = band.frequencies
 t = np.arange(int(round(p["duration"] * p["sample_rate"]))) / p["sample_rate"]
-phases = random_phases(p["n_profiles"], f.size, p["seed"])
-profiles = sine_sum_profiles(t, f, road.psd(f), band.df, phases)
+profiles = road_profiles(Road(**snakemake.params.road), Band(**snakemake.params.band), t, p["n_profiles"], p["seed"])
 table = pd.DataFrame({"t": t, **{f"profile_{k + 1}": y for k, y in enumerate(profiles)}})
 write_csv(table, snakemake.output[0], digits=9)
