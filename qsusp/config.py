@@ -50,3 +50,28 @@ def validate_config(config, schema):
     passive = config.get("passive", {})
     if isinstance(passive, dict) and "map_fn_hz" in passive:
         _require_increasing(passive, "map_fn_hz", "min", "max")
+    _check_envelope_systems(config.get("envelope", {}))
+
+
+# envelope system type -> the thesis tables a published row of it may come from
+_ENVELOPE_TABLES = {"passive": ("table_4_1", "table_4_2"), "active_full": ("table_5_1",),
+                    "active_limited": ("table_5_2",), "semiactive": ("table_6_1", "table_6_2", "table_6_3"),
+                    "slowactive": ("table_7_1",)}
+
+
+def _check_envelope_systems(section):
+    """Each envelope system that is a published row names a table of its type and the row; names are unique."""
+    systems = section.get("systems", []) if isinstance(section, dict) else []
+    names = [s.get("name") for s in systems]
+    for k, system in enumerate(systems):
+        key = f"envelope.systems.{k}"
+        if names.count(system.get("name")) > 1:
+            raise ConfigError(f"{key}.name", f"system name {system.get('name')!r} is used twice")
+        tables = _ENVELOPE_TABLES.get(system.get("type"))
+        if tables is None:
+            continue
+        if "table" not in system or "row" not in system:
+            raise ConfigError(key, f"a {system['type']} system needs 'table' and 'row' (a published design)")
+        if system["table"] not in tables:
+            raise ConfigError(f"{key}.table", f"a {system['type']} system's table is one of {', '.join(tables)}, "
+                                              f"got {system['table']!r}")

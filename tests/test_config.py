@@ -42,3 +42,26 @@ def test_unknown_key_is_refused():
     config["vehicle"]["body_mas"] = 250.0
     with pytest.raises(ConfigError, match="vehicle"):
         validate_config(config, SCHEMA)
+
+
+@pytest.mark.parametrize("change, key", [
+    ({"type": "active_full", "table": "table_4_1"}, "envelope.systems.0.table"),
+    ({"type": "semiactive", "table": None}, "envelope.systems.0"),
+])
+def test_envelope_systems_name_a_table_of_their_type(change, key):
+    config = copy.deepcopy(CONFIG)
+    system = config["envelope"]["systems"][0]
+    for k, v in change.items():
+        if v is None:
+            system.pop(k)
+        else:
+            system[k] = v
+    with pytest.raises(ConfigError, match=key):
+        validate_config(config, SCHEMA)
+
+
+def test_envelope_system_names_are_unique():
+    config = copy.deepcopy(CONFIG)
+    config["envelope"]["systems"][1]["name"] = config["envelope"]["systems"][0]["name"]
+    with pytest.raises(ConfigError, match="used twice"):
+        validate_config(config, SCHEMA)

@@ -37,8 +37,6 @@ SEMI_PARENT = {"full_state": "full_state", "limited_state": "limited_state",
 
 
 def published(spec):
-    if "table" not in spec or "row" not in spec:
-        raise ConfigError(f"envelope.systems[{spec['name']}]", f"type {spec['type']} needs a table and a row")
     table = read_thesis_table(snakemake.input[spec["table"]])
     group, no = spec["row"]
     row = table[(table["group"] == group) & (table["no"] == no)]
