@@ -184,16 +184,11 @@ def output_psd(model, road, f):
         Weighted body acceleration ((m/s^2)^2/Hz), tyre load (N^2/Hz) and SWS (m^2/Hz).
     """
     f = np.asarray(f, dtype=float)
-    return _response_psd(model, road, f) * output_weights(f)
-
-
-def _response_psd(model, road, f):
-    """Unweighted output PSDs |H|^2 D(f), shape broadcast(design batch, road batch) + (nf, 3)."""
     h2 = np.abs(frequency_response(model, f)) ** 2
     road_psd = np.asarray(road.psd(f), dtype=float)
     batch = road_psd.shape[:-1]
     h2 = h2.reshape(h2.shape[:-2] + (1,) * len(batch) + h2.shape[-2:]) if batch else h2
-    return h2 * road_psd[..., None]
+    return h2 * (road_psd[..., None] * output_weights(f))
 
 
 def output_weights(f):
@@ -277,17 +272,34 @@ def evaluate(model, road, band, require_stable=True, aw_weighting=None):
     f = band.frequencies if isinstance(band, Band) else np.asarray(band, dtype=float)
     if require_stable:
         check_stable(model)
-    raw = _response_psd(model, road, f)
-    metrics = metrics_from_psd(raw * output_weights(f), f)
-    aw = None
-    if aw_weighting is not None:
-        aw = np.sqrt(np.trapezoid(raw[..., 0] * aw_weighting(f) ** 2, f, axis=-1))
-    values = [metrics.rcp, metrics.dtl, metrics.sws] + ([aw] if aw is not None else [])
+    h2 = np.abs(frequency_response(model, f)) ** 2
+    weights = output_weights(f)
+    if aw_weighting is not None:  # a fourth output: the acceleration under the second weighting
+        h2 = np.concatenate([h2, h2[..., :1]], axis=-1)
+        weights = np.concatenate([weights, (aw_weighting(f) ** 2)[:, None]], axis=-1)
+    road_psd = np.asarray(road.psd(f), dtype=float)
+    if road_psd.ndim == 1:
+        mean_square = np.trapezoid(h2 * (road_psd[:, None] * weights), f, axis=-2)
+    else:  # a road batch: the same trapezoidal sums, contracted without forming every PSD
+        batch = road_psd.shape[:-1]
+        spectra = road_psd.reshape(-1, f.size) * _trapezoid_weights(f)
+        mean_square = np.einsum("...fc,rf->...rc", h2 * weights, spectra)
+        mean_square = mean_square.reshape(mean_square.shape[:-2] + batch + mean_square.shape[-1:])
+    values = list(np.moveaxis(np.sqrt(mean_square), -1, 0))
     if not require_stable:
         stable = is_stable(model)
         stable = stable.reshape(stable.shape + (1,) * (values[0].ndim - stable.ndim))
         values = [np.where(stable, m, np.nan) for m in values]
     return Metrics(*values)
+
+
+def _trapezoid_weights(f):
+    """w such that sum(w * y) is np.trapezoid(y, f)."""
+    d = np.diff(f)
+    w = np.zeros(f.size)
+    w[:-1] += 0.5 * d
+    w[1:] += 0.5 * d
+    return w
 
 
 def stack_models(models, name="stacked models"):
