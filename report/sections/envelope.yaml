@@ -73,8 +73,8 @@ method: |
   <i>Comfort.</i> Where the fixed design stays within the working space, adapting
   {% if s.hold_dtl %}with the DTL held buys on average {{ "%.1f" | format(g.rcp_gain_pct_mean_within.min()) }}-{{ "%.1f" | format(g.rcp_gain_pct_mean_within.max()) }} % RCP
   ({% for _, r in g.sort_values("rcp_gain_pct_mean_within", ascending=False).head(2).iterrows() %}{{ r.system }}: {{ "%.1f" | format(r.rcp_gain_pct_mean_within) }} %, up to {{ "%.0f" | format(r.rcp_gain_pct_max_within) }} %{{ "; " if not loop.last }}{% endfor %});
-  the published designs sit at the least DTL their structure reaches for their comfort, so on a smoother road any softer tuning
-  costs road holding. Without the DTL condition (comfort only) it buys {{ "%.0f" | format(g.other_rule_rcp_gain_pct_mean_within.min()) }}-{{ "%.0f" | format(g.other_rule_rcp_gain_pct_mean_within.max()) }} %
+  among the candidates of the same structure hardly any has a lower RCP without a larger DTL, even with the working space a
+  smoother road leaves free: there the comfort a softer tuning buys is paid in road holding. Without the DTL condition (comfort only) it buys {{ "%.0f" | format(g.other_rule_rcp_gain_pct_mean_within.min()) }}-{{ "%.0f" | format(g.other_rule_rcp_gain_pct_mean_within.max()) }} %
   on average (up to {{ "%.0f" | format(g.other_rule_rcp_gain_pct_max_within.max()) }} %), part of it already at the design condition
   (the published active and semi-active laws trade comfort for tyre load: {{ "%.0f" | format(g.other_rule_design_gain_pct.max()) }} % at the thesis's road and 20 m/s).{% else %}buys on average
   {{ "%.0f" | format(g.rcp_gain_pct_mean_within.min()) }}-{{ "%.0f" | format(g.rcp_gain_pct_mean_within.max()) }} % RCP.{% endif %}
