@@ -1,6 +1,7 @@
 # qsusp: reproduce the thesis's tables and figures, then the report.
 #   snakemake --cores 2            everything
-#   snakemake --cores 2 passive    one chapter (road, passive, active, semiactive, slowactive, adjustable, compare)
+#   snakemake --cores 2 passive    one chapter (road, passive, active, semiactive, slowactive, adjustable, compare,
+#                                  envelope)
 from pathlib import Path
 
 from qsusp.config import load_schema, validate_config
