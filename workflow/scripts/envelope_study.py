@@ -14,7 +14,7 @@ from qsusp.errors import ConfigError
 from qsusp.identification import VEHICLE_PARAMETERS, quarter_car
 from qsusp.io import GAIN_COLUMNS as GAINS
 from qsusp.io import read_thesis_table, script_logger, write_csv, write_json
-from qsusp.road import gd_n0, iso_class_of
+from qsusp.road import gd_n0, iso_class_of, road_profiles
 from qsusp.semiactive import TABLE_FAMILIES, simulate
 from qsusp.vehicle import damping_coefficient, spring_stiffness
 from qsusp.weighting import comfort_reaction, wk
@@ -32,8 +32,6 @@ sws_limit, travel_limit = cfg["sws_limit_cm"] / 100.0, cfg["travel_limit_cm"] / 
 grid = lambda r: np.geomspace(r["min"], r["max"], r["points"])
 gammas, fns = grid(cfg["candidates"]["gamma"]), grid(cfg["candidates"]["fn_hz"])
 slow = snakemake.params.slowactive
-SEMI_PARENT = {"full_state": "full_state", "limited_state": "limited_state",
-               "limited_state_damper": "limited_state_damper"}
 
 
 def published(spec):
@@ -118,7 +116,7 @@ for entry in env.best_rows(best_tables):
                                             slow["design_cutoff_hz"], slow["filter_damping"]))
     else:
         semi.append(env.semiactive_system(entry["name"], vehicle, entry["gains"], entry["family"],
-                                          sweep_gains("semiactive_sweep", SEMI_PARENT[entry["family"]])[GAINS]
+                                          sweep_gains("semiactive_sweep", entry["family"])[GAINS]
                                           .to_numpy(float)))
     log.info("best design %s joins the envelope", entry["name"])
 
@@ -187,8 +185,6 @@ if semi:
     p = snakemake.params.profiles
     fs = p["sample_rate"]
     t = np.arange(int(round(p["duration"] * fs))) / fs
-    from qsusp.road import road_profiles
-
     base = road_profiles(thesis_road, band, t, p["n_profiles"], p["seed"])
     laws = env.concat_laws([s.fixed for s in semi])
     one = simulate(vehicle, laws, base, fs, band=band, aw_weighting=wk, **simulation)
