@@ -290,7 +290,7 @@ def one_sided_psd(x, sample_rate, f):
     return 2.0 * np.abs(spectrum) ** 2 / df
 
 
-def spectral_metrics(records, sample_rate, band):
+def spectral_metrics(records, sample_rate, band, aw_weighting=None):
     """R.m.s. metrics of analysed records, exactly as the linear analysis integrates its PSDs.
 
     Parameters
@@ -300,6 +300,9 @@ def spectral_metrics(records, sample_rate, band):
         road periods.
     sample_rate : float
     band : Band
+    aw_weighting : callable, optional
+        f -> amplitude factor of a second acceleration weighting (``qsusp.weighting.wk``);
+        its weighted r.m.s. is ``metrics.aw``, integrated as :func:`qsusp.linear.evaluate` does.
 
     Returns
     -------
@@ -309,8 +312,13 @@ def spectral_metrics(records, sample_rate, band):
         Weighted one-sided PSDs on the band lines (:func:`qsusp.linear.output_weights`).
     """
     f = band.frequencies
-    psd = np.swapaxes(one_sided_psd(records, sample_rate, f), -2, -1) * output_weights(f)
-    return metrics_from_psd(psd, f), psd
+    raw = np.swapaxes(one_sided_psd(records, sample_rate, f), -2, -1)
+    psd = raw * output_weights(f)
+    metrics = metrics_from_psd(psd, f)
+    if aw_weighting is not None:
+        aw = np.sqrt(np.trapezoid(raw[..., 0] * aw_weighting(f) ** 2, f, axis=-1))
+        metrics = Metrics(metrics.rcp, metrics.dtl, metrics.sws, aw)
+    return metrics, psd
 
 
 # ---------------------------------------------------------------------------------------------
@@ -537,7 +545,8 @@ class SimulationResult:
 
 
 def simulate(vehicle, law, profiles, sample_rate, *, lag="gate", time_constant=LAG_TIME_CONSTANT,
-             switching=True, substeps=1, transient=2.0, band=Band(), engine="numba", chunk=1024, diverged="raise"):
+             switching=True, substeps=1, transient=2.0, band=Band(), engine="numba", chunk=1024, aw_weighting=None,
+             diverged="raise"):
     """Simulate every law over every road profile and analyse the steady state spectrally.
 
     Parameters
@@ -565,6 +574,9 @@ def simulate(vehicle, law, profiles, sample_rate, *, lag="gate", time_constant=L
     engine : {'numba', 'numpy'}, optional
     chunk : int, optional
         Lanes (system x ensemble) integrated together, bounding memory.
+    aw_weighting : callable, optional
+        A second acceleration weighting (``qsusp.weighting.wk``): its weighted r.m.s. is
+        returned as ``metrics.aw`` and ``ensemble.aw`` (a_w).
     diverged : {'raise', 'nan'}, optional
         What a diverging law gives: the error below, or NaN metrics for that law (on every
         ensemble) while the rest of the batch is analysed, as a design search needs.
@@ -594,38 +606,36 @@ def simulate(vehicle, law, profiles, sample_rate, *, lag="gate", time_constant=L
     per_chunk = max(1, min(chunk, _RECORD_ELEMENTS // (3 * n_record)) // n_ens)
     bound = DIVERGENCE_FACTOR * max(float(np.max(np.abs(y))), 1e-12)
     psd = np.empty((n_sys, n_ens, f.size, 3))
-    rms = np.empty((3, n_sys, n_ens))
+    n_out = 3 if aw_weighting is None else 4
+    rms = np.empty((n_out, n_sys, n_ens))
     off = np.empty((n_sys, n_ens))
     for start in range(0, n_sys, per_chunk):
         rows = slice(start, min(n_sys, start + per_chunk))
         out, off_count = _integrate(par[rows], veh, road, vel, h, sub, first, code, bool(switching), 3, n_record,
                                     engine)
         n = out.shape[0] // n_ens
-        if diverged == "nan":
-            unbounded = (~np.isfinite(out).all(axis=1) | (np.abs(out[:, 2]) > bound)).any(axis=1)
-            with np.errstate(all="ignore"):
-                metrics, chunk_psd = spectral_metrics(np.where(unbounded[:, None, None], 0.0, out), sample_rate, band)
-            lost = np.repeat(unbounded.reshape(n, n_ens).any(axis=1), n_ens)
-            metrics = Metrics(*(np.where(lost, np.nan, m) for m in (metrics.rcp, metrics.dtl, metrics.sws)))
-            chunk_psd = np.where(lost[:, None, None], np.nan, chunk_psd)
-            psd[rows] = chunk_psd.reshape(n, n_ens, f.size, 3)
-            rms[:, rows] = np.reshape([metrics.rcp, metrics.dtl, metrics.sws], (3, n, n_ens))
-            off[rows] = off_count.reshape(n, n_ens) / n_record
-            continue
-        if diverged != "raise":
+        if diverged not in ("raise", "nan"):
             raise ValueError(f"simulate: diverged must be 'raise' or 'nan', got {diverged!r}")
-        found = _first_unbounded(out, bound)
-        if found is not None:  # integrate that lane again from t = 0 to find where it first left the bound
-            lane = found[0]
+        unbounded = (~np.isfinite(out).all(axis=1) | (np.abs(out[:, 2]) > bound)).any(axis=1)
+        if diverged == "raise" and unbounded.any():
+            # integrate the first such lane again from t = 0 to find where it first left the bound
+            lane = int(np.flatnonzero(unbounded)[0])
             s, e = start + lane // n_ens, lane % n_ens
             whole, _ = _integrate(par[s:s + 1], veh, road[e:e + 1], vel[e:e + 1], h, sub, 0, code, bool(switching),
                                   3, nt, engine)
-            sample = (_first_unbounded(whole, bound) or (0, first + found[1]))[1]
+            sample = (_first_unbounded(whole, bound) or (0, first + _first_unbounded(out, bound)[1]))[1]
             index = tuple(int(i) for i in np.unravel_index(s, law.batch_shape)) if law.batch_shape else ()
             raise _diverged(law, index, e + 1, whole[0], sample, bound, sample_rate, sub)
-        metrics, chunk_psd = spectral_metrics(out, sample_rate, band)
+        # diverged == "nan": a law diverging on any ensemble gets NaN metrics, the others are analysed as usual
+        lost = np.repeat(unbounded.reshape(n, n_ens).any(axis=1), n_ens)
+        with np.errstate(all="ignore"):
+            metrics, chunk_psd = spectral_metrics(np.where(unbounded[:, None, None], 0.0, out) if lost.any() else out,
+                                                  sample_rate, band, aw_weighting)
+        parts = [metrics.rcp, metrics.dtl, metrics.sws] + ([metrics.aw] if aw_weighting is not None else [])
+        if lost.any():
+            parts, chunk_psd = [np.where(lost, np.nan, a) for a in parts], np.where(lost[:, None, None], np.nan, chunk_psd)
         psd[rows] = chunk_psd.reshape(n, n_ens, f.size, 3)
-        rms[:, rows] = np.reshape([metrics.rcp, metrics.dtl, metrics.sws], (3, n, n_ens))
+        rms[:, rows] = np.reshape(parts, (n_out, n, n_ens))
         off[rows] = off_count.reshape(n, n_ens) / n_record
     shape = law.batch_shape
 

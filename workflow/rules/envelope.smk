@@ -1,0 +1,108 @@
+# Beyond the thesis: every system over ISO 8608 road classes and speeds, with ISO 2631-1 comfort, fixed against adaptive.
+
+ENVELOPE_THESIS = {name: f"{THESIS}/{name}.csv" for name in
+                   ("table_4_1", "table_4_2", "table_5_1", "table_5_2", "table_6_1", "table_6_2", "table_6_3",
+                    "table_7_1")}
+# Best designs of the best-designs chapter (when its rules define BEST_TABLES): their (c)2 rows join the study.
+ENVELOPE_BEST = {f"best_{t}": path for t, path in BEST_TABLES.items()} if "BEST_TABLES" in globals() else {}
+
+
+rule envelope_standards:
+    input:
+        tabulated="workflow/resources/standards/weighting_values.csv",
+    output:
+        weightings=out("tables/weightings.csv"),
+        check=out("tables/weighting_check.csv"),
+        road_classes=out("tables/road_classes.csv"),
+    benchmark:
+        bench("envelope_standards"),
+    log:
+        log_path("envelope_standards"),
+    params:
+        road=config["road"],
+        band=config["band"],
+    script:
+        f"{SCRIPTS}/envelope_standards.py"
+
+
+# The other chapters' outputs the configured system types need (candidate laws, the absorber, the appendix car).
+_ENVELOPE_TYPES = {system["type"] for system in config["envelope"]["systems"]}
+_ENVELOPE_NEEDS = {
+    "sweep_full": ({"active_full"}, out("active/sweep_full.csv")),
+    "sweep_limited": ({"active_limited"}, out("active/sweep_limited.csv")),
+    "semiactive_sweep": ({"semiactive"}, out("semiactive/sweep.csv")),
+    "slowactive_sweep": ({"slowactive"}, out("slowactive/sweep_4hz.csv")),
+    "absorber": ({"absorber"}, out("tables/absorber_gain.csv")),
+    "appendix": ({"standard", "switched"}, out("tables/adjustable_summary.json")),
+}
+_BEST_NEEDS = {"5_1": "sweep_full", "5_2": "sweep_limited", "6_1": "semiactive_sweep", "6_2": "semiactive_sweep",
+               "6_3": "semiactive_sweep", "7_1": "slowactive_sweep"}
+ENVELOPE_INPUTS = {name: path for name, (types, path) in _ENVELOPE_NEEDS.items()
+                   if types & _ENVELOPE_TYPES or any(_BEST_NEEDS[key[len("best_"):]] == name for key in ENVELOPE_BEST)}
+
+
+rule envelope_study:
+    input:
+        **ENVELOPE_THESIS,
+        **ENVELOPE_BEST,
+        **ENVELOPE_INPUTS,
+    output:
+        envelope=out("tables/envelope.csv"),
+        choices=out("envelope/adaptive_choices.csv"),
+        summary=out("tables/envelope_summary.json"),
+        systems=out("tables/envelope_systems.csv"),
+        gains=out("tables/envelope_gains.csv"),
+    benchmark:
+        bench("envelope_study"),
+    log:
+        log_path("envelope_study"),
+    params:
+        vehicle=config["vehicle"],
+        road=config["road"],
+        band=config["band"],
+        profiles=config["road_profiles"],
+        semiactive=config["semiactive"],
+        slowactive=config["slowactive"],
+        passive=config["passive"],
+        adjustable=config["adjustable"],
+        envelope=config["envelope"],
+    script:
+        f"{SCRIPTS}/envelope_study.py"
+
+
+ENVELOPE_FIGURES = [f"fig_env_{n}" for n in range(1, 6)]
+
+
+rule envelope_figures:
+    input:
+        envelope=out("tables/envelope.csv"),
+        weightings=out("tables/weightings.csv"),
+        road_classes=out("tables/road_classes.csv"),
+    output:
+        **{name: out(f"figures/{name}.png") for name in ENVELOPE_FIGURES},
+    benchmark:
+        bench("envelope_figures"),
+    log:
+        log_path("envelope_figures"),
+    params:
+        road=config["road"],
+        envelope=config["envelope"],
+    script:
+        f"{SCRIPTS}/envelope_figures.py"
+
+
+REPORT_INPUTS["envelope"] = [
+    out("tables/weightings.csv"),
+    out("tables/weighting_check.csv"),
+    out("tables/road_classes.csv"),
+    out("tables/envelope.csv"),
+    out("tables/envelope_gains.csv"),
+    out("tables/envelope_summary.json"),
+    out("tables/envelope_systems.csv"),
+    *[out(f"figures/{name}.png") for name in ENVELOPE_FIGURES],
+]
+
+
+rule envelope:
+    input:
+        REPORT_INPUTS["envelope"],
