@@ -31,9 +31,13 @@ from .vehicle import QuarterCar
 
 __all__ = ["benchmark", "solve_ivp_simulation", "main"]
 
+# The benchmark's fixed case: the thesis's car, road (B1 = 3.14e-6, n1 = 2.5, U = 20 m/s), band and profiles.
 SAMPLE_RATE = 512.0
 DURATION = 6.0
 N_PROFILES = 5
+VEHICLE = QuarterCar(250.0, 50.0, 120000.0)
+ROAD = Road(3.14e-6, 2.5, 20.0)
+BAND = Band(0.25, 15.0, 0.25)
 
 
 def _laws(vehicle, n_systems, seed):
@@ -51,7 +55,7 @@ def _subset(law, rows):
 
 
 def solve_ivp_simulation(vehicle, law, index, lines, sample_rate, n_samples, rtol, lag="gate",
-                         time_constant=sa.LAG_TIME_CONSTANT, transient=2.0, band=Band()):
+                         time_constant=sa.LAG_TIME_CONSTANT, transient=2.0, band=BAND):
     """One semi-active simulation by scipy's RK45 (the one-at-a-time baseline).
 
     Parameters
@@ -143,14 +147,14 @@ def benchmark(n_systems=1000, n_baseline=3, repeats=3, rtols=(1e-3, 1e-4, 1e-5, 
     -------
     dict
     """
-    vehicle, road, band = QuarterCar(), Road(), Band()
+    vehicle, road, band = VEHICLE, ROAD, BAND
     f = band.frequencies
     n_samples = int(round(DURATION * SAMPLE_RATE))
     t = np.arange(n_samples) / SAMPLE_RATE
     phases = random_phases(N_PROFILES, f.size, seed)
     profiles = sine_sum_profiles(t, f, road.psd(f), band.df, phases)
     law = _laws(vehicle, n_systems, seed)
-    options = dict(lag=lag, substeps=substeps)
+    options = dict(lag=lag, substeps=substeps, band=band)
 
     sa.simulate(vehicle, _subset(law, [0]), profiles, SAMPLE_RATE, **options)  # compile/load outside the timing
     batch_seconds = _best_time(lambda: sa.simulate(vehicle, law, profiles, SAMPLE_RATE, **options), repeats)
@@ -160,7 +164,7 @@ def benchmark(n_systems=1000, n_baseline=3, repeats=3, rtols=(1e-3, 1e-4, 1e-5, 
     pick = np.arange(n_baseline) % n_systems
     sub_law = _subset(law, pick)
     profile_of = np.arange(n_baseline) % N_PROFILES
-    reference = sa.simulate(vehicle, sub_law, profiles, SAMPLE_RATE, lag=lag, substeps=32).ensemble
+    reference = sa.simulate(vehicle, sub_law, profiles, SAMPLE_RATE, lag=lag, substeps=32, band=band).ensemble
     batch = sa.simulate(vehicle, sub_law, profiles, SAMPLE_RATE, **options).ensemble
     rows = np.arange(n_baseline)
 

@@ -34,22 +34,30 @@ from .vehicle import QuarterCar, damping_coefficient, natural_frequency, damping
 
 __all__ = ["main", "build_parser", "run"]
 
-#: Road-profile settings of a semi-active simulation when no config file gives them (chapter 3's).
-PROFILE_DEFAULTS = {"n_profiles": 5, "duration": 6.0, "sample_rate": 512.0, "seed": 19880601}
+#: The thesis's study: the workflow's config.yaml, installed beside this module (the defaults of every option).
+THESIS_CONFIG = Path(__file__).with_name("thesis_config.yaml")
+#: The config sections the command reads.
+SECTIONS = ("vehicle", "road", "band", "road_profiles", "semiactive")
 
 
-def _common(parser):
+def _thesis_config():
+    config = yaml.safe_load(THESIS_CONFIG.read_text())
+    return {section: dict(config[section]) for section in SECTIONS}
+
+
+def _common(parser, thesis):
+    v, r, b = thesis["vehicle"], thesis["road"], thesis["band"]
     group = parser.add_argument_group("vehicle, road and band (defaults: the thesis's, or --config)")
     group.add_argument("--config", help="a workflow config.yaml: take vehicle, road, band and profiles from it")
-    group.add_argument("--body-mass", type=float, help="mb, kg (250)")
-    group.add_argument("--wheel-mass", type=float, help="mw, kg (50)")
-    group.add_argument("--tyre-stiffness", type=float, help="Kt, N/m (120000)")
-    group.add_argument("--roughness", type=float, help="road roughness B1 (3.14e-6)")
-    group.add_argument("--exponent", type=float, help="road spectral exponent n1 (2.5)")
-    group.add_argument("--speed", type=float, help="vehicle speed U, m/s (20)")
-    group.add_argument("--f-min", type=float, help="band: lowest line, Hz (0.25)")
-    group.add_argument("--f-max", type=float, help="band: highest line, Hz (15)")
-    group.add_argument("--df", type=float, help="band: line spacing, Hz (0.25)")
+    group.add_argument("--body-mass", type=float, help=f"mb, kg ({v['body_mass']:g})")
+    group.add_argument("--wheel-mass", type=float, help=f"mw, kg ({v['wheel_mass']:g})")
+    group.add_argument("--tyre-stiffness", type=float, help=f"Kt, N/m ({v['tyre_stiffness']:g})")
+    group.add_argument("--roughness", type=float, help=f"road roughness B1 ({r['roughness']:g})")
+    group.add_argument("--exponent", type=float, help=f"road spectral exponent n1 ({r['exponent']:g})")
+    group.add_argument("--speed", type=float, help=f"vehicle speed U, m/s ({r['speed']:g})")
+    group.add_argument("--f-min", type=float, help=f"band: lowest line, Hz ({b['f_min']:g})")
+    group.add_argument("--f-max", type=float, help=f"band: highest line, Hz ({b['f_max']:g})")
+    group.add_argument("--df", type=float, help=f"band: line spacing, Hz ({b['df']:g})")
     parser.add_argument("--json", action="store_true", help="print JSON instead of a table")
 
 
@@ -60,6 +68,8 @@ def build_parser():
                                      "quarter-car suspension designs on a random road.")
     from . import __version__
 
+    thesis = _thesis_config()
+    profiles, semiactive = thesis["road_profiles"], thesis["semiactive"]
     parser.add_argument("--version", action="version", version=f"qsusp {__version__}")
     sub = parser.add_subparsers(dest="kind", required=True)
 
@@ -69,7 +79,7 @@ def build_parser():
     passive.add_argument("--cs", type=float, nargs="+", help="damper coefficient, N s/m")
     passive.add_argument("--fn", type=float, nargs="+", help="body natural frequency sqrt(Ks/mb)/2pi, Hz")
     passive.add_argument("--gamma", type=float, nargs="+", help="damping ratio Cs/(2 sqrt(Ks mb))")
-    _common(passive)
+    _common(passive, thesis)
 
     for kind, text in (("active", "actuator law u = k1 s1 + k2 s2 + k3 x1' + k4 x2' (x1 wheel, x2 body), "
                                   "in parallel with an optional spring and damper"),
@@ -78,7 +88,7 @@ def build_parser():
         p = sub.add_parser(kind, help=text)
         p.add_argument("--gains", type=float, nargs=4, action="append", required=True,
                        metavar=("K1", "K2", "K3", "K4"), help="N/m, N/m, N s/m, N s/m; repeat for several laws")
-        _common(p)
+        _common(p, thesis)
     active = sub.choices["active"]
     active.add_argument("--road-relative", action="store_true",
                         help="s1, s2 = x1 - x0, x2 - x0 (full-state law of section 2.3.1); default x1, x2")
@@ -88,20 +98,20 @@ def build_parser():
     semi.add_argument("--family", required=True, choices=sa.FAMILIES,
                       help="full_state: eq 6.2 (Table 6.1); limited_state: eq 6.3 (Table 6.2); "
                            "limited_state_damper: eq 6.4 (Table 6.3)")
-    semi.add_argument("--lag", choices=sa.LAGS, help="where the switching lag sits (config or 'gate')")
-    semi.add_argument("--profiles", type=int, help="number of road profiles averaged (5)")
-    semi.add_argument("--seed", type=int, help="phase seed of the road profiles (19880601)")
+    semi.add_argument("--lag", choices=sa.LAGS, help=f"where the switching lag sits ({semiactive['lag']})")
+    semi.add_argument("--profiles", type=int, help=f"number of road profiles averaged ({profiles['n_profiles']})")
+    semi.add_argument("--seed", type=int, help=f"phase seed of the road profiles ({profiles['seed']})")
     return parser
 
 
 def _settings(args):
-    """Vehicle, road, band, profile and semi-active settings: defaults < config file < options."""
-    config = yaml.safe_load(Path(args.config).read_text()) if args.config else {}
-    vehicle = {k: v for k, v in (config.get("vehicle") or {}).items()}
-    road = dict(config.get("road") or {})
-    band = dict(config.get("band") or {})
-    profiles = {**PROFILE_DEFAULTS, **(config.get("road_profiles") or {})}
-    semi = dict(config.get("semiactive") or {})
+    """Vehicle, road, band, profile and semi-active settings: the thesis's config < config file < options."""
+    settings = _thesis_config()
+    given = yaml.safe_load(Path(args.config).read_text()) if args.config else {}
+    for section in SECTIONS:  # a variant file only needs the keys it changes, as for the workflow
+        settings[section].update(given.get(section) or {})
+    vehicle, road, band = settings["vehicle"], settings["road"], settings["band"]
+    profiles, semi = settings["road_profiles"], settings["semiactive"]
     for target, key, option in ((vehicle, "body_mass", "body_mass"), (vehicle, "wheel_mass", "wheel_mass"),
                                 (vehicle, "tyre_stiffness", "tyre_stiffness"), (road, "roughness", "roughness"),
                                 (road, "exponent", "exponent"), (road, "speed", "speed"),
@@ -114,7 +124,8 @@ def _settings(args):
         profiles["seed"] = args.seed
     if getattr(args, "lag", None) is not None:
         semi["lag"] = args.lag
-    return QuarterCar(**vehicle), Road(**road), Band(**band), profiles, semi
+    road = Road(road["roughness"], road["exponent"], road["speed"])
+    return QuarterCar(**vehicle), road, Band(band["f_min"], band["f_max"], band["df"]), profiles, semi
 
 
 def _passive_design(args, vehicle):
@@ -165,9 +176,9 @@ def run(args):
             t = np.arange(int(round(profiles["duration"] * profiles["sample_rate"]))) / profiles["sample_rate"]
             phases = random_phases(int(profiles["n_profiles"]), f.size, profiles["seed"])
             y = sine_sum_profiles(t, f, road.psd(f), band.df, phases)
-            result = sa.simulate(vehicle, law, y, profiles["sample_rate"], lag=semi.get("lag", "gate"),
-                                 time_constant=semi.get("time_constant", sa.LAG_TIME_CONSTANT),
-                                 substeps=semi.get("substeps", 1), transient=semi.get("transient", 2.0), band=band)
+            result = sa.simulate(vehicle, law, y, profiles["sample_rate"], lag=semi["lag"],
+                                 time_constant=semi["time_constant"], substeps=semi["substeps"],
+                                 transient=semi["transient"], band=band)
             metrics = result.metrics
             frame.insert(0, "family", args.family)
             frame["off_fraction"] = result.off_fraction

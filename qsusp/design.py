@@ -353,7 +353,7 @@ def active_law_metrics(vehicle, law, road, band, name="active law"):
 
 
 def active_design_for_targets(vehicle, road, band, sws_target, dtl_target, log_q0, kind="full",
-                              form="separate", K0=None, alpha=0.005, name="active design", rtol=1e-6,
+                              form="separate", K0=None, alpha=None, name="active design", rtol=1e-6,
                               q_bounds=(1e4, 1e14), closest=False):
     """The (q1, q2) whose optimal active law has a given SWS and DTL (Tables 5.1, 5.2).
 
@@ -361,7 +361,8 @@ def active_design_for_targets(vehicle, road, band, sws_target, dtl_target, log_q
     ----------
     vehicle : QuarterCar
     road : Road
-        Evaluation road (the frequency-domain road of chapter 3, not the optimisation's).
+        Evaluation road (the frequency-domain road of chapter 3); its speed is also the speed of the
+        optimisation's Hac road ("separate" form).
     band : Band
     sws_target, dtl_target : float
         R.m.s. working space (m) and dynamic tyre load (N).
@@ -375,7 +376,7 @@ def active_design_for_targets(vehicle, road, band, sws_target, dtl_target, log_q
         Starting gain of the limited-state optimisation (u = -K g); each trial warm-starts
         from the previous converged gain.
     alpha : float, optional
-        Hac's road constant of the "separate" form.
+        Hac's road constant of the "separate" form (required by it).
     name : str, optional
     rtol : float, optional
         Accepted |log(metric / target)|.
@@ -393,7 +394,7 @@ def active_design_for_targets(vehicle, road, band, sws_target, dtl_target, log_q
 
     def law_of(log_q):
         q1, q2 = np.exp(log_q)
-        law = quarter_car_law(vehicle, q1, q2, kind, form, start["K"], alpha=alpha, name=name)
+        law = quarter_car_law(vehicle, q1, q2, kind, form, start["K"], alpha=alpha, speed=road.speed, name=name)
         if kind == "limited":
             start["K"] = law.K
         return law
@@ -412,7 +413,7 @@ def active_design_for_targets(vehicle, road, band, sws_target, dtl_target, log_q
                         float(m.sws), float(law.J), search)
 
 
-def active_sweep(vehicle, road, band, q1_values, q2_values, kind="full", form="separate", alpha=0.005):
+def active_sweep(vehicle, road, band, q1_values, q2_values, kind="full", form="separate", alpha=None):
     """Optimal active laws over a grid of weights and their performance (Figs 5.1, 5.2).
 
     Limited-state searches along each row of constant q1 warm-start from the previous
@@ -423,6 +424,7 @@ def active_sweep(vehicle, road, band, q1_values, q2_values, kind="full", form="s
     ----------
     vehicle : QuarterCar
     road : Road
+        Evaluation road; its speed is also the optimisation's ("separate" form).
     band : Band
     q1_values, q2_values : array_like
         Grid of the weights; q2 is swept fastest, in the order given.
@@ -430,7 +432,7 @@ def active_sweep(vehicle, road, band, q1_values, q2_values, kind="full", form="s
     form : str, optional
         Measurement form of limited-state laws.
     alpha : float, optional
-        Hac's road constant of the "separate" form.
+        Hac's road constant of the "separate" form (required by it).
 
     Returns
     -------
@@ -447,7 +449,7 @@ def active_sweep(vehicle, road, band, q1_values, q2_values, kind="full", form="s
         K = None
         for j, q2 in enumerate(q2_values):
             try:
-                law = quarter_car_law(vehicle, q1, q2, kind, form, K, alpha=alpha)
+                law = quarter_car_law(vehicle, q1, q2, kind, form, K, alpha=alpha, speed=road.speed)
                 K = law.K if kind == "limited" else None
             except QsuspError:
                 K = None

@@ -43,9 +43,9 @@ class Band:
     0.25 Hz steps, the same 60 lines as its road profiles.
     """
 
-    f_min: float = 0.25
-    f_max: float = 15.0
-    df: float = 0.25
+    f_min: float
+    f_max: float
+    df: float
 
     def __post_init__(self):
         if not (self.f_min > 0 and self.df > 0 and self.f_max > self.f_min):

@@ -71,7 +71,8 @@ def two_mass(vehicle, ks=0.0, cs=0.0, gains=None, road_relative=False, name="two
     """The quarter car of Fig 4.1 (eq 4.1), optionally with an actuator force u.
 
     Degrees of freedom are the wheel x1 and the body x2. The actuator acts between
-    them with the sign that reproduces the thesis's tables (NOTES.md): the body
+    them with the sign that reproduces the thesis's tables (body on +u, wheel on -u; the
+    other sign fails Tables 5.1 and 5.2, ``tests/test_optimal.py``): the body
     equation is mb x2'' = ... + u and the wheel equation mw x1'' = ... - u.
 
     Parameters

@@ -604,7 +604,7 @@ class QuarterCarSystem:
     C: np.ndarray
 
 
-def quarter_car_system(vehicle, alpha=0.0, speed=20.0):
+def quarter_car_system(vehicle, alpha=0.0, speed=None):
     """The matrices of eq 2.24-2.29 for a :class:`qsusp.vehicle.QuarterCar`.
 
     Parameters
@@ -615,22 +615,30 @@ def quarter_car_system(vehicle, alpha=0.0, speed=20.0):
         Hac's road constant (cycles/m): D_r(nu) = B / (alpha^2 + nu^2) is produced by
         x0' = -2 pi U alpha x0 + xi. Zero gives D_r = B / nu^2.
     speed : float, optional
-        U, m/s (only used with alpha).
+        U, m/s; required with a non-zero alpha (the road state's rate is 2 pi U alpha).
 
     Returns
     -------
     QuarterCarSystem
     """
+    _require_hac_road("quarter_car_system", alpha, speed, needed=alpha != 0.0)
     mw, mb, kt = vehicle.wheel_mass, vehicle.body_mass, vehicle.tyre_stiffness
     a = kt / mw
     A = np.zeros((5, 5))
-    A[0, 0] = -2.0 * np.pi * speed * alpha
+    A[0, 0] = -2.0 * np.pi * speed * alpha if alpha != 0.0 else 0.0
     A[1, 3] = A[2, 4] = 1.0
     A[3, 0], A[3, 1] = a, -a
     B = np.array([[0.0], [0.0], [0.0], [-1.0 / mw], [1.0 / mb]])
     G = np.array([[1.0], [0.0], [0.0], [0.0], [0.0]])
     C = np.array([[-1.0, 1.0, 0.0, 0.0, 0.0], [0.0, -1.0, 1.0, 0.0, 0.0]])
     return QuarterCarSystem(A=A, B=B, G=G, C=C)
+
+
+def _require_hac_road(where, alpha, speed, needed=True):
+    """Hac's road needs both its constant and the speed: no default stands in for the configured road."""
+    if needed and (alpha is None or speed is None):
+        raise ValueError(f"{where}: Hac's road needs alpha (cycles/m) and the configured speed (m/s), "
+                         f"got alpha={alpha!r}, speed={speed!r}")
 
 
 def thompson_transform():
@@ -802,7 +810,7 @@ def quarter_car_full_state(vehicle, q1, q2, noise_intensity=1.0, name=None):
                          eigenvalues=law.eigenvalues, K=law.F)
 
 
-def quarter_car_limited_state_problem(vehicle, q1, q2, form, noise_intensity=1.0, alpha=0.005, speed=20.0,
+def quarter_car_limited_state_problem(vehicle, q1, q2, form, noise_intensity=1.0, alpha=None, speed=None,
                                       name=None):
     """The limited-state problem of section 2.3.2 for one of the measurement forms of 2.4.2.
 
@@ -816,7 +824,7 @@ def quarter_car_limited_state_problem(vehicle, q1, q2, form, noise_intensity=1.0
     noise_intensity : float, optional
         V of the white noise xi.
     alpha, speed : float, optional
-        Hac's road constant and U, used by the "separate" form only.
+        Hac's road constant (cycles/m) and U (m/s), required by (and used by) the "separate" form only.
     name : str, optional
 
     Returns
@@ -826,7 +834,7 @@ def quarter_car_limited_state_problem(vehicle, q1, q2, form, noise_intensity=1.0
         "thompson" or "original" (see :func:`printed_gains`).
     """
     coordinates, M = MEASUREMENT_FORMS[form]
-    system = quarter_car_system(vehicle, alpha=alpha if coordinates == "original" else 0.0, speed=speed)
+    system = _form_system(vehicle, coordinates, alpha, speed)
     if coordinates == "thompson":
         A, B, G, C = thompson_subsystem(system)
     else:
@@ -837,7 +845,7 @@ def quarter_car_limited_state_problem(vehicle, q1, q2, form, noise_intensity=1.0
     return problem, coordinates
 
 
-def quarter_car_limited_state(vehicle, q1, q2, form, K0, noise_intensity=1.0, alpha=0.005, speed=20.0,
+def quarter_car_limited_state(vehicle, q1, q2, form, K0, noise_intensity=1.0, alpha=None, speed=None,
                               gtol=1e-9, name=None):
     """Optimal limited-state law for a measurement form of section 2.4.2.
 
@@ -912,6 +920,14 @@ def limited_state_start(full_law, form):
     raise KeyError(f"limited_state_start: unknown measurement form {form!r}")
 
 
+def _form_system(vehicle, coordinates, alpha, speed):
+    """The chapter-2 system a measurement form is posed on: Hac's road in original coordinates, else alpha = 0."""
+    if coordinates == "original":
+        _require_hac_road("limited-state law (separate form)", alpha, speed)
+        return quarter_car_system(vehicle, alpha=alpha, speed=speed)
+    return quarter_car_system(vehicle)
+
+
 def law_model(vehicle, law, name="active quarter car"):
     """The two-mass quarter car closed by a :class:`QuarterCarLaw`, for :func:`qsusp.linear.evaluate`.
 
@@ -929,7 +945,7 @@ def law_model(vehicle, law, name="active quarter car"):
     return two_mass(vehicle, gains=law.gains, road_relative=law.road_relative, name=name)
 
 
-def stationary_weights(vehicle, gains, form, alpha=0.005, speed=20.0):
+def stationary_weights(vehicle, gains, form, alpha=None, speed=None):
     """The weights (q1, q2) for which a printed limited-state law comes closest to being optimal.
 
     With R = 1 fixed, J and dJ/dK are linear in (q1, q2) at a given gain, so the weights
@@ -945,7 +961,7 @@ def stationary_weights(vehicle, gains, form, alpha=0.005, speed=20.0):
     form : str
         A key of :data:`MEASUREMENT_FORMS`; the gains must be expressible in it.
     alpha, speed : float, optional
-        Hac's road, for the "separate" form.
+        Hac's road constant and U, required by the "separate" form.
 
     Returns
     -------
@@ -962,7 +978,7 @@ def stationary_weights(vehicle, gains, form, alpha=0.005, speed=20.0):
     K = np.linalg.lstsq(problem.M.T, -c, rcond=None)[0][None, :]
     if not np.allclose(-(K @ problem.M)[0], c, rtol=1e-9, atol=1e-9 * np.abs(c).max()):
         raise ValueError(f"stationary_weights: gains {g} are not of the {form!r} form")
-    system = quarter_car_system(vehicle, alpha=alpha if coordinates == "original" else 0.0, speed=speed)
+    system = _form_system(vehicle, coordinates, alpha, speed)
     C = system.C if coordinates == "original" else thompson_subsystem(system)[3]
     parts = []
     for q, r in (((1.0, 0.0), 0.0), ((0.0, 1.0), 0.0), ((0.0, 0.0), 1.0)):
@@ -975,7 +991,7 @@ def stationary_weights(vehicle, gains, form, alpha=0.005, speed=20.0):
     return q, (G[:, :2] @ q + G[:, 2]) / J, J
 
 
-def quarter_car_law(vehicle, q1, q2, kind="full", form="separate", K0=None, alpha=0.005, speed=20.0, name=None):
+def quarter_car_law(vehicle, q1, q2, kind="full", form="separate", K0=None, alpha=None, speed=None, name=None):
     """The optimal full- or limited-state quarter-car law of weights (q1, q2), one entry point for both.
 
     Parameters
@@ -989,7 +1005,8 @@ def quarter_car_law(vehicle, q1, q2, kind="full", form="separate", K0=None, alph
     K0 : array_like, optional
         Starting gain of a limited-state search (None: from the full-state law).
     alpha, speed : float, optional
-        Hac's road of the "separate" form.
+        Hac's road constant and U of the "separate" form (required by it; the full-state law
+        and the Thompson-coordinate forms do not depend on them).
     name : str, optional
 
     Returns

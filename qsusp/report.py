@@ -16,7 +16,8 @@ import numpy as np
 import pandas as pd
 import yaml
 
-__all__ = ["ComparedTable", "compare_table", "read_section_spec", "load_section", "build_report", "write_pdf", "format_number"]
+__all__ = ["ComparedTable", "compare_table", "read_section_spec", "load_section", "build_report", "write_pdf", "format_number",
+           "format_scientific"]
 
 
 def format_number(value):
@@ -167,8 +168,48 @@ def read_section_spec(path):
     return yaml.load(Path(path).read_text(), Loader=_SectionLoader)
 
 
-def load_section(path, outdir):
+def format_scientific(value):
+    """HTML of a number in scientific notation, as the method texts print road constants: 3.14&times;10<sup>-6</sup>."""
+    text = f"{float(value):.3g}"
+    if "e" not in text:
+        return text
+    mantissa, exponent = text.split("e")
+    power = f"10<sup>{int(exponent)}</sup>"
+    return power if mantissa == "1" else f"{mantissa}&times;{power}"
+
+
+_COUNT_WORDS = dict(enumerate(["zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten"]))
+
+
+def _method_environment():
+    env = jinja2.Environment()
+    env.filters["sci"] = format_scientific
+    env.filters["g"] = lambda value: f"{float(value):g}"
+    env.filters["words"] = lambda n: _COUNT_WORDS.get(int(n), str(int(n)))
+    return env
+
+
+def _run_values(config):
+    """Derived values of the run's configuration that the method texts print (band lines, profile samples)."""
+    if not config:
+        return {}
+    band, profiles = config["band"], config["road_profiles"]
+    rate = profiles["sample_rate"]
+    return {"lines": int(round((band["f_max"] - band["f_min"]) / band["df"])) + 1,
+            "samples": int(round(profiles["duration"] * rate)),
+            "analysed_samples": int(round((profiles["duration"] - config["semiactive"]["transient"]) * rate))}
+
+
+def load_section(path, outdir, config=None):
     """Read a section file and the result files it names.
+
+    Parameters
+    ----------
+    path, outdir : str or Path
+        The section file and the run's output directory.
+    config : dict, optional
+        The run's configuration: the method text prints its road, band and profile settings
+        (as ``config`` and the derived ``run.lines``, ``run.samples``, ``run.analysed_samples``).
 
     Returns
     -------
@@ -182,7 +223,8 @@ def load_section(path, outdir):
     data = {d["name"]: json.loads((outdir / d["file"]).read_text()) for d in spec.get("data", [])}
     tables = [compare_table(frames[t["name"]], t) for t in spec.get("tables", [])]
     try:
-        method = jinja2.Template(spec.get("method", "")).render(tables=frames, data=data, np=np)
+        method = _method_environment().from_string(spec.get("method", "")).render(
+            tables=frames, data=data, np=np, config=config or {}, run=_run_values(config))
     except Exception as error:  # a template error names the section whose method text failed
         raise ValueError(f"{path}: the method text does not render: {type(error).__name__}: {error}") from error
     for figure in spec.get("figures", []):

@@ -72,9 +72,9 @@ class Road:
         U, m/s.
     """
 
-    roughness: float = 3.14e-6
-    exponent: float = 2.5
-    speed: float = 20.0
+    roughness: float
+    exponent: float
+    speed: float
 
     def __post_init__(self):
         if not (self.roughness > 0 and self.speed > 0 and np.isfinite(self.exponent)):

@@ -27,7 +27,7 @@ from scipy.interpolate import CubicSpline, LinearNDInterpolator
 
 from .design import weights_for_targets
 from .errors import InfeasibleDesignError
-from .linear import Band, LinearModel, Metrics, metrics_from_psd, output_weights
+from .linear import LinearModel, Metrics, metrics_from_psd, output_weights
 from .optimal import quarter_car_full_state, quarter_car_limited_state
 
 __all__ = [
@@ -506,7 +506,7 @@ class SimulationResult:
 
 
 def simulate(vehicle, law, profiles, sample_rate, *, lag="gate", time_constant=LAG_TIME_CONSTANT,
-             switching=True, substeps=1, transient=2.0, band=Band(), engine="numba", chunk=1024):
+             band, switching=True, substeps=1, transient=2.0, engine="numba", chunk=1024):
     """Simulate every law over every road profile and analyse the steady state spectrally.
 
     Parameters
@@ -529,7 +529,7 @@ def simulate(vehicle, law, profiles, sample_rate, *, lag="gate", time_constant=L
         Runge-Kutta steps per sample interval (step = 1 / (sample_rate * substeps)).
     transient : float, optional
         Seconds discarded before the analysed window (which runs to the end).
-    band : Band, optional
+    band : Band
         Lines and limits of the analysis (must be multiples of the window's line spacing).
     engine : {'numba', 'numpy'}, optional
     chunk : int, optional
@@ -684,8 +684,8 @@ def design_start(log_q, sws, dtl, sws_target, dtl_target):
     return np.asarray(log_q, dtype=float)[nearest], False, nearest
 
 
-def design_for_targets(vehicle, family, profiles, sample_rate, sws_target, dtl_target, log_q0, *, form="separate",
-                       alpha=0.005, K0=None, gtol=1e-6, rtol=1e-3, diff_step=1e-3, name="semi-active design",
+def design_for_targets(vehicle, family, profiles, sample_rate, sws_target, dtl_target, log_q0, *, speed,
+                       form="separate", alpha=None, K0=None, gtol=1e-6, rtol=1e-3, diff_step=1e-3, name="semi-active design",
                        **simulation):
     """The parent active law whose semi-active version has a given r.m.s. SWS and DTL.
 
@@ -705,8 +705,11 @@ def design_for_targets(vehicle, family, profiles, sample_rate, sws_target, dtl_t
         m and N.
     log_q0 : array_like, shape (2,)
         Starting log(q1, q2) (see :func:`design_start`).
+    speed : float
+        U (m/s) of the road the profiles were synthesised for: the speed of the parent
+        limited-state laws' Hac road ("separate" form).
     form, alpha : optional
-        Limited-state measurement form and Hac's road constant.
+        Limited-state measurement form and Hac's road constant (required by the "separate" form).
     K0 : array_like, optional
         Starting gain of the first limited-state optimisation (u = -K g).
     gtol : float, optional
@@ -735,7 +738,8 @@ def design_for_targets(vehicle, family, profiles, sample_rate, sws_target, dtl_t
         try:
             if family == "full_state":
                 return quarter_car_full_state(vehicle, q1, q2, name=name)
-            law = quarter_car_limited_state(vehicle, q1, q2, form, warm["K"], alpha=alpha, gtol=gtol, name=name)
+            law = quarter_car_limited_state(vehicle, q1, q2, form, warm["K"], alpha=alpha, speed=speed, gtol=gtol,
+                                            name=name)
         except (ValueError, np.linalg.LinAlgError) as exc:  # weights so extreme that the matrices break down
             raise InfeasibleDesignError(name, f"no parent law at q1={q1:.4g}, q2={q2:.4g}: {exc}") from exc
         warm["K"] = law.K

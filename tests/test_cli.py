@@ -32,7 +32,7 @@ def test_passive_by_fn_gamma_reproduces_table_4_1(capsys, thesis_dir):
 def test_passive_by_ks_cs_equals_the_library_on_another_car_and_road(capsys):
     rows = run_json(capsys, "passive", "--ks", "16000", "--cs", "1200", "--body-mass", "300", "--wheel-mass", "40",
                     "--speed", "30", "--roughness", "5e-6")
-    metrics = evaluate(two_mass(QuarterCar(300, 40), 16000, 1200), Road(5e-6, 2.5, 30), Band())
+    metrics = evaluate(two_mass(QuarterCar(300, 40), 16000, 1200), Road(5e-6, 2.5, 30), Band(0.25, 15.0, 0.25))
     (row,) = rows
     expected = (float(metrics.rcp), float(metrics.dtl), float(metrics.sws_cm))  # pytest 9.2 refuses 0-d arrays
     assert (row["rcp"], row["dtl_n"], row["sws_cm"]) == pytest.approx(expected,
@@ -49,7 +49,7 @@ def test_config_file_then_options(capsys, tmp_path):
                       "--speed", "10")
     ks = spring_stiffness(1.2, 250.0)
     metrics = evaluate(two_mass(QuarterCar(250, 31.25), ks, damping_coefficient(0.4, ks, 250.0)),
-                       Road(speed=10.0), Band())
+                       Road(3.14e-6, 2.5, 10.0), Band(0.25, 15.0, 0.25))
     assert row["rcp"] == pytest.approx(float(metrics.rcp), rel=1e-12)
 
 
@@ -72,7 +72,8 @@ def test_active_table_output_and_unstable_law(capsys):
     text = capsys.readouterr().out
     header, line = text.strip().splitlines()
     assert header.split() == ["system", "ks", "cs", "k1", "k2", "k3", "k4", "rcp", "dtl_n", "sws_cm"]
-    metrics = evaluate(two_mass(QuarterCar(), 0, 0, gains=np.array(gains, float), road_relative=True), Road(), Band())
+    metrics = evaluate(two_mass(QuarterCar(), 0, 0, gains=np.array(gains, float), road_relative=True),
+                       Road(3.14e-6, 2.5, 20.0), Band(0.25, 15.0, 0.25))
     assert float(line.split()[-3]) == pytest.approx(float(metrics.rcp), rel=1e-4)
     # no spring and no damping: the body floats on an undamped actuator-free wheel
     assert main(["active", "--gains", "0", "0", "0", "0"]) == 2
@@ -84,10 +85,11 @@ def test_semiactive_equals_the_simulator(capsys):
     gains = [42714.0, -44000.0, 1326.0, -4500.0]  # Table 6.2 a1
     (row,) = run_json(capsys, "semiactive", "--family", "limited_state", "--profiles", "2", "--seed", "7",
                       "--gains", *map(str, gains))
-    f = Band().frequencies
+    f = Band(0.25, 15.0, 0.25).frequencies
     t = np.arange(3072) / 512.0
-    y = sine_sum_profiles(t, f, Road().psd(f), 0.25, random_phases(2, f.size, 7))
-    result = sa.simulate(QuarterCar(), sa.semiactive_law([gains], "limited_state"), y, 512.0, lag="gate")
+    y = sine_sum_profiles(t, f, Road(3.14e-6, 2.5, 20.0).psd(f), 0.25, random_phases(2, f.size, 7))
+    result = sa.simulate(QuarterCar(), sa.semiactive_law([gains], "limited_state"), y, 512.0, lag="gate",
+                         band=Band(0.25, 15.0, 0.25))
     assert row["rcp"] == pytest.approx(float(result.metrics.rcp[0]), rel=1e-12)
     assert row["sws_cm"] == pytest.approx(float(result.metrics.sws_cm[0]), rel=1e-12)
     assert 0 < row["off_fraction"] < 1

@@ -5,7 +5,7 @@ import pytest
 from qsusp import Band, InfeasibleDesignError, QuarterCar, Road, damping_coefficient, evaluate, spring_stiffness, two_mass
 from qsusp.design import cs_for_sws, fn_for_sws, optimal_absorber, solve_scalar
 
-ROAD, BAND = Road(), Band()
+ROAD, BAND = Road(3.14e-6, 2.5, 20.0), Band(0.25, 15.0, 0.25)
 MB = 250.0
 # Table 4.2 c1's printed fn gives 2.487 cm, not 2.5 cm (an erratum of the report): checked forward instead.
 PRINTED_AT_OTHER_SWS = {("table_4_2", "c", 1)}

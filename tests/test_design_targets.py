@@ -43,7 +43,7 @@ def test_metric_errors_count_as_failed_trials():
 
 
 def test_full_state_weights_recovered_from_their_own_performance():
-    road, band = Road(), Band()
+    road, band = Road(3.14e-6, 2.5, 20.0), Band(0.25, 15.0, 0.25)
     law = quarter_car_full_state(CAR, 40.5e8, 3.35e8)
     m = evaluate(two_mass(CAR, gains=law.gains, road_relative=True), road, band)
     design = active_design_for_targets(CAR, road, band, float(m.sws), float(m.dtl), np.log([1e9, 1e8]),
@@ -57,10 +57,10 @@ def test_sweep_matches_single_laws_and_marks_weights_without_minimiser():
     from qsusp.design import active_sweep
     from qsusp.optimal import quarter_car_limited_state
 
-    road, band = Road(), Band()
-    s = active_sweep(CAR, road, band, [4.05e9], [3.35e8, 3.16e7], kind="limited")
+    road, band = Road(3.14e-6, 2.5, 20.0), Band(0.25, 15.0, 0.25)
+    s = active_sweep(CAR, road, band, [4.05e9], [3.35e8, 3.16e7], kind="limited", alpha=0.005)
     assert s["ok"].tolist() == [[True, False]]  # (4.05e9, 3.16e7): the gains diverge, no finite optimum
-    law = quarter_car_limited_state(CAR, 4.05e9, 3.35e8, "separate", None)
+    law = quarter_car_limited_state(CAR, 4.05e9, 3.35e8, "separate", None, alpha=0.005, speed=20.0)
     assert s["gains"][0, 0] == pytest.approx(law.gains, rel=1e-6)
     m = evaluate(two_mass(CAR, gains=law.gains), road, band)
     assert s["sws"][0, 0] == pytest.approx(float(m.sws), rel=1e-9)
@@ -69,7 +69,8 @@ def test_sweep_matches_single_laws_and_marks_weights_without_minimiser():
 
 def test_closest_design_is_flagged_when_targets_are_unreachable():
     # 2.5 cm at 785 N (Table 5.2 row c1) lies beyond every converged limited-state optimum
-    design = active_design_for_targets(CAR, Road(), Band(), 0.025, 785.0, np.log([3e9, 1e8]), kind="limited",
-                                       K0=[-47430, 49386, -739, 9627], closest=True, name="row c1")
+    design = active_design_for_targets(CAR, Road(3.14e-6, 2.5, 20.0), Band(0.25, 15.0, 0.25), 0.025, 785.0,
+                                       np.log([3e9, 1e8]), kind="limited", K0=[-47430, 49386, -739, 9627],
+                                       alpha=0.005, closest=True, name="row c1")
     assert not design.search.met
     assert np.abs(design.search.residual).max() > 1e-3

@@ -61,20 +61,21 @@ def test_white_velocity_mean_squares_match_closed_form():
 def test_batch_equals_one_at_a_time():
     ks = np.array([[8000.0, 16000.0], [24000.0, 30000.0]])
     cs = np.array([[800.0, 1000.0], [1500.0, 2500.0]])
-    batch = evaluate(two_mass(CAR, ks, cs), Road(), Band())
+    batch = evaluate(two_mass(CAR, ks, cs), Road(3.14e-6, 2.5, 20.0), Band(0.25, 15.0, 0.25))
     assert batch.rcp.shape == (2, 2)
     for i in range(2):
         for j in range(2):
-            one = evaluate(two_mass(CAR, ks[i, j], cs[i, j]), Road(), Band())
+            one = evaluate(two_mass(CAR, ks[i, j], cs[i, j]), Road(3.14e-6, 2.5, 20.0),
+                           Band(0.25, 15.0, 0.25))
             assert batch.rcp[i, j] == pytest.approx(one.rcp, rel=1e-12)
             assert batch.sws[i, j] == pytest.approx(one.sws, rel=1e-12)
 
 
 def test_rcp_applies_the_weighting_to_the_acceleration_psd():
-    f = Band().frequencies
+    f = Band(0.25, 15.0, 0.25).frequencies
     model = two_mass(CAR, KS, CS)
-    unweighted = np.abs(frequency_response(model, f)[:, 0]) ** 2 * Road().psd(f)
-    weighted = output_psd(model, Road(), f)[:, 0]
+    unweighted = np.abs(frequency_response(model, f)[:, 0]) ** 2 * Road(3.14e-6, 2.5, 20.0).psd(f)
+    weighted = output_psd(model, Road(3.14e-6, 2.5, 20.0), f)[:, 0]
     assert weighted[f < 4] == pytest.approx(unweighted[f < 4] * f[f < 4] / 8)
 
 
@@ -83,13 +84,13 @@ def test_unstable_design_is_named():
     model = two_mass(CAR, np.array([KS, KS]), np.array([CS, -CS]), name="test car")
     assert list(is_stable(model)) == [True, False]
     with pytest.raises(UnstableSystemError, match=r"test car\[1\]"):
-        evaluate(model, Road(), Band())
-    metrics = evaluate(model, Road(), Band(), require_stable=False)
+        evaluate(model, Road(3.14e-6, 2.5, 20.0), Band(0.25, 15.0, 0.25))
+    metrics = evaluate(model, Road(3.14e-6, 2.5, 20.0), Band(0.25, 15.0, 0.25), require_stable=False)
     assert np.isfinite(metrics.rcp[0]) and np.isnan(metrics.rcp[1])
 
 
 def test_band_lines():
-    f = Band().frequencies
+    f = Band(0.25, 15.0, 0.25).frequencies
     assert f.size == 60 and f[0] == 0.25 and f[-1] == 15.0
     with pytest.raises(ValueError):
         Band(1.0, 1.0, 0.25)

@@ -4,7 +4,7 @@ import pytest
 from qsusp import Band, QuarterCar, Road, evaluate, frequency_response, three_mass, two_mass
 
 CAR = QuarterCar(250.0, 31.25, 120000.0)
-F = Band().frequencies
+F = Band(0.25, 15.0, 0.25).frequencies
 
 
 def test_negligible_absorber_is_the_two_mass_system():
@@ -42,4 +42,4 @@ def test_road_relative_law_feeds_the_road_through():
 def test_three_mass_batch_shapes():
     model = three_mass(CAR, [8000.0, 9000.0], 1000.0, 6.25, 7000.0, 70.0)
     assert model.batch_shape == (2,) and model.n_states == 6
-    assert evaluate(model, Road(), Band()).dtl.shape == (2,)
+    assert evaluate(model, Road(3.14e-6, 2.5, 20.0), Band(0.25, 15.0, 0.25)).dtl.shape == (2,)

@@ -9,6 +9,7 @@ from qsusp import optimal as opt
 CAR = QuarterCar()
 Q1, Q2 = 40.5e8, 3.35e8
 V_THESIS = opt.road_noise_intensity(1e-6, 20.0, pi=3.14)
+HAC = dict(alpha=0.005, speed=20.0)  # Hac's road of the "separate" form at the thesis's speed
 
 
 # --- structural tests (section 2.3) ------------------------------------------------------------
@@ -131,7 +132,7 @@ def test_cost_refuses_unstable_gain():
     ("separate", [-30000, 30000, -1000, 3000], [-29293, 30530, -998, 4487]),
 ])
 def test_converged_limited_state_optimum_is_stationary_stable_and_beats_printed_law(form, K0, printed):
-    problem, _ = opt.quarter_car_limited_state_problem(CAR, Q1, Q2, form, V_THESIS)
+    problem, _ = opt.quarter_car_limited_state_problem(CAR, Q1, Q2, form, V_THESIS, **HAC)
     result = opt.optimise_limited_state(problem, [K0])
     assert result.converged and result.relative_grad <= 1e-9
     assert np.all(result.eigenvalues.real < 0)
@@ -187,29 +188,78 @@ def test_published_gains_reproduce_tables(thesis_dir, table, road_relative):
     if table == "table_5_1":
         t = t[~((t.group == "a") & (t.no == 3))]  # erratum: row a3's printed DTL (826) is not its gains' (862)
     m = evaluate(two_mass(CAR, gains=t[["k1", "k2", "k3", "k4"]].to_numpy(float), road_relative=road_relative),
-                 Road(), Band())
+                 Road(3.14e-6, 2.5, 20.0), Band(0.25, 15.0, 0.25))
     assert m.rcp == pytest.approx(t.rcp.to_numpy(), rel=0.01)
     assert m.dtl == pytest.approx(t.dtl_n.to_numpy(), rel=0.01)
     assert m.sws_cm == pytest.approx(t.sws_cm.to_numpy(), rel=0.0125)
 
 
 def test_stationary_weights_recover_the_weights_of_a_converged_law_and_flag_printed_ones():
-    law = opt.quarter_car_limited_state(CAR, Q1, Q2, "separate", [-30000, 30000, -1000, 3000])
-    q, rel, _ = opt.stationary_weights(CAR, law.gains, "separate")
+    law = opt.quarter_car_limited_state(CAR, Q1, Q2, "separate", [-30000, 30000, -1000, 3000], **HAC)
+    q, rel, _ = opt.stationary_weights(CAR, law.gains, "separate", **HAC)
     assert q == pytest.approx([Q1, Q2], rel=1e-5)
     assert np.abs(rel).max() < 1e-8
-    _, rel_printed, _ = opt.stationary_weights(CAR, [29293, -30530, 998, -4487], "separate")
+    _, rel_printed, _ = opt.stationary_weights(CAR, [29293, -30530, 998, -4487], "separate", **HAC)
     assert np.abs(rel_printed).max() > 1e-3  # the printed law of section 2.4.2 is not an optimum
 
 
 def test_diverging_limited_state_search_is_reported_as_having_no_minimiser():
     with pytest.raises(InfeasibleDesignError, match="no finite minimiser"):
-        opt.quarter_car_limited_state(CAR, 3e9, 3.16e7, "separate", None)
+        opt.quarter_car_limited_state(CAR, 3e9, 3.16e7, "separate", None, **HAC)
 
 
 def test_table_5_1_row_a3_printed_dtl_has_transposed_digits(thesis_dir):
     t = read_thesis_table(thesis_dir / "table_5_1.csv")
     a3 = t[(t.group == "a") & (t.no == 3)][["k1", "k2", "k3", "k4"]].to_numpy(float)
-    m = evaluate(two_mass(CAR, gains=a3, road_relative=True), Road(), Band())
+    m = evaluate(two_mass(CAR, gains=a3, road_relative=True), Road(3.14e-6, 2.5, 20.0),
+                 Band(0.25, 15.0, 0.25))
     assert float(m.dtl[0]) == pytest.approx(862, rel=1e-3)  # printed 826
     assert float(m.rcp[0]) == pytest.approx(1.390, rel=1e-3)
+
+
+# --- the road's speed reaches the laws that depend on it ------------------------------------------
+
+def test_full_state_law_on_hac_road_at_30_m_s_is_lqr_of_the_30_m_s_problem():
+    import control
+
+    Qz = np.diag([Q1, Q2])
+    laws = {}
+    for speed in (20.0, 30.0):
+        s = opt.quarter_car_system(CAR, alpha=0.005, speed=speed)
+        assert s.A[0, 0] == pytest.approx(-2 * np.pi * speed * 0.005)
+        laws[speed] = opt.full_state_law(s.A, s.B, s.C.T @ Qz @ s.C, 1.0, name=f"Hac road {speed} m/s").F
+        K, _, _ = control.lqr(s.A, s.B, s.C.T @ Qz @ s.C, np.eye(1), method="scipy")
+        np.testing.assert_allclose(laws[speed], K, rtol=1e-8)
+    # the road-state gain depends on U alpha; a 20 m/s design is not the 30 m/s optimum
+    assert abs(laws[30.0][0, 0] / laws[20.0][0, 0] - 1) > 1e-3
+
+
+def test_thompson_full_state_law_does_not_depend_on_the_speed():
+    # integrated white noise (alpha = 0): the speed only scales the noise intensity, never the gains (2.3.1)
+    import control
+
+    As, Bs, _, Cs = opt.thompson_subsystem(opt.quarter_car_system(CAR))
+    K, _, _ = control.lqr(As, Bs, Cs.T @ np.diag([Q1, Q2]) @ Cs, np.eye(1), method="scipy")
+    law = opt.quarter_car_law(CAR, Q1, Q2, kind="full")
+    np.testing.assert_allclose(law.K, K, rtol=1e-8)
+
+
+def test_separate_form_limited_state_law_is_designed_for_the_given_speed():
+    laws = {U: opt.quarter_car_law(CAR, Q1, Q2, "limited", "separate", alpha=0.005, speed=U) for U in (20.0, 30.0)}
+    assert np.max(np.abs(laws[30.0].gains / laws[20.0].gains - 1)) > 1e-3
+    # each is stationary for its own road and not for the other's
+    _, rel_own, _ = opt.stationary_weights(CAR, laws[30.0].gains, "separate", alpha=0.005, speed=30.0)
+    _, rel_other, _ = opt.stationary_weights(CAR, laws[30.0].gains, "separate", alpha=0.005, speed=20.0)
+    assert np.abs(rel_own).max() < 1e-6 < np.abs(rel_other).max()
+    with pytest.raises(ValueError, match="configured speed"):
+        opt.quarter_car_law(CAR, Q1, Q2, "limited", "separate", alpha=0.005)
+
+
+def test_active_sweep_designs_its_limited_state_laws_at_the_road_speed():
+    from qsusp.design import active_sweep
+
+    band = Band(0.25, 15.0, 0.25)
+    for U in (20.0, 30.0):
+        s = active_sweep(CAR, Road(3.14e-6, 2.5, U), band, [Q1], [Q2], kind="limited", alpha=0.005)
+        law = opt.quarter_car_law(CAR, Q1, Q2, "limited", "separate", alpha=0.005, speed=U)
+        np.testing.assert_allclose(s["gains"][0, 0], law.gains, rtol=1e-6)

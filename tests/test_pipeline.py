@@ -85,7 +85,7 @@ def test_reruns_are_byte_identical(tmp_path):
     assert first == {p: (outdir / p).read_bytes() for p in first}
 
 
-# Every output contract of DESIGN.md, checked on a whole run for another car, road speed and tyre.
+# Every output contract (file -> the columns it must hold), checked on a whole run for another car, road speed and tyre.
 CONTRACTS = {
     "road/profiles.csv": ["t"],
     "tables/passive_map.csv": ["mass_ratio", "fn_hz", "gamma", "ks", "cs", "rcp", "dtl_n", "sws_cm"],

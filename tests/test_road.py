@@ -9,7 +9,7 @@ def test_frequency_form_is_wavenumber_form_at_speed():
     # D(f) = D(nu = f/U) / U (eq 3.1 -> eq 3.2)
     f, speed = np.array([0.5, 2.0, 10.0]), 20.0
     assert frequency_psd(f, 3.14e-6, 2.5, speed) == pytest.approx(wavenumber_psd(f / speed, 3.14e-6, 2.5) / speed)
-    assert Road().psd(1.0) == pytest.approx(3.14e-6 * 20.0**1.5)
+    assert Road(3.14e-6, 2.5, 20.0).psd(1.0) == pytest.approx(3.14e-6 * 20.0**1.5)
 
 
 def test_two_slope_is_continuous_and_has_both_slopes():
@@ -28,7 +28,7 @@ def test_hac_spectrum_is_finite_at_zero_and_single_slope_two_far_out():
 def test_sine_sum_mean_square_is_the_spectral_integral():
     # Over the 4 s common period of 0.25 Hz lines, the mean square of eq 3.3 is exactly sum D df.
     f = 0.25 * np.arange(1, 61)
-    road = Road()
+    road = Road(3.14e-6, 2.5, 20.0)
     t = np.arange(2048) / 512.0
     y = sine_sum_profiles(t, f, road.psd(f), 0.25, random_phases(3, f.size, seed=1))
     assert y.shape == (3, 2048)
@@ -42,7 +42,7 @@ def test_phases_are_seeded():
 
 def test_inverse_fft_matches_the_sine_sum_on_its_lines():
     n, fs = 2048, 512.0
-    road = Road()
+    road = Road(3.14e-6, 2.5, 20.0)
     t, y = inverse_fft_profiles(n, fs, road.psd, 0.25, 15.0, phases_seed=3, n_profiles=2)
     bins = np.arange(n // 2 + 1) * fs / n
     phases = random_phases(2, bins.size, 3)

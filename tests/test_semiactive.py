@@ -10,8 +10,8 @@ from qsusp.vehicle import QuarterCar
 
 FS = 512.0
 VEHICLE = QuarterCar()
-ROAD = Road()
-BAND = Band()
+ROAD = Road(3.14e-6, 2.5, 20.0)
+BAND = Band(0.25, 15.0, 0.25)
 GAINS_COLUMNS = ["k1", "k2", "k3", "k4"]
 TABLES = {1: "full_state", 2: "limited_state", 3: "limited_state_damper"}
 
@@ -90,7 +90,7 @@ def test_refine_road_is_exact_for_the_periodic_profile(profiles):
 @pytest.mark.parametrize("n, lag", [(1, "none"), (1, "force"), (2, "gate"), (3, "command")])
 def test_never_switching_law_equals_frequency_domain(thesis_dir, profiles, n, lag):
     _, law = thesis(thesis_dir, n)
-    sim = sa.simulate(VEHICLE, law, profiles, FS, lag=lag, switching=False)
+    sim = sa.simulate(VEHICLE, law, profiles, FS, band=BAND, lag=lag, switching=False)
     lin = evaluate(sa.always_on_model(VEHICLE, law, lag), ROAD, BAND)
     for a, b in ((sim.metrics.rcp, lin.rcp), (sim.metrics.dtl, lin.dtl), (sim.metrics.sws, lin.sws)):
         assert rel(a, b) < 0.005
@@ -100,7 +100,7 @@ def test_never_switching_law_equals_frequency_domain(thesis_dir, profiles, n, la
 def test_zero_saf_is_the_passive_system_and_always_off(profiles):
     ks, cs = 15000.0, 1200.0
     law = sa.semiactive_law([ks, -ks, cs, -cs], "limited_state_damper")
-    sim = sa.simulate(VEHICLE, law, profiles, FS, lag="gate")
+    sim = sa.simulate(VEHICLE, law, profiles, FS, band=BAND, lag="gate")
     lin = evaluate(two_mass(VEHICLE, ks, cs), ROAD, BAND)
     assert rel(sim.metrics.rcp, lin.rcp) < 0.005 and rel(sim.metrics.sws, lin.sws) < 0.005
     assert sim.off_fraction == 1.0
@@ -109,8 +109,8 @@ def test_zero_saf_is_the_passive_system_and_always_off(profiles):
 @pytest.mark.parametrize("lag", ["gate", "force"])
 def test_step_convergence(thesis_dir, profiles, lag):
     _, law = thesis(thesis_dir, 2)
-    coarse = sa.simulate(VEHICLE, law, profiles, FS, lag=lag, substeps=1).metrics
-    fine = sa.simulate(VEHICLE, law, profiles, FS, lag=lag, substeps=8).metrics
+    coarse = sa.simulate(VEHICLE, law, profiles, FS, band=BAND, lag=lag, substeps=1).metrics
+    fine = sa.simulate(VEHICLE, law, profiles, FS, band=BAND, lag=lag, substeps=8).metrics
     for a, b in ((coarse.rcp, fine.rcp), (coarse.dtl, fine.dtl), (coarse.sws, fine.sws)):
         assert rel(a, b) < 2e-3  # far below the 4 % target and the ~2 % ensemble scatter
 
@@ -119,8 +119,8 @@ def test_step_convergence(thesis_dir, profiles, lag):
 def test_numpy_lanes_equal_numba_lanes(thesis_dir, profiles, lag):
     _, law = thesis(thesis_dir, 3)
     small = sa.SemiActiveLaw(law.spring[:2], law.damper[:2], law.saf[:2])
-    a = sa.simulate(VEHICLE, small, profiles[:2], FS, lag=lag, engine="numpy")
-    b = sa.simulate(VEHICLE, small, profiles[:2], FS, lag=lag)
+    a = sa.simulate(VEHICLE, small, profiles[:2], FS, band=BAND, lag=lag, engine="numpy")
+    b = sa.simulate(VEHICLE, small, profiles[:2], FS, band=BAND, lag=lag)
     np.testing.assert_allclose(a.ensemble.rcp, b.ensemble.rcp, rtol=1e-10)
     np.testing.assert_allclose(a.off_fraction, b.off_fraction)
 
@@ -128,7 +128,7 @@ def test_numpy_lanes_equal_numba_lanes(thesis_dir, profiles, lag):
 def test_batch_shape_and_history(thesis_dir, profiles):
     table, law = thesis(thesis_dir, 2)
     gains = table[GAINS_COLUMNS].to_numpy().reshape(3, 3, 4)
-    res = sa.simulate(VEHICLE, sa.semiactive_law(gains, "limited_state"), profiles, FS)
+    res = sa.simulate(VEHICLE, sa.semiactive_law(gains, "limited_state"), profiles, FS, band=BAND)
     assert res.metrics.rcp.shape == (3, 3) and res.ensemble.dtl.shape == (3, 3, 5) and res.psd.shape == (3, 3, 60, 3)
     hist = sa.simulate_history(VEHICLE, law, profiles[:1], FS)
     assert hist.sws.shape == (9, 1, 3072)
@@ -148,7 +148,7 @@ def test_batch_shape_and_history(thesis_dir, profiles):
 def test_published_tables_with_the_gate_lag(thesis_dir, profiles, n, tolerance):
     """Tables 6.1-6.3 from their printed gains (Table 6.3 group (a) SWS is the known outlier)."""
     table, law = thesis(thesis_dir, n)
-    m = sa.simulate(VEHICLE, law, profiles, FS, lag="gate").metrics
+    m = sa.simulate(VEHICLE, law, profiles, FS, band=BAND, lag="gate").metrics
     assert rel(m.rcp, table.rcp) < tolerance["rcp"]
     assert rel(m.dtl, table.dtl_n) < tolerance["dtl"]
     assert rel(m.sws_cm, table.sws_cm) < tolerance["sws"]
@@ -156,8 +156,8 @@ def test_published_tables_with_the_gate_lag(thesis_dir, profiles, n, tolerance):
 
 def test_lag_on_the_force_does_not_fit_table_6_1(thesis_dir, profiles):
     table, law = thesis(thesis_dir, 1)
-    gate = sa.simulate(VEHICLE, law, profiles, FS, lag="gate").metrics
-    force = sa.simulate(VEHICLE, law, profiles, FS, lag="force").metrics
+    gate = sa.simulate(VEHICLE, law, profiles, FS, band=BAND, lag="gate").metrics
+    force = sa.simulate(VEHICLE, law, profiles, FS, band=BAND, lag="force").metrics
     assert rel(gate.rcp, table.rcp) < 0.03 < np.min(force.rcp / table.rcp - 1.0)
 
 
@@ -167,9 +167,9 @@ def test_design_recovers_the_weights_of_a_simulated_law(profiles):
 
     q = np.array([2.0e9, 3.0e8])
     law = sa.semiactive_law(quarter_car_full_state(VEHICLE, *q).gains, "full_state")
-    target = sa.simulate(VEHICLE, law, profiles, FS).metrics
+    target = sa.simulate(VEHICLE, law, profiles, FS, band=BAND).metrics
     design = sa.design_for_targets(VEHICLE, "full_state", profiles, FS, float(target.sws), float(target.dtl),
-                                   np.log(q) + [0.3, -0.3], rtol=1e-3, diff_step=1e-2)
+                                   np.log(q) + [0.3, -0.3], speed=ROAD.speed, rtol=1e-3, diff_step=1e-2, band=BAND)
     assert rel(design.result.metrics.sws, target.sws) < 1e-3 and rel(design.result.metrics.dtl, target.dtl) < 1e-3
     np.testing.assert_allclose([design.q1, design.q2], q, rtol=0.05)
 

@@ -26,8 +26,8 @@ from qsusp.optimal import limited_state_cost
 
 TABLE_7_1 = Path(__file__).resolve().parents[1] / "workflow/resources/thesis/table_7_1.csv"
 VEHICLE = QuarterCar()
-ROAD = Road()
-BAND = Band()
+ROAD = Road(3.14e-6, 2.5, 20.0)
+BAND = Band(0.25, 15.0, 0.25)
 GAINS = ["k1", "k2", "k3", "k4"]
 
 

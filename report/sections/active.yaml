@@ -34,7 +34,7 @@ method: |
   {% for e in ch2["initial_eigs"] %}{{ "%.3f%+.3fj" | format(e[0], e[1]) }}{{ ", " if not loop.last }}{% endfor %}
   (printed -4.722 &plusmn; 8.967j, -11.28 &plusmn; 51.74j); J = {{ "%.1f" | format(ch2["initial_J"]) }} and gradients
   {% for g in ch2["initial_grad"] %}{{ "%.5f" | format(g) }}{{ ", " if not loop.last }}{% endfor %} with the thesis's noise
-  intensity V = 2&middot;3.14&middot;BU (B = 10<sup>-6</sup>, U = 20 m/s; printed J = 27588, gradients -0.19404, -0.38616,
+  intensity V = 2&middot;3.14&middot;BU (B = {{ config.active.example_road.roughness | sci }}, U = {{ config.active.example_road.speed | g }} m/s; printed J = 27588, gradients -0.19404, -0.38616,
   -1.7744); with the exact &pi; J = {{ "%.1f" | format(ch2["initial_J_exact_pi"]) }}.</p>
   <p><b>Converged limited-state laws against the printed ones</b> (same q<sub>1</sub>, q<sub>2</sub>; gains of
   u = k<sub>1</sub>x<sub>1</sub> + k<sub>2</sub>x<sub>2</sub> + k<sub>3</sub>x&#775;<sub>1</sub> + k<sub>4</sub>x&#775;<sub>2</sub>):</p>
@@ -53,8 +53,8 @@ method: |
   <p><b>Frequency-domain evaluation (section 5.2).</b> Every law is evaluated through the one linear evaluator:
   <code>qsusp.models.two_mass(vehicle, gains=k, road_relative=...)</code> (u = k<sub>1</sub>s<sub>1</sub> + k<sub>2</sub>s<sub>2</sub>
   + k<sub>3</sub>x&#775;<sub>1</sub> + k<sub>4</sub>x&#775;<sub>2</sub> with s = x - x<sub>0</sub> for full-state laws, eq 5.2, and s = x
-  for limited-state laws, eq 5.4), then <code>qsusp.linear.evaluate</code> on the chapter-3 road (B<sub>1</sub> = 3.14&times;10<sup>-6</sup>,
-  n<sub>1</sub> = 2.5, U = 20 m/s) and the 60 lines 0.25..15 Hz. The optimisation road (integrated or Hac-filtered white noise,
+  for limited-state laws, eq 5.4), then <code>qsusp.linear.evaluate</code> on the chapter-3 road (B<sub>1</sub> = {{ config.road.roughness | sci }}, n<sub>1</sub> = {{ config.road.exponent | g }}, U = {{ config.road.speed | g }} m/s)
+  and the {{ run.lines }} lines {{ config.band.f_min | g }}..{{ config.band.f_max | g }} Hz. The optimisation road (integrated or Hac-filtered white noise,
   no comfort weighting) differs from the evaluation road, as the thesis notes.</p>
   <p><b>Own designs (Tables 5.1, 5.2).</b> For each row, the weights whose optimal law has the row's SWS and DTL are found
   by a two-equation root find in log q (<code>qsusp.design.weights_for_targets</code>: Powell's hybrid method, then bounded

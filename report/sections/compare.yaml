@@ -11,7 +11,7 @@ method: |
   <p><b>Scaling.</b> For a one-slope road every r.m.s. value is proportional to &radic;(B<sub>1</sub>U<sup>n<sub>1</sub>-1</sup>),
   so the parameter that matters is SWS / &radic;(B<sub>1</sub>U<sup>1.5</sup>):
   {% for _, row in r.iterrows() %}{{ "%.3f" | format(row.ratio) }} at {{ row.sws_cm }} cm{{ ", " if not loop.last }}{% endfor %}
-  (B<sub>1</sub> = 3.14&times;10<sup>-6</sup>, U = 20 m/s). The scaling run re-evaluates the {{ s | length }} systems of
+  (B<sub>1</sub> = {{ config.road.roughness | sci }}, U = {{ config.road.speed | g }} m/s). The scaling run re-evaluates the {{ s | length }} systems of
   Table 4.1 with {{ "%g" | format(s.factor.iloc[0]) }} times the roughness through <code>qsusp.linear.evaluate</code>: every RCP,
   {% set ratios = s[["rcp_ratio", "dtl_n_ratio", "sws_cm_ratio"]] %}
   DTL and SWS is multiplied by a factor between {{ "%.6f" | format(ratios.min().min()) }} and {{ "%.6f" | format(ratios.max().max()) }},

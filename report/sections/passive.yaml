@@ -5,7 +5,7 @@ method: |
   eq 4.5 are second-order models M x'' + C x' + K x = F<sub>k</sub> x<sub>0</sub>, turned into one state space each and
   evaluated by the single vectorised evaluator <code>qsusp.linear.evaluate</code>: H(j&omega;) = C (j&omega;I - A)<sup>-1</sup>B + D
   for body acceleration, tyre load K<sub>t</sub>(x<sub>0</sub> - x<sub>1</sub>) and working space x<sub>1</sub> - x<sub>2</sub>,
-  squared, times D(f), trapezoidal integrals on the 60 lines 0.25..15 Hz. fn = &radic;(Ks/mb)/2&pi; and
+  squared, times D(f), trapezoidal integrals on the {{ run.lines }} lines {{ config.band.f_min | g }}..{{ config.band.f_max | g }} Hz. fn = &radic;(Ks/mb)/2&pi; and
   &gamma; = Cs/(2&radic;(Ks mb)).</p>
   <p>Tables 4.1 and 4.2: for each row's SWS target and &gamma;, the fn giving that r.m.s. working space is found by Brent's
   method on log fn (<code>qsusp.design.fn_for_sws</code>), not read off a grid. Table 4.3 follows from the two reproduced tables.</p>

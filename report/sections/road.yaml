@@ -3,11 +3,11 @@ title: "Chapter 3: Road surface input and system response"
 method: |
   <p>The road is a single-slope displacement spectrum, eq 3.2, D(f) = B<sub>1</sub> U<sup>n<sub>1</sub>-1</sup> / f<sup>n<sub>1</sub></sup>
   (one-sided, m<sup>2</sup>/Hz). Profiles are sums of l sine waves (eq 3.3),
-  Y(t) = &Sigma;<sub>j</sub> &radic;(2 D(f<sub>j</sub>) df) sin(2&pi; f<sub>j</sub> t + &psi;<sub>j</sub>), with the 60 lines
-  0.25, 0.5, &hellip;, 15 Hz, 6 s at 512 Hz (3072 samples) and five sets of phases drawn by numpy's default generator from the
+  Y(t) = &Sigma;<sub>j</sub> &radic;(2 D(f<sub>j</sub>) df) sin(2&pi; f<sub>j</sub> t + &psi;<sub>j</sub>), with the {{ run.lines }} lines
+  {{ config.band.f_min | g }}, {{ (config.band.f_min + config.band.df) | g }}, &hellip;, {{ config.band.f_max | g }} Hz, {{ config.road_profiles.duration | g }} s at {{ config.road_profiles.sample_rate | g }} Hz ({{ run.samples }} samples) and {{ config.road_profiles.n_profiles | words }} sets of phases drawn by numpy's default generator from the
   configured seed (<code>qsusp.road.sine_sum_profiles</code>; the equivalent inverse-FFT synthesis of Cebon and Newland is
   <code>qsusp.road.inverse_fft_profiles</code>). The linear analysis evaluates the frequency response of the state space
-  of each model on the same 60 lines, weights the body-acceleration PSD by W2 (Fig 3.2: f/8 below 4 Hz, 0.5 from 4 to 8 Hz,
+  of each model on the same {{ run.lines }} lines, weights the body-acceleration PSD by W2 (Fig 3.2: f/8 below 4 Hz, 0.5 from 4 to 8 Hz,
   32/f<sup>2</sup> above) and integrates each PSD by the trapezoidal rule (eq 3.13).</p>
   <p>The profiles written to <code>road/profiles.csv</code> have r.m.s. values
   {% for c in tables["Road profiles"].columns if c != "t" %}{{ "%.2f" | format(1000 * (tables["Road profiles"][c] ** 2).mean() ** 0.5) }}{{ ", " if not loop.last }}{% endfor %} mm.</p>

@@ -28,8 +28,8 @@ method: |
   {{ "%.1f" | format(lags.query("lag == 'command' and table != 'table_6_3'").rcp_mean_pct.mean()) }} % (command)
   on average for Tables 6.1 and 6.2; instantaneous switching is close to the gate in RCP and SWS but worse in DTL. The gate is
   used throughout (<code>semiactive.lag</code> in <code>config.yaml</code>).</p>
-  <p><b>Simulation.</b> All laws of a table (or of a sweep) times the five road profiles of chapter 3 (rule
-  <code>road_profiles</code>: eq 3.3, 60 lines 0.25..15 Hz, 6 s at 512 Hz) are integrated together from rest by the classical
+  <p><b>Simulation.</b> All laws of a table (or of a sweep) times the {{ config.road_profiles.n_profiles | words }} road profiles of chapter 3 (rule
+  <code>road_profiles</code>: eq 3.3, {{ run.lines }} lines {{ config.band.f_min | g }}..{{ config.band.f_max | g }} Hz, {{ config.road_profiles.duration | g }} s at {{ config.road_profiles.sample_rate | g }} Hz) are integrated together from rest by the classical
   fixed-step Runge-Kutta scheme (<code>qsusp.semiactive.simulate</code>; one compiled lane per system and profile, numba,
   with a numpy lane-vectorised path of the same code that a test holds equal). The road between samples (the Runge-Kutta
   half steps) is its exact trigonometric interpolation: the eq 3.3 profile repeats every 4 s, so its FFT over one period
@@ -39,10 +39,10 @@ method: |
   (table "Step convergence"), far below the ensemble scatter. The thesis used Runge-Kutta-Merson; a variable step buys nothing
   here (see the benchmark: <code>python -m qsusp.bench --json</code>, which times this simulator against scipy's
   <code>solve_ivp</code> one simulation at a time at equal accuracy).</p>
-  <p><b>Spectral analysis.</b> The first 2 s are dropped; the last 4 s (2048 samples, exactly one period of the input) are
-  transformed by FFT into one-sided PSDs on the 60 band lines, weighted by W<sub>2</sub> and integrated by the trapezoidal rule
+  <p><b>Spectral analysis.</b> The first {{ config.semiactive.transient | g }} s are dropped; the last {{ (config.road_profiles.duration - config.semiactive.transient) | g }} s ({{ run.analysed_samples }} samples, exactly one period of the input) are
+  transformed by FFT into one-sided PSDs on the {{ run.lines }} band lines, weighted by W<sub>2</sub> and integrated by the trapezoidal rule
   through the same function as the linear analysis (<code>qsusp.linear.metrics_from_psd</code>). The r.m.s. values are averaged
-  over the five profiles; the spread columns are the standard deviation over the mean. Cross-check: a law that never switches
+  over the {{ config.road_profiles.n_profiles | words }} profiles; the spread columns are the standard deviation over the mean. Cross-check: a law that never switches
   off is linear, and its simulated r.m.s. values equal those of <code>qsusp.linear.evaluate</code> on the same system
   (<code>semiactive.always_on_model</code>) within {{ "%.2f" | format(cross[["rcp_dev_pct", "dtl_dev_pct", "sws_dev_pct"]].max().max()) }} %
   for every law of Tables 6.1-6.3 and every lag reading (table "Always-on cross-check"; a test holds this under 0.5 %).</p>
@@ -71,7 +71,7 @@ method: |
   weights closest to making them stationary, the search started from each printed law runs off to gains up to
   {{ "%.0f" | format(st[st.group != "a"].optimum_gain_ratio.max()) }} times the printed ones (or finds no finite minimiser),
   and {{ (st.q2 < 0).sum() }} of those weight pairs have a negative q2. The thesis's gradient searches stopped in a flat
-  valley of J (as chapter 2's do, NOTES.md). So the converged limited-state family never reaches these rows' (SWS, DTL) as a
+  valley of J (as chapter 2's do: table "Table 5.2 stationarity" of chapter 5). So the converged limited-state family never reaches these rows' (SWS, DTL) as a
   semi-active law (own-design rows marked "outside family"), although the printed laws, simulated, do reproduce the
   published values.
   (4) Section 6.3 and chapter 8 say the damper "rarely switches off". Simulated, the Table 6.2 systems of Figs 6.7-6.9 are

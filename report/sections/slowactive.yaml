@@ -9,8 +9,7 @@ method: |
   2&zeta;&omega;<sub>f</sub>x&#775;<sub>5</sub> + &omega;<sub>f</sub><sup>2</sup>x<sub>5</sub> = u, actuator stroke
   u' = &omega;<sub>f</sub><sup>2</sup>x<sub>5</sub>. The filter state is a third degree of freedom of unit "mass", so the model
   is built by <code>qsusp.models.from_second_order</code> (<code>qsusp.slowactive.slow_active</code>, batched over designs and
-  cut-offs) and evaluated by the one evaluator <code>qsusp.linear.evaluate</code> on the chapter 3 road (B<sub>1</sub> =
-  3.14&times;10<sup>-6</sup>, n<sub>1</sub> = 2.5, U = 20 m/s, 60 lines 0.25..15 Hz). The spring force on the wheel is
+  cut-offs) and evaluated by the one evaluator <code>qsusp.linear.evaluate</code> on the chapter 3 road (B<sub>1</sub> = {{ config.road.roughness | sci }}, n<sub>1</sub> = {{ config.road.exponent | g }}, U = {{ config.road.speed | g }} m/s, {{ run.lines }} lines {{ config.band.f_min | g }}..{{ config.band.f_max | g }} Hz). The spring force on the wheel is
   -Ks(x<sub>1</sub> - x<sub>2</sub> - u'): the actuator end sits at x<sub>2</sub> + u' (see the errata). Zero gains, or
   fc &rarr; 0, give the passive system with the same Ks and Cs; fc &rarr; &infin; gives the two-mass active system with the
   force law -Ks&middot;(Ks1..Ks4) (both are tests in <code>tests/test_slowactive.py</code>).</p>
@@ -123,7 +122,7 @@ figures:
   - {number: "7.11", file: figures/fig_7_11.png, rule: slowactive_figures, script: workflow/scripts/slowactive_figures.py,
      caption: "Frequency responses and output spectral densities of the passive system (Ks 16000 N/m, damping ratio 0.2) and two 4 Hz slow-active systems with the same spring and damper."}
 errata:
-  - "Eq 7.1, 7.3 and 7.6 print the actuator term with the sign that puts the actuator end at x<sub>2</sub> - u' (spring force on the wheel -Ks(x<sub>1</sub> - x<sub>2</sub> + &omega;<sub>f</sub><sup>2</sup>x<sub>5</sub>)). Table 7.1 reproduces only with the other sign, -Ks(x<sub>1</sub> - x<sub>2</sub> - &omega;<sub>f</sub><sup>2</sup>x<sub>5</sub>) (actuator end at x<sub>2</sub> + u'); with the printed sign most of its laws are unstable (test <code>test_printed_sign_of_eq_7_3_does_not_reproduce</code>). NOTES.md's formula for this point has the printed sign, but its own gloss ('the actuator end sits at x<sub>2</sub> + u'') is the reading that reproduces."
+  - "Eq 7.1, 7.3 and 7.6 print the actuator term with the sign that puts the actuator end at x<sub>2</sub> - u' (spring force on the wheel -Ks(x<sub>1</sub> - x<sub>2</sub> + &omega;<sub>f</sub><sup>2</sup>x<sub>5</sub>)). Table 7.1 reproduces only with the other sign, -Ks(x<sub>1</sub> - x<sub>2</sub> - &omega;<sub>f</sub><sup>2</sup>x<sub>5</sub>) (actuator end at x<sub>2</sub> + u'); with the printed sign most of its laws are unstable (test <code>test_printed_sign_of_eq_7_3_does_not_reproduce</code>). Read as 'the actuator end sits at x<sub>2</sub> + u'', the model reproduces the table."
   - "Table 7.1 gives the gains in N/m and N s/m; the demand u is a displacement (eq 7.1: x<sub>2</sub> - x<sub>3</sub> = C<sub>m</sub>u'), so Ks1, Ks2 are dimensionless and Ks3, Ks4 in seconds."
   - "Row c1 of Table 7.1: its printed law gives SWS 2.25 cm, not 2.5 cm (the rounding of the gains moves it by less than 0.01 cm); its RCP and DTL agree. The passive system with the same Ks and Cs alone has 2.50 cm."
   - "Eq 7.4 leaves the time constant &tau; of the road filter unstated; &alpha; = 0.005 cycles/m of section 2.4.2 is used (1/&tau; = 2&pi;U&alpha;)."

@@ -1,5 +1,5 @@
 # Chapter 8 (comparison of all systems) and the quantitative claims of chapters 8 and 9.
-# Reads the other chapters' output tables (DESIGN.md contracts); recomputes none of their systems.
+# Reads the other chapters' output tables (their file and column contracts); recomputes none of their systems.
 
 COMPARE_TABLES = {
     "table_4_1": out("tables/table_4_1.csv"),

@@ -1,5 +1,5 @@
 """Tables 5.1 and 5.2 forward checks: the published gains evaluated in the frequency domain (eq 5.3/5.5 with
-the sign of NOTES.md, through qsusp.models.two_mass and qsusp.linear.evaluate), and how far each published
+the body on +u and the wheel on -u, through qsusp.models.two_mass and qsusp.linear.evaluate), and how far each published
 limited-state law is from being an optimum of the chapter-2 index for any weights."""
 
 import numpy as np

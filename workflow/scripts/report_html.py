@@ -13,7 +13,7 @@ outdir = snakemake.params.outdir
 sections = []
 for path in snakemake.input.sections:
     log.info("section %s", path)
-    sections.append(load_section(path, outdir))
+    sections.append(load_section(path, outdir, dict(snakemake.config)))
 provenance = collect(Path(snakemake.scriptdir).parents[1], snakemake.config, snakemake.params.benchmarks,
                      rules=snakemake.params.rules)
 log.info("commit %s, config hash %s, %d rules timed", provenance.commit, provenance.config_hash,

@@ -19,7 +19,7 @@ vehicle = QuarterCar(**snakemake.params.vehicle)
 road, band = Road(**snakemake.params.road), Band(**snakemake.params.band)
 y, fs = sa.profile_arrays(pd.read_csv(snakemake.input.profiles))
 FAMILY = sa.TABLE_FAMILIES
-options = dict(time_constant=p["time_constant"], transient=p["transient"])
+options = dict(time_constant=p["time_constant"], transient=p["transient"], band=band)
 
 
 def run(law, lag=p["lag"], **kw):
@@ -86,12 +86,13 @@ for name, family in FAMILY.items():
     if family != "full_state":
         for (_, row), gains in zip(thesis.iterrows(), thesis[GAINS].to_numpy(dtype=float)):
             q, relative_grad, _ = stationary_weights(vehicle, gains, snakemake.params.active["limited_form"],
-                                                     alpha=snakemake.params.active["alpha"])
+                                                     alpha=snakemake.params.active["alpha"], speed=road.speed)
             record = {"table": name, "group": row["group"], "no": row["no"], "q1": q[0], "q2": q[1],
                       "relative_grad_max": np.max(np.abs(relative_grad))}
             try:
                 law = quarter_car_limited_state(vehicle, *np.abs(q), snakemake.params.active["limited_form"], -gains,
-                                                alpha=snakemake.params.active["alpha"], gtol=1e-6)
+                                                alpha=snakemake.params.active["alpha"], speed=road.speed,
+                                                gtol=1e-6)
                 record.update(optimum="converged", **{f"optimum_{k}": v for k, v in zip(GAINS, law.gains)},
                               optimum_gain_ratio=np.max(np.abs(law.gains / gains)))
             except QsuspError as exc:

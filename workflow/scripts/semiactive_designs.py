@@ -6,7 +6,7 @@ import time
 import numpy as np
 import pandas as pd
 
-from qsusp import QuarterCar
+from qsusp import Band, QuarterCar
 from qsusp import semiactive as sa
 from qsusp.errors import InfeasibleDesignError
 from qsusp.io import GAIN_COLUMNS as GAINS
@@ -21,7 +21,8 @@ thesis = read_thesis_table(snakemake.input.thesis)
 sweep = pd.read_csv(snakemake.input.sweep)
 sweep = sweep[sweep["family"] == family].reset_index(drop=True)
 log_q = np.log(sweep[["q1", "q2"]].to_numpy())
-simulation = dict(lag=p["lag"], time_constant=p["time_constant"], substeps=p["substeps"], transient=p["transient"])
+simulation = dict(lag=p["lag"], time_constant=p["time_constant"], substeps=p["substeps"], transient=p["transient"],
+                  band=Band(**snakemake.params.band))
 
 COLUMNS = ["q1", "q2", *GAINS, "rcp", "dtl_n", "sws_cm", "off_fraction"]
 metric_points = np.log(sweep[["sws_cm", "dtl_n"]].to_numpy())
@@ -49,7 +50,8 @@ for _, row in thesis.iterrows():
             K0 = None if family == "full_state" else -sweep.loc[i, GAINS].to_numpy(dtype=float)
             try:
                 designs.append(sa.design_for_targets(
-                    vehicle, family, y, fs, *targets, start, form=act["limited_form"], alpha=act["alpha"], K0=K0,
+                    vehicle, family, y, fs, *targets, start, speed=snakemake.params.road["speed"],
+                    form=act["limited_form"], alpha=act["alpha"], K0=K0,
                     rtol=p["design"]["rtol"], diff_step=p["design"]["diff_step"], name=name, **simulation))
             except InfeasibleDesignError as exc:
                 failures.append(str(exc))

@@ -4,7 +4,7 @@ import time
 
 import pandas as pd
 
-from qsusp import QuarterCar
+from qsusp import Band, QuarterCar
 from qsusp import semiactive as sa
 from qsusp.io import GAIN_COLUMNS as GAINS
 from qsusp.io import script_logger, write_csv
@@ -20,7 +20,8 @@ for family, parent in PARENT.items():
     sweep = sweep[sweep["ok"].astype(bool)].reset_index(drop=True)
     start = time.perf_counter()
     res = sa.simulate(vehicle, sa.semiactive_law(sweep[GAINS].to_numpy(), family, name=family), y, fs, lag=p["lag"],
-                      time_constant=p["time_constant"], substeps=p["substeps"], transient=p["transient"])
+                      time_constant=p["time_constant"], substeps=p["substeps"], transient=p["transient"],
+                      band=Band(**snakemake.params.band))
     log.info("%s: %d laws x %d profiles in %.2f s", family, len(sweep), y.shape[0], time.perf_counter() - start)
     frames.append(pd.DataFrame({
         "family": family, "q1": sweep["q1"], "q2": sweep["q2"], **{k: sweep[k] for k in GAINS},
