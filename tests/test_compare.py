@@ -7,13 +7,16 @@ import pandas as pd
 import pytest
 
 from qsusp import QuarterCar
-from qsusp.compare import (bandwidth_fraction, claims_frame, collect_systems, dominated_fraction, evaluate_claims,
-                           improvement, on_target, rcp_gap_at_equal_dtl, reduction, static_stiffness, sws_ratio)
+import yaml
+
+from qsusp.compare import (CLAIMS, bandwidth_fraction, claims_frame, collect_systems, dominated_fraction,
+                           evaluate_claims, improvement, on_target, rcp_gap_at_equal_dtl, reduction, static_stiffness,
+                           sws_ratio)
 from qsusp.io import read_thesis_table
 
-THESIS = Path(__file__).resolve().parents[1] / "workflow" / "resources" / "thesis"
-THRESHOLDS = {"nearly": 0.10, "rarely": 0.25, "small": 0.10, "ratio_tol": 0.005, "about": 0.3,
-              "bandwidth_hz": 4.0, "nearly_all": 0.8, "stiffer": 1.5, "sws_tol": 0.03}
+ROOT = Path(__file__).resolve().parents[1]
+THESIS = ROOT / "workflow" / "resources" / "thesis"
+THRESHOLDS = yaml.safe_load((ROOT / "config.yaml").read_text())["compare"]["claims"]
 
 
 def test_sws_ratio_matches_chapter_8():
@@ -94,7 +97,7 @@ def _thesis_results():
 
 def test_claims_on_the_thesis_tables():
     claims = claims_frame(evaluate_claims(_thesis_results(), THRESHOLDS, QuarterCar())).set_index("claim")
-    assert list(claims.columns) == ["chapter", "evidence", "value", "holds"]
+    assert list(claims.columns) == ["id", "chapter", "evidence", "value", "holds"]
     find = lambda words: claims[claims.index.str.contains(words)].iloc[0]
     # the thesis's own numbers support these statements ...
     assert find("nearly as well as the active").holds
@@ -115,3 +118,69 @@ def test_claims_skip_missing_tables():
     claims = evaluate_claims(results, THRESHOLDS)
     assert {c.chapter for c in claims} <= {"8", "9"} and len(claims) == 2
     assert evaluate_claims({}, THRESHOLDS) == []
+
+
+def _other_results():
+    """Small versions of the non-system tables the claims read (chapter 8 ratios, scaling, absorber, ...)."""
+    strategies = pd.DataFrame({
+        "strategy": ["standard"] * 3 + ["adjustable damping"] * 3 + ["switched stiffness"] * 3
+                    + ["switched stiffness (wide range)"] * 3,
+        "condition": list("abc") * 4,
+        "cs_over_standard": [1.0, 1.0, 1.0, 0.9, 1.5, 2.5, 1.0, 1.0, 1.0, 1.0, 1.0, 1.0],
+        "rcp_ratio": [1.0, 1.0, 1.0, 0.9, 0.85, 0.8, 0.72, 0.7, 0.5, 0.7, 0.68, 0.5],
+        "rcp": [1.0, 2.0, 6.0, 0.9, 1.7, 4.8, 0.72, 1.4, 3.0, 0.7, 1.36, 3.0],
+        "dtl_n": [800.0, 1500.0, 3000.0, 780.0, 1400.0, 2500.0, 790.0, 1450.0, 2600.0, 790.0, 1450.0, 2600.0],
+        "sws_cm": [2.0, 3.0, 4.5, 2.0, 3.0, 4.0, 2.5, 3.5, 4.0, 2.6, 3.6, 4.0]})
+    bandwidth = pd.DataFrame({"ks": 16000.0, "gamma": 0.2, "fc_hz": [0.0, 2.0, 4.0, 8.0, 30.0],
+                              "rcp": [1.0, 0.9, 0.82, 0.81, 0.8], "dtl_n": [900.0, 880.0, 870.0, 869.0, 868.0]})
+    return {
+        "ch8_ratios": pd.DataFrame({"ratio": [1.492, 1.193, 0.895], "ratio_thesis": [1.49, 1.19, 0.895]}),
+        "ch8_scaling": pd.DataFrame({"factor": [4.0], "rcp_ratio": [2.0], "dtl_n_ratio": [2.0], "sws_cm_ratio": [2.0]}),
+        "absorber_gain": pd.DataFrame({"system": ["two-mass", "three-mass"], "absorber_ratio": [0.0, 0.2],
+                                       "rcp_gain_pct": [0.0, 2.0], "dtl_gain_pct": [0.0, 8.0]}),
+        "slowactive_bandwidth": bandwidth,
+        "slowactive_comparison": pd.DataFrame({"system": ["passive", "slow-active"], "rcp_reduction_pct": [0.0, 13.5],
+                                               "rcp_reduction_pct_thesis": [np.nan, 13.0],
+                                               "dtl_reduction_pct": [0.0, 8.2], "dtl_reduction_pct_thesis": [np.nan, 8.0],
+                                               "sws_reduction_pct": [0.0, 29.0],
+                                               "sws_reduction_pct_thesis": [np.nan, 30.0]}),
+        "adjustable_strategy": strategies,
+    }
+
+
+def test_claim_registry_ids_are_unique_identifiers_and_thresholds_are_configured():
+    assert len(CLAIMS) == len(set(CLAIMS)) >= 27
+    for check in CLAIMS.values():
+        assert check.id.isidentifier()
+        assert set(check.thresholds) <= set(THRESHOLDS), check.id
+
+
+@pytest.mark.parametrize("claim_id", list(CLAIMS))
+def test_each_claim_is_decided_alone_and_skipped_without_its_tables(claim_id):
+    results = {**_thesis_results(), **_other_results()}
+    results["table_6_1"] = results["table_6_1"].assign(off_fraction=0.1)  # simulated only, not printed
+    claims = evaluate_claims(results, THRESHOLDS, QuarterCar(), ids=[claim_id])
+    assert [c.id for c in claims] == [claim_id]  # reads only the thresholds it declares (else KeyError)
+    claim = claims[0]
+    assert claim.chapter in ("8", "9", "8, 9") and claim.evidence and isinstance(claim.holds, bool)
+    for name in CLAIMS[claim_id].tables:
+        assert evaluate_claims({k: v for k, v in results.items() if k != name}, THRESHOLDS, QuarterCar(),
+                               ids=[claim_id]) == []
+
+
+@pytest.mark.parametrize("claim_id, holds", [
+    ("sws_ratio", True), ("roughness_scaling", True), ("absorber_gains", True), ("absorber_small", True),
+    ("bandwidth_nearly_all", True), ("bandwidth_no_further_gain", True), ("slowactive_typical_improvements", True),
+    ("adjustable_damping_range", True), ("switched_stiffness_normal_roads", True),
+    ("switched_stiffness_rough_roads", True), ("rough_road_damping", True), ("wide_stiffness_range_small", True),
+])
+def test_claims_on_small_tables_decide_as_worked_by_hand(claim_id, holds):
+    claim, = evaluate_claims(_other_results(), THRESHOLDS, ids=[claim_id])
+    assert claim.holds is holds
+
+
+def test_a_threshold_moved_to_the_config_changes_the_decision():
+    strict = {**THRESHOLDS, "switched_points": 0.01}  # (a) 28 %, (b) 30 %: inside 25-30 % even without slack
+    loose = {**THRESHOLDS, "damping_high": [2.6, 3.0]}  # the largest adjustable damping, 2.5, is then too small
+    assert evaluate_claims(_other_results(), strict, ids=["switched_stiffness_normal_roads"])[0].holds
+    assert not evaluate_claims(_other_results(), loose, ids=["adjustable_damping_range"])[0].holds

@@ -288,7 +288,13 @@ properties:
           nearly_all: {type: number, exclusiveMinimum: 0, maximum: 1}
           stiffer: {$ref: "#/definitions/positive"}
           sws_tol: {$ref: "#/definitions/positive"}
-        required: [nearly, rarely, small, ratio_tol, about, bandwidth_hz, nearly_all, stiffer, sws_tol]
+          scaling_tol: {$ref: "#/definitions/positive"}
+          majority: {type: number, minimum: 0, exclusiveMaximum: 1}
+          damping_low: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 2, maxItems: 2}
+          damping_high: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 2, maxItems: 2}
+          switched_points: {$ref: "#/definitions/positive"}
+        required: [nearly, rarely, small, ratio_tol, about, bandwidth_hz, nearly_all, stiffer, sws_tol, scaling_tol,
+                   majority, damping_low, damping_high, switched_points]
         additionalProperties: false
     required: [scaling_factor, claims]
     additionalProperties: false
