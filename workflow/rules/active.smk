@@ -2,7 +2,7 @@
 
 ACTIVE_TABLES = ["table_5_1", "table_5_2"]
 ACTIVE_FIGURES = [f"fig_5_{n}" for n in range(1, 11)]
-ACTIVE_PARAMS = dict(vehicle=config["vehicle"], road=config["road"], band=config["band"], active=config["active"])
+ACTIVE_PARAMS = dict(vehicle=config["vehicle"], road=config["road"], band=config["band"])
 
 
 rule active_ch2:
@@ -16,6 +16,8 @@ rule active_ch2:
         log_path("active_ch2"),
     params:
         **ACTIVE_PARAMS,
+        active=pick("active", "example_weights", "example_road", "thesis_pi", "alpha"),
+        qsusp_code=library_code("active_ch2.py"),
     script:
         f"{SCRIPTS}/active_ch2.py"
 
@@ -34,6 +36,8 @@ rule active_check:
         log_path("active_check"),
     params:
         **ACTIVE_PARAMS,
+        active=pick("active", "alpha", "limited_form", "stationarity_alphas"),
+        qsusp_code=library_code("active_check.py"),
     script:
         f"{SCRIPTS}/active_check.py"
 
@@ -48,6 +52,8 @@ rule active_sweep:
         log_path("active_sweep"),
     params:
         **ACTIVE_PARAMS,
+        active=pick("active", "alpha", "limited_form", "sweep"),
+        qsusp_code=library_code("active_sweep.py"),
     script:
         f"{SCRIPTS}/active_sweep.py"
 
@@ -68,6 +74,8 @@ rule active_designs:
         log_path("active_designs"),
     params:
         **ACTIVE_PARAMS,
+        active=pick("active", "alpha", "limited_form", "design_tolerance"),
+        qsusp_code=library_code("active_designs.py"),
     script:
         f"{SCRIPTS}/active_designs.py"
 
@@ -84,6 +92,7 @@ rule active_responses:
         log_path("active_responses"),
     params:
         **ACTIVE_PARAMS,
+        qsusp_code=library_code("active_responses.py"),
     script:
         f"{SCRIPTS}/active_responses.py"
 
@@ -98,11 +107,13 @@ rule active_figures:
         table_5_2_check=out("tables/table_5_2_check.csv"),
         responses=out("active/responses.csv"),
     output:
-        **{name: out(f"figures/{name}.png") for name in ACTIVE_FIGURES},
+        **figure_outputs("active", ACTIVE_FIGURES),
     benchmark:
         bench("active_figures"),
     log:
         log_path("active_figures"),
+    params:
+        qsusp_code=library_code("active_figures.py"),
     script:
         f"{SCRIPTS}/active_figures.py"
 

@@ -1,6 +1,9 @@
 # Appendix: adjustable passive systems of a production car (identified vehicle, Tables A.1-A.2, Figs A.2-A.8).
 
 
+SETUP_KEYS = ("vehicle", "band", "exponent", "conditions", "sws_limit_cm")  # qsusp.adjustable.appendix_setup
+
+
 rule adjustable_identify:
     input:
         table_a_1=f"{THESIS}/table_a_1.csv",
@@ -13,7 +16,8 @@ rule adjustable_identify:
     log:
         log_path("adjustable_identify"),
     params:
-        adjustable=config["adjustable"],
+        adjustable=pick("adjustable", *SETUP_KEYS, "identification"),
+        qsusp_code=library_code("adjustable_identify.py"),
     script:
         f"{SCRIPTS}/adjustable_identify.py"
 
@@ -35,7 +39,8 @@ rule adjustable_tables:
     log:
         log_path("adjustable_tables"),
     params:
-        adjustable=config["adjustable"],
+        adjustable=pick("adjustable", *SETUP_KEYS, "standard", "systems", "switch_stiffnesses", "wide_stiffnesses"),
+        qsusp_code=library_code("adjustable_tables.py"),
     script:
         f"{SCRIPTS}/adjustable_tables.py"
 
@@ -50,7 +55,8 @@ rule adjustable_maps:
     log:
         log_path("adjustable_maps"),
     params:
-        adjustable=config["adjustable"],
+        adjustable=pick("adjustable", *SETUP_KEYS, "damping_range", "map_gammas", "map_ks", "switch_stiffnesses"),
+        qsusp_code=library_code("adjustable_maps.py"),
     script:
         f"{SCRIPTS}/adjustable_maps.py"
 
@@ -66,13 +72,14 @@ rule adjustable_figures:
         table_a_1=out("tables/table_a_1.csv"),
         best_damping=out("tables/adjustable_best_damping.csv"),
     output:
-        **{name: out(f"figures/{name}.png") for name in ADJUSTABLE_FIGURES},
+        **figure_outputs("adjustable", ADJUSTABLE_FIGURES),
     benchmark:
         bench("adjustable_figures"),
     log:
         log_path("adjustable_figures"),
     params:
         sws_limit_cm=config["adjustable"]["sws_limit_cm"],
+        qsusp_code=library_code("adjustable_figures.py"),
     script:
         f"{SCRIPTS}/adjustable_figures.py"
 

@@ -24,3 +24,41 @@ def bench(rule_name, wildcards=()):
     if wildcards:
         return f"{OUTDIR}/benchmarks/{rule_name}/" + "_".join(f"{{{name}}}" for name in wildcards) + ".tsv"
     return f"{OUTDIR}/benchmarks/{rule_name}.tsv"
+
+
+def pick(section, *keys):
+    """The keys of a config section that a rule reads: changing any other key of it reruns none of its jobs."""
+    return {key: config[section][key] for key in keys}
+
+
+# Library code as a rerun trigger. Snakemake reruns a rule when its script changes, but not when the qsusp modules
+# the script imports change. Each script rule declares the parameter `qsusp_code=library_code("<script>.py")`: a
+# hash of the sources of the qsusp modules its script uses (from its import statements, transitively), so a change
+# to the numerics reruns exactly the rules that use them (Snakemake's "params" rerun trigger), and a fresh clone
+# reruns nothing.
+_PARSED_MODULES = {}
+
+
+def library_code(script_name):
+    import qsusp
+    from qsusp.provenance import code_hash, library_modules
+
+    script = Path(workflow.basedir, "workflow", "scripts", script_name)
+    return code_hash(library_modules(script, Path(qsusp.__file__).parent, _PARSED_MODULES))
+
+
+def figure_outputs(chapter, names):
+    """A figure rule's outputs (name -> path), each flagged report() for `snakemake --report` with the chapter as
+    category and the figure's number and caption from report/sections/<chapter>.yaml as labels."""
+    from qsusp.report import read_section_spec
+
+    spec = read_section_spec(Path(workflow.basedir, "report", "sections", f"{chapter}.yaml"))
+    listed = {figure["file"]: figure for figure in spec.get("figures", []) or []}
+    outputs = {}
+    for name in names:
+        path = f"figures/{name}.png"
+        figure = listed.get(path)
+        outputs[name] = out(path) if figure is None else report(
+            out(path), caption="../../report/snakemake/figure.rst", category=spec.get("title", chapter),
+            labels={"figure": f"Fig. {figure['number']}", "caption": figure.get("caption", "")})
+    return outputs

@@ -30,6 +30,7 @@ rule compare_ratios:
         road=config["road"],
         band=config["band"],
         factor=config["compare"]["scaling_factor"],
+        qsusp_code=library_code("compare_ratios.py"),
     script:
         f"{SCRIPTS}/compare_ratios.py"
 
@@ -52,6 +53,7 @@ rule compare_claims:
     params:
         claims=config["compare"]["claims"],
         vehicle=config["vehicle"],
+        qsusp_code=library_code("compare_claims.py"),
     script:
         f"{SCRIPTS}/compare_claims.py"
 
@@ -67,6 +69,7 @@ rule compare_systems:
         log_path("compare_systems"),
     params:
         sws_tol=config["compare"]["claims"]["sws_tol"],
+        qsusp_code=library_code("compare_systems.py"),
     script:
         f"{SCRIPTS}/compare_systems.py"
 
@@ -79,11 +82,13 @@ rule compare_figures:
         systems=out("tables/ch8_systems.csv"),
         absorber_gain=out("tables/absorber_gain.csv"),
     output:
-        **{name: out(f"figures/{name}.png") for name in COMPARE_FIGURES},
+        **figure_outputs("compare", COMPARE_FIGURES),
     benchmark:
         bench("compare_figures"),
     log:
         log_path("compare_figures"),
+    params:
+        qsusp_code=library_code("compare_figures.py"),
     script:
         f"{SCRIPTS}/compare_figures.py"
 

@@ -14,7 +14,8 @@ rule passive_map:
         vehicle=config["vehicle"],
         road=config["road"],
         band=config["band"],
-        passive=config["passive"],
+        passive=pick("passive", "mass_ratios", "map_fn_hz", "map_gammas"),
+        qsusp_code=library_code("passive_map.py"),
     script:
         f"{SCRIPTS}/passive_map.py"
 
@@ -37,7 +38,8 @@ rule passive_tables:
         vehicle=config["vehicle"],
         road=config["road"],
         band=config["band"],
-        passive=config["passive"],
+        passive=pick("passive", "mass_ratios"),
+        qsusp_code=library_code("passive_tables.py"),
     script:
         f"{SCRIPTS}/passive_tables.py"
 
@@ -58,7 +60,8 @@ rule passive_absorber:
         vehicle=config["vehicle"],
         road=config["road"],
         band=config["band"],
-        passive=config["passive"],
+        passive=pick("passive", "mass_ratios", "absorber_ratios", "absorber_comparison"),
+        qsusp_code=library_code("passive_absorber.py"),
     script:
         f"{SCRIPTS}/passive_absorber.py"
 
@@ -75,13 +78,14 @@ rule passive_figures:
         optima=out("tables/absorber_optima.csv"),
         absorber_responses=out("passive/responses_absorber.csv"),
     output:
-        **{name: out(f"figures/{name}.png") for name in PASSIVE_FIGURES},
+        **figure_outputs("passive", PASSIVE_FIGURES),
     benchmark:
         bench("passive_figures"),
     log:
         log_path("passive_figures"),
     params:
-        passive=config["passive"],
+        passive=pick("passive", "mass_ratios"),
+        qsusp_code=library_code("passive_figures.py"),
     script:
         f"{SCRIPTS}/passive_figures.py"
 

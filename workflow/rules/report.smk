@@ -1,9 +1,6 @@
 # The report: reads results files only (tables, figures, json, and the rules' benchmark files).
-import sys
-
-from snakemake.io import ReportObject as _ReportObject, flag as _flag
-
-from qsusp.report import read_section_spec as _read_section_spec
+# Figures are flagged report() in their rules' outputs (figure_outputs in common.smk); every script rule declares
+# its library-code parameter (library_code in common.smk).
 
 
 rule report_html:
@@ -23,6 +20,7 @@ rule report_html:
         chapters=list(REPORT_INPUTS),
         benchmarks=out("benchmarks"),
         rules=lambda wildcards: BENCHMARKED_RULES,
+        qsusp_code=library_code("report_html.py"),
     script:
         f"{SCRIPTS}/report_html.py"
 
@@ -37,6 +35,8 @@ rule report_pdf:
         bench("report_pdf"),
     log:
         log_path("report_pdf"),
+    params:
+        qsusp_code=library_code("report_pdf.py"),
     script:
         f"{SCRIPTS}/report_pdf.py"
 
@@ -53,59 +53,3 @@ BENCHMARKED_RULES = [_rule.name for _rule in workflow.rules if not _rule.norun]
 _unbenchmarked = [_rule.name for _rule in workflow.rules if not _rule.norun and _rule.benchmark is None]
 if _unbenchmarked:
     raise WorkflowError(f"rules without a benchmark: directive (add bench(\"<rule>\")): {_unbenchmarked}")
-
-
-# 2. `snakemake --report`: every figure a report section lists is flagged report(), with the chapter as
-#    category and the thesis's figure number and caption as labels, so the chapter files need no edits.
-def _figure_flags():
-    flags = {}
-    for chapter in REPORT_INPUTS:
-        section = Path(workflow.basedir, "report", "sections", f"{chapter}.yaml")
-        if not section.exists():  # report_html then stops on the missing input
-            continue
-        spec = _read_section_spec(section)
-        for figure in spec.get("figures", []) or []:
-            flags[out(figure["file"])] = _ReportObject(
-                caption=workflow.current_basedir.join("../../report/snakemake/figure.rst"),
-                category=spec.get("title", chapter), subcategory=None,
-                labels={"figure": f"Fig. {figure['number']}", "caption": figure.get("caption", "")},
-                patterns=[], htmlindex=None)
-    return flags
-
-
-def _flag_figures():
-    flags = _figure_flags()
-    for rule_ in list(workflow.rules):
-        for file_ in rule_.output:
-            if str(file_) in flags and "report" not in file_.flags:
-                # IOFile keeps its flags on the string it wraps; what report(path, ...) in the rule would do
-                file_._file = _flag(file_._file, "report", flags[str(file_)])
-
-
-try:
-    _flag_figures()
-except Exception as _error:  # noqa: BLE001  (a failure only leaves snakemake --report without figures)
-    print(f"qsusp: figures not flagged for snakemake --report: {_error!r}", file=sys.stderr)
-
-
-# 3. Library code as a rerun trigger. Snakemake reruns a rule when its script changes, but not when the qsusp
-#    modules the script imports change. Each script rule gets a parameter `qsusp_code`: a hash of the sources of
-#    the modules its script uses (from its import statements, transitively), so a change to the numerics reruns
-#    exactly the rules that use them (Snakemake's "params" trigger), and a fresh clone reruns nothing.
-def _add_library_trigger():
-    import qsusp as _qsusp
-    from qsusp.provenance import code_hash, library_modules
-
-    package, parsed = Path(_qsusp.__file__).parent, {}
-    for rule_ in list(workflow.rules):
-        if not rule_.script or "qsusp_code" in rule_.params._names:
-            continue
-        script = Path(rule_.basedir.get_path_or_uri(secret_free=True), rule_.script)
-        if script.exists():
-            rule_.set_params(qsusp_code=code_hash(library_modules(script, package, parsed)))
-
-
-try:
-    _add_library_trigger()
-except Exception as _error:  # noqa: BLE001  (a failure only loses the trigger)
-    print(f"qsusp: library changes will not rerun rules: {_error!r}", file=sys.stderr)

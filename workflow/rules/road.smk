@@ -11,7 +11,8 @@ rule road_profiles:
     params:
         road=config["road"],
         band=config["band"],
-        profiles=config["road_profiles"],
+        profiles=pick("road_profiles", "n_profiles", "duration", "sample_rate", "seed"),
+        qsusp_code=library_code("road_profiles.py"),
     script:
         f"{SCRIPTS}/road_profiles.py"
 
@@ -20,15 +21,15 @@ rule road_figures:
     input:
         profiles=out("road/profiles.csv"),
     output:
-        fig_3_1=out("figures/fig_3_1.png"),
-        fig_3_2=out("figures/fig_3_2.png"),
+        **figure_outputs("road", ["fig_3_1", "fig_3_2"]),
     benchmark:
         bench("road_figures"),
     log:
         log_path("road_figures"),
     params:
         band=config["band"],
-        plot_duration=config["road_profiles"].get("plot_duration", 4.0),
+        plot_duration=config["road_profiles"]["plot_duration"],
+        qsusp_code=library_code("road_figures.py"),
     script:
         f"{SCRIPTS}/road_figures.py"
 

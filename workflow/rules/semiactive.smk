@@ -1,8 +1,8 @@
 # Chapter 6: semi-active suspensions, simulated on the road profiles of chapter 3.
 
 SEMIACTIVE_THESIS = {name: f"{THESIS}/{name}.csv" for name in ("table_6_1", "table_6_2", "table_6_3")}
-SEMIACTIVE_PARAMS = dict(vehicle=config["vehicle"], road=config["road"], band=config["band"],
-                         semiactive=config["semiactive"])
+# each rule gets only the config keys it reads (a plot setting such as semiactive.history_window reruns the figures only)
+SIMULATION_KEYS = ("lag", "time_constant", "substeps", "transient")
 
 
 rule semiactive_check:
@@ -20,8 +20,12 @@ rule semiactive_check:
     log:
         log_path("semiactive_check"),
     params:
-        **SEMIACTIVE_PARAMS,
-        active=config["active"],
+        vehicle=config["vehicle"],
+        road=config["road"],
+        band=config["band"],
+        semiactive=pick("semiactive", *SIMULATION_KEYS, "lags_compared", "convergence_substeps"),
+        active=pick("active", "alpha", "limited_form"),
+        qsusp_code=library_code("semiactive_check.py"),
     script:
         f"{SCRIPTS}/semiactive_check.py"
 
@@ -37,7 +41,9 @@ rule semiactive_histories:
     log:
         log_path("semiactive_histories"),
     params:
-        **SEMIACTIVE_PARAMS,
+        vehicle=config["vehicle"],
+        semiactive=pick("semiactive", *SIMULATION_KEYS, "histories", "history_profile"),
+        qsusp_code=library_code("semiactive_histories.py"),
     script:
         f"{SCRIPTS}/semiactive_histories.py"
 
@@ -54,7 +60,10 @@ rule semiactive_sweep:
     log:
         log_path("semiactive_sweep"),
     params:
-        **SEMIACTIVE_PARAMS,
+        vehicle=config["vehicle"],
+        band=config["band"],
+        semiactive=pick("semiactive", *SIMULATION_KEYS),
+        qsusp_code=library_code("semiactive_sweep.py"),
     script:
         f"{SCRIPTS}/semiactive_sweep.py"
 
@@ -73,8 +82,12 @@ rule semiactive_designs:
     log:
         log_path("semiactive_designs_{n}"),
     params:
-        **SEMIACTIVE_PARAMS,
-        active=config["active"],
+        vehicle=config["vehicle"],
+        road=config["road"],
+        band=config["band"],
+        semiactive=pick("semiactive", *SIMULATION_KEYS, "design"),
+        active=pick("active", "alpha", "limited_form"),
+        qsusp_code=library_code("semiactive_designs.py"),
     script:
         f"{SCRIPTS}/semiactive_designs.py"
 
@@ -89,13 +102,14 @@ rule semiactive_figures:
         sweep=out("semiactive/sweep.csv"),
         **{f"design_table_6_{n}": out(f"tables/table_6_{n}.csv") for n in (1, 2, 3)},
     output:
-        **{name: out(f"figures/{name}.png") for name in SEMIACTIVE_FIGURES},
+        **figure_outputs("semiactive", SEMIACTIVE_FIGURES),
     benchmark:
         bench("semiactive_figures"),
     log:
         log_path("semiactive_figures"),
     params:
-        semiactive=config["semiactive"],
+        semiactive=pick("semiactive", "history_window"),
+        qsusp_code=library_code("semiactive_figures.py"),
     script:
         f"{SCRIPTS}/semiactive_figures.py"
 

@@ -1,8 +1,8 @@
 # Chapter 7: slow-active suspensions (band-limited actuator in series with the spring).
 
 SLOWACTIVE_FIGURES = [f"fig_7_{n}" for n in range(2, 12)]
-SLOWACTIVE_PARAMS = dict(vehicle=config["vehicle"], road=config["road"], band=config["band"],
-                         slowactive=config["slowactive"])
+SLOWACTIVE_PARAMS = dict(vehicle=config["vehicle"], road=config["road"], band=config["band"])
+LAW_KEYS = ("filter_damping", "road_alpha", "control_weight", "law_form", "gtol")  # qsusp.slowactive.law_settings
 
 
 rule slowactive_check:
@@ -18,6 +18,8 @@ rule slowactive_check:
         log_path("slowactive_check"),
     params:
         **SLOWACTIVE_PARAMS,
+        slowactive=pick("slowactive", "design_cutoff_hz", "filter_cutoffs_hz", "filter_damping"),
+        qsusp_code=library_code("slowactive_check.py"),
     script:
         f"{SCRIPTS}/slowactive_check.py"
 
@@ -33,6 +35,8 @@ rule slowactive_designs:
         log_path("slowactive_designs"),
     params:
         **SLOWACTIVE_PARAMS,
+        slowactive=pick("slowactive", *LAW_KEYS, "body_force_weight", "design_cutoff_hz", "log_q1_lines", "log_q2_scan"),
+        qsusp_code=library_code("slowactive_designs.py"),
     script:
         f"{SCRIPTS}/slowactive_designs.py"
 
@@ -49,6 +53,8 @@ rule slowactive_comparison:
         log_path("slowactive_comparison"),
     params:
         **SLOWACTIVE_PARAMS,
+        slowactive=pick("slowactive", *LAW_KEYS, "body_force_weight", "design_cutoff_hz", "log_q1_lines", "log_q2_scan", "comparison"),
+        qsusp_code=library_code("slowactive_comparison.py"),
     script:
         f"{SCRIPTS}/slowactive_comparison.py"
 
@@ -64,6 +70,8 @@ rule slowactive_bandwidth:
         log_path("slowactive_bandwidth"),
     params:
         **SLOWACTIVE_PARAMS,
+        slowactive=pick("slowactive", *LAW_KEYS, "bandwidth"),
+        qsusp_code=library_code("slowactive_bandwidth.py"),
     script:
         f"{SCRIPTS}/slowactive_bandwidth.py"
 
@@ -79,6 +87,8 @@ rule slowactive_sweep:
         log_path("slowactive_sweep"),
     params:
         **SLOWACTIVE_PARAMS,
+        slowactive=pick("slowactive", *LAW_KEYS, "body_force_weight", "design_cutoff_hz", "sweep_log_q"),
+        qsusp_code=library_code("slowactive_sweep.py"),
     script:
         f"{SCRIPTS}/slowactive_sweep.py"
 
@@ -94,13 +104,14 @@ rule slowactive_figures:
         comparison_responses=out("slowactive/responses_comparison.csv"),
         filters=out("slowactive/filter_responses.csv"),
     output:
-        **{name: out(f"figures/{name}.png") for name in SLOWACTIVE_FIGURES},
+        **figure_outputs("slowactive", SLOWACTIVE_FIGURES),
     benchmark:
         bench("slowactive_figures"),
     log:
         log_path("slowactive_figures"),
     params:
-        **SLOWACTIVE_PARAMS,
+        slowactive=pick("slowactive", "bandwidth", "filter_damping"),
+        qsusp_code=library_code("slowactive_figures.py"),
     script:
         f"{SCRIPTS}/slowactive_figures.py"
 
