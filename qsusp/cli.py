@@ -22,10 +22,8 @@ import sys
 from pathlib import Path
 
 import numpy as np
-import pandas as pd
 import yaml
 
-from . import semiactive as sa
 from .errors import QsuspError
 from .linear import Band, evaluate
 from .models import two_mass
@@ -38,6 +36,25 @@ __all__ = ["main", "build_parser", "run"]
 THESIS_CONFIG = Path(__file__).with_name("thesis_config.yaml")
 #: The config sections the command reads.
 SECTIONS = ("vehicle", "road", "band", "road_profiles", "semiactive")
+
+
+class _SemiactiveNames:
+    """A name list of :mod:`qsusp.semiactive` (its numba kernels are imported only when a semi-active option
+    is parsed or its help shown, so passive and active evaluations start fast)."""
+
+    def __init__(self, attribute):
+        self.attribute = attribute
+
+    def _values(self):
+        from . import semiactive
+
+        return getattr(semiactive, self.attribute)
+
+    def __contains__(self, value):
+        return value in self._values()
+
+    def __iter__(self):
+        return iter(self._values())
 
 
 def _thesis_config():
@@ -95,10 +112,11 @@ def build_parser():
     active.add_argument("--ks", type=float, default=0.0, help="passive spring in parallel, N/m (0)")
     active.add_argument("--cs", type=float, default=0.0, help="passive damper in parallel, N s/m (0)")
     semi = sub.choices["semiactive"]
-    semi.add_argument("--family", required=True, choices=sa.FAMILIES,
+    semi.add_argument("--family", required=True, choices=_SemiactiveNames("FAMILIES"), metavar="FAMILY",
                       help="full_state: eq 6.2 (Table 6.1); limited_state: eq 6.3 (Table 6.2); "
                            "limited_state_damper: eq 6.4 (Table 6.3)")
-    semi.add_argument("--lag", choices=sa.LAGS, help=f"where the switching lag sits ({semiactive['lag']})")
+    semi.add_argument("--lag", choices=_SemiactiveNames("LAGS"), metavar="LAG",
+                      help=f"where the switching lag sits: %(choices)s ({semiactive['lag']})")
     semi.add_argument("--profiles", type=int, help=f"number of road profiles averaged ({profiles['n_profiles']})")
     semi.add_argument("--seed", type=int, help=f"phase seed of the road profiles ({profiles['seed']})")
     return parser
@@ -139,7 +157,40 @@ def _passive_design(args, vehicle):
         cs = damping_coefficient(gamma, ks, vehicle.body_mass)
     else:
         raise SystemExit("qsusp passive: give either --ks and --cs, or --fn and --gamma")
-    return pd.DataFrame({"ks": np.ravel(ks), "cs": np.ravel(cs), "fn_hz": np.ravel(fn), "gamma": np.ravel(gamma)})
+    return {"ks": np.ravel(ks), "cs": np.ravel(cs), "fn_hz": np.ravel(fn), "gamma": np.ravel(gamma)}
+
+
+def _columns(args):
+    """The result columns (name -> array or list, in print order) of the designs of parsed arguments."""
+    vehicle, road, band, profiles, semi = _settings(args)
+    if args.kind == "passive":
+        columns = _passive_design(args, vehicle)
+        metrics = evaluate(two_mass(vehicle, columns["ks"], columns["cs"], name="passive design"), road, band)
+    else:
+        gains = np.asarray(args.gains, dtype=float)
+        laws = {f"k{i + 1}": gains[:, i] for i in range(4)}
+        n = len(gains)
+        if args.kind == "active":
+            columns = {"ks": np.full(n, float(args.ks)), "cs": np.full(n, float(args.cs)), **laws}
+            model = two_mass(vehicle, args.ks, args.cs, gains=gains, road_relative=args.road_relative,
+                             name="active law" + (" (road-relative)" if args.road_relative else ""))
+            metrics = evaluate(model, road, band)
+        else:
+            from . import semiactive as sa
+
+            law = sa.semiactive_law(gains, args.family, name=f"semi-active {args.family} law")
+            f = band.frequencies
+            t = np.arange(int(round(profiles["duration"] * profiles["sample_rate"]))) / profiles["sample_rate"]
+            phases = random_phases(int(profiles["n_profiles"]), f.size, profiles["seed"])
+            y = sine_sum_profiles(t, f, road.psd(f), band.df, phases)
+            result = sa.simulate(vehicle, law, y, profiles["sample_rate"], lag=semi["lag"],
+                                 time_constant=semi["time_constant"], substeps=semi["substeps"],
+                                 transient=semi["transient"], band=band)
+            metrics = result.metrics
+            columns = {"family": [args.family] * n, **laws, "off_fraction": np.ravel(result.off_fraction)}
+    n = len(next(iter(columns.values())))
+    return {"system": [f"{args.kind} {i + 1}" for i in range(n)], **columns, "rcp": np.ravel(metrics.rcp),
+            "dtl_n": np.ravel(metrics.dtl), "sws_cm": np.ravel(metrics.sws_cm)}
 
 
 def run(args):
@@ -156,48 +207,42 @@ def run(args):
     QsuspError
         For an unstable passive or active design (naming it) and the like.
     """
-    vehicle, road, band, profiles, semi = _settings(args)
-    if args.kind == "passive":
-        frame = _passive_design(args, vehicle)
-        metrics = evaluate(two_mass(vehicle, frame["ks"].to_numpy(), frame["cs"].to_numpy(), name="passive design"),
-                           road, band)
-    else:
-        gains = np.asarray(args.gains, dtype=float)
-        frame = pd.DataFrame(gains, columns=["k1", "k2", "k3", "k4"])
-        if args.kind == "active":
-            frame.insert(0, "cs", args.cs)
-            frame.insert(0, "ks", args.ks)
-            model = two_mass(vehicle, args.ks, args.cs, gains=gains, road_relative=args.road_relative,
-                             name="active law" + (" (road-relative)" if args.road_relative else ""))
-            metrics = evaluate(model, road, band)
-        else:
-            law = sa.semiactive_law(gains, args.family, name=f"semi-active {args.family} law")
-            f = band.frequencies
-            t = np.arange(int(round(profiles["duration"] * profiles["sample_rate"]))) / profiles["sample_rate"]
-            phases = random_phases(int(profiles["n_profiles"]), f.size, profiles["seed"])
-            y = sine_sum_profiles(t, f, road.psd(f), band.df, phases)
-            result = sa.simulate(vehicle, law, y, profiles["sample_rate"], lag=semi["lag"],
-                                 time_constant=semi["time_constant"], substeps=semi["substeps"],
-                                 transient=semi["transient"], band=band)
-            metrics = result.metrics
-            frame.insert(0, "family", args.family)
-            frame["off_fraction"] = result.off_fraction
-    frame.insert(0, "system", [f"{args.kind} {i + 1}" for i in range(len(frame))])
-    return frame.assign(rcp=np.ravel(metrics.rcp), dtl_n=np.ravel(metrics.dtl), sws_cm=np.ravel(metrics.sws_cm))
+    import pandas as pd
+
+    return pd.DataFrame(_columns(args))
+
+
+def _cell(value):
+    return f"{value:.5g}" if isinstance(value, float) else str(value)
+
+
+def _table(columns):
+    """The columns as a plain-text table, laid out as pandas' ``to_string(index=False)`` does: right-aligned, one
+    space apart, floats to 5 significant digits, a number column at least one wider than its name."""
+    cells = {name: [_cell(v.item() if hasattr(v, "item") else v) for v in values] for name, values in columns.items()}
+    widths = {name: max([len(name) + (not isinstance(columns[name], list)), *map(len, texts)])
+              for name, texts in cells.items()}
+    lines = [" ".join(name.rjust(widths[name]) for name in cells)]
+    lines += [" ".join(cells[name][i].rjust(widths[name]) for name in cells)
+              for i in range(len(next(iter(cells.values()))))]
+    return "\n".join(lines)
+
+
+def _records(columns):
+    names = list(columns)
+    return [{name: (v.item() if hasattr(v, "item") else v) for name, v in zip(names, row)}
+            for row in zip(*columns.values())]
 
 
 def main(argv=None):
     """Entry point of the ``qsusp`` console script; returns the exit status."""
     args = build_parser().parse_args(argv)
     try:
-        frame = run(args)
+        columns = _columns(args)
     except (QsuspError, ValueError) as error:
         print(f"qsusp {args.kind}: {error}", file=sys.stderr)
         return 2
-    if args.json:
-        print(json.dumps(frame.to_dict(orient="records"), indent=2))
-    else:
-        print(frame.to_string(index=False, float_format=lambda v: f"{v:.5g}"))
+    print(json.dumps(_records(columns), indent=2) if args.json else _table(columns))
     return 0
 
 

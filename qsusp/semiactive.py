@@ -23,7 +23,6 @@ from dataclasses import dataclass
 import numba
 import numpy as np
 from numba.extending import register_jitable
-from scipy.interpolate import CubicSpline, LinearNDInterpolator
 
 from .design import weights_for_targets
 from .errors import InfeasibleDesignError
@@ -254,6 +253,8 @@ def refine_road(profiles, sample_rate, factor, period=None):
         one_period_dot = np.fft.irfft(1j * omega * spectrum, n=n_fine, axis=-1) * factor
         index = m % n_fine
         return one_period[:, index], one_period_dot[:, index]
+    from scipy.interpolate import CubicSpline  # scipy.interpolate takes ~0.7 s to import: only where used
+
     t = np.arange(nt) / sample_rate
     spline = CubicSpline(t, y, axis=-1)
     t_fine = m / (sample_rate * factor)
@@ -675,6 +676,8 @@ def design_start(log_q, sws, dtl, sws_target, dtl_target):
     nearest : int
         Index of the sweep point nearest to the targets.
     """
+    from scipy.interpolate import LinearNDInterpolator
+
     points = np.log(np.column_stack([sws, dtl]))
     target = np.log([sws_target, dtl_target])
     nearest = int(np.argmin(np.sum((points - target) ** 2, axis=1)))
