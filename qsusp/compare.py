@@ -319,13 +319,17 @@ class ClaimCheck:
         Keys of ``config.compare.claims`` it reads (only these are passed to ``decide``).
     decide : callable
         ``decide(tables, thresholds, vehicle)`` -> :class:`Claim` (its ``id`` is filled in), or None
-        when the tables present cannot decide it.
+        (or raises ``_Undecided``) when the tables present cannot decide it.
     """
 
     id: str
     tables: tuple
     thresholds: tuple
     decide: object
+
+
+class _Undecided(Exception):
+    """Raised by a claim's helper when the tables present cannot decide the claim (it is then skipped)."""
 
 
 #: The claims of chapters 8 and 9 in report order: id -> :class:`ClaimCheck`. Adding a claim is adding one
@@ -375,19 +379,16 @@ _NOT_LIGHT_PASSIVE = ("table_4_1", "table_5_1", "table_5_2", "table_6_1", "table
 
 
 def _light_passive_and_rest(r):
-    """Group c of the 0.125 passive systems and of every other type present (or None without others)."""
+    """Group c of the 0.125 passive systems and of every other type present (undecided without others)."""
     others = [n for n in _NOT_LIGHT_PASSIVE if _present(r, n)]
     if not others:
-        return None
+        raise _Undecided
     return _group(r["table_4_2"], "c"), pd.concat([_group(r[n], "c") for n in others]), others
 
 
 @_claim("light_passive_best_at_2_5_cm", ["table_4_2"])
 def _light_passive_best(r, t, vehicle):
-    found = _light_passive_and_rest(r)
-    if found is None:
-        return None
-    light, rest, others = found
+    light, rest, others = _light_passive_and_rest(r)
     frac = dominated_fraction(rest, light)
     return Claim(
         "At 2.5 cm the passive systems with mass ratio 0.125 perform better than all other types "
@@ -399,10 +400,7 @@ def _light_passive_best(r, t, vehicle):
 
 @_claim("light_passive_best_tyre_load", ["table_4_2"])
 def _light_passive_tyre_load(r, t, vehicle):
-    found = _light_passive_and_rest(r)
-    if found is None:
-        return None
-    light, rest, _ = found
+    light, rest, _ = _light_passive_and_rest(r)
     best_light, best_rest = light["dtl_n"].min(), rest["dtl_n"].min()
     return Claim(
         "At 2.5 cm the 0.125 mass-ratio passive systems give the best tyre-load control of all types.", "8",
@@ -819,7 +817,10 @@ def evaluate_claims(tables, thresholds, vehicle=None, ids=None):
             continue
         if not _present(tables, *check.tables):
             continue
-        claim = check.decide(tables, {k: thresholds[k] for k in check.thresholds}, vehicle)
+        try:
+            claim = check.decide(tables, {k: thresholds[k] for k in check.thresholds}, vehicle)
+        except _Undecided:
+            continue
         if claim is not None:
             note = _dropped_note(dropped, [n for n in dropped if n in claim.evidence], thresholds)
             claims.append(replace(claim, id=check.id, evidence=claim.evidence + note))

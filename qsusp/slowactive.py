@@ -522,76 +522,102 @@ def design_for_targets(vehicle, ks, cs, fc, sws_target, dtl_target, road, band, 
     """
     name = name or f"slow-active Ks={ks:g} Cs={cs:g} fc={fc:g} Hz, SWS={100 * sws_target:g} cm, DTL={dtl_target:g} N"
     targets = np.array([sws_target, dtl_target], dtype=float)
-    last = {"gains": None}
+    trials = _LawTrials(vehicle, ks, cs, fc, q3, road_rate, noise_intensity, control_weight, road, band, name, options)
+    lines = _sws_lines(trials, log_q1_lines, log_q2_scan, targets, name)
+    ok = np.isfinite(lines[:, 1])
+    if not np.any(ok):
+        raise InfeasibleDesignError(name, f"SWS target not met on any line of log q1 in {list(log_q1_lines)}")
+    valid = lines[ok]
+    solutions = _dtl_crossings(trials, valid, targets, name)
+    if solutions:
+        log_w = min(solutions, key=lambda s: s[0])[1]
+    else:
+        log_w = valid[int(np.argmin(np.abs(np.log(valid[:, 3] / dtl_target)))), :2]
+    trials.last_gains = None
+    law = trials.law_at(log_w)
+    m = evaluate(slow_active(vehicle, ks, cs, law.gains, fc, name=name), road, band)
+    return SlowActiveDesign(law=law, rcp=float(m.rcp), dtl=float(m.dtl), sws=float(m.sws),
+                            both_met=bool(solutions), lines=lines)
 
-    def law_at(log_w):
+
+class _LawTrials:
+    """The optimal law of trial log-weights (log q1, log q2; q3 fixed), warm-started from the last converged
+    gains (cold from the passive system when that fails), and its (SWS, DTL, RCP) on the evaluation road."""
+
+    def __init__(self, vehicle, ks, cs, fc, q3, road_rate, noise_intensity, control_weight, road, band, name,
+                 options):
+        self.vehicle, self.ks, self.cs, self.fc, self.q3 = vehicle, ks, cs, fc, q3
+        self.road_rate, self.noise_intensity, self.control_weight = road_rate, noise_intensity, control_weight
+        self.road, self.band, self.name, self.options = road, band, name, options
+        self.last_gains = None
+
+    def law_at(self, log_w):
         if not np.all(np.abs(log_w) < 700):
-            raise InfeasibleDesignError(name, f"log-weights {log_w} out of range")
-        weights = (float(np.exp(log_w[0])), float(np.exp(log_w[1])), float(q3))
+            raise InfeasibleDesignError(self.name, f"log-weights {log_w} out of range")
+        weights = (float(np.exp(log_w[0])), float(np.exp(log_w[1])), float(self.q3))
+        problem = (self.vehicle, self.ks, self.cs, self.fc, weights, self.road_rate, self.noise_intensity,
+                   self.control_weight)
         law = None
-        if last["gains"] is not None:
+        if self.last_gains is not None:
             try:
-                law = optimal_law(vehicle, ks, cs, fc, weights, road_rate, noise_intensity, control_weight,
-                                  start=last["gains"], **options)
+                law = optimal_law(*problem, start=self.last_gains, **self.options)
             except UnstableSystemError:
                 law = None
         if law is None or not law.converged:
             # cold start from the passive system
-            law = optimal_law(vehicle, ks, cs, fc, weights, road_rate, noise_intensity, control_weight, **options)
+            law = optimal_law(*problem, **self.options)
         if not law.converged:
-            raise InfeasibleDesignError(name, f"law at q = {weights} did not converge "
-                                              f"(relative gradient {law.relative_grad:.3g})")
-        last["gains"] = law.gains
+            raise InfeasibleDesignError(self.name, f"law at q = {weights} did not converge "
+                                                   f"(relative gradient {law.relative_grad:.3g})")
+        self.last_gains = law.gains
         return law
 
-    def metrics_of(log_w):
-        law = law_at(np.asarray(log_w, dtype=float))
-        m = evaluate(slow_active(vehicle, ks, cs, law.gains, fc, name=name), road, band)
+    def metrics_of(self, log_w):
+        law = self.law_at(np.asarray(log_w, dtype=float))
+        m = evaluate(slow_active(self.vehicle, self.ks, self.cs, law.gains, self.fc, name=self.name), self.road,
+                     self.band)
         return np.array([float(m.sws), float(m.dtl), float(m.rcp)])
 
-    # stage 1: the SWS-meeting law on each line of constant log q1
+
+def _sws_lines(trials, log_q1_lines, log_q2_scan, targets, name):
+    """Stage 1 of :func:`design_for_targets`: the SWS-meeting law on each line of constant log q1.
+
+    Returns rows (log q1, log q2, RCP, DTL, SWS), NaN where the line has no such law.
+    """
+    sws_target = targets[0]
     lines, log_q2 = [], None
     for log_q1 in np.asarray(log_q1_lines, dtype=float):
         if log_q2 is None:
             misfit = []
             for candidate in np.asarray(log_q2_scan, dtype=float):
                 try:
-                    misfit.append(abs(np.log(metrics_of([log_q1, candidate])[0] / sws_target)))
+                    misfit.append(abs(np.log(trials.metrics_of([log_q1, candidate])[0] / sws_target)))
                 except InfeasibleDesignError:
                     misfit.append(np.inf)
             log_q2 = float(np.asarray(log_q2_scan, dtype=float)[int(np.argmin(misfit))])
         try:
-            found = weights_for_targets(lambda lw: metrics_of([log_q1, lw[0]])[:1], targets[:1], [log_q2],
+            found = weights_for_targets(lambda lw: trials.metrics_of([log_q1, lw[0]])[:1], targets[:1], [log_q2],
                                         f"{name} (SWS only, log q1={log_q1:g})")
         except InfeasibleDesignError:
             lines.append([log_q1, np.nan, np.nan, np.nan, np.nan])
             continue
         log_q2 = float(found.log_weights[0])
-        sws, dtl, rcp = metrics_of([log_q1, log_q2])
+        sws, dtl, rcp = trials.metrics_of([log_q1, log_q2])
         lines.append([log_q1, log_q2, rcp, dtl, sws])
-    lines = np.array(lines)
-    ok = np.isfinite(lines[:, 1])
-    if not np.any(ok):
-        raise InfeasibleDesignError(name, f"SWS target not met on any line of log q1 in {list(log_q1_lines)}")
+    return np.array(lines)
 
-    # stage 2: two-equation root finds where the DTL crosses its target between adjacent lines
+
+def _dtl_crossings(trials, valid, targets, name):
+    """Stage 2 of :func:`design_for_targets`: two-equation root finds where the DTL of the SWS-meeting laws
+    crosses its target between adjacent lines; (RCP, log-weights) of each solution."""
     solutions = []
-    valid = lines[ok]
-    excess = np.log(valid[:, 3] / dtl_target)
+    excess = np.log(valid[:, 3] / targets[1])
     for i in np.flatnonzero(np.sign(excess[:-1]) != np.sign(excess[1:])):
         w = excess[i] / (excess[i] - excess[i + 1])
         start = (1 - w) * valid[i, :2] + w * valid[i + 1, :2]
         try:
-            search = weights_for_targets(lambda lw: metrics_of(lw)[:2], targets, start, name)
+            search = weights_for_targets(lambda lw: trials.metrics_of(lw)[:2], targets, start, name)
         except InfeasibleDesignError:
             continue
-        solutions.append((metrics_of(search.log_weights)[2], search.log_weights))
-    if solutions:
-        log_w = min(solutions, key=lambda s: s[0])[1]
-    else:
-        log_w = valid[int(np.argmin(np.abs(excess))), :2]
-    last["gains"] = None
-    law = law_at(log_w)
-    m = evaluate(slow_active(vehicle, ks, cs, law.gains, fc, name=name), road, band)
-    return SlowActiveDesign(law=law, rcp=float(m.rcp), dtl=float(m.dtl), sws=float(m.sws),
-                            both_met=bool(solutions), lines=lines)
+        solutions.append((trials.metrics_of(search.log_weights)[2], search.log_weights))
+    return solutions

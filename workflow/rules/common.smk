@@ -19,7 +19,7 @@ def log_path(rule_name):
 def bench(rule_name, wildcards=()):
     """Benchmark file of a rule (wall time, memory), listed in the report's provenance.
 
-    A rule with wildcards gets one file per job: ``benchmarks/<rule>/<wildcard values>.tsv``.
+    With wildcards, one file per job, ``benchmarks/<rule>/<wildcard values>.tsv``.
     """
     if wildcards:
         return f"{OUTDIR}/benchmarks/{rule_name}/" + "_".join(f"{{{name}}}" for name in wildcards) + ".tsv"
@@ -27,12 +27,12 @@ def bench(rule_name, wildcards=()):
 
 
 def pick(section, *keys):
-    """The keys of a config section that a rule reads: changing any other key of it reruns none of its jobs."""
+    """The keys of a config section that a rule reads (changing any other key of it reruns none of its jobs)."""
     return {key: config[section][key] for key in keys}
 
 
 # Library code as a rerun trigger. Snakemake reruns a rule when its script changes, but not when the qsusp modules
-# the script imports change. Each script rule declares the parameter `qsusp_code=library_code("<script>.py")`: a
+# the script imports change. Each script rule declares the parameter `qsusp_code=library_code("<script>.py")`, a
 # hash of the sources of the qsusp modules its script uses (from its import statements, transitively), so a change
 # to the numerics reruns exactly the rules that use them (Snakemake's "params" rerun trigger), and a fresh clone
 # reruns nothing.

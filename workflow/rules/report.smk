@@ -16,7 +16,7 @@ rule report_html:
     log:
         log_path("report_html"),
     params:
-        outdir=OUTDIR,
+        outdir=lambda wildcards, output: str(Path(output.html).parents[1]),
         chapters=list(REPORT_INPUTS),
         benchmarks=out("benchmarks"),
         rules=lambda wildcards: BENCHMARKED_RULES,
