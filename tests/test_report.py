@@ -1,7 +1,13 @@
 import pandas as pd
 import pytest
 
-from qsusp.report import compare_table, format_number, load_section
+from pathlib import Path
+
+import yaml
+
+from qsusp.report import compare_table, format_number, format_scientific, load_section
+
+ROOT = Path(__file__).resolve().parents[1]
 
 
 def test_compare_table_marks_cells_beyond_tolerance():
@@ -126,3 +132,28 @@ def test_a_broken_method_text_names_its_section(tmp_path):
     section.write_text("title: T\nmethod: '<p>{{ tables.Missing.x[0] }}</p>'\n")
     with pytest.raises(ValueError, match="broken.yaml: the method text does not render"):
         load_section(section, tmp_path)
+
+
+def test_format_scientific():
+    assert format_scientific(3.14e-6) == "3.14&times;10<sup>-6</sup>"
+    assert format_scientific(1e-6) == "10<sup>-6</sup>"
+    assert format_scientific(0.005) == "0.005"
+
+
+def _paragraphs_with(section, word):
+    method = yaml.safe_load((ROOT / "report/sections" / section).read_text())["method"]
+    return "".join(p + "</p>" for p in method.split("</p>") if word in p)
+
+
+def test_method_texts_print_the_run_s_road_and_profiles(tmp_path):
+    # a 30 m/s run on 0.5 Hz lines with 8 s profiles says so, not the thesis's 20 m/s, 60 lines and 6 s
+    config = yaml.safe_load((ROOT / "config.yaml").read_text())
+    config["road"]["speed"], config["road_profiles"]["duration"] = 30.0, 8.0
+    config["band"].update(f_min=0.5, df=0.5)
+    section = tmp_path / "s.yaml"
+    section.write_text(yaml.safe_dump({"title": "T", "method": _paragraphs_with("road.yaml", "run.samples")
+                                       + _paragraphs_with("slowactive.yaml", "config.road.speed")}))
+    method = load_section(section, tmp_path, config)["method"]
+    assert "8 s at 512 Hz (4096 samples)" in method and "with the 30 lines" in method
+    assert "U = 30 m/s" in method and "3.14&times;10<sup>-6</sup>" in method
+    assert "U = 20" not in method and "60 lines" not in method
