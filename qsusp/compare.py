@@ -136,7 +136,7 @@ def claims_frame(claims):
     return pd.DataFrame([asdict(c) for c in claims], columns=["id", "claim", "chapter", "evidence", "value", "holds"])
 
 
-def sws_ratio(sws, roughness, speed, exponent=2.5):
+def sws_ratio(sws, roughness, speed, exponent):
     """Working space over the road's r.m.s. scale, SWS / sqrt(B1 U^(n1-1)) (chapter 8).
 
     Parameters

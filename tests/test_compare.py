@@ -22,7 +22,7 @@ THRESHOLDS = yaml.safe_load((ROOT / "config.yaml").read_text())["compare"]["clai
 def test_sws_ratio_matches_chapter_8():
     ratio = sws_ratio(np.array([0.025, 0.020, 0.015]), 3.14e-6, 20.0, 2.5)
     np.testing.assert_allclose(ratio, [1.49, 1.19, 0.895], atol=0.005)
-    assert sws_ratio(0.05, 4 * 3.14e-6, 20.0) == pytest.approx(sws_ratio(0.025, 3.14e-6, 20.0))
+    assert sws_ratio(0.05, 4 * 3.14e-6, 20.0, 2.5) == pytest.approx(sws_ratio(0.025, 3.14e-6, 20.0, 2.5))
 
 
 def test_improvement_and_reduction_conventions():
