@@ -15,7 +15,6 @@ from importlib import metadata
 from pathlib import Path
 
 import numpy as np
-import pandas as pd
 
 __all__ = ["PACKAGES", "Provenance", "git_commit", "config_hash", "package_versions", "read_benchmarks",
            "collect", "library_modules", "code_hash"]
@@ -83,6 +82,8 @@ def package_versions(names=PACKAGES):
 
 
 def _read_tsv(path):
+    import pandas as pd  # imported where used: the Snakefile hashes library code through this module
+
     try:
         frame = pd.read_csv(path, sep="\t", na_values=["-", "NA"])
     except (pd.errors.EmptyDataError, pd.errors.ParserError):
@@ -111,6 +112,8 @@ def read_benchmarks(directory, rules=None):
         Columns ``rule, jobs, seconds, max_rss_mb, cpu_seconds``, sorted by rule name;
         times are summed over a rule's jobs and memory is their peak.
     """
+    import pandas as pd  # imported where used: the Snakefile hashes library code through this module
+
     directory = Path(directory)
     found = {}
     if directory.is_dir():
@@ -150,7 +153,7 @@ class Provenance:
     commit: str
     config_hash: str
     packages: dict
-    timings: pd.DataFrame
+    timings: "pandas.DataFrame"
 
     @property
     def total_seconds(self):

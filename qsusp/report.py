@@ -3,7 +3,8 @@
 Each chapter's ``report/sections/<chapter>.yaml`` names its tables, figures and
 errata; this module reads only those result files (it never recomputes), sets
 each reproduced value beside the published one with its deviation, and renders
-one HTML document with Jinja2.
+one HTML document with Jinja2. (pandas and Jinja2 are imported where used: the Snakefile
+reads the section files through :func:`read_section_spec` at parse time.)
 """
 
 import json
@@ -11,9 +12,7 @@ import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import jinja2
 import numpy as np
-import pandas as pd
 import yaml
 
 __all__ = ["ComparedTable", "compare_table", "read_section_spec", "load_section", "build_report", "write_pdf", "format_number",
@@ -101,6 +100,8 @@ def compare_table(frame, spec):
     -------
     ComparedTable
     """
+    import pandas as pd
+
     key = list(spec.get("key", []))
     compare = dict(spec.get("compare", {}) or {})
     show = list(spec.get("show", []) or [])
@@ -191,6 +192,8 @@ def _method_environment():
 
 def _run_values(config):
     """Derived values of the run's configuration that the method texts print (band lines, profile samples)."""
+    import jinja2
+
     if not config:
         return {}
     band, profiles = config["band"], config["road_profiles"]
@@ -217,6 +220,8 @@ def load_section(path, outdir, config=None):
         The section with ``tables`` as :class:`ComparedTable`, ``frames`` (name -> DataFrame),
         ``data`` (name -> parsed JSON) and rendered ``method`` HTML.
     """
+    import pandas as pd
+
     spec = read_section_spec(path)
     outdir = Path(outdir)
     frames = {t["name"]: pd.read_csv(outdir / t["file"]) for t in spec.get("tables", [])}
@@ -249,6 +254,8 @@ def build_report(sections, template_path, stylesheet_path, extra=None):
     str
         HTML.
     """
+    import jinja2
+
     sections = sorted(sections, key=lambda s: s.get("order", 0))
     # result paths are relative to outdir and the report sits in <outdir>/report
     prefix = Path("..")
