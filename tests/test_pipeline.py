@@ -62,6 +62,30 @@ def test_second_run_has_nothing_to_do(chapter_run):
     assert "Nothing to be done" in result.stdout + result.stderr
 
 
+def _planned(result):
+    """Rules of a dry run's job table."""
+    text = result.stdout + result.stderr
+    return set() if "Nothing to be done" in text else {
+        line.split()[0] for line in text.split("Job stats:")[1].split("total")[0].splitlines()[3:] if line.strip()}
+
+
+@pytest.mark.parametrize("section, key, value, reruns", [
+    # a plot setting reruns its figure rule only, no computation
+    ("road_profiles", "plot_duration", 3.0, {"road_figures"}),
+    # a key that one computation reads reruns that rule and what reads its output
+    ("passive", "map_gammas", [0.2, 0.4, 0.8], {"passive_map", "passive_figures"}),
+])
+def test_a_config_key_reruns_only_the_rules_that_read_it(chapter_run, section, key, value, reruns):
+    tmp_path, config, outdir = chapter_run
+    variant = yaml.safe_load(config.read_text())
+    variant[section][key] = value
+    path = tmp_path / f"variant_{key}.yaml"
+    path.write_text(yaml.safe_dump(variant))
+    result = snakemake(path, "-n", "road", "passive")
+    assert result.returncode == 0, result.stderr[-2000:]
+    assert _planned(result) - {"road", "passive"} == reruns
+
+
 def test_bad_config_stops_before_any_job_and_keeps_outputs(chapter_run):
     tmp_path, _, outdir = chapter_run
     table = outdir / "tables/table_4_1.csv"
