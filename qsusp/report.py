@@ -183,6 +183,8 @@ _COUNT_WORDS = dict(enumerate(["zero", "one", "two", "three", "four", "five", "s
 
 
 def _method_environment():
+    import jinja2
+
     env = jinja2.Environment()
     env.filters["sci"] = format_scientific
     env.filters["g"] = lambda value: f"{float(value):g}"
@@ -192,8 +194,6 @@ def _method_environment():
 
 def _run_values(config):
     """Derived values of the run's configuration that the method texts print (band lines, profile samples)."""
-    import jinja2
-
     if not config:
         return {}
     band, profiles = config["band"], config["road_profiles"]
