@@ -12,7 +12,7 @@ __all__ = ["load_schema", "validate_config"]
 
 def load_schema(path):
     """Read a YAML JSON-schema file."""
-    return yaml.safe_load(Path(path).read_text())
+    return yaml.load(Path(path).read_text(), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
 
 
 def _key(path):

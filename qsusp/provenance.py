@@ -9,6 +9,7 @@ import ast
 import hashlib
 import json
 import platform
+import re
 import subprocess
 from dataclasses import dataclass
 from importlib import metadata
@@ -186,10 +187,26 @@ def collect(root, config, benchmark_dir, rules=None, generated=None):
                       packages=package_versions(), timings=read_benchmarks(benchmark_dir, rules))
 
 
+#: Import statements at the start of a line (any indentation), parenthesised name lists included.
+_IMPORT_LINE = re.compile(r"^[ \t]*(?:from[ \t]+[\w.]+[ \t]+import[ \t]+(?:\([^)]*\)|[^\n]*)|import[ \t]+[^\n]*)", re.M)
+
+
+def _import_statements(source):
+    """The import statements of a source, parsed one by one (much faster than walking the whole module's tree)."""
+    statements = []
+    for match in _IMPORT_LINE.finditer(source):
+        text = match.group(0).strip().split("#")[0].rstrip("\\ ")
+        try:
+            statements.extend(ast.parse(text).body)
+        except SyntaxError:  # an 'import' in a docstring or a string, not a statement
+            continue
+    return statements
+
+
 def _imported(tree, package, current=None):
     """Module names of ``package`` that a parsed source imports (``current``: its own module, for relative imports)."""
     found = set()
-    for node in ast.walk(tree):
+    for node in tree:
         if isinstance(node, ast.Import):
             found |= {alias.name.split(".")[1] for alias in node.names if alias.name.startswith(package + ".")}
         elif isinstance(node, ast.ImportFrom):
@@ -224,7 +241,7 @@ def library_modules(script, package_dir, cache=None):
     package_dir = Path(package_dir)
     package = package_dir.name
     cache = {} if cache is None else cache
-    pending = _imported(ast.parse(Path(script).read_text()), package)
+    pending = _imported(_import_statements(Path(script).read_text()), package)
     seen = set()
     while pending:
         name = pending.pop()
@@ -233,7 +250,7 @@ def library_modules(script, package_dir, cache=None):
             continue
         seen.add(name)
         if name not in cache:
-            cache[name] = _imported(ast.parse(path.read_text()), package, current=name)
+            cache[name] = _imported(_import_statements(path.read_text()), package, current=name)
         pending |= cache[name]
     return sorted(package_dir / f"{name}.py" for name in seen)
 

@@ -152,8 +152,9 @@ def _holds(column):
     return column.astype(str).str.strip().str.lower().isin(["true", "yes", "1", "1.0"])
 
 
-class _SectionLoader(yaml.SafeLoader):
-    """YAML 1.1 without yes/no/on/off booleans: section files name a column ``no``."""
+class _SectionLoader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):
+    """YAML 1.1 without yes/no/on/off booleans: section files name a column ``no``. (libyaml's parser where
+    installed: the Snakefile reads every section file at parse time.)"""
 
 
 _SectionLoader.yaml_implicit_resolvers = {
