@@ -139,7 +139,7 @@ compare:             # chapter 8 (comparison of all systems) and the claims of c
     nearly_all: 0.8        # "nearly all" of an unlimited actuator's gain: at least 80 %
     stiffer: 1.5           # "much stiffer statically": median static-stiffness ratio at least 1.5
     sws_tol: 0.03          # systems whose SWS misses their group's 1.5/2.0/2.5 cm by more are left out (Figs 8.x: hollow)
-    scaling_tol: 1.0e-6    # "multiplies every r.m.s. value by 2": largest relative deviation of the scaling run's ratios
+    scaling_tol: 1.0e-6    # "multiplies every r.m.s. value by 2": largest relative deviation of the scaling ratios
     majority: 0.5          # "perform better than" passive systems: share of them beaten in both RCP and DTL above this
     damping_low: [0.8, 1.0]    # "a little less than conventional": least adjustable damping / standard in [0.8, 1)
     damping_high: [2.0, 3.0]   # "perhaps two and a half times conventional": largest in [2, 3]

@@ -371,7 +371,8 @@ def _roughness_scaling(r, t, vehicle):
         f"Multiplying B1 by {factor:g} multiplies every r.m.s. performance parameter by {np.sqrt(factor):g}, "
         "so the standard working spaces become 5, 4 and 3 cm.", "8",
         f"tables/ch8_scaling.csv: Table 4.1 systems re-evaluated at {factor:g} B1; value = largest relative "
-        f"deviation of the RCP, DTL and SWS ratios from {np.sqrt(factor):g}; holds below {_exponent_text(t['scaling_tol'])}",
+        f"deviation of the RCP, DTL and SWS ratios from {np.sqrt(factor):g}; "
+        f"holds below {_exponent_text(t['scaling_tol'])}",
         dev, bool(dev < t["scaling_tol"]))
 
 
@@ -522,7 +523,8 @@ def _self_levelling(r, t, vehicle):
         rows = _group(r["table_4_1"], g)
         if len(rows) >= 2:
             stiff, best = rows.loc[rows["fn_hz"].idxmax()], rows.loc[rows["rcp"].idxmin()]
-            gains[g] = (float(improvement(stiff["rcp"], best["rcp"])), float(improvement(stiff["dtl_n"], best["dtl_n"])))
+            gains[g] = (float(improvement(stiff["rcp"], best["rcp"])),
+                        float(improvement(stiff["dtl_n"], best["dtl_n"])))
     if not gains:
         return None
     least = min(min(v) for v in gains.values())

@@ -15,8 +15,8 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-__all__ = ["ComparedTable", "compare_table", "read_section_spec", "load_section", "build_report", "write_pdf", "format_number",
-           "format_scientific"]
+__all__ = ["ComparedTable", "compare_table", "read_section_spec", "load_section", "build_report", "write_pdf",
+           "format_number", "format_scientific"]
 
 
 def format_number(value):

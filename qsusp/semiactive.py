@@ -688,7 +688,8 @@ def design_start(log_q, sws, dtl, sws_target, dtl_target):
 
 
 def design_for_targets(vehicle, family, profiles, sample_rate, sws_target, dtl_target, log_q0, *, speed,
-                       form="separate", alpha=None, K0=None, gtol=1e-6, rtol=1e-3, diff_step=1e-3, name="semi-active design",
+                       form="separate", alpha=None, K0=None, gtol=1e-6, rtol=1e-3, diff_step=1e-3,
+                       name="semi-active design",
                        **simulation):
     """The parent active law whose semi-active version has a given r.m.s. SWS and DTL.
 

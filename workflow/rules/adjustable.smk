@@ -39,7 +39,8 @@ rule adjustable_tables:
     log:
         log_path("adjustable_tables"),
     params:
-        adjustable=pick("adjustable", *SETUP_KEYS, "standard", "systems", "switch_stiffnesses", "wide_stiffnesses"),
+        adjustable=pick("adjustable", *SETUP_KEYS, "standard", "systems", "switch_stiffnesses",
+                        "wide_stiffnesses"),
         qsusp_code=library_code("adjustable_tables.py"),
     script:
         f"{SCRIPTS}/adjustable_tables.py"
@@ -55,7 +56,8 @@ rule adjustable_maps:
     log:
         log_path("adjustable_maps"),
     params:
-        adjustable=pick("adjustable", *SETUP_KEYS, "damping_range", "map_gammas", "map_ks", "switch_stiffnesses"),
+        adjustable=pick("adjustable", *SETUP_KEYS, "damping_range", "map_gammas", "map_ks",
+                        "switch_stiffnesses"),
         qsusp_code=library_code("adjustable_maps.py"),
     script:
         f"{SCRIPTS}/adjustable_maps.py"

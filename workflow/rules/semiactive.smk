@@ -1,7 +1,7 @@
 # Chapter 6: semi-active suspensions, simulated on the road profiles of chapter 3.
 
 SEMIACTIVE_THESIS = {name: f"{THESIS}/{name}.csv" for name in ("table_6_1", "table_6_2", "table_6_3")}
-# each rule gets only the config keys it reads (a plot setting such as semiactive.history_window reruns the figures only)
+# each rule gets only the config keys it reads (semiactive.history_window, a plot setting, reruns the figures only)
 SIMULATION_KEYS = ("lag", "time_constant", "substeps", "transient")
 
 

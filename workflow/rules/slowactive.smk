@@ -35,7 +35,8 @@ rule slowactive_designs:
         log_path("slowactive_designs"),
     params:
         **SLOWACTIVE_PARAMS,
-        slowactive=pick("slowactive", *LAW_KEYS, "body_force_weight", "design_cutoff_hz", "log_q1_lines", "log_q2_scan"),
+        slowactive=pick("slowactive", *LAW_KEYS, "body_force_weight", "design_cutoff_hz", "log_q1_lines",
+                        "log_q2_scan"),
         qsusp_code=library_code("slowactive_designs.py"),
     script:
         f"{SCRIPTS}/slowactive_designs.py"
@@ -53,7 +54,8 @@ rule slowactive_comparison:
         log_path("slowactive_comparison"),
     params:
         **SLOWACTIVE_PARAMS,
-        slowactive=pick("slowactive", *LAW_KEYS, "body_force_weight", "design_cutoff_hz", "log_q1_lines", "log_q2_scan", "comparison"),
+        slowactive=pick("slowactive", *LAW_KEYS, "body_force_weight", "design_cutoff_hz", "log_q1_lines",
+                        "log_q2_scan", "comparison"),
         qsusp_code=library_code("slowactive_comparison.py"),
     script:
         f"{SCRIPTS}/slowactive_comparison.py"
