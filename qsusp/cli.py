@@ -27,11 +27,11 @@ import argparse
 import json
 import math
 import sys
+from pathlib import Path
 
 import numpy as np
 import pandas as pd
 
-from . import semiactive as sa
 from .config import load_yaml, merge_configs, validate_config, work_size
 from .errors import ConfigError, QsuspError, UnstableSystemError
 from .linear import Band, evaluate
@@ -41,8 +41,30 @@ from .vehicle import QuarterCar, damping_coefficient, natural_frequency, damping
 
 __all__ = ["main", "build_parser", "run", "check", "EXIT_BAD_INPUT", "EXIT_UNSTABLE"]
 
-#: Road-profile settings of a semi-active simulation when no config file gives them (chapter 3's).
-PROFILE_DEFAULTS = {"n_profiles": 5, "duration": 6.0, "sample_rate": 512.0, "seed": 19880601}
+#: The thesis's study: the workflow's config.yaml, installed beside this module (the defaults of every option).
+THESIS_CONFIG = Path(__file__).with_name("thesis_config.yaml")
+
+#: The config sections the command reads.
+SECTIONS = ("vehicle", "road", "band", "road_profiles", "semiactive")
+
+
+class _SemiactiveNames:
+    """A name list of :mod:`qsusp.semiactive` (its numba kernels are imported only when a semi-active option
+    is parsed or its help shown, so passive and active evaluations start fast)."""
+
+    def __init__(self, attribute):
+        self.attribute = attribute
+
+    def _values(self):
+        from . import semiactive
+
+        return getattr(semiactive, self.attribute)
+
+    def __contains__(self, value):
+        return value in self._values()
+
+    def __iter__(self):
+        return iter(self._values())
 
 #: Exit status of bad input (usage, non-physical values, bad config) and of an unstable or diverging design.
 EXIT_BAD_INPUT, EXIT_UNSTABLE = 2, 3
@@ -108,10 +130,11 @@ def build_parser():
     active.add_argument("--ks", type=float, default=0.0, help="passive spring in parallel, N/m (0)")
     active.add_argument("--cs", type=float, default=0.0, help="passive damper in parallel, N s/m (0)")
     semi = sub.choices["semiactive"]
-    semi.add_argument("--family", required=True, choices=sa.FAMILIES,
+    semi.add_argument("--family", required=True, choices=_SemiactiveNames("FAMILIES"), metavar="FAMILY",
                       help="full_state: eq 6.2 (Table 6.1); limited_state: eq 6.3 (Table 6.2); "
                            "limited_state_damper: eq 6.4 (Table 6.3)")
-    semi.add_argument("--lag", choices=sa.LAGS, help="where the switching lag sits (config or 'gate')")
+    semi.add_argument("--lag", choices=_SemiactiveNames("LAGS"), metavar="LAG",
+                      help="where the switching lag sits: %(choices)s (the config's, or the thesis's)")
     semi.add_argument("--profiles", type=int, help="number of road profiles averaged (5)")
     semi.add_argument("--seed", type=int, help="phase seed of the road profiles (19880601)")
 
@@ -122,11 +145,9 @@ def build_parser():
 
 
 def _defaults():
-    vehicle, road, band = QuarterCar(), Road(), Band()
-    return {"vehicle": {k: getattr(vehicle, k) for k in ("body_mass", "wheel_mass", "tyre_stiffness")},
-            "road": {k: getattr(road, k) for k in ("roughness", "exponent", "speed")},
-            "band": {k: getattr(band, k) for k in ("f_min", "f_max", "df")},
-            "road_profiles": dict(PROFILE_DEFAULTS)}
+    """The sections the command reads, from the thesis's config (no value is copied here)."""
+    config = load_yaml(THESIS_CONFIG)
+    return {section: dict(config[section]) for section in SECTIONS}
 
 
 def _settings(args):
@@ -149,15 +170,13 @@ def _settings(args):
         value = getattr(args, option, None)
         if value is not None:
             options.setdefault(section, {})[key] = value
-    # --lag without a config's semiactive section sets only the lag (the simulator's defaults do the rest)
-    lag_only = options.pop("semiactive", None) if "semiactive" not in config else None
     try:
         merged = validate_config(merge_configs(_defaults(), config, options), partial=True)
     except ConfigError as error:
         names = {f"{section}.{key}": "--" + option.replace("_", "-") for option, (section, key) in _OPTIONS.items()
                  if getattr(args, option, None) is not None}
         raise ConfigError(names.get(error.system, error.system), error.reason) from None
-    semi = {**(merged.get("semiactive") or {}), **(lag_only or {})}
+    semi = merged["semiactive"]
     return (QuarterCar(**merged["vehicle"]), Road(**merged["road"]), Band(**merged["band"]),
             merged["road_profiles"], semi)
 
@@ -204,12 +223,14 @@ def _simulate_chunked(vehicle, gains, family, road, band, profiles, semi):
     t = np.arange(int(round(profiles["duration"] * profiles["sample_rate"]))) / profiles["sample_rate"]
     phases = random_phases(int(profiles["n_profiles"]), f.size, profiles["seed"])
     y = sine_sum_profiles(t, f, road.psd(f), band.df, phases)
+    from . import semiactive as sa
+
     parts = []
     for rows in _chunks(len(gains), CHUNK_LAWS):
         law = sa.semiactive_law(gains[rows], family, name=f"semi-active {family} law")
-        result = sa.simulate(vehicle, law, y, profiles["sample_rate"], lag=semi.get("lag", "gate"),
-                             time_constant=semi.get("time_constant", sa.LAG_TIME_CONSTANT),
-                             substeps=semi.get("substeps", 1), transient=semi.get("transient", 2.0), band=band)
+        result = sa.simulate(vehicle, law, y, profiles["sample_rate"], lag=semi["lag"],
+                             time_constant=semi["time_constant"], substeps=semi["substeps"],
+                             transient=semi["transient"], band=band)
         parts.append(result)
     metrics = tuple(np.concatenate([getattr(r.metrics, k) for r in parts]) for k in ("rcp", "dtl", "sws_cm"))
     return metrics, np.concatenate([r.off_fraction for r in parts])

@@ -9,13 +9,13 @@ import ast
 import hashlib
 import json
 import platform
+import re
 import subprocess
 from dataclasses import dataclass
 from importlib import metadata
 from pathlib import Path
 
 import numpy as np
-import pandas as pd
 
 __all__ = ["PACKAGES", "Provenance", "git_commit", "config_hash", "package_versions", "read_benchmarks",
            "collect", "library_modules", "code_hash"]
@@ -83,6 +83,8 @@ def package_versions(names=PACKAGES):
 
 
 def _read_tsv(path):
+    import pandas as pd  # imported where used: the Snakefile hashes library code through this module
+
     try:
         frame = pd.read_csv(path, sep="\t", na_values=["-", "NA"])
     except (pd.errors.EmptyDataError, pd.errors.ParserError):
@@ -111,6 +113,8 @@ def read_benchmarks(directory, rules=None):
         Columns ``rule, jobs, seconds, max_rss_mb, cpu_seconds``, sorted by rule name;
         times are summed over a rule's jobs and memory is their peak.
     """
+    import pandas as pd  # imported where used: the Snakefile hashes library code through this module
+
     directory = Path(directory)
     found = {}
     if directory.is_dir():
@@ -150,7 +154,7 @@ class Provenance:
     commit: str
     config_hash: str
     packages: dict
-    timings: pd.DataFrame
+    timings: "pandas.DataFrame"
 
     @property
     def total_seconds(self):
@@ -183,10 +187,26 @@ def collect(root, config, benchmark_dir, rules=None, generated=None):
                       packages=package_versions(), timings=read_benchmarks(benchmark_dir, rules))
 
 
+#: Import statements at the start of a line (any indentation), parenthesised name lists included.
+_IMPORT_LINE = re.compile(r"^[ \t]*(?:from[ \t]+[\w.]+[ \t]+import[ \t]+(?:\([^)]*\)|[^\n]*)|import[ \t]+[^\n]*)", re.M)
+
+
+def _import_statements(source):
+    """The import statements of a source, parsed one by one (much faster than walking the whole module's tree)."""
+    statements = []
+    for match in _IMPORT_LINE.finditer(source):
+        text = match.group(0).strip().split("#")[0].rstrip("\\ ")
+        try:
+            statements.extend(ast.parse(text).body)
+        except SyntaxError:  # an 'import' in a docstring or a string, not a statement
+            continue
+    return statements
+
+
 def _imported(tree, package, current=None):
     """Module names of ``package`` that a parsed source imports (``current``: its own module, for relative imports)."""
     found = set()
-    for node in ast.walk(tree):
+    for node in tree:
         if isinstance(node, ast.Import):
             found |= {alias.name.split(".")[1] for alias in node.names if alias.name.startswith(package + ".")}
         elif isinstance(node, ast.ImportFrom):
@@ -221,7 +241,7 @@ def library_modules(script, package_dir, cache=None):
     package_dir = Path(package_dir)
     package = package_dir.name
     cache = {} if cache is None else cache
-    pending = _imported(ast.parse(Path(script).read_text()), package)
+    pending = _imported(_import_statements(Path(script).read_text()), package)
     seen = set()
     while pending:
         name = pending.pop()
@@ -230,7 +250,7 @@ def library_modules(script, package_dir, cache=None):
             continue
         seen.add(name)
         if name not in cache:
-            cache[name] = _imported(ast.parse(path.read_text()), package, current=name)
+            cache[name] = _imported(_import_statements(path.read_text()), package, current=name)
         pending |= cache[name]
     return sorted(package_dir / f"{name}.py" for name in seen)
 

@@ -3,7 +3,8 @@
 Each chapter's ``report/sections/<chapter>.yaml`` names its tables, figures and
 errata; this module reads only those result files (it never recomputes), sets
 each reproduced value beside the published one with its deviation, and renders
-one HTML document with Jinja2.
+one HTML document with Jinja2. (pandas and Jinja2 are imported where used: the Snakefile
+reads the section files through :func:`read_section_spec` at parse time.)
 """
 
 import json
@@ -11,15 +12,13 @@ import re
 from dataclasses import dataclass, field
 from pathlib import Path
 
-import jinja2
 import numpy as np
-import pandas as pd
 import yaml
 
 from .io import atomic_path
 
-__all__ = ["ComparedTable", "compare_table", "read_section_spec", "load_section", "build_report", "write_pdf", "format_number",
-           "Finding", "FINDING_READERS", "finding_reader", "build_findings"]
+__all__ = ["ComparedTable", "compare_table", "read_section_spec", "load_section", "build_report", "write_pdf",
+           "format_number", "format_scientific", "Finding", "FINDING_READERS", "finding_reader", "build_findings"]
 
 
 def format_number(value):
@@ -103,6 +102,8 @@ def compare_table(frame, spec):
     -------
     ComparedTable
     """
+    import pandas as pd
+
     key = list(spec.get("key", []))
     compare = dict(spec.get("compare", {}) or {})
     show = list(spec.get("show", []) or [])
@@ -153,8 +154,9 @@ def _holds(column):
     return column.astype(str).str.strip().str.lower().isin(["true", "yes", "1", "1.0"])
 
 
-class _SectionLoader(yaml.SafeLoader):
-    """YAML 1.1 without yes/no/on/off booleans: section files name a column ``no``."""
+class _SectionLoader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):
+    """YAML 1.1 without yes/no/on/off booleans: section files name a column ``no``. (libyaml's parser where
+    installed: the Snakefile reads every section file at parse time.)"""
 
 
 _SectionLoader.yaml_implicit_resolvers = {
@@ -170,8 +172,50 @@ def read_section_spec(path):
     return yaml.load(Path(path).read_text(), Loader=_SectionLoader)
 
 
-def load_section(path, outdir):
+def format_scientific(value):
+    """HTML of a number in scientific notation, as the method texts print road constants: 3.14&times;10<sup>-6</sup>."""
+    text = f"{float(value):.3g}"
+    if "e" not in text:
+        return text
+    mantissa, exponent = text.split("e")
+    power = f"10<sup>{int(exponent)}</sup>"
+    return power if mantissa == "1" else f"{mantissa}&times;{power}"
+
+
+_COUNT_WORDS = dict(enumerate(["zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten"]))
+
+
+def _method_environment():
+    import jinja2
+
+    env = jinja2.Environment()
+    env.filters["sci"] = format_scientific
+    env.filters["g"] = lambda value: f"{float(value):g}"
+    env.filters["words"] = lambda n: _COUNT_WORDS.get(int(n), str(int(n)))
+    return env
+
+
+def _run_values(config):
+    """Derived values of the run's configuration that the method texts print (band lines, profile samples)."""
+    if not config:
+        return {}
+    band, profiles = config["band"], config["road_profiles"]
+    rate = profiles["sample_rate"]
+    return {"lines": int(round((band["f_max"] - band["f_min"]) / band["df"])) + 1,
+            "samples": int(round(profiles["duration"] * rate)),
+            "analysed_samples": int(round((profiles["duration"] - config["semiactive"]["transient"]) * rate))}
+
+
+def load_section(path, outdir, config=None):
     """Read a section file and the result files it names.
+
+    Parameters
+    ----------
+    path, outdir : str or Path
+        The section file and the run's output directory.
+    config : dict, optional
+        The run's configuration: the method text prints its road, band and profile settings
+        (as ``config`` and the derived ``run.lines``, ``run.samples``, ``run.analysed_samples``).
 
     Returns
     -------
@@ -179,13 +223,16 @@ def load_section(path, outdir):
         The section with ``tables`` as :class:`ComparedTable`, ``frames`` (name -> DataFrame),
         ``data`` (name -> parsed JSON) and rendered ``method`` HTML.
     """
+    import pandas as pd
+
     spec = read_section_spec(path)
     outdir = Path(outdir)
     frames = {t["name"]: pd.read_csv(outdir / t["file"]) for t in spec.get("tables", [])}
     data = {d["name"]: json.loads((outdir / d["file"]).read_text()) for d in spec.get("data", [])}
     tables = [compare_table(frames[t["name"]], t) for t in spec.get("tables", [])]
     try:
-        method = jinja2.Template(spec.get("method", "")).render(tables=frames, data=data, np=np)
+        method = _method_environment().from_string(spec.get("method", "")).render(
+            tables=frames, data=data, np=np, config=config or {}, run=_run_values(config))
     except Exception as error:  # a template error names the section whose method text failed
         raise ValueError(f"{path}: the method text does not render: {type(error).__name__}: {error}") from error
     for figure in spec.get("figures", []):
@@ -317,6 +364,8 @@ def build_findings(sections, files=(), outdir=None):
         Tables reproduced and the worst deviations, the claims that do not hold and by how much, one line per
         erratum, then the findings of the matched files, in that order.
     """
+    import pandas as pd
+
     sections = sorted(sections, key=lambda s: s.get("order", 0))
     findings = []
     tables = [(s["title"], t) for s in sections for t in s["tables"] if t.compared]
@@ -416,6 +465,8 @@ def build_report(sections, template_path, stylesheet_path, extra=None, findings=
     str
         HTML.
     """
+    import jinja2
+
     sections = sorted(sections, key=lambda s: s.get("order", 0))
     # result paths are relative to outdir and the report sits in <outdir>/report
     prefix = Path("..")

@@ -100,9 +100,9 @@ class Road:
     broadcasts against a design batch.
     """
 
-    roughness: float = 3.14e-6
-    exponent: float = 2.5
-    speed: float = 20.0
+    roughness: float
+    exponent: float
+    speed: float
 
     def __post_init__(self):
         values = np.asarray(self.roughness), np.asarray(self.speed), np.asarray(self.exponent)

@@ -35,7 +35,7 @@ def test_choose_adaptive_takes_least_rcp_within_the_limits_then_falls_back():
 
 
 def test_stack_models_pads_without_changing_any_output():
-    band, road = Band(), Road()
+    band, road = Band(0.25, 15.0, 0.25), Road(3.14e-6, 2.5, 20.0)
     models = [two_mass(CAR, np.array([12000.0, 16000.0]), np.array([1000.0, 1200.0])),
               three_mass(CAR, 12000.0, 1000.0, 10.0, 5000.0, 60.0),
               slow_active(CAR, 6000.0, 980.0, np.array([-0.003, -0.010, 0.025, 0.036]), 4.0)]
@@ -47,22 +47,22 @@ def test_stack_models_pads_without_changing_any_output():
 
 
 def test_linear_fixed_is_one_call_over_every_road_and_speed():
-    roads, names = env.envelope_roads(["A", "C"], [10.0, 20.0, 30.0], Road())
+    roads, names = env.envelope_roads(["A", "C"], [10.0, 20.0, 30.0], Road(3.14e-6, 2.5, 20.0))
     assert names == ["A", "C", "thesis"] and roads.batch_shape == (3, 3)
     systems = [env.passive_system("p", CAR, 16000.0, 1200.0, [0.2, 0.4]),
                env.active_system("a", CAR, [22164, -4000, 1212, -1517], np.zeros((0, 4)), road_relative=True)]
-    m = env.linear_fixed(systems, roads, Band())
+    m = env.linear_fixed(systems, roads, Band(0.25, 15.0, 0.25))
     assert m.rcp.shape == (2, 3, 3)
-    one = evaluate(two_mass(CAR, 16000.0, 1200.0), Road(3.14e-6, 2.5, 30.0), Band(), aw_weighting=wk)
+    one = evaluate(two_mass(CAR, 16000.0, 1200.0), Road(3.14e-6, 2.5, 30.0), Band(0.25, 15.0, 0.25), aw_weighting=wk)
     assert m.rcp[0, 2, 2] == pytest.approx(one.rcp, rel=1e-12) and m.aw[0, 2, 2] == pytest.approx(one.aw, rel=1e-12)
 
 
 def test_adaptive_passive_damping_never_worse_within_the_limit_and_stiffens_on_rough_roads():
     system = env.passive_system("p", CAR, 13000.0, 1000.0, np.geomspace(0.05, 2.0, 40))
     roads, _ = env.envelope_roads(["B", "E"], [20.0])
-    cand = env.candidate_metrics(system, roads, Band())
+    cand = env.candidate_metrics(system, roads, Band(0.25, 15.0, 0.25))
     chosen, index, tier = env.adaptive_choice(cand, 0.025, hold_dtl=False)
-    fixed = evaluate(system.fixed, roads, Band())
+    fixed = evaluate(system.fixed, roads, Band(0.25, 15.0, 0.25))
     smooth, rough = (0, 0), (1, 0)
     assert fixed.sws[smooth] < 0.025 and chosen["rcp"][smooth] <= fixed.rcp[smooth]
     assert fixed.sws[rough] > 0.025 and chosen["sws"][rough] <= 0.025
@@ -86,11 +86,11 @@ def test_best_rows_takes_the_c2_row_with_targets_met():
 def test_semiactive_simulation_scales_with_the_road_like_a_linear_one():
     # the switching condition (x1' - x2') S.A.F. > 0 is unchanged when every state doubles: the model is
     # positively homogeneous, so twice the profile gives twice every r.m.s. value
-    band, t = Band(), np.arange(3072) / 512.0
+    band, t = Band(0.25, 15.0, 0.25), np.arange(3072) / 512.0
     law = semiactive_law(np.array([[10555, -9111, 911, -2178]]), "limited_state")
     y = road_profiles(iso_road("C", 20.0), band, t, 2, seed=3)
-    one = simulate(CAR, law, y, 512.0, aw_weighting=wk)
-    two = simulate(CAR, law, 2.0 * y, 512.0, aw_weighting=wk)
+    one = simulate(CAR, law, y, 512.0, band=band, aw_weighting=wk)
+    two = simulate(CAR, law, 2.0 * y, 512.0, band=band, aw_weighting=wk)
     for name in ("rcp", "dtl", "sws", "aw"):
         assert getattr(two.metrics, name) / getattr(one.metrics, name) == pytest.approx(2.0, rel=1e-9)
     # but it is not linear in the law: the always-on damper differs
@@ -98,7 +98,7 @@ def test_semiactive_simulation_scales_with_the_road_like_a_linear_one():
 
 
 def test_semiactive_envelope_picks_per_speed_and_counts_travel():
-    band = Band()
+    band = Band(0.25, 15.0, 0.25)
     sys_ = env.semiactive_system("s", CAR, [10555, -9111, 911, -2178], "limited_state",
                                  [[12000, -10000, 1189, -2000], [9333, -9333, 689, -2567]])
     roads, names = env.envelope_roads(["C", "E"], [10.0, 30.0])

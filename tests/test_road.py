@@ -9,7 +9,7 @@ def test_frequency_form_is_wavenumber_form_at_speed():
     # D(f) = D(nu = f/U) / U (eq 3.1 -> eq 3.2)
     f, speed = np.array([0.5, 2.0, 10.0]), 20.0
     assert frequency_psd(f, 3.14e-6, 2.5, speed) == pytest.approx(wavenumber_psd(f / speed, 3.14e-6, 2.5) / speed)
-    assert Road().psd(1.0) == pytest.approx(3.14e-6 * 20.0**1.5)
+    assert Road(3.14e-6, 2.5, 20.0).psd(1.0) == pytest.approx(3.14e-6 * 20.0**1.5)
 
 
 def test_two_slope_is_continuous_and_has_both_slopes():
@@ -28,7 +28,7 @@ def test_hac_spectrum_is_finite_at_zero_and_single_slope_two_far_out():
 def test_sine_sum_mean_square_is_the_spectral_integral():
     # Over the 4 s common period of 0.25 Hz lines, the mean square of eq 3.3 is exactly sum D df.
     f = 0.25 * np.arange(1, 61)
-    road = Road()
+    road = Road(3.14e-6, 2.5, 20.0)
     t = np.arange(2048) / 512.0
     y = sine_sum_profiles(t, f, road.psd(f), 0.25, random_phases(3, f.size, seed=1))
     assert y.shape == (3, 2048)
@@ -42,7 +42,7 @@ def test_phases_are_seeded():
 
 def test_inverse_fft_matches_the_sine_sum_on_its_lines():
     n, fs = 2048, 512.0
-    road = Road()
+    road = Road(3.14e-6, 2.5, 20.0)
     t, y = inverse_fft_profiles(n, fs, road.psd, 0.25, 15.0, phases_seed=3, n_profiles=2)
     bins = np.arange(n // 2 + 1) * fs / n
     phases = random_phases(2, bins.size, 3)
@@ -74,8 +74,8 @@ def test_iso_class_means_and_bounds():
 
 def test_thesis_road_in_iso_form_is_class_d():
     # Gd(n0) = B1 n0^-2.5 = 3.14e-6 * 10^2.5
-    assert gd_n0(Road()) == pytest.approx(3.14e-6 * 10**2.5)
-    assert iso_class_of(gd_n0(Road())) == "D"
+    assert gd_n0(Road(3.14e-6, 2.5, 20.0)) == pytest.approx(3.14e-6 * 10**2.5)
+    assert iso_class_of(gd_n0(Road(3.14e-6, 2.5, 20.0))) == "D"
 
 
 def test_iso_road_is_the_single_slope_road_in_the_thesis_form():
@@ -113,11 +113,11 @@ def test_road_batch_broadcasts_against_designs_and_equals_one_road_at_a_time():
     roads = iso_road(np.array(["A", "C", "E"])[:, None], np.array([10.0, 30.0]))
     assert roads.batch_shape == (3, 2)
     model = two_mass(CAR, np.array([12000.0, 20000.0]), np.array([1000.0, 1400.0]))
-    batch = evaluate(model, roads, Band())
+    batch = evaluate(model, roads, Band(0.25, 15.0, 0.25))
     assert batch.rcp.shape == (2, 3, 2)
     for k, c in enumerate("ACE"):
         for j, u in enumerate((10.0, 30.0)):
-            one = evaluate(model, iso_road(c, u), Band())
+            one = evaluate(model, iso_road(c, u), Band(0.25, 15.0, 0.25))
             assert batch.rcp[:, k, j] == pytest.approx(one.rcp, rel=1e-12)
             assert batch.sws[:, k, j] == pytest.approx(one.sws, rel=1e-12)
 
@@ -126,14 +126,14 @@ def test_four_times_gd_doubles_every_linear_rms_exactly():
     model = two_mass(CAR, np.array([8000.0, 16000.0, 30000.0]), np.array([600.0, 1200.0, 3000.0]))
     base = iso_road(np.array(["B", "D"])[:, None], np.array([15.0, 40.0]))
     rough = iso_road(None, base.speed, gd=4 * gd_n0(base))
-    one = evaluate(model, base, Band(), aw_weighting=np.sqrt)
-    four = evaluate(model, rough, Band(), aw_weighting=np.sqrt)
+    one = evaluate(model, base, Band(0.25, 15.0, 0.25), aw_weighting=np.sqrt)
+    four = evaluate(model, rough, Band(0.25, 15.0, 0.25), aw_weighting=np.sqrt)
     for name in ("rcp", "dtl", "sws", "aw"):
         assert getattr(four, name) / getattr(one, name) == pytest.approx(2.0, rel=1e-12)
 
 
 def test_road_profiles_are_seeded_and_scale_with_the_road():
-    band, t = Band(), np.arange(2048) / 512.0
+    band, t = Band(0.25, 15.0, 0.25), np.arange(2048) / 512.0
     a = road_profiles(iso_road("B", 20.0), band, t, 3, seed=5)
     b = road_profiles(iso_road("D", 20.0), band, t, 3, seed=5)
     assert b == pytest.approx(4.0 * a, rel=1e-12)  # Gd x 16 -> amplitudes x 4

@@ -26,6 +26,7 @@ rule best_linear:
         band=config["band"],
         best=config["best"],
         filter={k: config["slowactive"][k] for k in ("design_cutoff_hz", "filter_damping")},
+        qsusp_code=library_code("best_linear.py"),
     script:
         f"{SCRIPTS}/best_linear.py"
 
@@ -48,6 +49,7 @@ rule best_semiactive:
         band=config["band"],
         best=config["best"],
         simulation={k: config["semiactive"][k] for k in ("lag", "time_constant", "substeps", "transient")},
+        qsusp_code=library_code("best_semiactive.py"),
     script:
         f"{SCRIPTS}/best_semiactive.py"
 
@@ -61,6 +63,7 @@ rule best_bounds:
         log_path("best_bounds"),
     params:
         bounds=config["best"]["bounds"],
+        qsusp_code=library_code("best_bounds.py"),
     script:
         f"{SCRIPTS}/best_bounds.py"
 

@@ -1,5 +1,5 @@
 # Chapter 8 (comparison of all systems) and the quantitative claims of chapters 8 and 9.
-# Reads the other chapters' output tables (DESIGN.md contracts); recomputes none of their systems.
+# Reads the other chapters' output tables (their file and column contracts); recomputes none of their systems.
 
 COMPARE_TABLES = {
     "table_4_1": out("tables/table_4_1.csv"),
@@ -32,6 +32,7 @@ rule compare_ratios:
         road=config["road"],
         band=config["band"],
         factor=config["compare"]["scaling_factor"],
+        qsusp_code=library_code("compare_ratios.py"),
     script:
         f"{SCRIPTS}/compare_ratios.py"
 
@@ -54,6 +55,7 @@ rule compare_claims:
     params:
         claims=config["compare"]["claims"],
         vehicle=config["vehicle"],
+        qsusp_code=library_code("compare_claims.py"),
     script:
         f"{SCRIPTS}/compare_claims.py"
 
@@ -69,6 +71,7 @@ rule compare_systems:
         log_path("compare_systems"),
     params:
         sws_tol=config["compare"]["claims"]["sws_tol"],
+        qsusp_code=library_code("compare_systems.py"),
     script:
         f"{SCRIPTS}/compare_systems.py"
 
@@ -93,11 +96,13 @@ rule compare_figures:
         systems_best=out("tables/ch8_systems_best.csv"),
         absorber_gain=out("tables/absorber_gain.csv"),
     output:
-        **{name: out(f"figures/{name}.png") for name in COMPARE_FIGURES},
+        **figure_outputs("compare", COMPARE_FIGURES),
     benchmark:
         bench("compare_figures"),
     log:
         log_path("compare_figures"),
+    params:
+        qsusp_code=library_code("compare_figures.py"),
     script:
         f"{SCRIPTS}/compare_figures.py"
 

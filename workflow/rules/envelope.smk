@@ -21,6 +21,7 @@ rule envelope_standards:
     params:
         road=config["road"],
         band=config["band"],
+        qsusp_code=library_code("envelope_standards.py"),
     script:
         f"{SCRIPTS}/envelope_standards.py"
 
@@ -66,6 +67,7 @@ rule envelope_study:
         passive=config["passive"],
         adjustable=config["adjustable"],
         envelope=config["envelope"],
+        qsusp_code=library_code("envelope_study.py"),
     script:
         f"{SCRIPTS}/envelope_study.py"
 
@@ -79,7 +81,7 @@ rule envelope_figures:
         weightings=out("tables/weightings.csv"),
         road_classes=out("tables/road_classes.csv"),
     output:
-        **{name: out(f"figures/{name}.png") for name in ENVELOPE_FIGURES},
+        **figure_outputs("envelope", ENVELOPE_FIGURES),
     benchmark:
         bench("envelope_figures"),
     log:
@@ -87,6 +89,7 @@ rule envelope_figures:
     params:
         road=config["road"],
         envelope=config["envelope"],
+        qsusp_code=library_code("envelope_figures.py"),
     script:
         f"{SCRIPTS}/envelope_figures.py"
 

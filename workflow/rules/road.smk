@@ -11,7 +11,8 @@ rule road_profiles:
     params:
         road=config["road"],
         band=config["band"],
-        profiles=config["road_profiles"],
+        profiles=pick("road_profiles", "n_profiles", "duration", "sample_rate", "seed"),
+        qsusp_code=library_code("road_profiles.py"),
     script:
         f"{SCRIPTS}/road_profiles.py"
 
@@ -20,15 +21,15 @@ rule road_figures:
     input:
         profiles=out("road/profiles.csv"),
     output:
-        fig_3_1=out("figures/fig_3_1.png"),
-        fig_3_2=out("figures/fig_3_2.png"),
+        **figure_outputs("road", ["fig_3_1", "fig_3_2"]),
     benchmark:
         bench("road_figures"),
     log:
         log_path("road_figures"),
     params:
         band=config["band"],
-        plot_duration=config["road_profiles"].get("plot_duration", 4.0),
+        plot_duration=config["road_profiles"]["plot_duration"],
+        qsusp_code=library_code("road_figures.py"),
     script:
         f"{SCRIPTS}/road_figures.py"
 
@@ -63,6 +64,7 @@ rule road_rulegraph:
     params:
         rules=lambda wildcards: BENCHMARKED_RULES,
         modules=_rule_modules,
+        qsusp_code=library_code("road_rulegraph.py"),
     script:
         f"{SCRIPTS}/road_rulegraph.py"
 
@@ -72,8 +74,7 @@ rule road_flowcharts:
         rules=out("road/rules.csv"),
         edges=out("road/rule_edges.csv"),
     output:
-        fig_3_3=out("figures/fig_3_3.png"),
-        fig_3_4=out("figures/fig_3_4.png"),
+        **figure_outputs("road", ["fig_3_3", "fig_3_4"]),
     benchmark:
         bench("road_flowcharts"),
     log:
@@ -83,6 +84,7 @@ rule road_flowcharts:
         band=config["band"],
         road_profiles=config["road_profiles"],
         transient=config["semiactive"]["transient"],
+        qsusp_code=library_code("road_flowcharts.py"),
     script:
         f"{SCRIPTS}/road_flowcharts.py"
 
