@@ -24,6 +24,13 @@ method: |
   interpolated along its RCP-DTL curve and the relative gap is averaged over the DTL range both cover. This is how close two
   curves of Figs 8.1-8.3 lie; comparing only the best RCP of each type would reward a system for spending more tyre load.
   {{ c.holds.sum() }} of {{ c | length }} claims hold on the reproduced results.</p>
+  {% set b = tables["Claims of chapters 8 and 9 on the best designs"] %}
+  <p><b>The claims on converged optima.</b> The same claims decided again with qsusp's best designs (chapter "Best designs",
+  the rows that meet their targets) in place of the weight-family designs of Tables 5.1-7.1 (rule
+  <code>compare_claims_best</code>): {{ b.holds.sum() }} of {{ b | length }} hold.
+  {% set changed = [] %}{% for _, r in c.iterrows() %}{% for _, q in b.iterrows() if q.id == r.id and q.holds != r.holds %}{% set _ = changed.append((r.id, r.holds, q.holds)) %}{% endfor %}{% endfor %}
+  {% if changed %}The verdict changes for {% for id, before, after in changed %}<code>{{ id }}</code> ({{ "holds" if before else "fails" }} &rarr; {{ "holds" if after else "fails" }}){{ ", " if not loop.last }}{% endfor %};
+  every other conclusion survives converged optima.{% else %}No verdict changes: every conclusion that holds on the thesis's designs also holds on converged optima, and none that fails is rescued.{% endif %}</p>
 tables:
   - name: "Working-space ratios"
     file: tables/ch8_ratios.csv
@@ -44,7 +51,16 @@ tables:
   - name: "Claims of chapters 8 and 9"
     file: tables/claims.csv
     caption: "each quantitative claim, the evidence and rule deciding it, the deciding number and whether it holds"
-    show: [claim, chapter, evidence, value, holds]
+    show: [id, claim, chapter, evidence, value, holds]
+  - name: "Claims of chapters 8 and 9 on the best designs"
+    file: tables/claims_best.csv
+    caption: "the same claims decided on qsusp's best designs of Tables 5.1-7.1 (rows meeting their targets) instead of the weight-family designs"
+    show: [id, claim, evidence, value, holds]
+  - name: "Systems compared (best designs)"
+    file: tables/ch8_systems_best.csv
+    caption: "the systems of Figs 8.1-8.3 with the best designs of Tables 5.1-7.1 (rows meeting their targets), as plotted with stars"
+    key: [table, group, no]
+    show: [type, rcp, dtl_n, sws_cm, sws_target_cm, on_target]
 figures:
   - {number: "8.1", file: figures/fig_8_1.png, rule: compare_figures, script: workflow/scripts/compare_figures.py,
      caption: "Ride comfort and dynamic tyre load variation of different suspension systems, SWS = 2.5 cm (numbers: row of each chapter's table; hollow markers: own designs whose search missed the working space; stars: qsusp's best designs of Tables 5.1-7.1 at the same rows, in the colour of their type)."}

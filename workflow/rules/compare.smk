@@ -55,9 +55,33 @@ rule compare_claims:
     params:
         claims=config["compare"]["claims"],
         vehicle=config["vehicle"],
+        met_only=[],
         qsusp_code=library_code("compare_claims.py"),
     script:
         f"{SCRIPTS}/compare_claims.py"
+
+
+# The same claims decided on qsusp's best designs (rows that meet their targets) in place of the weight-family ones.
+use rule compare_claims as compare_claims_best with:
+    input:
+        **COMPARE_BEST_TABLES,
+        table_4_3=out("tables/table_4_3.csv"),
+        slowactive_bandwidth=out("tables/slowactive_bandwidth.csv"),
+        slowactive_comparison=out("tables/slowactive_comparison.csv"),
+        ch8_ratios=out("tables/ch8_ratios.csv"),
+        ch8_scaling=out("tables/ch8_scaling.csv"),
+        adjustable_strategy=out("tables/adjustable_strategy.csv"),
+    output:
+        out("tables/claims_best.csv"),
+    benchmark:
+        bench("compare_claims_best")
+    log:
+        log_path("compare_claims_best"),
+    params:
+        claims=config["compare"]["claims"],
+        vehicle=config["vehicle"],
+        met_only=[f"table_{t}" for t in BEST_TABLES],
+        qsusp_code=library_code("compare_claims.py"),
 
 
 rule compare_systems:
@@ -71,6 +95,7 @@ rule compare_systems:
         log_path("compare_systems"),
     params:
         sws_tol=config["compare"]["claims"]["sws_tol"],
+        met_only=[],
         qsusp_code=library_code("compare_systems.py"),
     script:
         f"{SCRIPTS}/compare_systems.py"
@@ -85,6 +110,10 @@ use rule compare_systems as compare_systems_best with:
         bench("compare_systems_best")
     log:
         log_path("compare_systems_best"),
+    params:
+        sws_tol=config["compare"]["claims"]["sws_tol"],
+        met_only=[f"table_{t}" for t in BEST_TABLES],
+        qsusp_code=library_code("compare_systems.py"),
 
 
 COMPARE_FIGURES = ["fig_8_1", "fig_8_2", "fig_8_3"]
@@ -113,6 +142,7 @@ REPORT_INPUTS["compare"] = [
     out("tables/ch8_ratios.csv"),
     out("tables/ch8_scaling.csv"),
     out("tables/claims.csv"),
+    out("tables/claims_best.csv"),
 ] + [out(f"figures/{name}.png") for name in COMPARE_FIGURES]
 
 

@@ -8,6 +8,8 @@ from qsusp.io import script_logger, write_csv
 
 log = script_logger(snakemake.log[0])
 results = {name: pd.read_csv(path) for name, path in snakemake.input.items()}
+# best-design tables: only the rows that meet their targets are designs
+results.update({name: results[name][results[name]["targets_met"].astype(bool)] for name in snakemake.params.met_only})
 vc = snakemake.params.vehicle
 vehicle = QuarterCar(**vc, name="chapters 4-7 vehicle")
 claims = evaluate_claims(results, snakemake.params.claims, vehicle)

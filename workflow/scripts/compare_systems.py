@@ -7,6 +7,8 @@ from qsusp.io import script_logger, write_csv
 
 log = script_logger(snakemake.log[0])
 tables = {name: pd.read_csv(snakemake.input[name]) for name in SYSTEM_TABLES}
+# best-design tables: only the rows that meet their targets are designs
+tables.update({name: tables[name][tables[name]["targets_met"].astype(bool)] for name in snakemake.params.met_only})
 systems = collect_systems(tables, snakemake.params.sws_tol)
 write_csv(systems, snakemake.output[0])
 log.info("%d systems, %d on target", len(systems), int(systems["on_target"].sum()))
