@@ -15,7 +15,7 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import optimize
 
-from .design import cs_for_sws
+from .search import cs_for_sws
 from .errors import InfeasibleDesignError
 from .identification import VEHICLE_PARAMETERS, quarter_car
 from .linear import Band, evaluate

@@ -42,10 +42,12 @@ from dataclasses import dataclass, field
 import numpy as np
 from scipy import linalg, optimize
 
-from .errors import InfeasibleDesignError, UnstableSystemError
+from .errors import InfeasibleDesignError, QsuspError, UnstableSystemError
+from .linear import evaluate
 from .models import two_mass
 
 __all__ = [
+    "active_sweep",
     "controllability_rank",
     "observability_rank",
     "is_stabilizable",
@@ -1018,3 +1020,56 @@ def quarter_car_law(vehicle, q1, q2, kind="full", form="separate", K0=None, alph
     if kind == "limited":
         return quarter_car_limited_state(vehicle, q1, q2, form, K0, alpha=alpha, speed=speed, name=name)
     raise ValueError(f"quarter_car_law: kind must be 'full' or 'limited', got {kind!r}")
+
+
+def active_sweep(vehicle, road, band, q1_values, q2_values, kind="full", form="separate", alpha=None):
+    """Optimal active laws over a grid of weights and their performance (Figs 5.1, 5.2).
+
+    Limited-state searches along each row of constant q1 warm-start from the previous
+    converged law of the row (the first from the full-state law of the same weights).
+    Weights where the limited-state search has no finite minimiser are marked, not fatal.
+
+    Parameters
+    ----------
+    vehicle : QuarterCar
+    road : Road
+        Evaluation road; its speed is also the optimisation's ("separate" form).
+    band : Band
+    q1_values, q2_values : array_like
+        Grid of the weights; q2 is swept fastest, in the order given.
+    kind : {"full", "limited"}
+    form : str, optional
+        Measurement form of limited-state laws.
+    alpha : float, optional
+        Hac's road constant of the "separate" form (required by it).
+
+    Returns
+    -------
+    dict of ndarray
+        ``q1``, ``q2`` (n1, n2); ``gains`` (n1, n2, 4) printed gains; ``J``; ``ok`` (bool:
+        a converged, stable law exists); ``rcp``, ``dtl``, ``sws`` (NaN where not ok);
+        ``road_relative`` (bool scalar).
+    """
+    q1_values, q2_values = np.asarray(q1_values, dtype=float), np.asarray(q2_values, dtype=float)
+    shape = (q1_values.size, q2_values.size)
+    gains = np.full(shape + (4,), np.nan)
+    J = np.full(shape, np.nan)
+    for i, q1 in enumerate(q1_values):
+        K = None
+        for j, q2 in enumerate(q2_values):
+            try:
+                law = quarter_car_law(vehicle, q1, q2, kind, form, K, alpha=alpha, speed=road.speed)
+                K = law.K if kind == "limited" else None
+            except QsuspError:
+                K = None
+                continue
+            gains[i, j], J[i, j] = law.gains, law.J
+    ok = np.all(np.isfinite(gains), axis=-1)
+    road_relative = kind == "full"
+    m = evaluate(two_mass(vehicle, gains=np.where(ok[..., None], gains, 0.0), road_relative=road_relative,
+                           name=f"{kind}-state sweep"), road, band, require_stable=False)
+    ok &= np.isfinite(m.sws)
+    q1, q2 = np.meshgrid(q1_values, q2_values, indexing="ij")
+    nan = lambda x: np.where(ok, x, np.nan)
+    return {"q1": q1, "q2": q2, "gains": gains, "J": J, "ok": ok, "rcp": nan(m.rcp), "dtl": nan(m.dtl),
+            "sws": nan(m.sws), "road_relative": road_relative}

@@ -1,4 +1,10 @@
-"""Design searches: the best law of a given structure at a working space and a tyre load.
+"""Every design search of qsusp, and the one outcome record of the best designs.
+
+Two families of search live here. The thesis's own target searches: the passive fn or Cs
+at a working space (Brent root finds), the least-DTL absorber, and the weight searches of
+the active, semi-active and slow-active chapters (the performance-index weights whose
+optimal law meets an SWS and a DTL). And the best designs: the least-RCP law of a given
+structure at a working space and a tyre load, by constrained optimisation.
 
 A *structure* is a batch evaluator: parameters X (n, p) -> :class:`qsusp.linear.Metrics`
 of n designs (NaN where a design is unstable or its simulation diverges). Every design
@@ -23,7 +29,12 @@ from dataclasses import dataclass, field, replace
 import numpy as np
 from scipy import optimize
 
+from .errors import InfeasibleDesignError, QsuspError, UnstableSystemError
 from .linear import Metrics, evaluate
+from .models import three_mass, two_mass
+from .optimal import law_model, quarter_car_full_state, quarter_car_law, quarter_car_limited_state
+from .slowactive import SlowActiveLaw, optimal_law, slow_active
+from .vehicle import damping_coefficient, spring_stiffness
 
 __all__ = [
     "Bounds",
@@ -43,6 +54,22 @@ __all__ = [
     "corrections_for",
     "table_problems",
     "ensemble_ci_pct",
+    # the thesis's target searches
+    "solve_scalar",
+    "fn_for_sws",
+    "cs_for_sws",
+    "AbsorberDesign",
+    "optimal_absorber",
+    "WeightSearch",
+    "weights_for_targets",
+    "ActiveDesign",
+    "active_law_metrics",
+    "active_design_for_targets",
+    "SemiActiveDesign",
+    "semiactive_design_start",
+    "semiactive_design_for_targets",
+    "SlowActiveDesign",
+    "slowactive_design_for_targets",
 ]
 
 
@@ -788,3 +815,726 @@ def dtl_floors(structure, problems, bounds, settings, method):
             k += 1
         outcomes.append(o)
     return outcomes
+
+# =============================================================================================
+# The thesis's target searches
+# =============================================================================================
+
+# ---------------------------------------------------------------------------------------------
+# Passive systems (chapter 4): the fn or Cs at a working space, and the least-DTL absorber
+
+
+def solve_scalar(residual, lo, hi, name, xtol=1e-10):
+    """Root of a scalar function on [lo, hi] by Brent's method, with a clear error if it has none.
+
+    Parameters
+    ----------
+    residual : callable
+        x -> float, continuous on [lo, hi].
+    lo, hi : float
+        Bracket.
+    name : str
+        System name used in the error.
+    xtol : float, optional
+
+    Returns
+    -------
+    float
+
+    Raises
+    ------
+    InfeasibleDesignError
+        If residual(lo) and residual(hi) have the same sign.
+    """
+    r_lo, r_hi = residual(lo), residual(hi)
+    if np.sign(r_lo) == np.sign(r_hi):
+        raise InfeasibleDesignError(
+            name, f"target not bracketed on [{lo:.4g}, {hi:.4g}] (residuals {r_lo:.4g}, {r_hi:.4g})")
+    return optimize.brentq(residual, lo, hi, xtol=xtol)
+
+
+def fn_for_sws(vehicle, gamma, sws_target, road, band, fn_range=(0.05, 10.0)):
+    """Body natural frequency fn at which the two-mass passive system has a given r.m.s. SWS.
+
+    Parameters
+    ----------
+    vehicle : QuarterCar
+    gamma : float
+        Damping ratio, held fixed.
+    sws_target : float
+        R.m.s. working space, m.
+    road : Road
+    band : Band
+    fn_range : tuple of float, optional
+        Search bracket, Hz. SWS falls monotonically as fn rises at fixed gamma.
+
+    Returns
+    -------
+    float
+        fn, Hz.
+    """
+    mb = vehicle.body_mass
+
+    def model(log_fn):
+        ks = spring_stiffness(np.exp(log_fn), mb)
+        return two_mass(vehicle, ks, damping_coefficient(gamma, ks, mb))
+
+    name = f"{vehicle.name} passive, gamma={gamma:g}, SWS={100 * sws_target:g} cm"
+    return float(np.exp(_solve_for_sws(model, sws_target, road, band, np.log(fn_range), name)))
+
+
+def cs_for_sws(vehicle, ks, sws_target, road, band, cs_range=(10.0, 1e5)):
+    """Suspension damping Cs at which the two-mass passive system of stiffness Ks has a given SWS.
+
+    Parameters
+    ----------
+    vehicle : QuarterCar
+    ks : float
+        Suspension stiffness, N/m, held fixed.
+    sws_target : float
+        R.m.s. working space, m.
+    road : Road
+    band : Band
+    cs_range : tuple of float, optional
+        Search bracket, N s/m. SWS falls monotonically as damping rises.
+
+    Returns
+    -------
+    float
+        Cs, N s/m.
+    """
+    model = lambda log_cs: two_mass(vehicle, ks, np.exp(log_cs))
+    name = f"{vehicle.name} passive, Ks={ks:g} N/m, SWS={100 * sws_target:g} cm"
+    return float(np.exp(_solve_for_sws(model, sws_target, road, band, np.log(cs_range), name)))
+
+
+def _solve_for_sws(model_of, sws_target, road, band, bracket, name):
+    residual = lambda p: float(np.log(evaluate(model_of(p), road, band).sws / sws_target))
+    return solve_scalar(residual, *bracket, name=name)
+
+
+@dataclass(frozen=True)
+class AbsorberDesign:
+    """A three-mass design that minimises the r.m.s. dynamic tyre load.
+
+    Attributes
+    ----------
+    absorber_mass, ks, cs, ka, ca : float
+        ma (kg), suspension and absorber stiffness (N/m) and damping (N s/m).
+    rcp, dtl, sws : float
+        Its performance (sws in m).
+    converged : bool
+        Whether the simplex search met its tolerance.
+    evaluations : int
+    """
+
+    absorber_mass: float
+    ks: float
+    cs: float
+    ka: float
+    ca: float
+    rcp: float
+    dtl: float
+    sws: float
+    converged: bool
+    evaluations: int
+
+
+def optimal_absorber(vehicle, absorber_mass, road, band, start, sws_target=None):
+    """Suspension and absorber parameters of least r.m.s. dynamic tyre load (section 4.3).
+
+    The search runs over the logarithms of the parameters, so every trial is
+    physical. Unconstrained, it is a Nelder-Mead simplex (the thesis used NAG's
+    simplex): the DTL surface is flat near its minimum and a derivative-free search
+    is robust there. With ``sws_target`` it is SLSQP with the equality constraint
+    SWS = target, for a comparison at exactly equal working space. A zero
+    ``absorber_mass`` is the two-mass system optimised on the same basis (Ks, Cs only).
+
+    Parameters
+    ----------
+    vehicle : QuarterCar
+    absorber_mass : float
+        ma, kg (>= 0).
+    road : Road
+    band : Band
+    start : sequence of float
+        Initial (Ks, Cs, Ka, Ca); Ka and Ca are ignored when ``absorber_mass`` is 0.
+    sws_target : float, optional
+        R.m.s. working space constraint, m.
+
+    Returns
+    -------
+    AbsorberDesign
+    """
+    has_absorber = absorber_mass > 0
+    name = f"{vehicle.name} three-mass, ma={absorber_mass:g} kg"
+
+    def metrics(p):
+        ks, cs, ka, ca = (tuple(np.exp(p)) + (0.0, 0.0))[:4]
+        model = three_mass(vehicle, ks, cs, absorber_mass, ka, ca, name=name) if has_absorber else \
+            two_mass(vehicle, ks, cs, name=name)
+        return evaluate(model, road, band, require_stable=False)
+
+    def objective(p):
+        dtl = float(metrics(p).dtl)
+        return dtl if np.isfinite(dtl) else 1e12
+
+    p0 = np.log(np.asarray(start, dtype=float)[: 4 if has_absorber else 2])
+    if sws_target is None:
+        result = optimize.minimize(objective, p0, method="Nelder-Mead",
+                                   options={"xatol": 1e-7, "fatol": 1e-7, "maxiter": 8000, "maxfev": 16000})
+    else:
+        constraint = {"type": "eq", "fun": lambda p: np.log(float(metrics(p).sws) / sws_target)}
+        result = optimize.minimize(lambda p: objective(p) / 1000.0, p0, method="SLSQP", constraints=[constraint],
+                                   options={"ftol": 1e-12, "maxiter": 500})
+        if not result.success or abs(constraint["fun"](result.x)) > 1e-6:
+            raise InfeasibleDesignError(name, f"no design of SWS {100 * sws_target:g} cm found: {result.message}")
+    ks, cs, ka, ca = (tuple(np.exp(result.x)) + (0.0, 0.0))[:4]
+    final = metrics(result.x)
+    return AbsorberDesign(float(absorber_mass), float(ks), float(cs), float(ka), float(ca),
+                          float(final.rcp), float(final.dtl), float(final.sws), bool(result.success), int(result.nfev))
+
+
+# ---------------------------------------------------------------------------------------------
+# Weight searches (chapters 5-7): the performance-index weights whose optimal law meets targets
+
+
+@dataclass(frozen=True)
+class WeightSearch:
+    """Outcome of :func:`weights_for_targets`.
+
+    Attributes
+    ----------
+    log_weights : ndarray
+        Natural logarithms of the weights found.
+    values : ndarray
+        The metrics at the solution.
+    targets : ndarray
+    residual : ndarray
+        log(values / targets).
+    evaluations : int
+        Calls of the metric function.
+    method : str
+        The scipy solver that gave the answer.
+    met : bool
+        Whether the targets are met (False only for a ``closest=True`` fallback).
+    """
+
+    log_weights: np.ndarray
+    values: np.ndarray
+    targets: np.ndarray
+    residual: np.ndarray
+    evaluations: int
+    method: str
+    met: bool = True
+
+    @property
+    def weights(self):
+        """The weights themselves, exp(log_weights)."""
+        return np.exp(self.log_weights)
+
+
+def weights_for_targets(metrics_of_log_weights, targets, log_w0, name, rtol=1e-6, diff_step=1e-5, bounds=None,
+                        closest=False):
+    """Weights (in log space) at which an optimal law's metrics equal their targets.
+
+    Solves log(m_i(log w) / t_i) = 0, i = 1..n, for n log-weights: first Powell's hybrid
+    method (``scipy.optimize.root``), then, if that fails, a trust-region least-squares
+    search (``scipy.optimize.least_squares``, within ``bounds`` if given) from the same
+    start. Working in logarithms keeps every weight positive and the equations well scaled.
+
+    Parameters
+    ----------
+    metrics_of_log_weights : callable
+        log_w (ndarray, shape (n,)) -> metrics (array_like, shape (n,), positive), e.g.
+        (SWS, DTL) of the optimal law for log(q1, q2). A :class:`qsusp.errors.QsuspError`
+        it raises (unstable or unconverged law) counts as a failed trial point.
+    targets : array_like, shape (n,)
+        Positive target values, in the metric function's units.
+    log_w0 : array_like, shape (n,)
+        Starting log-weights.
+    name : str
+        The row or system searched for, used in the error.
+    rtol : float, optional
+        Largest accepted |log(m_i / t_i)|.
+    diff_step : float, optional
+        Relative finite-difference step of the Jacobian (the metrics are only as smooth as
+        the inner optimisation's tolerance, so this is well above machine precision).
+    bounds : (array_like, array_like), optional
+        Lower and upper log-weights for the least-squares search and for the closest point.
+    closest : bool, optional
+        If True, targets that cannot be met return the least-squares closest point (with
+        ``met`` False) instead of raising.
+
+    Returns
+    -------
+    WeightSearch
+
+    Raises
+    ------
+    InfeasibleDesignError
+        If neither solver meets ``rtol`` (and ``closest`` is False), naming ``name`` and the
+        closest point found.
+    """
+    targets = np.asarray(targets, dtype=float)
+    log_w0 = np.asarray(log_w0, dtype=float)
+    if targets.shape != log_w0.shape or np.any(targets <= 0):
+        raise ValueError(f"{name}: need as many positive targets as weights, got {targets}, {log_w0}")
+    calls = {"n": 0, "error": None}
+    penalty = np.log(1e3)
+
+    def residual(lw):
+        calls["n"] += 1
+        if not np.all(np.isfinite(lw)):
+            return np.full(targets.shape, penalty)
+        try:
+            values = np.asarray(metrics_of_log_weights(np.asarray(lw, dtype=float)), dtype=float)
+        except QsuspError as exc:
+            calls["error"] = exc
+            return np.full(targets.shape, penalty)
+        if values.shape != targets.shape or not np.all(np.isfinite(values) & (values > 0)):
+            return np.full(targets.shape, penalty)
+        return np.log(values / targets)
+
+    lo, hi = (np.full(targets.shape, -np.inf), np.full(targets.shape, np.inf)) if bounds is None else \
+        (np.asarray(bounds[0], dtype=float), np.asarray(bounds[1], dtype=float))
+    start = np.clip(log_w0, lo, hi)
+    attempts = (
+        ("hybr", lambda: optimize.root(residual, start, method="hybr", options={"xtol": 1e-12, "eps": diff_step})),
+        ("least_squares", lambda: optimize.least_squares(residual, start, diff_step=diff_step, bounds=(lo, hi),
+                                                         xtol=1e-14, ftol=1e-14, gtol=1e-14)),
+    )
+    best = None
+    for method, solve in attempts:
+        x = np.asarray(solve().x, dtype=float)
+        r = residual(x)
+        if np.max(np.abs(r)) <= rtol:
+            return WeightSearch(x, targets * np.exp(r), targets, r, calls["n"], method, True)
+        inside = np.all((x >= lo) & (x <= hi))
+        if inside and (best is None or np.sum(r**2) < np.sum(best[1] ** 2)):
+            best = (x, r, method)
+    if closest and best is not None and np.all(np.abs(best[1]) < penalty):
+        x, r, method = best
+        return WeightSearch(x, targets * np.exp(r), targets, r, calls["n"], method, False)
+    detail = f"; last error: {calls['error']}" if calls["error"] is not None else ""
+    where = f"best log-weights {np.round(best[0], 4)} leave residuals {np.round(best[1], 5)}" if best else \
+        "no trial point inside the bounds"
+    raise InfeasibleDesignError(name, f"targets {targets} not met: {where}{detail}")
+
+
+@dataclass(frozen=True)
+class ActiveDesign:
+    """A chapter-5 active law found by its performance-index weights.
+
+    Attributes
+    ----------
+    q1, q2 : float
+        Weights of the tyre deflection and the working space (R = 1).
+    gains : ndarray, shape (4,)
+        Printed gains (k1..k4) of :func:`qsusp.models.two_mass`.
+    road_relative : bool
+    rcp, dtl, sws : float
+        Frequency-domain performance (sws in m).
+    J : float
+        The optimisation's performance index.
+    search : WeightSearch
+    """
+
+    q1: float
+    q2: float
+    gains: np.ndarray
+    road_relative: bool
+    rcp: float
+    dtl: float
+    sws: float
+    J: float
+    search: WeightSearch
+
+
+def active_law_metrics(vehicle, law, road, band, name="active law"):
+    """Frequency-domain Metrics of a :class:`qsusp.optimal.QuarterCarLaw` on the two-mass car."""
+    return evaluate(law_model(vehicle, law, name=name), road, band)
+
+
+def active_design_for_targets(vehicle, road, band, sws_target, dtl_target, log_q0, kind="full",
+                              form="separate", K0=None, alpha=None, name="active design", rtol=1e-6,
+                              q_bounds=(1e4, 1e14), closest=False):
+    """The (q1, q2) whose optimal active law has a given SWS and DTL (Tables 5.1, 5.2).
+
+    Parameters
+    ----------
+    vehicle : QuarterCar
+    road : Road
+        Evaluation road (the frequency-domain road of chapter 3); its speed is also the speed of the
+        optimisation's Hac road ("separate" form).
+    band : Band
+    sws_target, dtl_target : float
+        R.m.s. working space (m) and dynamic tyre load (N).
+    log_q0 : array_like, shape (2,)
+        Starting log(q1, q2).
+    kind : {"full", "limited"}
+        Full-state law (section 2.3.1) or limited-state law (section 2.3.2).
+    form : str, optional
+        Measurement form of the limited-state law (:data:`qsusp.optimal.MEASUREMENT_FORMS`).
+    K0 : array_like, optional
+        Starting gain of the limited-state optimisation (u = -K g); each trial warm-starts
+        from the previous converged gain.
+    alpha : float, optional
+        Hac's road constant of the "separate" form (required by it).
+    name : str, optional
+    rtol : float, optional
+        Accepted |log(metric / target)|.
+    q_bounds : (float, float), optional
+        Range of both weights for the least-squares search and the closest point.
+    closest : bool, optional
+        Return the closest reachable design (``search.met`` False) when no optimal law meets
+        both targets, instead of raising.
+
+    Returns
+    -------
+    ActiveDesign
+    """
+    start = {"K": None if K0 is None else np.asarray(K0, dtype=float)}
+
+    def law_of(log_q):
+        q1, q2 = np.exp(log_q)
+        law = quarter_car_law(vehicle, q1, q2, kind, form, start["K"], alpha=alpha, speed=road.speed, name=name)
+        if kind == "limited":
+            start["K"] = law.K
+        return law
+
+    def metrics(log_q):
+        m = active_law_metrics(vehicle, law_of(log_q), road, band, name=name)
+        return np.array([float(m.sws), float(m.dtl)])
+
+    bounds = (np.log([q_bounds[0]] * 2), np.log([q_bounds[1]] * 2))
+    search = weights_for_targets(metrics, [sws_target, dtl_target], log_q0, name, rtol=rtol, bounds=bounds,
+                                 closest=closest)
+    law = law_of(search.log_weights)
+    m = active_law_metrics(vehicle, law, road, band, name=name)
+    q1, q2 = search.weights
+    return ActiveDesign(float(q1), float(q2), law.gains, law.road_relative, float(m.rcp), float(m.dtl),
+                        float(m.sws), float(law.J), search)
+
+
+# ---------------------------------------------------------------------------------------------
+# Semi-active weight searches (chapter 6): the parent active law whose semi-active version meets an SWS and a DTL
+
+
+@dataclass(frozen=True)
+class SemiActiveDesign:
+    """A semi-active law found through the weights of its parent active family.
+
+    Attributes
+    ----------
+    q1, q2 : float
+        Weights of the parent optimal law (tyre deflection, working space; R = 1).
+    gains : ndarray, shape (4,)
+        Printed gains of the parent law (k1..k4 of :func:`semiactive_law`).
+    result : SimulationResult
+        The semi-active simulation of the law (batch shape ()).
+    search : WeightSearch
+        The target search (:func:`weights_for_targets`).
+    """
+
+    q1: float
+    q2: float
+    gains: np.ndarray
+    result: object  # qsusp.semiactive.SimulationResult
+    search: object
+
+
+def semiactive_design_start(log_q, sws, dtl, sws_target, dtl_target):
+    """Starting log-weights for a target search, interpolated in a sweep of semi-active results.
+
+    The sweep's log(q1, q2) are interpolated linearly over its (log SWS, log DTL) scatter;
+    outside the scatter's hull the nearest sweep point (in those logarithms) is used.
+
+    Parameters
+    ----------
+    log_q : ndarray, shape (n, 2)
+    sws, dtl : ndarray, shape (n,)
+        Semi-active metrics of the sweep's laws (any units, the same as the targets).
+    sws_target, dtl_target : float
+
+    Returns
+    -------
+    start : ndarray, shape (2,)
+    inside : bool
+        Whether the targets lie inside the hull of the sweep's (SWS, DTL) points.
+    nearest : int
+        Index of the sweep point nearest to the targets.
+    """
+    from scipy.interpolate import LinearNDInterpolator
+
+    points = np.log(np.column_stack([sws, dtl]))
+    target = np.log([sws_target, dtl_target])
+    nearest = int(np.argmin(np.sum((points - target) ** 2, axis=1)))
+    start = LinearNDInterpolator(points, log_q)(target[None, :])[0]
+    if np.all(np.isfinite(start)):
+        return start, True, nearest
+    return np.asarray(log_q, dtype=float)[nearest], False, nearest
+
+
+def semiactive_design_for_targets(vehicle, family, profiles, sample_rate, sws_target, dtl_target, log_q0, *, speed,
+                       form="separate", alpha=None, K0=None, gtol=1e-6, rtol=1e-3, diff_step=1e-3,
+                       name="semi-active design",
+                       **simulation):
+    """The parent active law whose semi-active version has a given r.m.s. SWS and DTL.
+
+    For ``full_state`` the parent family is the full-state Riccati law of weights
+    (q1, q2); for the limited-state families it is the limited-state optimum of the
+    measurement ``form`` (warm-started from the previous trial). The two log-weights
+    are found by :func:`weights_for_targets` on the simulated metrics.
+
+    Parameters
+    ----------
+    vehicle : QuarterCar
+    family : str
+        One of :data:`qsusp.semiactive.FAMILIES`.
+    profiles : array_like, shape (n_ensembles, nt)
+    sample_rate : float
+    sws_target, dtl_target : float
+        m and N.
+    log_q0 : array_like, shape (2,)
+        Starting log(q1, q2) (see :func:`semiactive_design_start`).
+    speed : float
+        U (m/s) of the road the profiles were synthesised for: the speed of the parent
+        limited-state laws' Hac road ("separate" form).
+    form, alpha : optional
+        Limited-state measurement form and Hac's road constant (required by the "separate" form).
+    K0 : array_like, optional
+        Starting gain of the first limited-state optimisation (u = -K g).
+    gtol : float, optional
+        Convergence tolerance of each limited-state optimisation.
+    rtol, diff_step : float, optional
+        Accepted |log(metric / target)| and the relative finite-difference step.
+    name : str, optional
+    **simulation
+        Passed to :func:`qsusp.semiactive.simulate` (lag, time_constant, substeps, transient, band).
+
+    Returns
+    -------
+    SemiActiveDesign
+
+    Raises
+    ------
+    InfeasibleDesignError
+        If no weights meet the targets within ``rtol``.
+    """
+    from . import semiactive as sa  # the compiled simulator, imported only where a semi-active search runs
+
+    if family not in sa.FAMILIES:
+        raise ValueError(f"semiactive_design_for_targets: family must be one of {sa.FAMILIES}, got {family!r}")
+    warm = {"K": None if K0 is None else np.asarray(K0, dtype=float)}
+
+    def parent(log_q):
+        q1, q2 = np.exp(log_q)
+        try:
+            if family == "full_state":
+                return quarter_car_full_state(vehicle, q1, q2, name=name)
+            law = quarter_car_limited_state(vehicle, q1, q2, form, warm["K"], alpha=alpha, speed=speed, gtol=gtol,
+                                            name=name)
+        except (ValueError, np.linalg.LinAlgError) as exc:  # weights so extreme that the matrices break down
+            raise InfeasibleDesignError(name, f"no parent law at q1={q1:.4g}, q2={q2:.4g}: {exc}") from exc
+        warm["K"] = law.K
+        return law
+
+    def run(gains):
+        return sa.simulate(vehicle, sa.semiactive_law(gains, family, name=name), profiles, sample_rate, **simulation)
+
+    def metrics(log_q):
+        m = run(parent(log_q).gains).metrics
+        return np.array([float(m.sws), float(m.dtl)])
+
+    search = weights_for_targets(metrics, [sws_target, dtl_target], log_q0, name, rtol=rtol, diff_step=diff_step)
+    law = parent(search.log_weights)
+    q1, q2 = search.weights
+    return SemiActiveDesign(float(q1), float(q2), law.gains, run(law.gains), search)
+
+
+# ---------------------------------------------------------------------------------------------
+# Slow-active weight searches (chapter 7)
+
+
+@dataclass(frozen=True)
+class SlowActiveDesign:
+    """A slow-active law whose performance-index weights were chosen to meet SWS and DTL targets.
+
+    Attributes
+    ----------
+    law : SlowActiveLaw
+        The optimal law at the weights found (q3 held fixed).
+    rcp, dtl, sws : float
+        Its frequency-domain performance on the evaluation road (sws in m).
+    both_met : bool
+        True when both targets are met; False when no optimal law on the searched lines
+        meets both, and the design meets the SWS target with the DTL nearest to its target.
+    lines : ndarray, shape (n, 5)
+        The SWS-meeting law on each line of constant log q1:
+        (log q1, log q2, rcp, dtl, sws), NaN where the SWS target was not met.
+    """
+
+    law: SlowActiveLaw
+    rcp: float
+    dtl: float
+    sws: float
+    both_met: bool
+    lines: np.ndarray
+
+
+def slowactive_design_for_targets(vehicle, ks, cs, fc, sws_target, dtl_target, road, band, road_rate, log_q1_lines,
+                       log_q2_scan, q3=1.0, noise_intensity=1.0, control_weight=1.0, name=None, **options):
+    """Weights (q1, q2; q3 fixed) whose optimal law has the given SWS and DTL on the evaluation road.
+
+    Each trial optimises the law (:func:`optimal_law`, started from the last converged
+    gains) and evaluates it with :func:`qsusp.linear.evaluate` on ``road`` and ``band``.
+    The search runs in two stages, both by :func:`weights_for_targets`:
+
+    1. on each line of constant log q1, the log q2 whose law meets the SWS target (a
+       one-equation root find, started from the best of ``log_q2_scan`` on the first
+       line and from the previous line's answer on the others); this traces the family
+       of optimal laws with the target SWS, and its DTL along log q1;
+    2. wherever that DTL crosses its target between two adjacent lines, the two-equation
+       root find in (log q1, log q2) from the interpolated point. Of several solutions
+       (the family can fold) the one of least RCP is kept.
+
+    If the DTL never crosses its target (the optimal laws of this SWS all have lower, or
+    all higher, DTL than the target: a published law that they all beat, say), the
+    line's law with the DTL nearest to the target is returned with ``both_met`` False.
+
+    Parameters
+    ----------
+    vehicle : QuarterCar
+    ks, cs, fc : float
+    sws_target : float
+        R.m.s. working space, m.
+    dtl_target : float
+        R.m.s. dynamic tyre load, N.
+    road : Road
+        Evaluation road (chapter 3 spectrum).
+    band : Band
+    road_rate : float
+        1/tau of the optimisation road (eq 7.4).
+    log_q1_lines : array_like
+        log q1 of the lines of stage 1, increasing.
+    log_q2_scan : array_like
+        Candidate log q2 starts of the first line's search.
+    q3 : float, optional
+        Fixed weight on the body force.
+    noise_intensity, control_weight : float, optional
+    name : str, optional
+        Used in errors.
+    **options
+        Passed to :func:`optimal_law` (``form``, ``gtol``, ...).
+
+    Returns
+    -------
+    SlowActiveDesign
+
+    Raises
+    ------
+    InfeasibleDesignError
+        If the SWS target is met on no line.
+    """
+    name = name or f"slow-active Ks={ks:g} Cs={cs:g} fc={fc:g} Hz, SWS={100 * sws_target:g} cm, DTL={dtl_target:g} N"
+    targets = np.array([sws_target, dtl_target], dtype=float)
+    trials = _LawTrials(vehicle, ks, cs, fc, q3, road_rate, noise_intensity, control_weight, road, band, name, options)
+    lines = _sws_lines(trials, log_q1_lines, log_q2_scan, targets, name)
+    ok = np.isfinite(lines[:, 1])
+    if not np.any(ok):
+        raise InfeasibleDesignError(name, f"SWS target not met on any line of log q1 in {list(log_q1_lines)}")
+    valid = lines[ok]
+    solutions = _dtl_crossings(trials, valid, targets, name)
+    if solutions:
+        log_w = min(solutions, key=lambda s: s[0])[1]
+    else:
+        log_w = valid[int(np.argmin(np.abs(np.log(valid[:, 3] / dtl_target)))), :2]
+    trials.last_gains = None
+    law = trials.law_at(log_w)
+    m = evaluate(slow_active(vehicle, ks, cs, law.gains, fc, name=name), road, band)
+    return SlowActiveDesign(law=law, rcp=float(m.rcp), dtl=float(m.dtl), sws=float(m.sws),
+                            both_met=bool(solutions), lines=lines)
+
+
+class _LawTrials:
+    """The optimal law of trial log-weights (log q1, log q2; q3 fixed), warm-started from the last converged
+    gains (cold from the passive system when that fails), and its (SWS, DTL, RCP) on the evaluation road."""
+
+    def __init__(self, vehicle, ks, cs, fc, q3, road_rate, noise_intensity, control_weight, road, band, name,
+                 options):
+        self.vehicle, self.ks, self.cs, self.fc, self.q3 = vehicle, ks, cs, fc, q3
+        self.road_rate, self.noise_intensity, self.control_weight = road_rate, noise_intensity, control_weight
+        self.road, self.band, self.name, self.options = road, band, name, options
+        self.last_gains = None
+
+    def law_at(self, log_w):
+        if not np.all(np.abs(log_w) < 700):
+            raise InfeasibleDesignError(self.name, f"log-weights {log_w} out of range")
+        weights = (float(np.exp(log_w[0])), float(np.exp(log_w[1])), float(self.q3))
+        problem = (self.vehicle, self.ks, self.cs, self.fc, weights, self.road_rate, self.noise_intensity,
+                   self.control_weight)
+        law = None
+        if self.last_gains is not None:
+            try:
+                law = optimal_law(*problem, start=self.last_gains, **self.options)
+            except UnstableSystemError:
+                law = None
+        if law is None or not law.converged:
+            # cold start from the passive system
+            law = optimal_law(*problem, **self.options)
+        if not law.converged:
+            raise InfeasibleDesignError(self.name, f"law at q = {weights} did not converge "
+                                                   f"(relative gradient {law.relative_grad:.3g})")
+        self.last_gains = law.gains
+        return law
+
+    def metrics_of(self, log_w):
+        law = self.law_at(np.asarray(log_w, dtype=float))
+        m = evaluate(slow_active(self.vehicle, self.ks, self.cs, law.gains, self.fc, name=self.name), self.road,
+                     self.band)
+        return np.array([float(m.sws), float(m.dtl), float(m.rcp)])
+
+
+def _sws_lines(trials, log_q1_lines, log_q2_scan, targets, name):
+    """Stage 1 of :func:`slowactive_design_for_targets`: the SWS-meeting law on each line of constant log q1.
+
+    Returns rows (log q1, log q2, RCP, DTL, SWS), NaN where the line has no such law.
+    """
+    sws_target = targets[0]
+    lines, log_q2 = [], None
+    for log_q1 in np.asarray(log_q1_lines, dtype=float):
+        if log_q2 is None:
+            misfit = []
+            for candidate in np.asarray(log_q2_scan, dtype=float):
+                try:
+                    misfit.append(abs(np.log(trials.metrics_of([log_q1, candidate])[0] / sws_target)))
+                except InfeasibleDesignError:
+                    misfit.append(np.inf)
+            log_q2 = float(np.asarray(log_q2_scan, dtype=float)[int(np.argmin(misfit))])
+        try:
+            found = weights_for_targets(lambda lw: trials.metrics_of([log_q1, lw[0]])[:1], targets[:1], [log_q2],
+                                        f"{name} (SWS only, log q1={log_q1:g})")
+        except InfeasibleDesignError:
+            lines.append([log_q1, np.nan, np.nan, np.nan, np.nan])
+            continue
+        log_q2 = float(found.log_weights[0])
+        sws, dtl, rcp = trials.metrics_of([log_q1, log_q2])
+        lines.append([log_q1, log_q2, rcp, dtl, sws])
+    return np.array(lines)
+
+
+def _dtl_crossings(trials, valid, targets, name):
+    """Stage 2 of :func:`slowactive_design_for_targets`: two-equation root finds where the DTL of the SWS-meeting laws
+    crosses its target between adjacent lines; (RCP, log-weights) of each solution."""
+    solutions = []
+    excess = np.log(valid[:, 3] / targets[1])
+    for i in np.flatnonzero(np.sign(excess[:-1]) != np.sign(excess[1:])):
+        w = excess[i] / (excess[i] - excess[i + 1])
+        start = (1 - w) * valid[i, :2] + w * valid[i + 1, :2]
+        try:
+            search = weights_for_targets(lambda lw: trials.metrics_of(lw)[:2], targets, start, name)
+        except InfeasibleDesignError:
+            continue
+        solutions.append((trials.metrics_of(search.log_weights)[2], search.log_weights))
+    return solutions

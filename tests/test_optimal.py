@@ -256,7 +256,7 @@ def test_separate_form_limited_state_law_is_designed_for_the_given_speed():
 
 
 def test_active_sweep_designs_its_limited_state_laws_at_the_road_speed():
-    from qsusp.design import active_sweep
+    from qsusp.optimal import active_sweep
 
     band = Band(0.25, 15.0, 0.25)
     for U in (20.0, 30.0):

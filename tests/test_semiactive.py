@@ -2,6 +2,7 @@ import numpy as np
 import pytest
 
 from qsusp import semiactive as sa
+from qsusp.search import semiactive_design_for_targets, semiactive_design_start
 from qsusp.io import read_thesis_table
 from qsusp.linear import Band, evaluate, frequency_response
 from qsusp.models import two_mass
@@ -168,7 +169,7 @@ def test_design_recovers_the_weights_of_a_simulated_law(profiles):
     q = np.array([2.0e9, 3.0e8])
     law = sa.semiactive_law(quarter_car_full_state(VEHICLE, *q).gains, "full_state")
     target = sa.simulate(VEHICLE, law, profiles, FS, band=BAND).metrics
-    design = sa.design_for_targets(VEHICLE, "full_state", profiles, FS, float(target.sws), float(target.dtl),
+    design = semiactive_design_for_targets(VEHICLE, "full_state", profiles, FS, float(target.sws), float(target.dtl),
                                    np.log(q) + [0.3, -0.3], speed=ROAD.speed, rtol=1e-3, diff_step=1e-2, band=BAND)
     assert rel(design.result.metrics.sws, target.sws) < 1e-3 and rel(design.result.metrics.dtl, target.dtl) < 1e-3
     np.testing.assert_allclose([design.q1, design.q2], q, rtol=0.05)
@@ -178,10 +179,10 @@ def test_design_start_interpolates_inside_and_falls_back_outside():
     log_q = np.array([[0.0, 0.0], [1.0, 0.0], [0.0, 1.0], [1.0, 1.0]])
     sws = np.exp(log_q[:, 0])  # log SWS = log q1, log DTL = log q2: the identity map
     dtl = np.exp(log_q[:, 1])
-    start, inside, _ = sa.design_start(log_q, sws, dtl, np.exp(0.25), np.exp(0.5))
+    start, inside, _ = semiactive_design_start(log_q, sws, dtl, np.exp(0.25), np.exp(0.5))
     assert inside
     np.testing.assert_allclose(start, [0.25, 0.5])
-    start, inside, nearest = sa.design_start(log_q, sws, dtl, np.exp(3.0), np.exp(-1.0))
+    start, inside, nearest = semiactive_design_start(log_q, sws, dtl, np.exp(3.0), np.exp(-1.0))
     assert not inside and nearest == 1
     np.testing.assert_allclose(start, [1.0, 0.0])
 

@@ -12,7 +12,6 @@ from qsusp.linear import frequency_response, is_stable
 from qsusp.slowactive import (
     LAW_FORMS,
     PLANT_STATES,
-    design_for_targets,
     filter_response,
     hac_noise_intensity,
     hac_road_rate,
@@ -23,6 +22,7 @@ from qsusp.slowactive import (
     slow_active_problem,
 )
 from qsusp.optimal import limited_state_cost
+from qsusp.search import slowactive_design_for_targets
 
 TABLE_7_1 = Path(__file__).resolve().parents[1] / "workflow/resources/thesis/table_7_1.csv"
 VEHICLE = QuarterCar()
@@ -204,7 +204,7 @@ def test_warm_started_cutoff_sweep_matches_cold_starts():
 def test_design_for_row_b1_meets_both_targets_and_the_published_rcp(table):
     row = table[(table["group"] == "b") & (table["no"] == 1)].iloc[0]
     grid = np.arange(10.0, 31.0, 4.0)
-    d = design_for_targets(VEHICLE, row["ks"], row["cs"], 4.0, row["sws_cm"] / 100, row["dtl_n"], ROAD, BAND, RATE,
+    d = slowactive_design_for_targets(VEHICLE, row["ks"], row["cs"], 4.0, row["sws_cm"] / 100, row["dtl_n"], ROAD, BAND, RATE,
                            grid, grid, gtol=1e-7)
     assert d.both_met
     assert abs(d.sws / (row["sws_cm"] / 100) - 1) < 1e-5 and abs(d.dtl / row["dtl_n"] - 1) < 1e-5

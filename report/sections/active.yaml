@@ -57,7 +57,7 @@ method: |
   and the {{ run.lines }} lines {{ config.band.f_min | g }}..{{ config.band.f_max | g }} Hz. The optimisation road (integrated or Hac-filtered white noise,
   no comfort weighting) differs from the evaluation road, as the thesis notes.</p>
   <p><b>Own designs (Tables 5.1, 5.2).</b> For each row, the weights whose optimal law has the row's SWS and DTL are found
-  by a two-equation root find in log q (<code>qsusp.design.weights_for_targets</code>: Powell's hybrid method, then bounded
+  by a two-equation root find in log q (<code>qsusp.search.weights_for_targets</code>: Powell's hybrid method, then bounded
   least squares), started from the nearest point of the weight sweep of Figs 5.1/5.2; each limited-state trial is a full
   converged optimisation warm-started from the previous one. Where no converged optimum meets both targets the closest
   reachable design is given with <code>targets_met</code> false and the misses in per cent.

@@ -31,7 +31,7 @@ method: |
   f<sub>n</sub> = {{ "%.3f" | format(v.fn_of_hints["2490.0"]) }} Hz at 2490 N/m (printed 0.43) and
   {{ "%.3f" | format(v.fn_of_hints["5094.0"]) }} Hz at 5094 N/m (printed 0.615).</p>
   <p><b>Tables A.1 and A.2.</b> For each printed K<sub>s</sub> the damping giving SWS = 4 cm is found by Brent's method on log
-  C<sub>s</sub> (<code>qsusp.design.cs_for_sws</code>), then RCP and DTL by the one evaluator <code>qsusp.linear.evaluate</code>.
+  C<sub>s</sub> (<code>qsusp.search.cs_for_sws</code>), then RCP and DTL by the one evaluator <code>qsusp.linear.evaluate</code>.
   Table A.2 evaluates systems 5(a), 4(b) and 3(c) (their reproduced Table A.1 settings) and the standard vehicle under every
   condition; the thesis obtained it by scaling, and the reproduction confirms that the r.m.s. values scale with
   &radic;(B<sub>1</sub>U<sup>1.5</sup>). The standard vehicle's damping is not printed: fitted to its three printed values under

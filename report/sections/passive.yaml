@@ -8,9 +8,9 @@ method: |
   squared, times D(f), trapezoidal integrals on the {{ run.lines }} lines {{ config.band.f_min | g }}..{{ config.band.f_max | g }} Hz. fn = &radic;(Ks/mb)/2&pi; and
   &gamma; = Cs/(2&radic;(Ks mb)).</p>
   <p>Tables 4.1 and 4.2: for each row's SWS target and &gamma;, the fn giving that r.m.s. working space is found by Brent's
-  method on log fn (<code>qsusp.design.fn_for_sws</code>), not read off a grid. Table 4.3 follows from the two reproduced tables.</p>
+  method on log fn (<code>qsusp.search.fn_for_sws</code>), not read off a grid. Table 4.3 follows from the two reproduced tables.</p>
   <p>Section 4.3: for each absorber-to-wheel mass ratio, the suspension and absorber parameters (Ks, Cs, Ka, Ca) of least
-  r.m.s. tyre load are found by a Nelder-Mead simplex on their logarithms (<code>qsusp.design.optimal_absorber</code>).
+  r.m.s. tyre load are found by a Nelder-Mead simplex on their logarithms (<code>qsusp.search.optimal_absorber</code>).
   The thesis used NAG's simplex; a derivative-free search is robust on the flat DTL surface near its minimum, and the log
   parametrisation keeps every trial physical. Each search is warm-started from the previous mass ratio, and the results are
   smoothed by cubic least-squares fits, as the thesis did. At mw/mb = 0.125 and ma/mw = 0.2 the least-DTL system has

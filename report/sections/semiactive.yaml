@@ -49,7 +49,7 @@ method: |
   <p><b>Own designs (tables "Table 6.x (own designs)").</b> For each row, the parent active family (full-state Riccati laws for
   6.1; limited-state optima with x<sub>1</sub>, x<sub>2</sub>, x&#775;<sub>1</sub>, x&#775;<sub>2</sub> measured for 6.2 and 6.3,
   chapter 5) is searched over its weights (q<sub>1</sub>, q<sub>2</sub>) for the law whose <i>semi-active</i> version has the row's
-  SWS and DTL (<code>qsusp.semiactive.design_for_targets</code> through <code>qsusp.design.weights_for_targets</code>, tolerance
+  SWS and DTL (<code>qsusp.search.semiactive_design_for_targets</code> through <code>qsusp.search.weights_for_targets</code>, tolerance
   0.3 %). Starts come from the semi-active simulation of the chapter 5 weight sweeps (Figs 6.1-6.3); the map from weights to
   (SWS, DTL) folds, so several starts are run and the best-comfort solution kept. A row whose (SWS, DTL) lies outside the
   range reached by the family's converged laws is marked "outside family" (no values; the nearest sweep law is given).</p>

@@ -35,8 +35,8 @@ method: |
   (Re &lambda; &lt; 0) does not exclude that limit. The printed laws all have Ks1 &asymp; Ks2 (above), so the own designs are
   optimised over (Ks1 = Ks2, Ks3, Ks4): the spring keeps its static role, and the search converges at every weight tried
   (<code>law_form: free</code> in <code>config.yaml</code> restores four gains).</p>
-  <p><b>Weight searches</b> (<code>qsusp.slowactive.design_for_targets</code>, root finds by
-  <code>qsusp.design.weights_for_targets</code>): on each line of constant log q1 the q2 meeting the target SWS is found; where
+  <p><b>Weight searches</b> (<code>qsusp.search.slowactive_design_for_targets</code>, root finds by
+  <code>qsusp.search.weights_for_targets</code>): on each line of constant log q1 the q2 meeting the target SWS is found; where
   the DTL of these laws crosses its target between two lines, the two-equation root find in (log q1, log q2) starts from the
   interpolated point and the least-RCP solution is kept. {{ own.targets_met.sum() }} of {{ own | length }} rows meet both
   targets. For the others the DTL of every optimal law with the row's SWS lies in a narrow band

@@ -5,7 +5,7 @@ import numpy as np
 import pandas as pd
 
 from qsusp import Band, QuarterCar, Road
-from qsusp.design import active_design_for_targets
+from qsusp.search import active_design_for_targets
 from qsusp.errors import InfeasibleDesignError
 from qsusp.io import GAIN_COLUMNS as GAINS
 from qsusp.io import attach_thesis, read_thesis_table, script_logger, write_csv, write_json

@@ -4,7 +4,7 @@ import numpy as np
 import pandas as pd
 
 from qsusp import Band, QuarterCar, Road
-from qsusp.design import active_sweep
+from qsusp.optimal import active_sweep
 from qsusp.io import script_logger, write_csv
 
 log = script_logger(snakemake.log[0])

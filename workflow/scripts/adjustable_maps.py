@@ -5,7 +5,7 @@ import pandas as pd
 
 from qsusp import damping_coefficient, evaluate, two_mass
 from qsusp.adjustable import appendix_setup
-from qsusp.design import cs_for_sws
+from qsusp.search import cs_for_sws
 from qsusp.io import script_logger, write_csv
 
 log = script_logger(snakemake.log[0])

@@ -7,7 +7,7 @@ import numpy as np
 import pandas as pd
 
 from qsusp.adjustable import appendix_setup, best_damping, limited_damping, setting, switched_stiffness
-from qsusp.design import cs_for_sws
+from qsusp.search import cs_for_sws
 from qsusp.identification import identify, rounding_sigma
 from qsusp.io import attach_thesis, read_thesis_table, script_logger, write_csv, write_json
 

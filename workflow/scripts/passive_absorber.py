@@ -4,7 +4,7 @@ import numpy as np
 import pandas as pd
 
 from qsusp import Band, QuarterCar, Road, three_mass, two_mass
-from qsusp.design import optimal_absorber
+from qsusp.search import optimal_absorber
 from qsusp.io import read_thesis_table, response_frame, script_logger, write_csv
 from qsusp.linear import frequency_response, output_psd
 

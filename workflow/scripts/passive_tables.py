@@ -4,7 +4,7 @@ import numpy as np
 import pandas as pd
 
 from qsusp import Band, QuarterCar, Road, damping_coefficient, evaluate, spring_stiffness, two_mass
-from qsusp.design import fn_for_sws
+from qsusp.search import fn_for_sws
 from qsusp.io import attach_thesis, read_thesis_table, response_frame, script_logger, write_csv
 from qsusp.linear import frequency_response, output_psd
 

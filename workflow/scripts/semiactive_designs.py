@@ -8,6 +8,7 @@ import pandas as pd
 
 from qsusp import Band, QuarterCar
 from qsusp import semiactive as sa
+from qsusp.search import semiactive_design_for_targets, semiactive_design_start
 from qsusp.errors import InfeasibleDesignError
 from qsusp.io import GAIN_COLUMNS as GAINS
 from qsusp.io import attach_thesis, read_thesis_table, script_logger, write_csv
@@ -30,7 +31,7 @@ metric_points = np.log(sweep[["sws_cm", "dtl_n"]].to_numpy())
 
 def starts(targets):
     """The interpolated start, then the sweep points nearest the targets on other q1 lines (the map folds)."""
-    start, inside, nearest = sa.design_start(log_q, sweep["sws_cm"] / 100.0, sweep["dtl_n"], *targets)
+    start, inside, nearest = semiactive_design_start(log_q, sweep["sws_cm"] / 100.0, sweep["dtl_n"], *targets)
     distance = np.sum((metric_points - np.log([100.0 * targets[0], targets[1]])) ** 2, axis=1)
     per_line = sweep.assign(distance=distance).sort_values("distance").groupby("q1", sort=False).head(1)
     others = [i for i in per_line.index if i != nearest][: p["design"]["starts"] - 1]
@@ -49,7 +50,7 @@ for _, row in thesis.iterrows():
         for start, i in candidates:
             K0 = None if family == "full_state" else -sweep.loc[i, GAINS].to_numpy(dtype=float)
             try:
-                designs.append(sa.design_for_targets(
+                designs.append(semiactive_design_for_targets(
                     vehicle, family, y, fs, *targets, start, speed=snakemake.params.road["speed"],
                     form=act["limited_form"], alpha=act["alpha"], K0=K0,
                     rtol=p["design"]["rtol"], diff_step=p["design"]["diff_step"], name=name, **simulation))

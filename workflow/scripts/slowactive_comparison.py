@@ -9,7 +9,8 @@ from qsusp import Band, QuarterCar, Road, damping_coefficient, evaluate, two_mas
 from qsusp.io import GAIN_COLUMNS as GAINS
 from qsusp.io import attach_thesis, read_thesis_table, response_frame, script_logger, write_csv
 from qsusp.linear import frequency_response, output_psd
-from qsusp.slowactive import design_for_targets, law_settings, slow_active
+from qsusp.search import slowactive_design_for_targets
+from qsusp.slowactive import law_settings, slow_active
 
 log = script_logger(snakemake.log[0])
 cfg, vc, rd = snakemake.params.slowactive, snakemake.params.vehicle, snakemake.params.road
@@ -30,7 +31,7 @@ rows = [{"system": "passive", "ks": ks, "cs": cs, "q1": np.nan, "q2": np.nan, "q
 models = [passive_model]
 thesis = read_thesis_table(snakemake.input.section_7_3)
 for _, row in thesis.iterrows():
-    d = design_for_targets(vehicle, ks, cs, fc, (1 - row["sws_reduction_pct"] / 100) * float(p.sws),
+    d = slowactive_design_for_targets(vehicle, ks, cs, fc, (1 - row["sws_reduction_pct"] / 100) * float(p.sws),
                            (1 - row["dtl_reduction_pct"] / 100) * float(p.dtl), road, band,
                            name=f"section 7.3 {row['system']}", **search_options)
     reductions = [100 * (1 - d.rcp / float(p.rcp)), 100 * (1 - d.dtl / float(p.dtl)), 100 * (1 - d.sws / float(p.sws))]

@@ -7,7 +7,8 @@ import pandas as pd
 from qsusp import Band, InfeasibleDesignError, QuarterCar, Road
 from qsusp.io import GAIN_COLUMNS as GAINS
 from qsusp.io import attach_thesis, read_thesis_table, script_logger, write_csv
-from qsusp.slowactive import design_for_targets, law_settings
+from qsusp.search import slowactive_design_for_targets
+from qsusp.slowactive import law_settings
 
 log = script_logger(snakemake.log[0])
 cfg, vc, rd = snakemake.params.slowactive, snakemake.params.vehicle, snakemake.params.road
@@ -21,7 +22,7 @@ rows = []
 for _, row in thesis.iterrows():
     name = f"Table 7.1 row {row['group']}{row['no']}"
     try:
-        d = design_for_targets(vehicle, row["ks"], row["cs"], cfg["design_cutoff_hz"], row["sws_cm"] / 100.0,
+        d = slowactive_design_for_targets(vehicle, row["ks"], row["cs"], cfg["design_cutoff_hz"], row["sws_cm"] / 100.0,
                                row["dtl_n"], road, band, name=name, **search_options)
     except InfeasibleDesignError as exc:  # another car or road: the row's working space may be out of reach
         log.warning("%s", exc)

@@ -2,7 +2,7 @@ import numpy as np
 import pytest
 
 from qsusp import Band, QuarterCar, Road, evaluate, two_mass
-from qsusp.design import active_design_for_targets, weights_for_targets
+from qsusp.search import active_design_for_targets, weights_for_targets
 from qsusp.errors import InfeasibleDesignError, UnstableSystemError
 from qsusp.optimal import quarter_car_full_state
 
@@ -54,7 +54,7 @@ def test_full_state_weights_recovered_from_their_own_performance():
 
 
 def test_sweep_matches_single_laws_and_marks_weights_without_minimiser():
-    from qsusp.design import active_sweep
+    from qsusp.optimal import active_sweep
     from qsusp.optimal import quarter_car_limited_state
 
     road, band = Road(3.14e-6, 2.5, 20.0), Band(0.25, 15.0, 0.25)

@@ -3,7 +3,7 @@ import pandas as pd
 import pytest
 
 from qsusp import Band, InfeasibleDesignError, QuarterCar, Road, damping_coefficient, evaluate, spring_stiffness, two_mass
-from qsusp.design import cs_for_sws, fn_for_sws, optimal_absorber, solve_scalar
+from qsusp.search import cs_for_sws, fn_for_sws, optimal_absorber, solve_scalar
 
 ROAD, BAND = Road(3.14e-6, 2.5, 20.0), Band(0.25, 15.0, 0.25)
 MB = 250.0
