@@ -573,7 +573,7 @@ def slsqp_designs(structure, problems, bounds, settings):
         X (n, p) -> Metrics of shape (n,), NaN where a design is invalid.
     problems : sequence of DesignProblem
     bounds : Bounds
-    settings : SLSQPSettings or SurrogateSettings
+    settings : SLSQPSettings
 
     Returns
     -------
@@ -671,11 +671,9 @@ def surrogate_designs(structure, problems, bounds, settings):
 
     Parameters
     ----------
-    structure : callable
-        X (n, p) -> Metrics of shape (n,), NaN where a design is invalid.
-    problems : sequence of DesignProblem
-    bounds : Bounds
-    settings : SLSQPSettings or SurrogateSettings
+    structure, problems, bounds
+        As for :func:`slsqp_designs`.
+    settings : SurrogateSettings
 
     Returns
     -------
