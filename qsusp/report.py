@@ -15,8 +15,6 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-from .io import atomic_path
-
 __all__ = ["ComparedTable", "compare_table", "read_section_spec", "load_section", "build_report", "write_pdf",
            "format_number", "format_scientific", "Finding", "FINDING_READERS", "finding_reader", "build_findings"]
 
@@ -500,6 +498,8 @@ def write_pdf(html_path, pdf_path):
 
     html_path = Path(html_path)
     document = weasyprint.HTML(filename=str(html_path), base_url=str(html_path.parent)).render()
+    from .io import atomic_path  # (qsusp.io imports pandas; the Snakefile reads section files through this module)
+
     with atomic_path(pdf_path) as temporary:  # no reader sees a half-written PDF
         document.write_pdf(str(temporary))
     return len(document.pages)
