@@ -191,6 +191,7 @@ envelope:            # beyond the thesis: every system over ISO 8608 road classe
   sws_limit_cm: 2.5      # r.m.s. working space the adaptive tunings are held to (the designs' 2.5 cm)
   travel_limit_cm: 7.5   # suspension travel available (3 x 2.5 cm): p_travel = P(|x1 - x2| > limit)
   hold_dtl: true         # adaptive tunings may not raise the DTL above the fixed design's in the same condition
+  best_designs: true     # add the (c)2 rows of the best-designs chapter (table_<t>_best.csv) as systems of their own
   candidates:            # grids of the adaptive passive tunings (damping ratio; body frequency when the spring adapts)
     gamma: {min: 0.05, max: 2.0, points: 80}
     fn_hz: {min: 0.3, max: 3.0, points: 46}

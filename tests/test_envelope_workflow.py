@@ -23,6 +23,7 @@ def envelope_run(tmp_path_factory):
     section["classes"], section["speeds"] = ["B", "E"], [20.0, 40.0]
     section["candidates"] = {"gamma": {"min": 0.05, "max": 2.0, "points": 20}, "fn_hz": {"min": 0.3, "max": 3.0, "points": 8}}
     section["systems"] = [s for s in section["systems"] if s["type"] in ("passive", "standard", "switched")]
+    section["best_designs"] = False  # the best-designs chapter's searches are tested on their own
     path = tmp_path / "config.yaml"
     path.write_text(yaml.safe_dump(config))
     cmd = [sys.executable, "-m", "snakemake", "--cores", "2", "--nolock", "envelope", "--configfile", str(path)]

@@ -96,7 +96,7 @@ rule adjustable_diagrams:
     log:
         log_path("adjustable_diagrams"),
     params:
-        adjustable=config["adjustable"],
+        adjustable=pick("adjustable", "map_ks"),
         qsusp_code=library_code("model_diagrams.py"),
     script:
         f"{SCRIPTS}/model_diagrams.py"

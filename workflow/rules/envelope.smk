@@ -3,8 +3,10 @@
 ENVELOPE_THESIS = {name: f"{THESIS}/{name}.csv" for name in
                    ("table_4_1", "table_4_2", "table_5_1", "table_5_2", "table_6_1", "table_6_2", "table_6_3",
                     "table_7_1")}
-# Best designs of the best-designs chapter (when its rules define BEST_TABLES): their (c)2 rows join the study.
-ENVELOPE_BEST = {f"best_{t}": path for t, path in BEST_TABLES.items()} if "BEST_TABLES" in globals() else {}
+# Best designs of the best-designs chapter (when its rules define BEST_TABLES and envelope.best_designs is on):
+# their (c)2 rows join the study.
+ENVELOPE_BEST = ({f"best_{t}": path for t, path in BEST_TABLES.items()}
+                 if "BEST_TABLES" in globals() and config["envelope"]["best_designs"] else {})
 
 
 rule envelope_standards:

@@ -102,7 +102,7 @@ rule passive_diagrams:
     params:
         vehicle=config["vehicle"],
         road=config["road"],
-        passive=config["passive"],
+        passive=pick("passive", "mass_ratios", "absorber_comparison", "absorber_ratios"),
         qsusp_code=library_code("model_diagrams.py"),
     script:
         f"{SCRIPTS}/model_diagrams.py"

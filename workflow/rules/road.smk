@@ -82,7 +82,7 @@ rule road_flowcharts:
     params:
         road=config["road"],
         band=config["band"],
-        road_profiles=config["road_profiles"],
+        road_profiles=pick("road_profiles", "n_profiles", "duration", "sample_rate", "seed"),
         transient=config["semiactive"]["transient"],
         qsusp_code=library_code("road_flowcharts.py"),
     script:

@@ -128,7 +128,7 @@ rule slowactive_diagrams:
     params:
         vehicle=config["vehicle"],
         road=config["road"],
-        slowactive=config["slowactive"],
+        slowactive=pick("slowactive", "design_cutoff_hz", "filter_damping", "comparison"),
         qsusp_code=library_code("model_diagrams.py"),
     script:
         f"{SCRIPTS}/model_diagrams.py"

@@ -389,6 +389,7 @@ properties:
       sws_limit_cm: {$ref: "#/definitions/positive"}
       travel_limit_cm: {$ref: "#/definitions/positive"}
       hold_dtl: {type: boolean}
+      best_designs: {type: boolean}
       candidates:
         type: object
         properties:
@@ -414,6 +415,7 @@ properties:
             adapt: {enum: [damping, spring_damping]}
           required: [name, type]
           additionalProperties: false
-    required: [classes, speeds, waviness, thesis_road, sws_limit_cm, travel_limit_cm, hold_dtl, candidates, systems]
+    required: [classes, speeds, waviness, thesis_road, sws_limit_cm, travel_limit_cm, hold_dtl, best_designs, candidates,
+               systems]
     additionalProperties: false
 required: [outdir, limits, vehicle, road, band, road_profiles, passive]
