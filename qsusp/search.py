@@ -54,6 +54,8 @@ __all__ = [
     "corrections_for",
     "table_problems",
     "ensemble_ci_pct",
+    "OUTCOME_COLUMNS",
+    "weight_family_outcome",
     # the thesis's target searches
     "solve_scalar",
     "fn_for_sws",
@@ -323,12 +325,55 @@ class DesignOutcome:
     start: str = ""
     details: dict = field(default_factory=dict)
 
-    def record(self):
-        """A flat dict for a table row (parameters, metrics in the tables' units, outcome)."""
-        return {**self.parameters, "rcp": self.rcp, "dtl_n": self.dtl, "sws_cm": 100.0 * self.sws,
-                "targets_met": self.targets_met, "status": self.status, "reason": self.reason,
-                "on_bound": " ".join(self.on_bound), "start": self.start, "evaluations": self.evaluations,
-                "seconds": self.seconds, **self.details}
+    def record(self, timing=True):
+        """A flat dict for a table row (parameters, metrics in the tables' units, outcome).
+
+        ``timing`` False leaves out ``seconds``, for tables that must be byte-identical from run to run.
+        """
+        row = {**self.parameters, "rcp": self.rcp, "dtl_n": self.dtl, "sws_cm": 100.0 * self.sws,
+               "targets_met": self.targets_met, "status": self.status, "reason": self.reason,
+               "on_bound": " ".join(self.on_bound), "start": self.start, "evaluations": self.evaluations,
+               "seconds": self.seconds, **self.details}
+        if not timing:
+            del row["seconds"]
+        return row
+
+
+#: The outcome columns every design table carries, after the design's parameters and metrics (the best-design
+#: tables also ``seconds``; the thesis-method tables leave it out so that reruns give byte-identical tables).
+OUTCOME_COLUMNS = ["targets_met", "status", "reason", "on_bound", "start", "evaluations"]
+
+
+def weight_family_outcome(name, parameters, rcp, dtl, sws, met, reason, evaluations, seconds, details=None,
+                          status=None):
+    """The outcome record of a thesis-method (weight-family) design, as the tables are written from it.
+
+    Parameters
+    ----------
+    name : str
+    parameters : dict
+        The design: weights and gains.
+    rcp, dtl, sws : float
+        Its performance (sws in m; NaN when no design was found).
+    met : bool
+        Whether it meets the row's targets.
+    reason : str
+        Why not (empty when met).
+    evaluations : int
+        Trial laws or simulations of the search.
+    seconds : float
+    details : dict, optional
+        Search-specific extras (the performance index, the misses, ...).
+    status : str, optional
+        Overrides "met" / "not met" (e.g. "infeasible": no design at all, "outside family").
+
+    Returns
+    -------
+    DesignOutcome
+    """
+    return DesignOutcome(name=name, parameters=dict(parameters), rcp=float(rcp), dtl=float(dtl), sws=float(sws),
+                         targets_met=bool(met), status=status or ("met" if met else "not met"), reason=reason,
+                         evaluations=int(evaluations), seconds=float(seconds), details=dict(details or {}))
 
 
 def linear_structure(model_of, road, band):
@@ -1371,6 +1416,8 @@ class SlowActiveDesign:
     lines : ndarray, shape (n, 5)
         The SWS-meeting law on each line of constant log q1:
         (log q1, log q2, rcp, dtl, sws), NaN where the SWS target was not met.
+    evaluations : int
+        Optimal laws computed by the search.
     """
 
     law: SlowActiveLaw
@@ -1379,6 +1426,7 @@ class SlowActiveDesign:
     sws: float
     both_met: bool
     lines: np.ndarray
+    evaluations: int = 0
 
 
 def slowactive_design_for_targets(vehicle, ks, cs, fc, sws_target, dtl_target, road, band, road_rate, log_q1_lines,
@@ -1452,7 +1500,7 @@ def slowactive_design_for_targets(vehicle, ks, cs, fc, sws_target, dtl_target, r
     law = trials.law_at(log_w)
     m = evaluate(slow_active(vehicle, ks, cs, law.gains, fc, name=name), road, band)
     return SlowActiveDesign(law=law, rcp=float(m.rcp), dtl=float(m.dtl), sws=float(m.sws),
-                            both_met=bool(solutions), lines=lines)
+                            both_met=bool(solutions), lines=lines, evaluations=trials.evaluations)
 
 
 class _LawTrials:
@@ -1465,8 +1513,10 @@ class _LawTrials:
         self.road_rate, self.noise_intensity, self.control_weight = road_rate, noise_intensity, control_weight
         self.road, self.band, self.name, self.options = road, band, name, options
         self.last_gains = None
+        self.evaluations = 0
 
     def law_at(self, log_w):
+        self.evaluations += 1
         if not np.all(np.abs(log_w) < 700):
             raise InfeasibleDesignError(self.name, f"log-weights {log_w} out of range")
         weights = (float(np.exp(log_w[0])), float(np.exp(log_w[1])), float(self.q3))

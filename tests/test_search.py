@@ -159,3 +159,19 @@ def test_best_full_state_law_beats_the_published_row():
     o, = best_designs(structure, [p], gain_bounds(("k1", "k2", "k3", "k4"), 2.5e5, 2e4), SLSQP, "slsqp")
     assert o.targets_met and o.sws == pytest.approx(0.025, rel=1e-3) and o.dtl <= 785.0 * (1 + 1e-4)
     assert o.rcp < 0.98  # published 1.000; the converged optimum is about 0.970
+
+
+def test_every_design_table_row_comes_from_one_outcome_record():
+    from qsusp.search import OUTCOME_COLUMNS, weight_family_outcome
+
+    met = weight_family_outcome("row a1", {"q1": 1e9, "k1": 2.0}, 1.2, 800.0, 0.015, True, "", 42, 0.5, {"J": 3.0})
+    missed = weight_family_outcome("row a2", {"q1": np.nan, "k1": np.nan}, np.nan, np.nan, np.nan, False,
+                                   "outside the family", 0, 0.1, status="outside family")
+    assert met.status == "met" and missed.status == "outside family" and not missed.targets_met
+    for outcome in (met, missed):
+        record = outcome.record()
+        assert set(OUTCOME_COLUMNS) <= set(record) and {"q1", "k1", "rcp", "dtl_n", "sws_cm"} <= set(record)
+    assert met.record()["sws_cm"] == pytest.approx(1.5) and met.record()["J"] == 3.0
+    assert "seconds" in met.record() and "seconds" not in met.record(timing=False)
+    o, = best_designs(bowl, [problem(2.0, 10.0)], BOX, SLSQP, "slsqp")
+    assert set(OUTCOME_COLUMNS) <= set(o.record())

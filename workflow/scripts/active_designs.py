@@ -1,11 +1,13 @@
 """Tables 5.1 and 5.2, this project's own designs: for each published row, the weights (q1, q2) whose optimal
 law has the row's SWS and DTL (a two-equation root find in log q), started from the nearest point of the sweep."""
 
+import time
+
 import numpy as np
 import pandas as pd
 
 from qsusp import Band, QuarterCar, Road
-from qsusp.search import active_design_for_targets
+from qsusp.search import active_design_for_targets, weight_family_outcome
 from qsusp.errors import InfeasibleDesignError
 from qsusp.io import GAIN_COLUMNS as GAINS
 from qsusp.io import attach_thesis, read_thesis_table, script_logger, write_csv, write_json
@@ -40,19 +42,25 @@ for table, kind in (("table_5_1", "full"), ("table_5_2", "limited")):
     sweep = pd.read_csv(snakemake.input[f"sweep_{kind}"])
     rows = []
     for _, row in thesis.iterrows():
-        record = {"group": row["group"], "no": row["no"]}
+        clock = time.perf_counter()
         try:
             d = design(row, kind, sweep)
-            record.update(q1=d.q1, q2=d.q2, **dict(zip(GAINS, d.gains)), rcp=d.rcp, dtl_n=d.dtl, sws_cm=100 * d.sws,
-                          J=d.J, targets_met=d.search.met, sws_miss_pct=100 * np.expm1(d.search.residual[0]),
-                          dtl_miss_pct=100 * np.expm1(d.search.residual[1]))
+            miss = 100 * np.expm1(d.search.residual)
+            outcome = weight_family_outcome(
+                f"{table} row {row['group']}{row['no']}", {"q1": d.q1, "q2": d.q2, **dict(zip(GAINS, d.gains))},
+                d.rcp, d.dtl, d.sws, d.search.met, "" if d.search.met else
+                f"no converged optimal law meets both targets; the closest misses SWS by {miss[0]:+.2f} % and DTL by "
+                f"{miss[1]:+.2f} %", d.search.evaluations, time.perf_counter() - clock,
+                {"J": d.J, "sws_miss_pct": miss[0], "dtl_miss_pct": miss[1]})
             log.info("%s %s%s: q = (%.4g, %.4g), gains %s, RCP %.4f (thesis %.3f), met %s", table, row["group"],
                      row["no"], d.q1, d.q2, np.round(d.gains), d.rcp, row["rcp"], d.search.met)
         except InfeasibleDesignError as exc:
-            record.update(q1=np.nan, q2=np.nan, **dict.fromkeys(GAINS, np.nan), rcp=np.nan, dtl_n=np.nan,
-                          sws_cm=np.nan, J=np.nan, targets_met=False, sws_miss_pct=np.nan, dtl_miss_pct=np.nan)
+            outcome = weight_family_outcome(
+                f"{table} row {row['group']}{row['no']}", dict.fromkeys(["q1", "q2", *GAINS], np.nan), np.nan, np.nan,
+                np.nan, False, exc.reason, 0, time.perf_counter() - clock,
+                {"J": np.nan, "sws_miss_pct": np.nan, "dtl_miss_pct": np.nan}, status="infeasible")
             log.info("%s %s%s: no converged optimal law reaches the row (%s)", table, row["group"], row["no"], exc)
-        rows.append(record)
+        rows.append({"group": row["group"], "no": row["no"], **outcome.record(timing=False)})
     frame = attach_thesis(pd.DataFrame(rows), thesis, ["group", "no"], GAINS + ["rcp", "dtl_n", "sws_cm"])
     frame["rcp_gain_pct"] = 100 * (frame["rcp_thesis"] - frame["rcp"]) / frame["rcp_thesis"]
     write_csv(frame, snakemake.output[table])

@@ -20,8 +20,7 @@ band = Band(**snakemake.params.band)
 y, fs = sa.profile_arrays(pd.read_csv(snakemake.input.profiles))
 family = sa.TABLE_FAMILIES[table]
 thesis = read_thesis_table(snakemake.input.thesis)
-weight_family = pd.read_csv(snakemake.input.weight_family).assign(
-    targets_met=lambda f: f["status"] == "met")  # the weight-family table reports met / not met / outside family
+weight_family = pd.read_csv(snakemake.input.weight_family)
 method, settings = settings_from_config(best["semiactive"])
 bounds = gain_bounds(GAINS, **best["bounds"]["active"])
 problems, notes = table_problems(

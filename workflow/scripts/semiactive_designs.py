@@ -8,7 +8,7 @@ import pandas as pd
 
 from qsusp import Band, QuarterCar
 from qsusp import semiactive as sa
-from qsusp.search import semiactive_design_for_targets, semiactive_design_start
+from qsusp.search import semiactive_design_for_targets, semiactive_design_start, weight_family_outcome
 from qsusp.errors import InfeasibleDesignError
 from qsusp.io import GAIN_COLUMNS as GAINS
 from qsusp.io import attach_thesis, read_thesis_table, script_logger, write_csv
@@ -25,7 +25,6 @@ log_q = np.log(sweep[["q1", "q2"]].to_numpy())
 simulation = dict(lag=p["lag"], time_constant=p["time_constant"], substeps=p["substeps"], transient=p["transient"],
                   band=Band(**snakemake.params.band))
 
-COLUMNS = ["q1", "q2", *GAINS, "rcp", "dtl_n", "sws_cm", "off_fraction"]
 metric_points = np.log(sweep[["sws_cm", "dtl_n"]].to_numpy())
 
 
@@ -44,7 +43,6 @@ for _, row in thesis.iterrows():
     targets = (row["sws_cm"] / 100.0, row["dtl_n"])
     inside, nearest, candidates = starts(targets)
     clock = time.perf_counter()
-    record = {"group": row["group"], "no": row["no"]}
     designs, failures = [], []
     if inside:
         for start, i in candidates:
@@ -58,25 +56,28 @@ for _, row in thesis.iterrows():
                 failures.append(str(exc))
     else:
         failures.append(f"{name}: targets outside the (SWS, DTL) range of the parent family's converged laws")
+    closest = sweep.loc[nearest]
+    nearest_columns = {f"nearest_{c}": closest[c] for c in ("q1", "q2", "sws_cm", "dtl_n", "rcp")}
+    evaluations = sum(x.search.evaluations for x in designs)
     if designs:
         d = min(designs, key=lambda design: float(design.result.metrics.rcp))  # the map folds: keep the best comfort
         m = d.result
-        record.update(q1=d.q1, q2=d.q2, **dict(zip(GAINS, d.gains)), rcp=float(m.metrics.rcp),
-                      dtl_n=float(m.metrics.dtl), sws_cm=float(m.metrics.sws_cm), off_fraction=float(m.off_fraction),
-                      rcp_spread_pct=100 * float(m.spread.rcp), dtl_spread_pct=100 * float(m.spread.dtl),
-                      sws_spread_pct=100 * float(m.spread.sws), solutions=len(designs),
-                      evaluations=sum(x.search.evaluations for x in designs), status="met", detail="")
+        outcome = weight_family_outcome(
+            name, {"q1": d.q1, "q2": d.q2, **dict(zip(GAINS, d.gains))}, m.metrics.rcp, m.metrics.dtl, m.metrics.sws,
+            True, "", evaluations, time.perf_counter() - clock,
+            {"off_fraction": float(m.off_fraction), "rcp_spread_pct": 100 * float(m.spread.rcp),
+             "dtl_spread_pct": 100 * float(m.spread.dtl), "sws_spread_pct": 100 * float(m.spread.sws),
+             "solutions": len(designs), **nearest_columns})
     else:
         # no design: the sweep law nearest to the targets shows how close the family comes
-        closest = sweep.loc[nearest]
-        record.update(**{c: np.nan for c in COLUMNS}, rcp_spread_pct=np.nan, dtl_spread_pct=np.nan,
-                      sws_spread_pct=np.nan, solutions=0, evaluations=0,
-                      status="outside family" if not inside else "not met", detail=failures[0])
-    closest = sweep.loc[nearest]
-    record.update(**{f"nearest_{c}": closest[c] for c in ("q1", "q2", "sws_cm", "dtl_n", "rcp")})
-    log.info("%s: %s %s (%d solutions, RCP %s) in %.2f s", name, record["status"], record["detail"][:200], len(designs),
-             [round(float(x.result.metrics.rcp), 3) for x in designs], time.perf_counter() - clock)
-    rows.append(record)
+        outcome = weight_family_outcome(
+            name, dict.fromkeys(["q1", "q2", *GAINS], np.nan), np.nan, np.nan, np.nan, False, failures[0],
+            evaluations, time.perf_counter() - clock,
+            {"off_fraction": np.nan, "rcp_spread_pct": np.nan, "dtl_spread_pct": np.nan, "sws_spread_pct": np.nan,
+             "solutions": 0, **nearest_columns}, status="outside family" if not inside else "not met")
+    log.info("%s: %s %s (%d solutions, RCP %s) in %.2f s", name, outcome.status, outcome.reason[:200], len(designs),
+             [round(float(x.result.metrics.rcp), 3) for x in designs], outcome.seconds)
+    rows.append({"group": row["group"], "no": row["no"], **outcome.record(timing=False)})
 
 frame = pd.DataFrame(rows)
 write_csv(attach_thesis(frame, thesis, ["group", "no"], GAINS + ["rcp", "dtl_n", "sws_cm"]), snakemake.output[0])
