@@ -283,20 +283,17 @@ def _pct(value):
 def _best_design_findings(frame, match, path):
     """Own best designs of one thesis table: rows meeting their targets and beating the published RCP."""
     name = "Table " + match.group("table").replace("_", ".")
-    met = _holds(frame["targets_met"])
-    better = met & (frame["rcp"] < frame["rcp_thesis"])
-    text = f"{name}: the best designs meet their targets in {int(met.sum())} of {len(frame)} rows"
-    if better.any():
-        gains = frame.loc[better, "rcp_gain_pct"]
-        top = frame.loc[gains.idxmax()]
-        row = "".join(str(top[c]) for c in ("group", "no") if c in frame.columns)
-        text += (f"; {int(better.sum())} of them beat the published RCP, by {gains.mean():.1f} % on average "
-                 f"(at most {gains.max():.1f} %{f', row {row}' if row else ''})")
+    line, = best_design_lines({name: frame})
+    text = f"{name}: the best designs meet their targets in {line.met} of {line.rows} rows"
+    if line.beat:
+        row = f", row {line.largest_gain_row}" if line.largest_gain_row else ""
+        text += (f"; {line.beat} of them beat the published RCP, by {line.beat_mean_pct:.1f} % on average "
+                 f"(at most {line.largest_gain_pct:.1f} %{row})")
     else:
         text += "; none beats the published RCP"
-    if met.any():
-        text += f"; mean RCP gain over the rows meeting their targets {frame.loc[met, 'rcp_gain_pct'].mean():.1f} %"
-    return [Finding("Best designs", text + ".", path, bad=not better.any())]
+    if line.met:
+        text += f"; mean RCP gain over the rows meeting their targets {line.mean_gain_pct:.1f} %"
+    return [Finding("Best designs", text + ".", path, bad=not line.beat)]
 
 
 @finding_reader(r"(?:^|/)tables/envelope\.csv$")
@@ -414,7 +411,11 @@ def build_findings(sections, files=(), outdir=None):
 
 @dataclass
 class BestDesignLine:
-    """Summary of one best-designs table: rows met and at least as good as the published row, mean improvement."""
+    """Summary of one best-designs table: rows met and at least as good as the published row, mean improvement.
+
+    ``beat`` counts the rows met and strictly better than published, ``beat_mean_pct`` is their mean gain, and
+    ``largest_gain_pct`` / ``largest_gain_row`` the largest gain among them (NaN / "" when there is none).
+    """
 
     name: str
     rows: int
@@ -423,6 +424,10 @@ class BestDesignLine:
     beat_1pct: int
     mean_gain_pct: float
     on_bound: int
+    beat: int = 0
+    beat_mean_pct: float = float("nan")
+    largest_gain_pct: float = float("nan")
+    largest_gain_row: str = ""
 
 
 def best_design_lines(frames):
@@ -439,9 +444,14 @@ def best_design_lines(frames):
         met = _holds(frame["targets_met"])
         gain = frame["rcp_gain_pct"].where(met)
         bound = frame["on_bound"].fillna("").astype(str).str.strip() if "on_bound" in frame.columns else None
+        beat = gain[gain > 0]
+        top = frame.loc[beat.idxmax()] if len(beat) else None
+        row = "".join(str(top[c]) for c in ("group", "no") if c in frame.columns) if top is not None else ""
         lines.append(BestDesignLine(name, len(frame), int(met.sum()), int((gain >= 0).sum()), int((gain > 1).sum()),
                                     float(gain.mean()) if met.any() else float("nan"),
-                                    int((bound != "").sum()) if bound is not None else 0))
+                                    int((bound != "").sum()) if bound is not None else 0, len(beat),
+                                    float(beat.mean()) if len(beat) else float("nan"),
+                                    float(beat.max()) if len(beat) else float("nan"), row))
     return lines
 
 

@@ -606,13 +606,13 @@ def simulate(vehicle, law, profiles, sample_rate, *, lag="gate", time_constant=L
     n_out = 3 if aw_weighting is None else 4
     rms = np.empty((n_out, n_sys, n_ens))
     off = np.empty((n_sys, n_ens))
+    if diverged not in ("raise", "nan"):
+        raise ValueError(f"simulate: diverged must be 'raise' or 'nan', got {diverged!r}")
     for start in range(0, n_sys, per_chunk):
         rows = slice(start, min(n_sys, start + per_chunk))
         out, off_count = _integrate(par[rows], veh, road, vel, h, sub, first, code, bool(switching), 3, n_record,
                                     engine)
         n = out.shape[0] // n_ens
-        if diverged not in ("raise", "nan"):
-            raise ValueError(f"simulate: diverged must be 'raise' or 'nan', got {diverged!r}")
         unbounded = (~np.isfinite(out).all(axis=1) | (np.abs(out[:, 2]) > bound)).any(axis=1)
         if diverged == "raise" and unbounded.any():
             # integrate the first such lane again from t = 0 to find where it first left the bound
