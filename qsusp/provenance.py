@@ -203,10 +203,15 @@ def _import_statements(source):
     return statements
 
 
-def _imported(tree, package, current=None):
-    """Module names of ``package`` that a parsed source imports (``current``: its own module, for relative imports)."""
+def _imported(tree, package, current=None, depth=1):
+    """Module names of ``package`` that a parsed source imports (``current``: its own module, for relative imports;
+    ``depth``: 2 for a module of a subpackage, whose ``..`` imports reach the package's modules)."""
     found = set()
     for node in tree:
+        if depth == 2 and isinstance(node, ast.ImportFrom) and node.level:
+            if node.level == 2 and node.module:
+                found.add(node.module.split(".")[0])
+            continue  # `from .x import` inside the subpackage: its modules are all included
         if isinstance(node, ast.Import):
             found |= {alias.name.split(".")[1] for alias in node.names if alias.name.startswith(package + ".")}
         elif isinstance(node, ast.ImportFrom):
@@ -243,16 +248,25 @@ def library_modules(script, package_dir, cache=None):
     cache = {} if cache is None else cache
     pending = _imported(_import_statements(Path(script).read_text()), package)
     seen = set()
+    paths = set()
     while pending:
         name = pending.pop()
-        path = package_dir / f"{name}.py"
-        if name in seen or not path.exists():
+        if name in seen:
+            continue
+        if (package_dir / name).is_dir():  # a subpackage (qsusp.search): every module of it, conservatively
+            files = sorted((package_dir / name).glob("*.py"))
+        elif (package_dir / f"{name}.py").exists():
+            files = [package_dir / f"{name}.py"]
+        else:
             continue
         seen.add(name)
         if name not in cache:
-            cache[name] = _imported(_import_statements(path.read_text()), package, current=name)
+            cache[name] = set().union(*(_imported(_import_statements(path.read_text()), package, current=name,
+                                                  depth=len(path.relative_to(package_dir).parts))
+                                        for path in files))
+        paths.update(files)
         pending |= cache[name]
-    return sorted(package_dir / f"{name}.py" for name in seen)
+    return sorted(paths)
 
 
 def code_hash(paths):
