@@ -5,17 +5,23 @@
 import sys
 from pathlib import Path
 
-from qsusp.config import load_schema, validate_config
+from qsusp.config import load_schema, workflow_config
 
 
 configfile: "config.yaml"
 
 
-# Validated at parse time: a bad config (NaN, unknown key, too much work, unwritable outdir) stops snakemake before
-# any job, touching no output. Numbers YAML 1.1 reads as text (1.0e6) are read as numbers, with a note.
+# Validated at parse time: a bad config (NaN, unknown or duplicate key, too much work, a dangerous outdir) stops
+# snakemake before any job, touching no output. Snakemake's own reader keeps the last of two equal keys, so the
+# config files are re-read through qsusp's (configfile: first, then --configfile in order, then --config).
 _notes = []
-config.update(validate_config(config, load_schema(workflow.source_path("workflow/schemas/config.schema.yaml")),
-                              notes=_notes))
+_cli_files = [Path(f).absolute() for f in workflow.overwrite_configfiles]
+_own_files = [] if workflow.config_settings.replace_workflow_config else [
+    f for f in workflow.configfiles if Path(f).absolute() not in _cli_files]
+_validated = workflow_config(_own_files, _cli_files, workflow.config_settings.config,
+                             load_schema(workflow.source_path("workflow/schemas/config.schema.yaml")), notes=_notes)
+config.clear()
+config.update(_validated)
 for _note in _notes:
     print(f"config: {_note}", file=sys.stderr)
 

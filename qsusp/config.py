@@ -1,19 +1,36 @@
-"""Validation of a configuration before any work starts: one path for the workflow and the ``qsusp`` command.
+"""Reading and validation of a configuration before any work starts: one path for the workflow and ``qsusp``.
+
+:func:`load_yaml` reads every config file (the Snakefile re-reads Snakemake's ``configfile:`` and
+``--configfile`` files through it, :func:`workflow_config`; ``qsusp check`` and ``qsusp --config``
+call it too). It reads a file once, as UTF-8, and refuses: an empty file, a YAML syntax error
+(with file, line and column), a duplicate key (naming the key and both lines; PyYAML and so
+Snakemake keep the last one silently), and aliases that expand to more than
+:data:`MAX_YAML_VALUES` values (an "alias bomb", refused from the composed node graph in time
+proportional to the file, before anything walks the data). YAML 1.2 floats (``1.0e6``,
+``3e-6``) are read as numbers.
 
 :func:`validate_config` is called by the Snakefile at parse time (so a bad config stops
 Snakemake before any job, and no output is touched) and by ``qsusp --config`` and
 ``qsusp check``. It checks, in this order:
 
-1. every number is finite (NaN and infinity are refused by key name; JSON Schema's
-   ranges let them through);
-2. numbers written as YAML 1.1 reads text (``1.0e6``, ``3e-6``: PyYAML, and so
-   Snakemake, need a dot and a signed exponent, ``1.0e+6``) are read as numbers where
-   the schema wants a number;
-3. the schema (``workflow/schemas/config.schema.yaml``): types, physical ranges, no
-   unknown key at any level (a misspelt key is named with the nearest known one);
-4. cross-field rules (``f_min < f_max``, the band below the profiles' Nyquist frequency);
-5. the size of the work (:func:`work_size`) against the ``limits`` section;
-6. for the workflow, that ``outdir`` is a writable folder.
+1. no unknown key at any level, walking only the keys the schema knows (a misspelt key is
+   named with the nearest known one), and at most :data:`MAX_YAML_VALUES` values in all, both
+   before anything else walks the data;
+2. numbers are coerced where the schema says so: text that YAML 1.1 leaves as text (``1e400``,
+   ``3e-6`` from ``--config``) is read as a number, an integer written as a float is accepted
+   only where the schema wants an integer and the value is integral (``60.0`` becomes ``60``,
+   ``60.5`` is refused), and every integer where the schema wants a number becomes a float (so
+   ``20`` and ``20.0`` are the same rule parameter);
+3. every number is finite, after the coercion (NaN, infinity and overflowing text such as
+   ``1e400`` are refused by key name);
+4. the schema (``workflow/schemas/config.schema.yaml``): types and runnable ranges;
+5. cross-field rules, each naming both keys (:data:`CROSS_FIELD_RULES`): ordered pairs, indices
+   within their lists, times within durations, names among the declared ones, rows among the
+   thesis's rows;
+6. the preconditions of the chapters' searches (:func:`check_runnable`);
+7. the size of the work (:func:`work_size`) against the ``limits`` section, and the peak memory
+   of each job (:func:`job_memory`) against the machine's available memory or ``limits.max_memory_bytes``;
+8. for the workflow, that ``outdir`` is a folder the study may write (:func:`check_outdir`).
 """
 
 import copy
@@ -30,8 +47,8 @@ import yaml
 from .errors import ConfigError
 from .linear import line_count
 
-__all__ = ["SCHEMA_PATH", "DEFAULT_LIMITS", "ConfigLoader", "load_schema", "load_yaml", "merge_configs",
-           "work_size", "check_work_size", "check_outdir", "validate_config"]
+__all__ = ["SCHEMA_PATH", "DEFAULT_LIMITS", "MAX_YAML_VALUES", "ConfigLoader", "load_schema", "load_yaml",
+           "merge_configs", "workflow_config", "work_size", "check_work_size", "check_outdir", "validate_config"]
 
 #: The schema of the workflow config (also used by the ``qsusp`` command).
 SCHEMA_PATH = Path(__file__).resolve().parents[1] / "workflow" / "schemas" / "config.schema.yaml"
@@ -39,17 +56,84 @@ SCHEMA_PATH = Path(__file__).resolve().parents[1] / "workflow" / "schemas" / "co
 #: Work-size limits used when a config has no ``limits`` section (the command line); config.yaml states the same.
 DEFAULT_LIMITS = {"max_lines": 20000, "max_profile_samples": 2000000, "max_batch_elements": 2000000}
 
+#: Most values (scalars, lists and mappings, aliases counted at every use) a config may hold; the thesis's
+#: config has about 1,100. A larger file is refused before anything walks it (a YAML "alias bomb" of 500 bytes
+#: expands to hundreds of millions).
+MAX_YAML_VALUES = 100_000
+
 # YAML 1.2 floats: 1.0e6, 3e-6, 1e+3 and .5 are numbers (YAML 1.1 wants a dot and a signed exponent)
 # (tried after PyYAML's own int and float patterns, so 42 stays an int and 1.5 a float)
 _FLOAT = re.compile(r"^[-+]?(?:[0-9][0-9_]*(?:\.[0-9_]*)?|\.[0-9_]+)[eE][-+]?[0-9]+$")
 _NUMERIC_TEXT = re.compile(r"^[-+]?(?:[0-9]+(?:\.[0-9]*)?|\.[0-9]+)(?:[eE][-+]?[0-9]+)?$")
+_MERGE_TAG = "tag:yaml.org,2002:merge"
 
 
-class ConfigLoader(yaml.SafeLoader):
-    """PyYAML's safe loader that also reads ``1.0e6`` and ``3e-6`` as numbers (YAML 1.2)."""
+class _LoadError(Exception):
+    """A problem found while reading a YAML file: the line (1-based, or None) and the message."""
+
+    def __init__(self, line, message):
+        self.line, self.message = line, message
+        super().__init__(message)
+
+
+class ConfigLoader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):
+    """PyYAML's safe loader (libyaml's parser where installed) that reads ``1.0e6`` and ``3e-6`` as numbers
+    (YAML 1.2) and refuses a key given twice in one mapping."""
+
+    def construct_mapping(self, node, deep=False):
+        if isinstance(node, yaml.MappingNode):
+            first = {}
+            for key_node, _ in node.value:
+                if key_node.tag == _MERGE_TAG or not isinstance(key_node, yaml.ScalarNode):
+                    continue  # "<<" merges may be overridden by explicit keys (that is what they are for)
+                key = self.construct_object(key_node)
+                line = key_node.start_mark.line + 1
+                if key in first:
+                    raise _LoadError(line, f"duplicate key {key!r} (first at line {first[key]}, again at line "
+                                           f"{line}; YAML readers keep only the last one)")
+                first[key] = line
+        return super().construct_mapping(node, deep=deep)
 
 
 ConfigLoader.add_implicit_resolver("tag:yaml.org,2002:float", _FLOAT, list("-+0123456789."))
+
+
+def _expanded_values(root, limit):
+    """Values of a composed YAML node graph with every alias expanded, counted without expanding anything
+    (each node once, memoised); stops as soon as the count passes ``limit``.
+
+    Raises
+    ------
+    _LoadError
+        On a recursive alias (a value that contains itself).
+    """
+    sizes, open_nodes = {}, set()
+    stack = [(root, False)]
+    while stack:  # iterative post-order walk: deep nesting cannot overflow Python's stack
+        node, children_done = stack.pop()
+        if id(node) in sizes:
+            continue
+        if isinstance(node, yaml.ScalarNode):
+            sizes[id(node)] = 1
+            continue
+        children = ([c for pair in node.value for c in pair] if isinstance(node, yaml.MappingNode)
+                    else list(node.value))
+        if children_done:
+            open_nodes.discard(id(node))
+            sizes[id(node)] = 1 + sum(sizes[id(c)] for c in children)
+            if sizes[id(node)] > limit:
+                return sizes[id(node)]
+            continue
+        if id(node) in open_nodes:
+            raise _LoadError(node.start_mark.line + 1, "a recursive alias (a value that contains itself)")
+        open_nodes.add(id(node))
+        stack.append((node, True))
+        for child in children:
+            if id(child) in open_nodes:
+                raise _LoadError(child.start_mark.line + 1, "a recursive alias (a value that contains itself)")
+            if id(child) not in sizes:
+                stack.append((child, False))
+    return sizes.get(id(root), 0)
 
 
 def load_schema(path=SCHEMA_PATH):
@@ -58,28 +142,50 @@ def load_schema(path=SCHEMA_PATH):
 
 
 def load_yaml(path):
-    """Read a config file with :class:`ConfigLoader`.
+    """Read a config file: UTF-8, one YAML mapping, no duplicate key, aliases bounded.
 
     Raises
     ------
     ConfigError
-        Naming the file (and line and column of a YAML syntax error) when the file is
-        missing, not YAML, or not a mapping.
+        Naming the file (and the line, and column of a syntax error) when the file is missing,
+        not UTF-8, empty, not YAML, not a mapping, gives a key twice in one mapping (both lines
+        named) or expands to more than :data:`MAX_YAML_VALUES` values.
     """
     path = Path(path)
     try:
-        text = path.read_text()
+        raw = path.read_bytes()
     except OSError as error:
         raise ConfigError(str(path), f"cannot read the config file ({error.strerror or error})") from None
     try:
-        data = yaml.load(text, Loader=ConfigLoader)
+        text = raw.decode("utf-8")
+    except UnicodeDecodeError as error:
+        line = raw[:error.start].count(b"\n") + 1
+        raise ConfigError(f"{path}:{line}", f"not UTF-8 text (byte 0x{raw[error.start]:02x} at offset "
+                                            f"{error.start}); save the config file as UTF-8") from None
+    loader = ConfigLoader(text)
+    try:
+        node = loader.get_single_node()
+        if node is None:
+            raise ConfigError(str(path), "the config file is empty (no keys); give at least one key, or leave "
+                                         "the file out")
+        size = _expanded_values(node, MAX_YAML_VALUES)
+        if size > MAX_YAML_VALUES:
+            raise ConfigError(str(path), f"the YAML expands to more than {MAX_YAML_VALUES:,} values through its "
+                                         f"aliases (*name); a config needs far fewer (refused before reading it)")
+        data = loader.construct_document(node)
+    except _LoadError as error:
+        where = f"{path}:{error.line}" if error.line else str(path)
+        raise ConfigError(where, error.message) from None
     except yaml.YAMLError as error:
         mark = getattr(error, "problem_mark", None)
         where = f"{path}:{mark.line + 1}:{mark.column + 1}" if mark is not None else str(path)
         problem = getattr(error, "problem", None) or str(error)
         raise ConfigError(where, f"YAML syntax error: {problem}") from None
+    finally:
+        loader.dispose()
     if data is None:
-        return {}
+        raise ConfigError(str(path), "the config file is empty (no keys); give at least one key, or leave the "
+                                     "file out")
     if not isinstance(data, dict):
         raise ConfigError(str(path), f"a config file must be a mapping of keys, got {type(data).__name__}")
     return data
@@ -97,6 +203,34 @@ def merge_configs(base, *overrides):
     return merged
 
 
+def workflow_config(snakefile_configfiles, cli_configfiles=(), cli_config=None, schema=None, notes=None):
+    """The workflow's config as the Snakefile validates it: every config file re-read by :func:`load_yaml`.
+
+    Snakemake reads ``configfile:`` and ``--configfile`` with its own YAML reader, which keeps the last of
+    two equal keys and reads ``1e400`` as text; the Snakefile passes the same file names here instead, so a
+    duplicate key or an alias bomb in any of them is refused before any job.
+
+    Parameters
+    ----------
+    snakefile_configfiles : sequence of path
+        The Snakefile's ``configfile:`` files (merged first).
+    cli_configfiles : sequence of path
+        ``--configfile`` files, merged over them in order.
+    cli_config : mapping, optional
+        ``--config key=value`` settings (Snakemake has parsed their values), merged last.
+    schema, notes
+        As for :func:`validate_config`.
+
+    Returns
+    -------
+    dict
+        The validated config.
+    """
+    files = [load_yaml(path) for path in list(snakefile_configfiles) + list(cli_configfiles)]
+    merged = merge_configs({}, *files, dict(cli_config or {}))
+    return validate_config(merged, schema, notes=notes)
+
+
 def _key(path):
     """``passive.map_gammas[1]`` for the path ["passive", "map_gammas", 1]."""
     text = ""
@@ -105,48 +239,101 @@ def _key(path):
     return text or "<config>"
 
 
-def _check_finite(value, path):
+class _Schema:
+    """Navigation of the config schema: resolves ``$ref`` and gives the sub-schema of a key or list item."""
+
+    def __init__(self, root):
+        self.root = root
+
+    def resolve(self, schema):
+        while isinstance(schema, dict) and "$ref" in schema:
+            target = self.root
+            for part in schema["$ref"].lstrip("#/").split("/"):
+                target = target[part]
+            schema = target
+        return schema if isinstance(schema, dict) else {}
+
+    def child(self, schema, key):
+        """The sub-schema of ``key`` (a mapping key or list index); None where the schema knows no such key."""
+        schema = self.resolve(schema)
+        if isinstance(key, int):
+            prefix = schema.get("prefixItems", [])
+            if key < len(prefix):
+                return self.resolve(prefix[key])
+            items = schema.get("items")
+            return self.resolve(items) if isinstance(items, dict) else {}
+        properties = schema.get("properties", {})
+        if key in properties:
+            return self.resolve(properties[key])
+        extra = schema.get("additionalProperties", True)
+        if extra is False:
+            return None
+        return self.resolve(extra) if isinstance(extra, dict) else {}
+
+
+def _check_known_keys(config, schema):
+    """Refuse an unknown key, walking only the keys the schema knows (nothing under an unknown key is read), and
+    a config of more than :data:`MAX_YAML_VALUES` values (counted, not walked beyond the bound)."""
+    nav = _Schema(schema)
+    stack, count = [(config, schema, [])], 0
+    while stack:
+        value, sub, path = stack.pop()
+        count += 1
+        if count > MAX_YAML_VALUES:
+            raise ConfigError(_key(path), f"the config holds more than {MAX_YAML_VALUES:,} values (YAML aliases "
+                                          f"expanded); a config needs far fewer")
+        if isinstance(value, dict):
+            resolved = nav.resolve(sub)
+            for key in value:
+                child = nav.child(resolved, key)
+                if child is None:
+                    known = sorted(resolved.get("properties", {}))
+                    close = difflib.get_close_matches(str(key), known, n=1)
+                    hint = f"; did you mean {close[0]!r}?" if close else ""
+                    raise ConfigError(_key(path + [key]), f"unknown key{hint} (known keys here: {', '.join(known)})")
+                stack.append((value[key], child, path + [key]))
+        elif isinstance(value, (list, tuple)):
+            for i, item in enumerate(value):
+                stack.append((item, nav.child(sub, i), path + [i]))
+
+
+def _wanted_types(schema):
+    wanted = schema.get("type")
+    return {wanted} if isinstance(wanted, str) else set(wanted or ())
+
+
+def _coerce_numbers(value, schema, nav, path, notes):
+    """Numbers as the schema wants them (see the module docstring, step 2); returns the coerced value."""
+    schema = nav.resolve(schema)
     if isinstance(value, dict):
-        for k, v in value.items():
-            _check_finite(v, path + [k])
-    elif isinstance(value, (list, tuple)):
-        for i, v in enumerate(value):
-            _check_finite(v, path + [i])
-    elif isinstance(value, float) and not math.isfinite(value):
-        raise ConfigError(_key(path), f"must be a finite number, got {value!r}")
+        return {k: _coerce_numbers(v, nav.child(schema, k) or {}, nav, path + [k], notes) for k, v in value.items()}
+    if isinstance(value, (list, tuple)):
+        return [_coerce_numbers(v, nav.child(schema, i), nav, path + [i], notes) for i, v in enumerate(value)]
+    wanted = _wanted_types(schema)
+    if not wanted & {"number", "integer"} or isinstance(value, bool):
+        return value
+    if isinstance(value, str) and _NUMERIC_TEXT.match(value.strip()):
+        number = float(value)
+        notes.append(f"{_key(path)}: read {value!r} as the number {number!r} (YAML 1.1 reads it as text; write it "
+                     f"with a dot and a signed exponent, for example 1.0e+6)")
+        value = number
+    if "number" in wanted and isinstance(value, int):
+        return float(value)
+    if wanted == {"integer"} and isinstance(value, float) and math.isfinite(value) and value.is_integer():
+        return int(value)  # 60.0 -> 60 (JSON Schema counts 60.0 as an integer; numpy does not)
+    return value
 
 
-def _get(config, path):
-    for p in path:
-        config = config[p]
-    return config
-
-
-def _set(config, path, value):
-    _get(config, path[:-1])[path[-1]] = value
-
-
-def _coerce_numeric_text(config, validator, notes):
-    """Read numbers that YAML 1.1 left as text where the schema wants a number; return the notes made."""
-    for _ in range(10000):  # one coercion per pass; a config has far fewer values
-        for error in validator.iter_errors(config):
-            wanted = error.validator_value if error.validator == "type" else None
-            wanted = [wanted] if isinstance(wanted, str) else (wanted or [])
-            if ("number" in wanted or "integer" in wanted) and isinstance(error.instance, str) \
-                    and _NUMERIC_TEXT.match(error.instance.strip()):
-                number = float(error.instance)
-                if "integer" in wanted and "number" not in wanted:
-                    if not number.is_integer():
-                        continue
-                    number = int(number)
-                _set(config, list(error.absolute_path), number)
-                notes.append(f"{_key(error.absolute_path)}: read {error.instance!r} as the number {number!r} "
-                             f"(YAML 1.1 reads it as text; write it with a dot and a signed exponent, "
-                             f"for example 1.0e+6)")
-                break
-        else:
-            return notes
-    return notes
+def _check_finite(value, path):
+    stack = [(value, path)]
+    while stack:
+        value, path = stack.pop()
+        if isinstance(value, dict):
+            stack.extend((v, path + [k]) for k, v in value.items())
+        elif isinstance(value, (list, tuple)):
+            stack.extend((v, path + [i]) for i, v in enumerate(value))
+        elif isinstance(value, float) and not math.isfinite(value):
+            raise ConfigError(_key(path), f"must be a finite number, got {value!r}")
 
 
 def _message(error):
@@ -290,10 +477,10 @@ def validate_config(config, schema=None, *, partial=False, notes=None):
     schema = load_schema() if schema is None else schema
     if partial:
         schema = {k: v for k, v in schema.items() if k != "required"}
-    config = copy.deepcopy(dict(config))
+    _check_known_keys(dict(config), schema)
+    config = _coerce_numbers(dict(config), schema, _Schema(schema), [], notes if notes is not None else [])
     _check_finite(config, [])
     validator = jsonschema.Draft202012Validator(schema)
-    _coerce_numeric_text(config, validator, notes if notes is not None else [])
     errors = sorted(validator.iter_errors(config), key=lambda e: (len(e.absolute_path), list(e.absolute_path)))
     if errors:
         raise ConfigError(*_message(errors[0]))

@@ -1,0 +1,164 @@
+"""Bad input, round two: one loader and one validation for Snakemake, ``qsusp check`` and ``qsusp --config``."""
+
+import copy
+import subprocess
+import sys
+import time
+from pathlib import Path
+
+import pytest
+
+from qsusp.cli import main
+from qsusp.config import MAX_YAML_VALUES, load_schema, load_yaml, validate_config, workflow_config
+from qsusp.errors import ConfigError
+
+ROOT = Path(__file__).resolve().parents[1]
+SCHEMA = load_schema(ROOT / "workflow" / "schemas" / "config.schema.yaml")
+CONFIG_FILE = ROOT / "config.yaml"
+
+
+@pytest.fixture(scope="module")
+def config():
+    return load_yaml(CONFIG_FILE)
+
+
+def _write(tmp_path, name, text):
+    path = tmp_path / name
+    path.write_bytes(text if isinstance(text, bytes) else text.encode())
+    return path
+
+
+def _alias_bomb(depth=9, width=9):
+    """Lists of aliases ``depth`` deep and ``width`` wide under an unknown key: width**depth values, 0.5 kB."""
+    lines = ["bomb:", "  a0: &a0 [" + ", ".join(["x"] * width) + "]"]
+    for i in range(1, depth):
+        lines.append(f"  a{i}: &a{i} [" + ", ".join([f"*a{i - 1}"] * width) + "]")
+    return "\n".join(lines) + "\n"
+
+
+def test_duplicate_key_names_the_key_and_both_lines(tmp_path):
+    path = _write(tmp_path, "fast.yaml", "outdir: results_30ms\nroad: {speed: 30.0}\noutdir: results\n")
+    with pytest.raises(ConfigError, match=r"fast\.yaml:3: duplicate key 'outdir' \(first at line 1, again at "
+                                          r"line 3"):
+        load_yaml(path)
+    nested = _write(tmp_path, "nested.yaml", "road:\n  speed: 30.0\n  roughness: 1.0e-6\n  speed: 20.0\n")
+    with pytest.raises(ConfigError, match=r"duplicate key 'speed' \(first at line 2, again at line 4"):
+        load_yaml(nested)
+
+
+def test_merge_keys_may_be_overridden_without_a_duplicate(tmp_path):
+    path = _write(tmp_path, "merge.yaml", "base: &b {speed: 20.0, roughness: 1.0}\nroad: {<<: *b, speed: 30.0}\n")
+    assert load_yaml(path)["road"] == {"speed": 30.0, "roughness": 1.0}
+
+
+def test_alias_bomb_is_refused_in_milliseconds(tmp_path):
+    path = _write(tmp_path, "bomb.yaml", _alias_bomb())
+    assert path.stat().st_size < 600
+    start = time.perf_counter()
+    with pytest.raises(ConfigError, match=f"more than {MAX_YAML_VALUES:,} values through its aliases"):
+        load_yaml(path)
+    assert time.perf_counter() - start < 0.5
+
+
+def test_alias_bomb_built_in_python_is_refused_before_any_walk(config):
+    leaf = ["x"] * 9
+    for _ in range(8):
+        leaf = [leaf] * 9  # shared references: 9**9 values, a few hundred objects
+    bad = copy.deepcopy(config)
+    bad["passive"]["map_gammas"] = leaf
+    start = time.perf_counter()
+    with pytest.raises(ConfigError, match="more than"):
+        validate_config(bad, SCHEMA)
+    assert time.perf_counter() - start < 0.5
+    bad = copy.deepcopy(config)
+    bad["bomb"] = leaf
+    with pytest.raises(ConfigError, match="^bomb: unknown key"):
+        validate_config(bad, SCHEMA)
+
+
+def test_recursive_alias_is_refused(tmp_path):
+    path = _write(tmp_path, "loop.yaml", "a: &a [1, *a]\n")
+    with pytest.raises(ConfigError, match="recursive alias"):
+        load_yaml(path)
+
+
+def test_unknown_key_is_refused_before_the_finiteness_walk(config):
+    bad = copy.deepcopy(config)
+    bad["vehicle"]["body_mas"] = float("nan")
+    with pytest.raises(ConfigError, match=r"^vehicle\.body_mas: unknown key; did you mean 'body_mass'"):
+        validate_config(bad, SCHEMA)
+
+
+def test_overflowing_text_number_is_refused_by_key(tmp_path, config):
+    path = _write(tmp_path, "huge.yaml", "road_profiles: {duration: 1e400}\n")
+    with pytest.raises(ConfigError, match=r"^road_profiles\.duration: must be a finite number"):
+        validate_config(load_yaml(CONFIG_FILE) | {"road_profiles": {**config["road_profiles"],
+                                                                      **load_yaml(path)["road_profiles"]}}, SCHEMA)
+    bad = copy.deepcopy(config)
+    bad["passive"]["absorber_comparison"]["sws_cm"] = "1e400"  # as Snakemake's YAML 1.1 reader leaves it
+    with pytest.raises(ConfigError, match=r"^passive\.absorber_comparison\.sws_cm: must be a finite number"):
+        validate_config(bad, SCHEMA)
+
+
+@pytest.mark.parametrize("section, key, value, expected", [
+    (("passive", "map_fn_hz"), "points", 60.0, 60),
+    (("road_profiles",), "seed", 19880601.0, 19880601),
+    (("road_profiles",), "n_profiles", 5.0, 5),
+    (("road",), "speed", 20, 20.0),
+])
+def test_integers_written_as_floats_and_numbers_written_as_integers(config, section, key, value, expected):
+    bad = copy.deepcopy(config)
+    block = bad
+    for part in section:
+        block = block[part]
+    block[key] = value
+    checked = validate_config(bad, SCHEMA)
+    for part in section:
+        checked = checked[part]
+    assert checked[key] == expected and type(checked[key]) is type(expected)
+
+
+def test_non_integral_float_where_an_integer_is_wanted_is_refused(config):
+    bad = copy.deepcopy(config)
+    bad["passive"]["map_fn_hz"]["points"] = 60.5
+    with pytest.raises(ConfigError, match=r"^passive\.map_fn_hz\.points: 60\.5 is not of type 'integer'"):
+        validate_config(bad, SCHEMA)
+
+
+def test_non_utf8_and_empty_files_name_the_file(tmp_path):
+    with pytest.raises(ConfigError, match=r"latin\.yaml:2: not UTF-8"):
+        load_yaml(_write(tmp_path, "latin.yaml", b"# car\nroad: {speed: 2\xe90}\n"))
+    for text in ("", "# only a comment\n", "---\n"):
+        with pytest.raises(ConfigError, match=r"empty\.yaml: the config file is empty"):
+            load_yaml(_write(tmp_path, "empty.yaml", text))
+
+
+def test_check_and_cli_refuse_what_the_workflow_refuses(tmp_path, capsys):
+    dup = _write(tmp_path, "dup.yaml", "outdir: a\nroad: {speed: 30.0}\noutdir: b\n")
+    empty = _write(tmp_path, "empty.yaml", "")
+    for argv in (["check", str(CONFIG_FILE), str(dup)], ["check", str(CONFIG_FILE), str(empty)],
+                 ["passive", "--fn", "1", "--gamma", "0.4", "--config", str(dup)]):
+        assert main(argv) == 2
+        err = capsys.readouterr().err
+        assert err.count("\n") == 1 and ("duplicate key 'outdir'" in err or "is empty" in err)
+
+
+def test_workflow_config_rereads_every_file_and_merges_cli_settings(tmp_path):
+    variant = _write(tmp_path, "v.yaml", f"outdir: {tmp_path / 'out'}\nroad: {{speed: 30}}\n")
+    config = workflow_config([CONFIG_FILE], [variant], {"band": {"f_min": 0.25, "f_max": 15.0, "df": 0.5}},
+                             SCHEMA)
+    assert config["road"]["speed"] == 30.0 and isinstance(config["road"]["speed"], float)
+    assert config["band"]["df"] == 0.5
+    dup = _write(tmp_path, "dup.yaml", "outdir: a\noutdir: b\n")
+    with pytest.raises(ConfigError, match="duplicate key"):
+        workflow_config([CONFIG_FILE], [dup], None, SCHEMA)
+
+
+@pytest.mark.slow
+def test_snakemake_refuses_a_duplicate_key_in_a_configfile_before_any_job(tmp_path):
+    dup = _write(tmp_path, "dup.yaml", f"outdir: {tmp_path / 'a'}\nroad: {{speed: 30.0}}\noutdir: {tmp_path / 'b'}\n")
+    result = subprocess.run([sys.executable, "-m", "snakemake", "-n", "--configfile", str(dup)], cwd=ROOT,
+                            capture_output=True, text=True, timeout=300)
+    assert result.returncode != 0
+    assert "duplicate key 'outdir' (first at line 1, again at line 3" in result.stdout + result.stderr
+    assert not (tmp_path / "a").exists() and not (tmp_path / "b").exists()
