@@ -352,13 +352,6 @@ def _message(error):
     return _key(path), error.message
 
 
-def _require_increasing(config, section, low, high):
-    block = config.get(section, {})
-    if isinstance(block, dict) and low in block and high in block and not block[high] > block[low]:
-        raise ConfigError(f"{section}.{high}", f"must be greater than {section}.{low} "
-                                               f"(got {block[high]!r} <= {block[low]!r})")
-
-
 def _samples(profiles):
     return int(round(profiles["duration"] * profiles["sample_rate"]))
 
@@ -484,34 +477,167 @@ def validate_config(config, schema=None, *, partial=False, notes=None):
     errors = sorted(validator.iter_errors(config), key=lambda e: (len(e.absolute_path), list(e.absolute_path)))
     if errors:
         raise ConfigError(*_message(errors[0]))
-    _require_increasing(config, "band", "f_min", "f_max")
-    passive = config.get("passive", {})
-    if isinstance(passive, dict) and "map_fn_hz" in passive:
-        _require_increasing(passive, "map_fn_hz", "min", "max")
-    adjustable = config.get("adjustable", {})
-    if isinstance(adjustable, dict):
-        _require_increasing(adjustable, "band", "f_min", "f_max")
-    band, profiles = config.get("band"), config.get("road_profiles")
-    if band and profiles and not band["f_max"] < profiles["sample_rate"] / 2:
-        raise ConfigError("band.f_max", f"must be below half the profiles' sample rate "
-                                        f"(road_profiles.sample_rate / 2 = {profiles['sample_rate'] / 2:g} Hz), "
-                                        f"got {band['f_max']!r}")
-    _check_envelope_systems(config.get("envelope", {}))
+    check_cross_fields(config)
     check_work_size(config)
     if not partial:
         check_outdir(config["outdir"])
     return config
 
 
-# envelope system type -> the thesis tables a published row of it may come from
+# ---------------------------------------------------------------------------------------------
+# Cross-field rules: relations between keys that the schema cannot express, each message naming both keys.
+# A rule is data (the kind of relation and the two keys), so a new key needs one line here.
+
+#: Where the published tables are (``<table>.csv``, columns ``group, no, ...``): rows a config may name.
+THESIS_TABLES = Path(__file__).resolve().parents[1] / "workflow" / "resources" / "thesis"
+
+_MISSING = object()
+
+
+def _lookup(config, key):
+    """The value at a dotted key with list indices (``semiactive.history_window[1]``), or ``_MISSING``."""
+    value = config
+    for part in re.findall(r"[^.\[\]]+|\[\d+\]", key):
+        index = int(part[1:-1]) if part.startswith("[") else part
+        try:
+            value = value[index]
+        except (KeyError, IndexError, TypeError):
+            return _MISSING
+    return value
+
+
+def _less(config, key, other, strict=True):
+    a, b = _lookup(config, key), _lookup(config, other)
+    if _MISSING not in (a, b) and not (a < b if strict else a <= b):
+        raise ConfigError(key, f"must be {'below' if strict else 'at most'} {other} (got {a!r} and {b!r})")
+
+
+def _one_based_index(config, key, count_key):
+    index, count = _lookup(config, key), _lookup(config, count_key)
+    if _MISSING not in (index, count) and not 1 <= index <= count:
+        raise ConfigError(key, f"must be one of 1..{count} ({count_key}, 1-based), got {index!r}")
+
+
+def _member(config, key, list_key):
+    value, values = _lookup(config, key), _lookup(config, list_key)
+    if _MISSING in (value, values):
+        return
+    names = list(values) if isinstance(values, dict) else values
+    found = value in names if isinstance(value, str) else any(math.isclose(value, v, rel_tol=1e-9) for v in names)
+    if not found:
+        raise ConfigError(key, f"must be one of {list_key} ({', '.join(map(str, names))}), got {value!r}")
+
+
+def _multiple_of_record(config, key, duration_key, transient_key):
+    """Band lines on the semi-active record's FFT grid: multiples of 1 / (duration - transient)."""
+    value, duration, transient = (_lookup(config, k) for k in (key, duration_key, transient_key))
+    if _MISSING in (value, duration, transient) or duration <= transient:
+        return
+    resolution = 1.0 / (duration - transient)
+    if abs(value / resolution - round(value / resolution)) > 1e-6:
+        raise ConfigError(key, f"must be a multiple of 1 / ({duration_key} - {transient_key}) = {resolution:g} Hz, "
+                               f"the line spacing of the analysed semi-active record, got {value!r}")
+
+
+#: (check, key, other keys...): every relation between two keys that a chapter's script relies on.
+CROSS_FIELD_RULES = (
+    (_less, "semiactive.transient", "road_profiles.duration"),        # simulate: the record after the transient
+    (_less, "semiactive.history_window[0]", "semiactive.history_window[1]"),
+    (_less, "semiactive.history_window[1]", "road_profiles.duration", False),   # semiactive_figures: shown window
+    (_one_based_index, "semiactive.history_profile", "road_profiles.n_profiles"),   # semiactive_histories
+    (_multiple_of_record, "band.df", "road_profiles.duration", "semiactive.transient"),     # one_sided_psd
+    (_multiple_of_record, "band.f_min", "road_profiles.duration", "semiactive.transient"),
+    (_member, "passive.absorber_comparison.mass_ratio", "passive.mass_ratios"),       # passive_absorber's seed
+    (_member, "passive.absorber_comparison.absorber_ratio", "passive.absorber_ratios"),
+    (_member, "adjustable.standard.condition", "adjustable.conditions"),              # adjustable_tables
+    (_member, "semiactive.lag", "semiactive.lags_compared"),                          # semiactive_check's lag table
+)
+
+#: envelope system type -> the thesis tables a published row of it may come from
 _ENVELOPE_TABLES = {"passive": ("table_4_1", "table_4_2"), "active_full": ("table_5_1",),
                     "active_limited": ("table_5_2",), "semiactive": ("table_6_1", "table_6_2", "table_6_3"),
                     "slowactive": ("table_7_1",)}
 
+_THESIS_ROWS = {}
+
+
+def thesis_rows(table, columns=("group", "no"), directory=None):
+    """The (group, no) rows (or other key columns) of a published table, as read from its CSV."""
+    import csv
+
+    path = Path(directory or THESIS_TABLES) / f"{table}.csv"
+    cache_key = (str(path), tuple(columns))
+    if cache_key not in _THESIS_ROWS:
+        with open(path, newline="") as handle:
+            reader = csv.DictReader(line for line in handle if not line.startswith("#"))
+            _THESIS_ROWS[cache_key] = {tuple(int(r[c]) if c == "no" else r[c] for c in columns) for r in reader}
+    return _THESIS_ROWS[cache_key]
+
+
+def _require_thesis_row(key, table, row, table_key):
+    rows = thesis_rows(table)
+    if tuple(row) not in rows:
+        groups = sorted({g for g, _ in rows})
+        numbers = {g: max(n for gg, n in rows if gg == g) for g in groups}
+        raise ConfigError(key, f"{table} ({table_key}) has no row {list(row)}; its rows are "
+                               + ", ".join(f"[{g}, 1..{numbers[g]}]" for g in groups))
+
+
+def _ordered_pairs(value, path):
+    """Every ``{min, max}`` and ``{f_min, f_max}`` mapping of the config must increase (generic: new keys too)."""
+    if isinstance(value, dict):
+        for low, high in (("min", "max"), ("f_min", "f_max")):
+            if low in value and high in value and isinstance(value[low], (int, float)) \
+                    and isinstance(value[high], (int, float)) and not value[high] > value[low]:
+                raise ConfigError(_key(path + [high]), f"must be greater than {_key(path + [low])} "
+                                                       f"(got {value[high]!r} <= {value[low]!r})")
+        for k, v in value.items():
+            _ordered_pairs(v, path + [k])
+
+
+def check_cross_fields(config):
+    """Refuse a config whose keys contradict each other (the rules of :data:`CROSS_FIELD_RULES`, ordered pairs,
+    rows named among the thesis's rows); each message names both keys.
+
+    Raises
+    ------
+    ConfigError
+    """
+    _ordered_pairs(config, [])
+    band, profiles = config.get("band"), config.get("road_profiles")
+    if band and profiles and not band["f_max"] < profiles["sample_rate"] / 2:
+        raise ConfigError("band.f_max", f"must be below half the profiles' sample rate "
+                                        f"(road_profiles.sample_rate / 2 = {profiles['sample_rate'] / 2:g} Hz), "
+                                        f"got {band['f_max']!r}")
+    for check, key, *others in CROSS_FIELD_RULES:
+        check(config, key, *others)
+    semi = config.get("semiactive") or {}
+    for figure, (table, group, no) in (semi.get("histories") or {}).items():
+        _require_thesis_row(f"semiactive.histories.{figure}", table, (group, no), "the history's table")
+    adjustable = config.get("adjustable") or {}
+    for name, (group, no) in (adjustable.get("systems") or {}).items():
+        _require_thesis_row(f"adjustable.systems.{name}", "table_a_1", (group, no), "Table A.1 of the appendix")
+    if "conditions" in adjustable:
+        for (group,) in sorted(thesis_rows("table_a_1", ("group",))):
+            if group not in adjustable["conditions"]:
+                raise ConfigError("adjustable.conditions", f"must hold condition {group!r}: Table A.1's group "
+                                                           f"{group!r} is identified on it (adjustable_identify)")
+    if "standard" in adjustable:
+        printed = {c for s, c in thesis_rows("table_a_2", ("system", "condition")) if s == "standard"}
+        if adjustable["standard"]["condition"] not in printed:
+            raise ConfigError("adjustable.standard.condition",
+                              f"must be a condition of Table A.2's standard car ({', '.join(sorted(printed))}), "
+                              f"the row its damping is fitted to, got {adjustable['standard']['condition']!r}")
+    for i, entry in enumerate((config.get("best") or {}).get("corrected_targets") or []):
+        _require_thesis_row(f"best.corrected_targets[{i}].row", entry["table"],
+                            (entry["row"][0], int(entry["row"][1:])), f"best.corrected_targets[{i}].table")
+    _check_envelope_systems(config.get("envelope") or {})
+
 
 def _check_envelope_systems(section):
-    """Each envelope system that is a published row names a table of its type and the row; names are unique."""
-    systems = section.get("systems", []) if isinstance(section, dict) else []
+    """Each envelope system that is a published row names a table of its type and one of its rows; names are
+    unique."""
+    systems = section.get("systems", [])
     names = [s.get("name") for s in systems]
     for k, system in enumerate(systems):
         key = f"envelope.systems.{k}"
@@ -525,3 +651,4 @@ def _check_envelope_systems(section):
         if system["table"] not in tables:
             raise ConfigError(f"{key}.table", f"a {system['type']} system's table is one of {', '.join(tables)}, "
                                               f"got {system['table']!r}")
+        _require_thesis_row(f"{key}.row", system["table"], system["row"], f"{key}.table")

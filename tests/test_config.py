@@ -106,8 +106,8 @@ def test_work_size_guard_says_how_large_the_work_would_be():
                                           r"above the limit of 20,000"):
         validate_config(config, SCHEMA)
     config = copy.deepcopy(CONFIG)
-    config["road_profiles"]["duration"] = 1.0e5  # 5 x 51.2 M samples
-    with pytest.raises(ConfigError, match=r"limits\.max_profile_samples: .* would be 256,000,000"):
+    config["road_profiles"]["duration"] = 1.0e5 + 2.0  # 5 x 51.2 M samples (a 1e5 s record after the transient)
+    with pytest.raises(ConfigError, match=r"limits\.max_profile_samples: .* would be 256,005,120"):
         validate_config(config, SCHEMA)
     config["limits"]["max_profile_samples"] = 10 ** 9  # a raised limit lets it through to the next guard
     with pytest.raises(ConfigError, match=r"limits\.max_batch_elements: the profile synthesis elements"):
@@ -130,10 +130,10 @@ def test_yaml_1_2_numbers(tmp_path):
 
 def test_numbers_left_as_text_by_yaml_1_1_are_read_with_a_note():
     config = copy.deepcopy(CONFIG)
-    config["band"]["df"] = yaml.safe_load("df: 5e-2")["df"]  # PyYAML (and so Snakemake): the text '5e-2'
-    assert config["band"]["df"] == "5e-2"
+    config["band"]["df"] = yaml.safe_load("df: 5e-1")["df"]  # PyYAML (and so Snakemake): the text '5e-1'
+    assert config["band"]["df"] == "5e-1"
     notes = []
-    assert validate_config(config, SCHEMA, notes=notes)["band"]["df"] == 0.05
+    assert validate_config(config, SCHEMA, notes=notes)["band"]["df"] == 0.5
     assert notes and "band.df" in notes[0] and "1.0e+6" in notes[0]
     config["band"]["df"] = "fast"
     with pytest.raises(ConfigError, match="band.df: 'fast' is not of type 'number'"):

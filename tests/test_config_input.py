@@ -162,3 +162,38 @@ def test_snakemake_refuses_a_duplicate_key_in_a_configfile_before_any_job(tmp_pa
     assert result.returncode != 0
     assert "duplicate key 'outdir' (first at line 1, again at line 3" in result.stdout + result.stderr
     assert not (tmp_path / "a").exists() and not (tmp_path / "b").exists()
+
+
+@pytest.mark.parametrize("change, message", [
+    ({"semiactive": {"history_profile": 99}},
+     r"^semiactive\.history_profile: must be one of 1\.\.5 \(road_profiles\.n_profiles"),
+    ({"semiactive": {"transient": 10.0}}, r"^semiactive\.transient: must be below road_profiles\.duration"),
+    ({"semiactive": {"history_window": [2.0, 7.0]}},
+     r"^semiactive\.history_window\[1\]: must be at most road_profiles\.duration"),
+    ({"adjustable": {"standard": {"ks": 21000.0, "condition": "z"}}},
+     r"^adjustable\.standard\.condition: must be one of adjustable\.conditions \(a, b, c\)"),
+    ({"passive": {"absorber_comparison": {"mass_ratio": 0.3, "absorber_ratio": 0.2, "sws_cm": 2.5}}},
+     r"^passive\.absorber_comparison\.mass_ratio: must be one of passive\.mass_ratios"),
+    ({"semiactive": {"histories": {"6.7": ["table_6_2", "a", 9]}}},
+     r"^semiactive\.histories\.6\.7: table_6_2 \(the history's table\) has no row \['a', 9\]"),
+    ({"adjustable": {"systems": {"5a": ["a", 50]}}}, r"^adjustable\.systems\.5a: table_a_1 .* has no row"),
+    ({"best": {"corrected_targets": [{"table": "table_5_1", "row": "a9", "dtl_n": 862.0}]}},
+     r"^best\.corrected_targets\[0\]\.row: table_5_1 \(best\.corrected_targets\[0\]\.table\) has no row"),
+    ({"band": {"f_min": 0.25, "f_max": 15.0, "df": 0.1}},
+     r"^band\.df: must be a multiple of 1 / \(road_profiles\.duration - semiactive\.transient\) = 0\.25 Hz"),
+    ({"active": {"sweep": {"q1": {"min": 1.0e+9, "max": 1.0e+8, "points": 3}}}},
+     r"^active\.sweep\.q1\.max: must be greater than active\.sweep\.q1\.min"),
+])
+def test_cross_field_rules_name_both_keys(config, change, message):
+    from qsusp.config import merge_configs
+
+    with pytest.raises(ConfigError, match=message):
+        validate_config(merge_configs(config, change), SCHEMA)
+
+
+def test_envelope_row_must_be_a_thesis_row(config):
+    bad = copy.deepcopy(config)
+    bad["envelope"]["systems"][0]["row"] = ["c", 99]
+    with pytest.raises(ConfigError, match=r"^envelope\.systems\.0\.row: table_4_1 \(envelope\.systems\.0\.table\) "
+                                          r"has no row \['c', 99\]; its rows are \[a, 1\.\.\d+\]"):
+        validate_config(bad, SCHEMA)
