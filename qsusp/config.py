@@ -45,7 +45,6 @@ import jsonschema
 import yaml
 
 from .errors import ConfigError
-from .linear import line_count
 
 __all__ = ["SCHEMA_PATH", "DEFAULT_LIMITS", "MAX_YAML_VALUES", "ConfigLoader", "load_schema", "load_yaml",
            "merge_configs", "workflow_config", "work_size", "check_work_size", "check_outdir", "validate_config"]
@@ -352,6 +351,12 @@ def _message(error):
     return _key(path), error.message
 
 
+def _lines(f_min, f_max, df):
+    """:func:`qsusp.linear.line_count`, also for a band whose count overflows a float (df = 5e-324)."""
+    ratio = (f_max - f_min) / df
+    return int(round(min(ratio, 1e300))) + 1 if math.isfinite(ratio) else 10 ** 300
+
+
 def _samples(profiles):
     return int(round(profiles["duration"] * profiles["sample_rate"]))
 
@@ -373,14 +378,14 @@ def work_size(config):
     """
     sizes = []
     band = config.get("band")
-    lines = line_count(**band) if band else None
+    lines = _lines(**band) if band else None
     if band:
         sizes.append(("analysis lines of band", lines, "max_lines"))
     adjustable = config.get("adjustable") or {}
     if "band" in adjustable:
-        sizes.append(("analysis lines of adjustable.band", line_count(**adjustable["band"]), "max_lines"))
+        sizes.append(("analysis lines of adjustable.band", _lines(**adjustable["band"]), "max_lines"))
     for i, candidate in enumerate((adjustable.get("identification") or {}).get("candidate_bands", [])):
-        sizes.append((f"analysis lines of adjustable.identification.candidate_bands[{i}]", line_count(*candidate),
+        sizes.append((f"analysis lines of adjustable.identification.candidate_bands[{i}]", _lines(*candidate),
                       "max_lines"))
     profiles = config.get("road_profiles")
     if profiles:
@@ -401,7 +406,7 @@ def work_size(config):
     if "map_ks" in adjustable and "band" in adjustable:
         sizes.append(("adjustable map elements (ks points x gammas x lines)",
                       adjustable["map_ks"]["points"] * len(adjustable["map_gammas"])
-                      * line_count(**adjustable["band"]), "max_batch_elements"))
+                      * _lines(**adjustable["band"]), "max_batch_elements"))
     return sizes
 
 
@@ -477,8 +482,10 @@ def validate_config(config, schema=None, *, partial=False, notes=None):
     errors = sorted(validator.iter_errors(config), key=lambda e: (len(e.absolute_path), list(e.absolute_path)))
     if errors:
         raise ConfigError(*_message(errors[0]))
-    check_cross_fields(config)
+    check_band_order(config)
     check_work_size(config)
+    check_cross_fields(config)
+    check_runnable(config)
     if not partial:
         check_outdir(config["outdir"])
     return config
@@ -539,6 +546,18 @@ def _multiple_of_record(config, key, duration_key, transient_key):
                                f"the line spacing of the analysed semi-active record, got {value!r}")
 
 
+def _ratio_within(config, key, denominator_key, ratio_key):
+    """``key / denominator_key`` within the schema's range of mass ratios (``ratio_key``'s bounds)."""
+    value, denominator = _lookup(config, key), _lookup(config, denominator_key)
+    low, high = _MASS_RATIO_RANGE
+    if _MISSING not in (value, denominator) and not low <= value / denominator <= high:
+        raise ConfigError(key, f"{key} / {denominator_key} = {value / denominator:.3g} must be within {low:g}..{high:g}"
+                               f" (the mass ratios of {ratio_key} that the passive searches run on)")
+
+
+#: wheel mass / body mass that the chapters run on (the schema's range of passive.mass_ratios)
+_MASS_RATIO_RANGE = (0.05, 0.5)
+
 #: (check, key, other keys...): every relation between two keys that a chapter's script relies on.
 CROSS_FIELD_RULES = (
     (_less, "semiactive.transient", "road_profiles.duration"),        # simulate: the record after the transient
@@ -551,6 +570,8 @@ CROSS_FIELD_RULES = (
     (_member, "passive.absorber_comparison.absorber_ratio", "passive.absorber_ratios"),
     (_member, "adjustable.standard.condition", "adjustable.conditions"),              # adjustable_tables
     (_member, "semiactive.lag", "semiactive.lags_compared"),                          # semiactive_check's lag table
+    (_ratio_within, "vehicle.wheel_mass", "vehicle.body_mass", "passive.mass_ratios"),
+    (_ratio_within, "adjustable.vehicle.wheel_mass", "adjustable.vehicle.body_mass", "passive.mass_ratios"),
 )
 
 #: envelope system type -> the thesis tables a published row of it may come from
@@ -595,6 +616,17 @@ def _ordered_pairs(value, path):
             _ordered_pairs(v, path + [k])
 
 
+def check_band_order(config):
+    """Every min/max pair increases and the band lies below the profiles' Nyquist frequency (checked before the
+    work sizes, which are computed from them)."""
+    _ordered_pairs(config, [])
+    band, profiles = config.get("band"), config.get("road_profiles")
+    if band and profiles and not band["f_max"] < profiles["sample_rate"] / 2:
+        raise ConfigError("band.f_max", f"must be below half the profiles' sample rate "
+                                        f"(road_profiles.sample_rate / 2 = {profiles['sample_rate'] / 2:g} Hz), "
+                                        f"got {band['f_max']!r}")
+
+
 def check_cross_fields(config):
     """Refuse a config whose keys contradict each other (the rules of :data:`CROSS_FIELD_RULES`, ordered pairs,
     rows named among the thesis's rows); each message names both keys.
@@ -603,12 +635,7 @@ def check_cross_fields(config):
     ------
     ConfigError
     """
-    _ordered_pairs(config, [])
-    band, profiles = config.get("band"), config.get("road_profiles")
-    if band and profiles and not band["f_max"] < profiles["sample_rate"] / 2:
-        raise ConfigError("band.f_max", f"must be below half the profiles' sample rate "
-                                        f"(road_profiles.sample_rate / 2 = {profiles['sample_rate'] / 2:g} Hz), "
-                                        f"got {band['f_max']!r}")
+    check_band_order(config)
     for check, key, *others in CROSS_FIELD_RULES:
         check(config, key, *others)
     semi = config.get("semiactive") or {}
@@ -628,6 +655,13 @@ def check_cross_fields(config):
             raise ConfigError("adjustable.standard.condition",
                               f"must be a condition of Table A.2's standard car ({', '.join(sorted(printed))}), "
                               f"the row its damping is fitted to, got {adjustable['standard']['condition']!r}")
+    comparison = _lookup(config, "passive.absorber_comparison.sws_cm")
+    if comparison is not _MISSING:
+        printed = sorted({s for (s,) in thesis_rows("table_4_2", ("sws_cm",))}, key=float)
+        if not any(math.isclose(comparison, float(s)) for s in printed):
+            raise ConfigError("passive.absorber_comparison.sws_cm",
+                              f"must be a working space of Table 4.2's groups ({', '.join(printed)} cm, the "
+                              f"two-mass systems the absorber is compared with), got {comparison!r}")
     for i, entry in enumerate((config.get("best") or {}).get("corrected_targets") or []):
         _require_thesis_row(f"best.corrected_targets[{i}].row", entry["table"],
                             (entry["row"][0], int(entry["row"][1:])), f"best.corrected_targets[{i}].table")
@@ -652,3 +686,74 @@ def _check_envelope_systems(section):
             raise ConfigError(f"{key}.table", f"a {system['type']} system's table is one of {', '.join(tables)}, "
                                               f"got {system['table']!r}")
         _require_thesis_row(f"{key}.row", system["table"], system["row"], f"{key}.table")
+
+
+
+# ---------------------------------------------------------------------------------------------
+# Runnable: the preconditions of the chapters' searches, checked on the config's car, road and band before any
+# job (each costs one batched frequency-domain evaluation, milliseconds).
+
+#: The fn bracket of the passive SWS root searches (``qsusp.search.fn_for_sws``'s ``fn_range``; a test holds the
+#: two equal), Hz.
+PASSIVE_FN_BRACKET_HZ = (0.05, 10.0)
+
+#: Fewest analysis lines of a band: the r.m.s. values are trapezoidal integrals over the lines.
+MIN_LINES = 2
+
+# passive tables reproduced for the first mass ratios, in order (workflow/scripts/passive_tables.py)
+_PASSIVE_TABLES = ("table_4_1", "table_4_2")
+
+
+def _thesis_column_rows(table, columns):
+    import csv
+
+    with open(THESIS_TABLES / f"{table}.csv", newline="") as handle:
+        reader = csv.DictReader(line for line in handle if not line.startswith("#"))
+        return [tuple(float(r[c]) for c in columns) for r in reader]
+
+
+def check_runnable(config):
+    """Refuse a config on which a chapter's search cannot start: too few band lines, or a passive SWS target of
+    Tables 4.1/4.2 that the root search's fn bracket (:data:`PASSIVE_FN_BRACKET_HZ`) does not bracket on this car,
+    road and band (the r.m.s. SWS falls as fn rises, so both ends are evaluated, all rows in one batch).
+
+    Raises
+    ------
+    ConfigError
+        Naming the keys that decide it and the row that cannot be met.
+    """
+    for key in ("band", "adjustable.band"):
+        band = _lookup(config, key)
+        if band is not _MISSING and _lines(**band) < MIN_LINES:
+            raise ConfigError(f"{key}.df", f"gives {_lines(**band)} analysis line(s) on {key}.f_min..f_max; the "
+                                           f"r.m.s. integrals need at least {MIN_LINES} (make df smaller)")
+    if not all(k in config for k in ("vehicle", "road", "band", "passive")):
+        return
+    import numpy as np
+
+    from .linear import Band, evaluate
+    from .models import two_mass
+    from .road import Road
+    from .vehicle import QuarterCar, damping_coefficient, spring_stiffness
+
+    vc, band, road = config["vehicle"], Band(**config["band"]), Road(**config["road"])
+    mb = vc["body_mass"]
+    fn = np.asarray(PASSIVE_FN_BRACKET_HZ)
+    for table, ratio in zip(_PASSIVE_TABLES, config["passive"]["mass_ratios"]):
+        rows = _thesis_column_rows(table, ("gamma", "sws_cm"))
+        gamma = np.array([[g] for g, _ in rows])
+        target = np.array([s for _, s in rows]) / 100.0
+        car = QuarterCar(mb, ratio * mb, vc["tyre_stiffness"], name=f"mw/mb={ratio:g}")
+        ks = spring_stiffness(fn[None, :], mb)
+        with np.errstate(all="ignore"):
+            sws = np.asarray(evaluate(two_mass(car, ks, damping_coefficient(gamma, ks, mb)), road, band,
+                                      require_stable=False).sws)
+        bracketed = np.isfinite(sws).all(axis=1) & (sws[:, 0] > target) & (sws[:, 1] < target)
+        if not bracketed.all():
+            i = int(np.flatnonzero(~bracketed)[0])
+            raise ConfigError("road", f"with vehicle, road and band as configured, the {table} target SWS "
+                                      f"{100 * target[i]:g} cm at gamma {gamma[i, 0]:g} (mass ratio {ratio:g}) is not "
+                                      f"reached for fn in {fn[0]:g}..{fn[1]:g} Hz (SWS {100 * sws[i, 0]:.3g} to "
+                                      f"{100 * sws[i, 1]:.3g} cm); the passive chapter cannot run: make the road "
+                                      f"smoother or slower (road.roughness, road.speed, road.exponent) or change "
+                                      f"the vehicle")

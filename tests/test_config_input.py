@@ -197,3 +197,29 @@ def test_envelope_row_must_be_a_thesis_row(config):
     with pytest.raises(ConfigError, match=r"^envelope\.systems\.0\.row: table_4_1 \(envelope\.systems\.0\.table\) "
                                           r"has no row \['c', 99\]; its rows are \[a, 1\.\.\d+\]"):
         validate_config(bad, SCHEMA)
+
+
+@pytest.mark.parametrize("change, message", [
+    ({"road": {"speed": 149.0}}, r"^road: .*table_4_1 target SWS 1\.5 cm at gamma 0\.4 .* is not reached for fn in "
+                                 r"0\.05\.\.10 Hz"),
+    ({"vehicle": {"tyre_stiffness": 1.0e+9}}, r"^vehicle\.tyre_stiffness: .* greater than the maximum"),
+    ({"vehicle": {"body_mass": 1.0e-9}}, r"^vehicle\.body_mass: .* less than the minimum"),
+    ({"band": {"f_min": 0.25, "f_max": 15.0, "df": 100.0}}, r"^band\.df: gives 1 analysis line"),
+    ({"vehicle": {"wheel_mass": 200.0}}, r"^vehicle\.wheel_mass: vehicle\.wheel_mass / vehicle\.body_mass = 0\.8"),
+    ({"passive": {"absorber_comparison": {"mass_ratio": 0.125, "absorber_ratio": 0.2, "sws_cm": 7.0}}},
+     r"^passive\.absorber_comparison\.sws_cm: must be a working space of Table 4\.2's groups"),
+])
+def test_configs_no_chapter_can_run_are_refused(config, change, message):
+    from qsusp.config import merge_configs
+
+    with pytest.raises(ConfigError, match=message):
+        validate_config(merge_configs(config, change), SCHEMA)
+
+
+def test_the_bracket_checked_is_the_passive_search_s():
+    import inspect
+
+    from qsusp.config import PASSIVE_FN_BRACKET_HZ
+    from qsusp.search import fn_for_sws
+
+    assert inspect.signature(fn_for_sws).parameters["fn_range"].default == PASSIVE_FN_BRACKET_HZ

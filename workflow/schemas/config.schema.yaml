@@ -45,25 +45,27 @@ properties:
   vehicle:           # a quarter car: physical ranges, generous
     type: object
     properties:
-      body_mass: {type: number, exclusiveMinimum: 0, maximum: 100000}       # kg
-      wheel_mass: {type: number, exclusiveMinimum: 0, maximum: 10000}       # kg
-      tyre_stiffness: {type: number, exclusiveMinimum: 0, maximum: 1.0e+9}  # N/m
+      body_mass: {type: number, minimum: 50, maximum: 2000}           # kg: a quarter of a small car to a van's
+      wheel_mass: {type: number, minimum: 5, maximum: 500}            # kg
+      tyre_stiffness: {type: number, minimum: 1.0e+4, maximum: 2.0e+6}  # N/m (the searches fail to converge beyond)
     required: [body_mass, wheel_mass, tyre_stiffness]
     additionalProperties: false
   road:
     type: object
     properties:
-      roughness: {type: number, exclusiveMinimum: 0, maximum: 1}     # B1
-      exponent: {type: number, exclusiveMinimum: 0, maximum: 10}     # n1
-      speed: {type: number, exclusiveMinimum: 0, maximum: 150}       # m/s (540 km/h)
+      roughness: {type: number, exclusiveMinimum: 0, maximum: 1.0e-3}   # B1 (the roughest ISO class, H, is ~1e-4)
+      exponent: {type: number, minimum: 0.5, maximum: 5}                # n1 (measured roads: 1.5 to 3.5)
+      speed: {type: number, exclusiveMinimum: 0, maximum: 150}          # m/s; qsusp.config.check_runnable refuses
+                                                                         # a car, road and speed the passive searches
+                                                                         # cannot bracket
     required: [roughness, exponent, speed]
     additionalProperties: false
   band: {$ref: "#/definitions/band"}
   road_profiles:
     type: object
     properties:
-      n_profiles: {type: integer, minimum: 1}
-      duration: {$ref: "#/definitions/positive"}
+      n_profiles: {type: integer, minimum: 1, maximum: 1000}
+      duration: {type: number, exclusiveMinimum: 0, maximum: 1.0e+6}   # s
       sample_rate: {type: number, exclusiveMinimum: 0, maximum: 1000000}   # Hz
       seed: {type: integer, minimum: 0}
       plot_duration: {$ref: "#/definitions/positive"}
@@ -72,23 +74,23 @@ properties:
   passive:
     type: object
     properties:
-      mass_ratios: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1}
+      mass_ratios: {type: array, items: {type: number, minimum: 0.05, maximum: 0.5}, minItems: 2}  # Tables 4.1, 4.2
       map_fn_hz:
         type: object
         properties:
-          min: {$ref: "#/definitions/positive"}
-          max: {$ref: "#/definitions/positive"}
+          min: {type: number, minimum: 0.01, maximum: 100}   # Hz
+          max: {type: number, minimum: 0.01, maximum: 100}
           points: {type: integer, minimum: 2}
         required: [min, max, points]
         additionalProperties: false
-      map_gammas: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1}
-      absorber_ratios: {type: array, items: {$ref: "#/definitions/nonnegative"}, minItems: 4}
+      map_gammas: {type: array, items: {type: number, minimum: 0.01, maximum: 10}, minItems: 1}   # damping ratios
+      absorber_ratios: {type: array, items: {type: number, minimum: 0, maximum: 1}, minItems: 4}
       absorber_comparison:
         type: object
         properties:
-          mass_ratio: {$ref: "#/definitions/positive"}
-          absorber_ratio: {$ref: "#/definitions/positive"}
-          sws_cm: {$ref: "#/definitions/positive"}
+          mass_ratio: {type: number, minimum: 0.05, maximum: 0.5}
+          absorber_ratio: {type: number, minimum: 0.01, maximum: 1}
+          sws_cm: {type: number, minimum: 0.5, maximum: 10}   # cm, within the SWS the tables search
         required: [mass_ratio, absorber_ratio, sws_cm]
         additionalProperties: false
     required: [mass_ratios, map_fn_hz, map_gammas, absorber_ratios, absorber_comparison]
