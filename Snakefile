@@ -19,7 +19,8 @@ _cli_files = [Path(f).absolute() for f in workflow.overwrite_configfiles]
 _own_files = [] if workflow.config_settings.replace_workflow_config else [
     f for f in workflow.configfiles if Path(f).absolute() not in _cli_files]
 _validated = workflow_config(_own_files, _cli_files, workflow.config_settings.config,
-                             load_schema(workflow.source_path("workflow/schemas/config.schema.yaml")), notes=_notes)
+                             load_schema(workflow.source_path("workflow/schemas/config.schema.yaml")), notes=_notes,
+                             repository=workflow.basedir)
 config.clear()
 config.update(_validated)
 for _note in _notes:

@@ -202,7 +202,8 @@ def merge_configs(base, *overrides):
     return merged
 
 
-def workflow_config(snakefile_configfiles, cli_configfiles=(), cli_config=None, schema=None, notes=None):
+def workflow_config(snakefile_configfiles, cli_configfiles=(), cli_config=None, schema=None, notes=None,
+                    repository=None):
     """The workflow's config as the Snakefile validates it: every config file re-read by :func:`load_yaml`.
 
     Snakemake reads ``configfile:`` and ``--configfile`` with its own YAML reader, which keeps the last of
@@ -217,7 +218,7 @@ def workflow_config(snakefile_configfiles, cli_configfiles=(), cli_config=None, 
         ``--configfile`` files, merged over them in order.
     cli_config : mapping, optional
         ``--config key=value`` settings (Snakemake has parsed their values), merged last.
-    schema, notes
+    schema, notes, repository
         As for :func:`validate_config`.
 
     Returns
@@ -227,7 +228,7 @@ def workflow_config(snakefile_configfiles, cli_configfiles=(), cli_config=None, 
     """
     files = [load_yaml(path) for path in list(snakefile_configfiles) + list(cli_configfiles)]
     merged = merge_configs({}, *files, dict(cli_config or {}))
-    return validate_config(merged, schema, notes=notes)
+    return validate_config(merged, schema, notes=notes, repository=repository)
 
 
 def _key(path):
@@ -425,11 +426,86 @@ def check_work_size(config, limits=None):
                                                f"{limits[key]:,}; make the work smaller or raise limits.{key}")
 
 
-def check_outdir(outdir):
-    """Refuse an output folder that is a file or cannot be written (the nearest existing parent is checked)."""
+#: Files qsusp writes at the top of an outdir besides the rules' folders: the study stamp (config hash) and the
+#: temporary files of the atomic writers (``.<name>.<pid>.tmp<suffix>``).
+OUTDIR_FILES = (".qsusp-study.json",)
+_TEMPORARY = re.compile(r"^\..+\.\d+\.tmp(\.[^.]*)?$")
+_RULE_FOLDER = re.compile(r"""(?:out\(f?["']|\{OUTDIR\}/)([A-Za-z0-9_.-]+)/""")
+
+#: The package, and the checkout it sits in (when it is one: a Snakefile beside it).
+PACKAGE = Path(__file__).resolve().parent
+REPOSITORY = PACKAGE.parent
+
+
+def outdir_entries(rules=None):
+    """The names a study writes at the top of its outdir: every folder a rule's output lies in (read from the
+    ``out("<folder>/...")`` paths of ``workflow/rules/*.smk``, so a new chapter's folder is known without a list
+    to keep), and :data:`OUTDIR_FILES`."""
+    rules = Path(rules) if rules is not None else REPOSITORY / "workflow" / "rules"
+    names = set(OUTDIR_FILES)
+    for path in sorted(rules.glob("*.smk")) if rules.is_dir() else ():
+        names.update(_RULE_FOLDER.findall(path.read_text()))
+    return names
+
+
+def check_outdir(outdir, repository=None, rules=None):
+    """Refuse an output folder the study must not write to.
+
+    Refused: the file-system root; the repository (checkout) itself, or any folder inside the package
+    (``qsusp/``), the report sources (``report/``), the workflow (``workflow/``) or ``.git``; a path that is a
+    file or cannot be written (the nearest existing parent is tried); and an existing folder holding anything
+    at its top that a study does not write (:func:`outdir_entries`: the rules' output folders, the study stamp,
+    atomic writers' temporary files), so that a study never mixes its files into a folder of other files.
+
+    Parameters
+    ----------
+    outdir : str
+        As configured (relative to the working directory).
+    repository : path, optional
+        The checkout (default: the one this package sits in, if it has a Snakefile).
+    rules : path, optional
+        The folder of the ``.smk`` rule files (default: ``<repository>/workflow/rules``).
+
+    Raises
+    ------
+    ConfigError
+        Naming ``outdir``, the folder and why.
+    """
     path = Path(outdir)
+    where = Path(os.path.abspath(path))
+    resolved = where.resolve()
+    if resolved == Path(resolved.anchor):
+        raise ConfigError("outdir", f"{outdir!r} is the file-system root; give the study a folder of its own "
+                                    f"(for example results_my_car)")
+    repository = Path(repository).resolve() if repository is not None else (
+        REPOSITORY if (REPOSITORY / "Snakefile").exists() else None)
+    protected = [(PACKAGE, "the qsusp package's source")]
+    if repository is not None:
+        if resolved == repository:
+            raise ConfigError("outdir", f"{outdir!r} is the repository itself ({repository}); the study's tables/, "
+                                        f"figures/ and report/ would be written among its sources (use results/ "
+                                        f"or a folder of its own)")
+        protected += [(repository / name, what) for name, what in (
+            ("qsusp", "the qsusp package's source"), ("report", "the report's sources"),
+            ("workflow", "the workflow's rules, scripts and resources"), (".git", "git's own data"))]
+    for folder, what in protected:
+        if resolved == folder or resolved.is_relative_to(folder):
+            raise ConfigError("outdir", f"{outdir!r} is inside {what} ({folder}); give the study a folder of its "
+                                        f"own (for example results_my_car)")
     if path.exists() and not path.is_dir():
         raise ConfigError("outdir", f"{outdir!r} exists and is not a folder")
+    if path.is_dir():
+        known = outdir_entries(rules if rules is not None else
+                               (repository / "workflow" / "rules" if repository is not None else None))
+        try:
+            foreign = sorted(e.name for e in os.scandir(path) if e.name not in known and not _TEMPORARY.match(e.name))
+        except OSError as error:
+            raise ConfigError("outdir", f"{outdir!r} cannot be read ({error.strerror or error})") from None
+        if foreign:
+            shown = ", ".join(foreign[:5]) + (f" and {len(foreign) - 5} more" if len(foreign) > 5 else "")
+            raise ConfigError("outdir", f"{outdir!r} holds files a qsusp study does not write ({shown}); an outdir "
+                                        f"is new, empty or a previous study's (its folders: "
+                                        f"{', '.join(sorted(known - set(OUTDIR_FILES)))})")
     existing = path
     while not existing.exists():
         existing = existing.parent
@@ -446,7 +522,7 @@ def check_outdir(outdir):
             from None
 
 
-def validate_config(config, schema=None, *, partial=False, notes=None):
+def validate_config(config, schema=None, *, partial=False, notes=None, repository=None):
     """Check a configuration against the schema, the cross-field rules and the work-size limits.
 
     Parameters
@@ -461,6 +537,8 @@ def validate_config(config, schema=None, *, partial=False, notes=None):
         ``outdir`` must be a writable folder.
     notes : list, optional
         Receives one line per number that was read from text (see the module docstring).
+    repository : path, optional
+        The checkout whose sources the outdir must stay out of (:func:`check_outdir`).
 
     Returns
     -------
@@ -487,7 +565,7 @@ def validate_config(config, schema=None, *, partial=False, notes=None):
     check_cross_fields(config)
     check_runnable(config)
     if not partial:
-        check_outdir(config["outdir"])
+        check_outdir(config["outdir"], repository)
     return config
 
 

@@ -1,6 +1,7 @@
 """Bad input, round two: one loader and one validation for Snakemake, ``qsusp check`` and ``qsusp --config``."""
 
 import copy
+import re
 import subprocess
 import sys
 import time
@@ -223,3 +224,38 @@ def test_the_bracket_checked_is_the_passive_search_s():
     from qsusp.search import fn_for_sws
 
     assert inspect.signature(fn_for_sws).parameters["fn_range"].default == PASSIVE_FN_BRACKET_HZ
+
+
+@pytest.mark.parametrize("outdir, message", [
+    ("/", "is the file-system root"),
+    (".", "is the repository itself"),
+    ("qsusp", "is inside the qsusp package's source"),
+    ("qsusp/results", "is inside the qsusp package's source"),
+    ("report", "is inside the report's sources"),
+    ("workflow/results", "is inside the workflow's rules"),
+])
+def test_dangerous_outdirs_are_refused(monkeypatch, outdir, message):
+    from qsusp.config import check_outdir
+
+    monkeypatch.chdir(ROOT)
+    with pytest.raises(ConfigError, match=f"^outdir: {re.escape(repr(outdir))} {message}"):
+        check_outdir(outdir, ROOT)
+
+
+def test_outdir_holding_other_files_is_refused_and_a_study_s_is_not(tmp_path):
+    from qsusp.config import check_outdir, outdir_entries
+
+    study = tmp_path / "study"
+    for name in ("tables", "figures", "report", "logs", "benchmarks", "road"):
+        (study / name).mkdir(parents=True)
+    (study / ".qsusp-study.json").write_text("{}")
+    (study / ".report.pdf.123.tmp.pdf").write_text("")  # a killed writer's temporary file
+    check_outdir(str(study), ROOT)
+    check_outdir(str(tmp_path / "new" / "folder"), ROOT)
+    (study / "thesis.docx").write_text("mine")
+    with pytest.raises(ConfigError, match=r"holds files a qsusp study does not write \(thesis\.docx\)"):
+        check_outdir(str(study), ROOT)
+    # every folder a rule writes to is known (read from the rule files, so a new chapter's is too)
+    rules = "\n".join(p.read_text() for p in (ROOT / "workflow" / "rules").glob("*.smk"))
+    for folder in set(re.findall(r'out\(f?"([a-z_]+)/', rules)):
+        assert folder in outdir_entries(ROOT / "workflow" / "rules")
