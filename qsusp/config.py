@@ -47,7 +47,9 @@ import yaml
 from .errors import ConfigError
 
 __all__ = ["SCHEMA_PATH", "DEFAULT_LIMITS", "MAX_YAML_VALUES", "ConfigLoader", "load_schema", "load_yaml",
-           "merge_configs", "workflow_config", "work_size", "check_work_size", "check_outdir", "validate_config"]
+           "merge_configs", "workflow_config", "work_size", "check_work_size", "job_memory", "check_memory",
+           "available_memory", "check_outdir", "outdir_entries", "check_cross_fields", "check_runnable",
+           "validate_config"]
 
 #: The schema of the workflow config (also used by the ``qsusp`` command).
 SCHEMA_PATH = Path(__file__).resolve().parents[1] / "workflow" / "schemas" / "config.schema.yaml"
@@ -408,7 +410,28 @@ def work_size(config):
         sizes.append(("adjustable map elements (ks points x gammas x lines)",
                       adjustable["map_ks"]["points"] * len(adjustable["map_gammas"])
                       * _lines(**adjustable["band"]), "max_batch_elements"))
+    if passive and lines:
+        sizes.append(("passive absorber search elements (mass ratios x absorber ratios x lines)",
+                      len(passive["mass_ratios"]) * len(passive["absorber_ratios"]) * lines, "max_batch_elements"))
+    envelope = config.get("envelope")
+    if envelope and lines:
+        sizes.append(("envelope candidate elements (gamma points x fn points x lines)",
+                      _envelope_candidates(envelope) * lines, "max_batch_elements"))
+    semi = config.get("semiactive")
+    if semi and profiles:
+        sizes.append(("semi-active sweep lane samples (laws x profiles x samples)",
+                      _semiactive_sweep_laws(semi) * int(profiles["n_profiles"]) * _samples(profiles)
+                      * int(semi["substeps"]), "max_batch_elements"))
     return sizes
+
+
+def _envelope_candidates(envelope):
+    grids = envelope["candidates"]
+    return int(grids["gamma"]["points"]) * int(grids["fn_hz"]["points"])
+
+
+def _semiactive_sweep_laws(semi):
+    return len(semi["sweep"]["q1"]) * int(semi["sweep"]["q2"]["points"])
 
 
 def check_work_size(config, limits=None):
@@ -562,6 +585,7 @@ def validate_config(config, schema=None, *, partial=False, notes=None, repositor
         raise ConfigError(*_message(errors[0]))
     check_band_order(config)
     check_work_size(config)
+    check_memory(config)
     check_cross_fields(config)
     check_runnable(config)
     if not partial:
@@ -835,3 +859,120 @@ def check_runnable(config):
                                       f"{100 * sws[i, 1]:.3g} cm); the passive chapter cannot run: make the road "
                                       f"smoother or slower (road.roughness, road.speed, road.exponent) or change "
                                       f"the vehicle")
+
+
+
+# ---------------------------------------------------------------------------------------------
+# Memory guard: each job's peak bytes estimated from the config, refused above the machine's available memory (or
+# limits.max_memory_bytes), whatever the work-size limits say.
+
+#: Peak bytes per design x analysis line of :func:`qsusp.linear.evaluate` (frequency response, |H|^2 and the
+#: weighted sums; measured with tracemalloc: 481 for the two-mass model, 866 for the three-mass), rounded up.
+EVALUATE_BYTES = {"two_mass": 500, "three_mass": 900}
+
+#: Peak bytes per line x sample of the eq 3.3 profile synthesis (measured: 16-17.5), rounded up.
+SYNTHESIS_BYTES = 18
+
+#: Bytes per semi-active lane x analysis line (the PSDs kept: 3 outputs of float64) and per lane x sample of the
+#: road and its derivative refined 2 x substeps (the records themselves are bounded by the simulator's chunks).
+SEMIACTIVE_PSD_BYTES, SEMIACTIVE_ROAD_BYTES = 24, 32
+
+
+def job_memory(config):
+    """Each job's peak memory, estimated from the config before any job.
+
+    Parameters
+    ----------
+    config : dict
+        A validated config (sections may be missing).
+
+    Returns
+    -------
+    list of (str, int, str)
+        (job, bytes, what drives it), for the jobs whose largest batch the config sizes.
+    """
+    jobs = []
+    band, profiles = config.get("band"), config.get("road_profiles")
+    lines = _lines(**band) if band else 0
+    samples = _samples(profiles) if profiles else 0
+    if profiles and lines:
+        jobs.append(("road_profiles", lines * samples * SYNTHESIS_BYTES + int(profiles["n_profiles"]) * samples * 16,
+                     f"{lines:,} lines x {samples:,} samples"))
+    passive = config.get("passive")
+    if passive and lines:
+        designs = int(passive["map_fn_hz"]["points"]) * len(passive["map_gammas"])
+        jobs.append(("passive_map", designs * lines * EVALUATE_BYTES["two_mass"],
+                     f"{designs:,} designs (fn points x gammas) x {lines:,} lines"))
+        jobs.append(("passive_absorber", lines * EVALUATE_BYTES["three_mass"] * 4, f"{lines:,} lines"))
+    active = config.get("active")
+    if active and lines:
+        designs = int(active["sweep"]["q1"]["points"]) * int(active["sweep"]["q2"]["points"])
+        jobs.append(("active_sweep", designs * lines * EVALUATE_BYTES["two_mass"],
+                     f"{designs:,} laws (q1 points x q2 points) x {lines:,} lines"))
+    envelope = config.get("envelope")
+    if envelope and lines:
+        designs = _envelope_candidates(envelope)
+        roads = (len(envelope["classes"]) + bool(envelope.get("thesis_road"))) * len(envelope["speeds"])
+        jobs.append(("envelope_study", designs * lines * EVALUATE_BYTES["two_mass"] + designs * roads * 4 * 8 * 3,
+                     f"{designs:,} candidates (gamma points x fn points) x {lines:,} lines, x {roads} roads"))
+    semi = config.get("semiactive")
+    if semi and profiles and lines:
+        lanes = _semiactive_sweep_laws(semi) * int(profiles["n_profiles"])
+        refined = int(profiles["n_profiles"]) * samples * 2 * int(semi["substeps"])
+        jobs.append(("semiactive_sweep", lanes * lines * SEMIACTIVE_PSD_BYTES + refined * SEMIACTIVE_ROAD_BYTES
+                     + 8_000_000 * 8, f"{lanes:,} lanes (laws x profiles) x {lines:,} lines, "
+                                      f"{refined:,} refined road samples"))
+    best = config.get("best")
+    if best and lines:
+        designs = int(best["linear"]["population"]) * (2 * 4 + 1)
+        jobs.append(("best_linear", designs * lines * EVALUATE_BYTES["two_mass"],
+                     f"{designs:,} designs (population x the 2p + 1 stencil) x {lines:,} lines"))
+    adjustable = config.get("adjustable") or {}
+    if "map_ks" in adjustable and "band" in adjustable:
+        adjustable_lines = _lines(**adjustable["band"])
+        designs = int(adjustable["map_ks"]["points"]) * len(adjustable["map_gammas"])
+        jobs.append(("adjustable_maps", designs * adjustable_lines * EVALUATE_BYTES["two_mass"],
+                     f"{designs:,} designs (ks points x gammas) x {adjustable_lines:,} lines of adjustable.band"))
+    return jobs
+
+
+def available_memory():
+    """Bytes of memory available to a new process now (Linux's MemAvailable; else free physical pages), or None."""
+    try:
+        with open("/proc/meminfo") as handle:
+            for line in handle:
+                if line.startswith("MemAvailable:"):
+                    return int(line.split()[1]) * 1024
+    except OSError:
+        pass
+    try:
+        return os.sysconf("SC_AVPHYS_PAGES") * os.sysconf("SC_PAGE_SIZE")
+    except (ValueError, OSError, AttributeError):
+        return None
+
+
+def _gib(size):
+    return f"{size / 2 ** 30:.3g} GiB" if size >= 2 ** 30 else f"{size / 2 ** 20:.3g} MiB"
+
+
+def check_memory(config, budget=None):
+    """Refuse a config of which a job would need more memory than ``limits.max_memory_bytes``, or, without that
+    key, than the machine has available now (:func:`job_memory`); independent of the work-size limits.
+
+    Raises
+    ------
+    ConfigError
+        Naming the job, the size it would need and what drives it.
+    """
+    if budget is None:
+        budget = (config.get("limits") or {}).get("max_memory_bytes")
+    source = "limits.max_memory_bytes"
+    if budget is None:
+        budget, source = available_memory(), "the memory available on this machine"
+    if budget is None:
+        return
+    for job, size, what in job_memory(config):
+        if size > budget:
+            raise ConfigError("limits.max_memory_bytes", f"the job {job} would need about {_gib(size)} ({what}), "
+                                                         f"above {_gib(budget)} ({source}); make the work smaller "
+                                                         f"or run it on a larger machine")

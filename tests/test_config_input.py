@@ -259,3 +259,35 @@ def test_outdir_holding_other_files_is_refused_and_a_study_s_is_not(tmp_path):
     rules = "\n".join(p.read_text() for p in (ROOT / "workflow" / "rules").glob("*.smk"))
     for folder in set(re.findall(r'out\(f?"([a-z_]+)/', rules)):
         assert folder in outdir_entries(ROOT / "workflow" / "rules")
+
+
+def test_memory_guard_names_the_job_and_size_whatever_the_limits(config):
+    from qsusp.config import job_memory
+
+    big = copy.deepcopy(config)
+    big["limits"] = {"max_lines": 10 ** 18, "max_profile_samples": 10 ** 18, "max_batch_elements": 10 ** 18,
+                     "max_memory_bytes": 24 * 2 ** 30}
+    big["band"]["df"] = 1.0e-5
+    with pytest.raises(ConfigError, match=r"^limits\.max_memory_bytes: the job road_profiles would need about 76 GiB "
+                                          r"\(1,475,001 lines x 3,072 samples\), above 24 GiB"):
+        validate_config(big, SCHEMA)
+    # every batched array is counted: raising the envelope's candidates alone is refused naming its job
+    big = copy.deepcopy(config)
+    big["limits"]["max_batch_elements"] = 10 ** 18
+    big["limits"]["max_memory_bytes"] = 2 ** 30
+    big["envelope"]["candidates"]["gamma"]["points"] = 20000
+    with pytest.raises(ConfigError, match=r"the job envelope_study would need about .* \(920,000 candidates"):
+        validate_config(big, SCHEMA)
+    jobs = dict((job, size) for job, size, _ in job_memory(validate_config(config, SCHEMA)))
+    assert set(jobs) >= {"road_profiles", "passive_map", "active_sweep", "envelope_study", "semiactive_sweep",
+                         "best_linear", "adjustable_maps"}
+    assert max(jobs.values()) < 2 ** 30  # the thesis's study fits in a GiB per job
+
+
+def test_work_size_counts_candidates_absorbers_and_lanes(config):
+    from qsusp.config import work_size
+
+    sizes = {what: size for what, size, _ in work_size(validate_config(config, SCHEMA))}
+    assert sizes["envelope candidate elements (gamma points x fn points x lines)"] == 80 * 46 * 60
+    assert sizes["passive absorber search elements (mass ratios x absorber ratios x lines)"] == 2 * 13 * 60
+    assert sizes["semi-active sweep lane samples (laws x profiles x samples)"] == 3 * 30 * 5 * 3072

@@ -40,6 +40,7 @@ properties:
       max_lines: {$ref: "#/definitions/count"}
       max_profile_samples: {$ref: "#/definitions/count"}
       max_batch_elements: {$ref: "#/definitions/count"}
+      max_memory_bytes: {$ref: "#/definitions/count"}   # optional: peak bytes a job may need (default: available)
     required: [max_lines, max_profile_samples, max_batch_elements]
     additionalProperties: false
   vehicle:           # a quarter car: physical ranges, generous
