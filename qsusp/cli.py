@@ -18,14 +18,20 @@ and band default to the thesis's (or come from a workflow ``--config`` file) and
 be changed one by one. ``--config`` files and options go through the workflow's own
 validation (:func:`qsusp.config.validate_config`). Large batches are evaluated in chunks.
 
-Exit status: 0 success; 2 bad input (usage, a non-physical or non-finite value, a bad
-config file, too much work), one line on stderr; 3 an unstable design (naming the
-eigenvalue) or a diverging simulation (naming the step and time).
+Exit status: 0 success; 2 bad input (usage, a non-physical, non-finite or overflowing
+value, a bad config file, too much work), one line on stderr naming the option or key;
+3 an unstable design (an eigenvalue whose real part exceeds
+:data:`qsusp.linear.STABILITY_TOLERANCE` times its magnitude: an undamped design is not
+called unstable for rounding noise) or a diverging simulation (naming the step and time);
+4 the output could not be written (standard output closed, a broken pipe such as
+``| head -c 1``, a full disk), one line on stderr.
 """
 
 import argparse
+import errno
 import json
 import math
+import os
 import sys
 from pathlib import Path
 
@@ -39,7 +45,7 @@ from .models import two_mass
 from .road import Road, random_phases, sine_sum_profiles
 from .vehicle import QuarterCar, damping_coefficient, natural_frequency, damping_ratio, spring_stiffness
 
-__all__ = ["main", "build_parser", "run", "check", "EXIT_BAD_INPUT", "EXIT_UNSTABLE"]
+__all__ = ["main", "build_parser", "run", "check", "EXIT_BAD_INPUT", "EXIT_UNSTABLE", "EXIT_OUTPUT"]
 
 #: The thesis's study: the workflow's config.yaml, installed beside this module (the defaults of every option).
 THESIS_CONFIG = Path(__file__).with_name("thesis_config.yaml")
@@ -66,8 +72,14 @@ class _SemiactiveNames:
     def __iter__(self):
         return iter(self._values())
 
-#: Exit status of bad input (usage, non-physical values, bad config) and of an unstable or diverging design.
-EXIT_BAD_INPUT, EXIT_UNSTABLE = 2, 3
+#: Exit status of bad input (usage, non-physical values, bad config), of an unstable or diverging design, and of
+#: output that could not be written (closed stdout, broken pipe, full disk).
+EXIT_BAD_INPUT, EXIT_UNSTABLE, EXIT_OUTPUT = 2, 3, 4
+
+#: Largest rate (stiffness or gain per kg, 1/s^2; damping per kg, 1/s, squared) a design may put into the state
+#: matrix: natural frequencies up to 1e6 rad/s. Beyond it the eigenvalues and responses are lost to overflow and
+#: rounding, so such a value is bad input, not an unstable design.
+MAX_RATE = 1.0e12
 
 #: Designs x analysis lines evaluated per call (about 60 MB); larger batches are evaluated in chunks.
 CHUNK_ELEMENTS = 100_000
@@ -190,6 +202,18 @@ def _require(name, values, *, positive=True, allow_zero=False):
             raise ConfigError(name, f"must be {'non-negative' if allow_zero else 'positive'}, got {value!r}")
 
 
+def _require_evaluable(name, values, vehicle, unit, per=1):
+    """Refuse design values too large to evaluate (:data:`MAX_RATE`); ``per`` 2 for damping-like values."""
+    values = np.abs(np.ravel(np.asarray(values, dtype=float)))
+    if not np.isfinite(values).all():
+        raise ConfigError(name, f"gives a non-finite {unit} (overflow): {float(values[~np.isfinite(values)][0])!r}")
+    rate = (values / vehicle.wheel_mass) ** (2 / per) if per == 2 else values / vehicle.wheel_mass
+    if values.size and rate.max() > MAX_RATE:
+        worst = float(values[np.argmax(rate)])
+        raise ConfigError(name, f"gives a {unit} of {worst:.4g}, too large to evaluate on this car (over "
+                                f"{MAX_RATE:g} 1/s^2 per kg of the wheel, natural frequencies above 1e6 rad/s)")
+
+
 def _chunks(n, size):
     return [slice(i, min(n, i + size)) for i in range(0, n, max(1, size))]
 
@@ -201,6 +225,11 @@ def _evaluate_chunked(make_model, n, road, band):
 
 
 def _passive_design(args, vehicle):
+    with np.errstate(over="ignore", invalid="ignore"):  # an overflowing value is refused by name below
+        return _passive_design_values(args, vehicle)
+
+
+def _passive_design_values(args, vehicle):
     given = {k for k in ("ks", "cs", "fn", "gamma") if getattr(args, k) is not None}
     if given == {"ks", "cs"}:
         _require("--ks", args.ks)
@@ -215,6 +244,11 @@ def _passive_design(args, vehicle):
         cs = damping_coefficient(gamma, ks, vehicle.body_mass)
     else:
         raise ConfigError("design", "give either --ks and --cs, or --fn and --gamma")
+    ks, cs = np.asarray(ks, dtype=float), np.asarray(cs, dtype=float)
+    spring, damper = ("--ks", "--cs") if given == {"ks", "cs"} else ("--fn", "--gamma")
+    _require_evaluable(spring, ks, vehicle, "spring stiffness (N/m)")
+    _require_evaluable(damper if given == {"ks", "cs"} else "--fn and --gamma", cs, vehicle,
+                       "damper coefficient (N s/m)", per=2)
     return pd.DataFrame({"ks": np.ravel(ks), "cs": np.ravel(cs), "fn_hz": np.ravel(fn), "gamma": np.ravel(gamma)})
 
 
@@ -262,10 +296,14 @@ def run(args):
     else:
         gains = np.asarray(args.gains, dtype=float)
         _require("--gains", gains, positive=False)
+        _require_evaluable("--gains", gains[:, :2], vehicle, "displacement gain (N/m)")
+        _require_evaluable("--gains", gains[:, 2:], vehicle, "velocity gain (N s/m)", per=2)
         frame = pd.DataFrame(gains, columns=["k1", "k2", "k3", "k4"])
         if args.kind == "active":
             _require("--ks", args.ks, allow_zero=True)
             _require("--cs", args.cs, allow_zero=True)
+            _require_evaluable("--ks", args.ks, vehicle, "spring stiffness (N/m)")
+            _require_evaluable("--cs", args.cs, vehicle, "damper coefficient (N s/m)", per=2)
             frame.insert(0, "cs", args.cs)
             frame.insert(0, "ks", args.ks)
             name = "active law" + (" (road-relative)" if args.road_relative else "")
@@ -303,25 +341,59 @@ def check(paths):
             f"{samples:,} profile samples, largest batch {largest:,} elements")
 
 
+class _OutputError(Exception):
+    """The result could not be written to standard output."""
+
+
+def _emit(text):
+    """Write the result and flush it, so that a closed stdout, a broken pipe or a full disk is found here.
+
+    Raises
+    ------
+    _OutputError
+        With the reason, after pointing standard output at the null device (so that the interpreter's own
+        flush at exit finds nothing left to write and prints no second error).
+    """
+    if sys.stdout is None:
+        raise _OutputError("standard output is closed")
+    try:
+        sys.stdout.write(text + "\n")
+        sys.stdout.flush()
+    except (OSError, ValueError) as error:
+        reason = "standard output is closed" if isinstance(error, ValueError) else (
+            "broken pipe (the reader stopped reading)" if getattr(error, "errno", None) == errno.EPIPE
+            else f"{os.strerror(error.errno) if getattr(error, 'errno', None) else error}")
+        try:
+            null = os.open(os.devnull, os.O_WRONLY)
+            os.dup2(null, sys.stdout.fileno())
+            os.close(null)
+        except (OSError, ValueError):
+            pass
+        raise _OutputError(reason) from None
+
+
 def main(argv=None):
     """Entry point of the ``qsusp`` console script; returns the exit status (see the module docstring)."""
     args = build_parser().parse_args(argv)
     try:
         if args.kind == "check":
-            print(check(args.configs))
+            _emit(check(args.configs))
             return 0
         frame = run(args)
+        if args.json:
+            records = [{k: _strict(v) for k, v in row.items()} for row in frame.to_dict(orient="records")]
+            _emit(json.dumps(records, indent=2, allow_nan=False))
+        else:
+            _emit(frame.to_string(index=False, float_format=lambda v: f"{v:.5g}"))
+    except _OutputError as error:
+        print(f"qsusp {args.kind}: cannot write the output: {error}", file=sys.stderr)
+        return EXIT_OUTPUT
     except UnstableSystemError as error:
         print(f"qsusp {args.kind}: {error}", file=sys.stderr)
         return EXIT_UNSTABLE
     except (QsuspError, ValueError) as error:
         print(f"qsusp {args.kind}: {error}", file=sys.stderr)
         return EXIT_BAD_INPUT
-    if args.json:
-        records = [{k: _strict(v) for k, v in row.items()} for row in frame.to_dict(orient="records")]
-        print(json.dumps(records, indent=2, allow_nan=False))
-    else:
-        print(frame.to_string(index=False, float_format=lambda v: f"{v:.5g}"))
     return 0
 
 

@@ -234,9 +234,16 @@ def metrics_from_psd(psd, f):
     return Metrics(rcp=rms[..., 0], dtl=rms[..., 1], sws=rms[..., 2])
 
 
+#: Least damping ratio -Re(lambda) / |lambda| of a stable system: an undamped (marginal) system's eigenvalues come
+#: out of the eigensolver with real parts of either sign at rounding noise (6e-30 at |lambda| = 60 rad/s), so only a
+#: real part above this share of the eigenvalue's magnitude counts as unstable.
+STABILITY_TOLERANCE = 1.0e-9
+
+
 def is_stable(model):
-    """True where every eigenvalue of A has a negative real part (batch shape)."""
-    return np.all(np.linalg.eigvals(model.A).real < 0, axis=-1)
+    """True where every eigenvalue of A has a real part below :data:`STABILITY_TOLERANCE` x its magnitude."""
+    eig = np.linalg.eigvals(model.A)
+    return np.all(eig.real < STABILITY_TOLERANCE * np.abs(eig), axis=-1)
 
 
 def check_stable(model):
