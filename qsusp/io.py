@@ -7,6 +7,7 @@ import contextlib
 import json
 import logging
 import os
+import re
 from pathlib import Path
 
 import numpy as np
@@ -15,7 +16,7 @@ import pandas as pd
 # table columns of a four-gain control law (k1..k4 as the thesis prints them)
 GAIN_COLUMNS = ["k1", "k2", "k3", "k4"]
 
-__all__ = ["GAIN_COLUMNS", "read_thesis_table", "attach_thesis", "atomic_path", "write_csv", "write_json",
+__all__ = ["GAIN_COLUMNS", "read_thesis_table", "attach_thesis", "atomic_path", "remove_stale_temporaries", "write_csv", "write_json",
            "write_text", "deviation", "response_frame", "response_arrays", "script_logger", "best_design_table"]
 
 
@@ -70,18 +71,52 @@ def atomic_path(path):
     temporary file is removed and ``path`` is left as it was. The temporary name keeps the
     suffix, so writers that choose the format by extension (``savefig``) still work.
 
+    A writer killed before its rename (``kill -9``, a node lost) cannot remove its
+    temporary file; the next writer of the same target does (:func:`remove_stale_temporaries`),
+    so a rerun leaves none behind.
+
     Yields
     ------
     Path
     """
     path = Path(path)
     path.parent.mkdir(parents=True, exist_ok=True)
+    remove_stale_temporaries(path)
     temporary = path.with_name(f".{path.name}.{os.getpid()}.tmp{path.suffix}")
     try:
         yield temporary
         os.replace(temporary, path)
     finally:
         temporary.unlink(missing_ok=True)
+
+
+def _process_alive(pid):
+    try:
+        os.kill(pid, 0)
+    except ProcessLookupError:
+        return False
+    except (PermissionError, OSError):
+        return True  # someone else's process, or cannot tell: leave its file
+    return True
+
+
+def remove_stale_temporaries(path):
+    """Remove the temporary files of earlier writers of ``path`` (``.<name>.<pid>.tmp<suffix>``, see
+    :func:`atomic_path`) whose process no longer runs; returns the paths removed.
+
+    Only the same target's temporaries are touched, and a live writer's never.
+    """
+    path = Path(path)
+    pattern = re.compile(rf"^\.{re.escape(path.name)}\.(\d+)\.tmp{re.escape(path.suffix)}$")
+    removed = []
+    if not path.parent.is_dir():
+        return removed
+    for sibling in path.parent.iterdir():
+        match = pattern.match(sibling.name)
+        if match and int(match.group(1)) != os.getpid() and not _process_alive(int(match.group(1))):
+            sibling.unlink(missing_ok=True)
+            removed.append(sibling)
+    return removed
 
 
 def write_text(text, path):

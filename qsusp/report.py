@@ -504,12 +504,29 @@ def write_pdf(html_path, pdf_path):
     int
         Number of pages.
     """
+    import datetime
+    import hashlib
+    import os
+
     import weasyprint
 
     html_path = Path(html_path)
     document = weasyprint.HTML(filename=str(html_path), base_url=str(html_path.parent)).render()
     from .io import atomic_path  # (qsusp.io imports pandas; the Snakefile reads section files through this module)
 
-    with atomic_path(pdf_path) as temporary:  # no reader sees a half-written PDF
-        document.write_pdf(str(temporary))
+    # Byte-identical from the same HTML: fixed dates (SOURCE_DATE_EPOCH, the reproducible-builds convention, or
+    # 1970-01-01) in the PDF's metadata and in the embedded font subsets (fontTools stamps them with the clock
+    # unless SOURCE_DATE_EPOCH is set), and an identifier that is the HTML's hash.
+    epoch = os.environ.get("SOURCE_DATE_EPOCH", "0")
+    stamp = datetime.datetime.fromtimestamp(int(epoch), datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
+    document.metadata.created = document.metadata.modified = stamp
+    identifier = hashlib.sha256(html_path.read_bytes()).hexdigest()[:32].encode()
+    previous = os.environ.get("SOURCE_DATE_EPOCH")
+    os.environ["SOURCE_DATE_EPOCH"] = epoch
+    try:
+        with atomic_path(pdf_path) as temporary:  # no reader sees a half-written PDF
+            document.write_pdf(str(temporary), pdf_identifier=identifier)
+    finally:
+        if previous is None:
+            del os.environ["SOURCE_DATE_EPOCH"]
     return len(document.pages)
