@@ -156,10 +156,16 @@ def build_parser():
     return parser
 
 
-def _defaults():
-    """The sections the command reads, from the thesis's config (no value is copied here)."""
+#: The sections a passive or active evaluation reads (the profiles and the simulator's settings, and so their
+#: cross-field rules such as the band on the semi-active record's grid, concern semi-active designs only).
+FREQUENCY_DOMAIN_SECTIONS = ("vehicle", "road", "band")
+
+
+def _defaults(kind="semiactive"):
+    """The sections a kind of evaluation reads, from the thesis's config (no value is copied here)."""
     config = load_yaml(THESIS_CONFIG)
-    return {section: dict(config[section]) for section in SECTIONS}
+    sections = SECTIONS if kind == "semiactive" else FREQUENCY_DOMAIN_SECTIONS
+    return {section: dict(config[section]) for section in sections}
 
 
 def _settings(args):
@@ -173,24 +179,25 @@ def _settings(args):
     config = {}
     if args.config:
         config = load_yaml(args.config)
-        try:
+        try:  # the whole file, as the workflow would validate it
             config = validate_config(merge_configs(_defaults(), config), partial=True)
         except ConfigError as error:
             raise ConfigError(f"{args.config}: {error.system}", error.reason) from None
+        wanted = _defaults(args.kind)
+        config = {section: values for section, values in config.items() if section in wanted}
     options = {}
     for option, (section, key) in _OPTIONS.items():
         value = getattr(args, option, None)
         if value is not None:
             options.setdefault(section, {})[key] = value
     try:
-        merged = validate_config(merge_configs(_defaults(), config, options), partial=True)
+        merged = validate_config(merge_configs(_defaults(args.kind), config, options), partial=True)
     except ConfigError as error:
         names = {f"{section}.{key}": "--" + option.replace("_", "-") for option, (section, key) in _OPTIONS.items()
                  if getattr(args, option, None) is not None}
         raise ConfigError(names.get(error.system, error.system), error.reason) from None
-    semi = merged["semiactive"]
     return (QuarterCar(**merged["vehicle"]), Road(**merged["road"]), Band(**merged["band"]),
-            merged["road_profiles"], semi)
+            merged.get("road_profiles"), merged.get("semiactive"))
 
 
 def _require(name, values, *, positive=True, allow_zero=False):

@@ -85,3 +85,12 @@ def test_config_file_problems_name_the_file(tmp_path, capsys):
             assert main(argv) == EXIT_BAD_INPUT
             err = _one_line(capsys.readouterr().err)
             assert str(path) in err and message in err
+
+
+def test_semiactive_rules_do_not_refuse_a_frequency_domain_evaluation(capsys):
+    assert main(PASSIVE + ["--df", "0.1"]) == 0
+    capsys.readouterr()
+    assert main(["semiactive", "--gains", "42714", "-44000", "1326", "-4500", "--family", "limited_state",
+                 "--df", "0.1"]) == EXIT_BAD_INPUT
+    assert "--df: must be a multiple of 1 / (road_profiles.duration - semiactive.transient)" in \
+        _one_line(capsys.readouterr().err)
