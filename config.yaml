@@ -48,6 +48,8 @@ active:              # chapters 2 and 5: optimal full- and limited-state active 
     q1: {min: 1.0e+8, max: 1.0e+11, points: 13}
     q2: {min: 1.0e+6, max: 3.0e+10, points: 19}
   design_tolerance: 1.0e-6   # largest |log(metric / target)| accepted by the weight searches
+  design_diff_step: 1.0e-5   # relative finite-difference step in log(q1, q2) of the weight searches
+  q_bounds: [1.0e+4, 1.0e+14]   # range of q1 and q2 searched; decides which closest design an unmet Table 5.2 row gets
 
 semiactive:          # chapter 6: semi-active dampers (eq 6.1-6.4) simulated on the road profiles of chapter 3
   lag: gate              # where the 16.3 Hz switching lag sits, chosen by Tables 6.1-6.3 (see the lag comparison)
@@ -72,6 +74,7 @@ semiactive:          # chapter 6: semi-active dampers (eq 6.1-6.4) simulated on 
     rtol: 3.0e-3           # |log(metric / target)|, far below the ~2 % ensemble scatter
     diff_step: 1.0e-2      # relative finite-difference step in log(q1, q2), above the simulation's noise
     starts: 3              # searches per row (the weights-to-metrics map folds); the best comfort is kept
+    parent_gtol: 1.0e-6    # relative-gradient tolerance of each parent limited-state optimisation (Tables 6.2, 6.3)
 
 slowactive:          # chapter 7: band-limited actuator in series with the spring (eq 7.1-7.6)
   design_cutoff_hz: 4.0  # actuator bandwidth of Table 7.1 and Figs 7.6-7.11
@@ -83,6 +86,8 @@ slowactive:          # chapter 7: band-limited actuator in series with the sprin
   gtol: 1.0e-7           # relative-gradient tolerance of the limited-state optimiser
   log_q1_lines: [10.0, 14.0, 18.0, 22.0, 26.0, 30.0]   # weight searches: the SWS is met on each line of constant log q1,
   log_q2_scan: [10.0, 14.0, 18.0, 22.0, 26.0, 30.0]    # (started from the best of these log q2), then SWS and DTL together
+  design_rtol: 1.0e-6    # largest |log(metric / target)| accepted by the weight searches (Table 7.1, section 7.3)
+  design_diff_step: 1.0e-5   # their relative finite-difference step in log(q1, q2)
   filter_cutoffs_hz: [1.0, 2.0, 4.0, 8.0, 16.0]      # Fig 7.2
   bandwidth:             # Figs 7.3-7.5: fc = 0 is the passive system
     stiffnesses: [16000.0, 10000.0, 4000.0]

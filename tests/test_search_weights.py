@@ -8,6 +8,10 @@ from qsusp.optimal import quarter_car_full_state
 
 CAR = QuarterCar()
 
+#: The thesis config's weight-search settings (active.design_tolerance, design_diff_step, q_bounds).
+SOLVER = {"rtol": 1e-6, "diff_step": 1e-5}
+ACTIVE = {**SOLVER, "q_bounds": (1e4, 1e14)}
+
 
 def test_two_equation_search_on_a_hand_solvable_map():
     # m = (w1 w2, w1 / w2^2): the targets (6, 0.75) are met at w = (3, 2) exactly
@@ -15,7 +19,7 @@ def test_two_equation_search_on_a_hand_solvable_map():
         w1, w2 = np.exp(lw)
         return [w1 * w2, w1 / w2**2]
 
-    res = weights_for_targets(metrics, [6.0, 0.75], [0.0, 0.0], "toy row")
+    res = weights_for_targets(metrics, [6.0, 0.75], [0.0, 0.0], "toy row", **SOLVER)
     assert res.weights == pytest.approx([3.0, 2.0], rel=1e-8)
     assert np.abs(res.residual).max() <= 1e-6
     assert res.evaluations > 0
@@ -27,7 +31,7 @@ def test_unreachable_targets_raise_naming_the_row():
         return [v, v]
 
     with pytest.raises(InfeasibleDesignError, match="row b3"):
-        weights_for_targets(metrics, [1.0, 2.0], [0.0, 0.0], "row b3")
+        weights_for_targets(metrics, [1.0, 2.0], [0.0, 0.0], "row b3", **SOLVER)
 
 
 def test_metric_errors_count_as_failed_trials():
@@ -36,10 +40,10 @@ def test_metric_errors_count_as_failed_trials():
             raise UnstableSystemError("toy", "unstable")
         return np.exp(lw)
 
-    res = weights_for_targets(metrics, [2.0, 3.0], [0.0, 0.0], "toy")
+    res = weights_for_targets(metrics, [2.0, 3.0], [0.0, 0.0], "toy", **SOLVER)
     assert res.weights == pytest.approx([2.0, 3.0], rel=1e-8)
     with pytest.raises(InfeasibleDesignError, match="unstable"):
-        weights_for_targets(metrics, [1e4, 3.0], [6.0, 0.0], "toy")
+        weights_for_targets(metrics, [1e4, 3.0], [6.0, 0.0], "toy", **SOLVER)
 
 
 def test_full_state_weights_recovered_from_their_own_performance():
@@ -47,7 +51,7 @@ def test_full_state_weights_recovered_from_their_own_performance():
     law = quarter_car_full_state(CAR, 40.5e8, 3.35e8)
     m = evaluate(two_mass(CAR, gains=law.gains, road_relative=True), road, band)
     design = active_design_for_targets(CAR, road, band, float(m.sws), float(m.dtl), np.log([1e9, 1e8]),
-                                       kind="full", name="Table 5.1 b1")
+                                       kind="full", form="separate", name="Table 5.1 b1", **ACTIVE)
     assert [design.q1, design.q2] == pytest.approx([40.5e8, 3.35e8], rel=1e-4)
     assert design.gains == pytest.approx(law.gains, rel=1e-5)
     assert design.rcp == pytest.approx(float(m.rcp), rel=1e-6)
@@ -71,6 +75,7 @@ def test_closest_design_is_flagged_when_targets_are_unreachable():
     # 2.5 cm at 785 N (Table 5.2 row c1) lies beyond every converged limited-state optimum
     design = active_design_for_targets(CAR, Road(3.14e-6, 2.5, 20.0), Band(0.25, 15.0, 0.25), 0.025, 785.0,
                                        np.log([3e9, 1e8]), kind="limited", K0=[-47430, 49386, -739, 9627],
-                                       alpha=0.005, closest=True, name="row c1")
+                                       alpha=0.005, closest=True, name="row c1", form="separate",
+                                       **ACTIVE)
     assert not design.search.met
     assert np.abs(design.search.residual).max() > 1e-3

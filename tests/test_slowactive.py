@@ -205,7 +205,8 @@ def test_design_for_row_b1_meets_both_targets_and_the_published_rcp(table):
     row = table[(table["group"] == "b") & (table["no"] == 1)].iloc[0]
     grid = np.arange(10.0, 31.0, 4.0)
     d = slowactive_design_for_targets(VEHICLE, row["ks"], row["cs"], 4.0, row["sws_cm"] / 100, row["dtl_n"], ROAD, BAND, RATE,
-                           grid, grid, gtol=1e-7)
+                           grid, grid, gtol=1e-7, q3=1.0, noise_intensity=1.0, control_weight=1.0, rtol=1e-6,
+                           diff_step=1e-5)
     assert d.both_met
     assert abs(d.sws / (row["sws_cm"] / 100) - 1) < 1e-5 and abs(d.dtl / row["dtl_n"] - 1) < 1e-5
     assert abs(d.rcp / row["rcp"] - 1) < 0.01

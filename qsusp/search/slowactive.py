@@ -1,16 +1,24 @@
 """Slow-active weight searches (chapter 7)."""
 
+import logging
+import time
 from dataclasses import dataclass
 
 import numpy as np
 
 from ..errors import InfeasibleDesignError, UnstableSystemError
+from ..io import GAIN_COLUMNS
 from ..linear import evaluate
-from ..slowactive import SlowActiveLaw, optimal_law, slow_active
+from ..slowactive import SlowActiveLaw, law_settings, optimal_law, slow_active
+from .outcome import OUTCOME_COLUMNS, weight_family_outcome
+from .tables import COMPARED_COLUMNS, design_table
 from .weights import weights_for_targets
 
 
-__all__ = ["SlowActiveDesign", "slowactive_design_for_targets"]
+__all__ = ["SlowActiveDesign", "slowactive_design_for_targets", "slowactive_search_settings",
+           "slowactive_design_table"]
+
+_log = logging.getLogger("qsusp.search")
 
 
 @dataclass(frozen=True)
@@ -43,7 +51,8 @@ class SlowActiveDesign:
 
 
 def slowactive_design_for_targets(vehicle, ks, cs, fc, sws_target, dtl_target, road, band, road_rate, log_q1_lines,
-                       log_q2_scan, q3=1.0, noise_intensity=1.0, control_weight=1.0, name=None, **options):
+                                  log_q2_scan, *, q3, noise_intensity, control_weight, rtol, diff_step, name=None,
+                                  **options):
     """Weights (q1, q2; q3 fixed) whose optimal law has the given SWS and DTL on the evaluation road.
 
     Each trial optimises the law (:func:`optimal_law`, started from the last converged
@@ -79,9 +88,13 @@ def slowactive_design_for_targets(vehicle, ks, cs, fc, sws_target, dtl_target, r
         log q1 of the lines of stage 1, increasing.
     log_q2_scan : array_like
         Candidate log q2 starts of the first line's search.
-    q3 : float, optional
-        Fixed weight on the body force.
-    noise_intensity, control_weight : float, optional
+    q3 : float
+        Fixed weight on the body force (config ``slowactive.body_force_weight``).
+    noise_intensity, control_weight : float
+        Of the optimisation road and on the demand (:func:`qsusp.slowactive.law_settings`).
+    rtol, diff_step : float
+        Accepted |log(metric / target)| and relative finite-difference step of both stages' root finds
+        (config ``slowactive.design_rtol``, ``slowactive.design_diff_step``).
     name : str, optional
         Used in errors.
     **options
@@ -99,12 +112,13 @@ def slowactive_design_for_targets(vehicle, ks, cs, fc, sws_target, dtl_target, r
     name = name or f"slow-active Ks={ks:g} Cs={cs:g} fc={fc:g} Hz, SWS={100 * sws_target:g} cm, DTL={dtl_target:g} N"
     targets = np.array([sws_target, dtl_target], dtype=float)
     trials = _LawTrials(vehicle, ks, cs, fc, q3, road_rate, noise_intensity, control_weight, road, band, name, options)
-    lines = _sws_lines(trials, log_q1_lines, log_q2_scan, targets, name)
+    solver = {"rtol": rtol, "diff_step": diff_step}
+    lines = _sws_lines(trials, log_q1_lines, log_q2_scan, targets, name, solver)
     ok = np.isfinite(lines[:, 1])
     if not np.any(ok):
         raise InfeasibleDesignError(name, f"SWS target not met on any line of log q1 in {list(log_q1_lines)}")
     valid = lines[ok]
-    solutions = _dtl_crossings(trials, valid, targets, name)
+    solutions = _dtl_crossings(trials, valid, targets, name, solver)
     if solutions:
         log_w = min(solutions, key=lambda s: s[0])[1]
     else:
@@ -157,7 +171,7 @@ class _LawTrials:
         return np.array([float(m.sws), float(m.dtl), float(m.rcp)])
 
 
-def _sws_lines(trials, log_q1_lines, log_q2_scan, targets, name):
+def _sws_lines(trials, log_q1_lines, log_q2_scan, targets, name, solver):
     """Stage 1 of :func:`slowactive_design_for_targets`: the SWS-meeting law on each line of constant log q1.
 
     Returns rows (log q1, log q2, RCP, DTL, SWS), NaN where the line has no such law.
@@ -175,7 +189,7 @@ def _sws_lines(trials, log_q1_lines, log_q2_scan, targets, name):
             log_q2 = float(np.asarray(log_q2_scan, dtype=float)[int(np.argmin(misfit))])
         try:
             found = weights_for_targets(lambda lw: trials.metrics_of([log_q1, lw[0]])[:1], targets[:1], [log_q2],
-                                        f"{name} (SWS only, log q1={log_q1:g})")
+                                        f"{name} (SWS only, log q1={log_q1:g})", **solver)
         except InfeasibleDesignError:
             lines.append([log_q1, np.nan, np.nan, np.nan, np.nan])
             continue
@@ -185,7 +199,7 @@ def _sws_lines(trials, log_q1_lines, log_q2_scan, targets, name):
     return np.array(lines)
 
 
-def _dtl_crossings(trials, valid, targets, name):
+def _dtl_crossings(trials, valid, targets, name, solver):
     """Stage 2 of :func:`slowactive_design_for_targets`: two-equation root finds where the DTL of the SWS-meeting laws
     crosses its target between adjacent lines; (RCP, log-weights) of each solution."""
     solutions = []
@@ -194,8 +208,77 @@ def _dtl_crossings(trials, valid, targets, name):
         w = excess[i] / (excess[i] - excess[i + 1])
         start = (1 - w) * valid[i, :2] + w * valid[i + 1, :2]
         try:
-            search = weights_for_targets(lambda lw: trials.metrics_of(lw)[:2], targets, start, name)
+            search = weights_for_targets(lambda lw: trials.metrics_of(lw)[:2], targets, start, name, **solver)
         except InfeasibleDesignError:
             continue
         solutions.append((trials.metrics_of(search.log_weights)[2], search.log_weights))
     return solutions
+
+
+def slowactive_search_settings(section, road):
+    """Keyword arguments of :func:`slowactive_design_for_targets` from the config, built once.
+
+    Parameters
+    ----------
+    section : mapping
+        The config's ``slowactive``: the keys of :func:`qsusp.slowactive.law_settings`, ``log_q1_lines``,
+        ``log_q2_scan``, ``body_force_weight`` (q3), ``design_rtol`` and ``design_diff_step``.
+    road : mapping
+        ``roughness`` and ``speed`` of the road.
+
+    Returns
+    -------
+    dict
+    """
+    return dict(law_settings(section, road), log_q1_lines=section["log_q1_lines"], log_q2_scan=section["log_q2_scan"],
+                q3=section["body_force_weight"], rtol=section["design_rtol"], diff_step=section["design_diff_step"])
+
+
+def slowactive_design_table(vehicle, thesis, fc, road, band, settings):
+    """Table 7.1 by the thesis's method: for each row's printed Ks and Cs, the weights (q1, q2; q3 fixed) whose
+    optimal law meets the row's SWS and DTL, or, where none does, its SWS with the DTL nearest to the row's.
+
+    Parameters
+    ----------
+    vehicle : QuarterCar
+    thesis : DataFrame
+        Table 7.1 as published (``group, no, ks, cs, sws_cm, dtl_n`` ...).
+    fc : float
+        Actuator bandwidth of the table, Hz.
+    road, band
+        The evaluation road and band.
+    settings : dict
+        :func:`slowactive_search_settings`.
+
+    Returns
+    -------
+    DataFrame
+        :func:`qsusp.search.design_table` of the rows, with the printed ``ks, cs``, ``relative_grad`` of the law
+        and the range of DTL over the optimal laws that meet the row's SWS (``dtl_n_family_min``, ``_max``).
+    """
+    def solve_row(row):
+        name = f"Table 7.1 row {row['group']}{row['no']}"
+        clock = time.perf_counter()
+        try:
+            d = slowactive_design_for_targets(vehicle, row["ks"], row["cs"], fc, row["sws_cm"] / 100.0, row["dtl_n"],
+                                              road, band, name=name, **settings)
+        except InfeasibleDesignError as exc:  # another car or road: the row's working space may be out of reach
+            _log.warning("%s", exc)
+            return weight_family_outcome(name, dict.fromkeys(["q1", "q2", "q3", *GAIN_COLUMNS], np.nan), np.nan,
+                                         np.nan, np.nan, False, exc.reason, 0, time.perf_counter() - clock,
+                                         status="infeasible")
+        _log.info("%s: q = %s, gains %s, RCP %.3f (thesis %.3f), DTL %.1f, SWS %.3f cm, both targets met: %s", name,
+                  np.array2string(np.array(d.law.weights), precision=4), np.round(d.law.gains, 4), d.rcp, row["rcp"],
+                  d.dtl, 100 * d.sws, d.both_met)
+        return weight_family_outcome(
+            name, {"q1": d.law.weights[0], "q2": d.law.weights[1], "q3": d.law.weights[2],
+                   **dict(zip(GAIN_COLUMNS, d.law.gains))},
+            d.rcp, d.dtl, d.sws, d.both_met, "" if d.both_met else "no optimal law meets both targets: the design "
+            "meets the SWS with the DTL nearest to the row's", d.evaluations, time.perf_counter() - clock,
+            # range of DTL over the optimal laws meeting the row's SWS (one per line of constant q1)
+            {"relative_grad": d.law.relative_grad, "dtl_n_family_min": np.nanmin(d.lines[:, 3]),
+             "dtl_n_family_max": np.nanmax(d.lines[:, 3])})
+
+    columns = ["group", "no", "ks", "cs", "q1", "q2", "q3", *COMPARED_COLUMNS, *OUTCOME_COLUMNS, "relative_grad",
+               "dtl_n_family_min", "dtl_n_family_max"]
+    return design_table(thesis, solve_row, carried=["ks", "cs"], columns=columns)

@@ -8,7 +8,7 @@ from scipy import optimize
 from ..errors import InfeasibleDesignError, QsuspError
 
 
-__all__ = ["WeightSearch", "weights_for_targets"]
+__all__ = ["WeightSearch", "weights_for_targets", "nearest_sweep_point", "sweep_distances"]
 
 
 @dataclass(frozen=True)
@@ -46,7 +46,7 @@ class WeightSearch:
         return np.exp(self.log_weights)
 
 
-def weights_for_targets(metrics_of_log_weights, targets, log_w0, name, rtol=1e-6, diff_step=1e-5, bounds=None,
+def weights_for_targets(metrics_of_log_weights, targets, log_w0, name, *, rtol, diff_step, bounds=None,
                         closest=False):
     """Weights (in log space) at which an optimal law's metrics equal their targets.
 
@@ -67,9 +67,9 @@ def weights_for_targets(metrics_of_log_weights, targets, log_w0, name, rtol=1e-6
         Starting log-weights.
     name : str
         The row or system searched for, used in the error.
-    rtol : float, optional
+    rtol : float
         Largest accepted |log(m_i / t_i)|.
-    diff_step : float, optional
+    diff_step : float
         Relative finite-difference step of the Jacobian (the metrics are only as smooth as
         the inner optimisation's tolerance, so this is well above machine precision).
     bounds : (array_like, array_like), optional
@@ -132,3 +132,31 @@ def weights_for_targets(metrics_of_log_weights, targets, log_w0, name, rtol=1e-6
     where = f"best log-weights {np.round(best[0], 4)} leave residuals {np.round(best[1], 5)}" if best else \
         "no trial point inside the bounds"
     raise InfeasibleDesignError(name, f"targets {targets} not met: {where}{detail}")
+
+
+def nearest_sweep_point(points, targets):
+    """Index of the sweep point nearest to the targets, by distance in the logarithms of the metrics.
+
+    The one "nearest start" of the weight searches (chapters 5-7): a sweep maps weights to metrics, and the
+    search for a row starts from the weights whose metrics are closest to the row's targets, on a log scale
+    because SWS (cm) and DTL (N) differ by orders of magnitude.
+
+    Parameters
+    ----------
+    points : array_like, shape (n, m)
+        Positive metrics of the n sweep points (for example SWS and DTL); NaN rows are never nearest.
+    targets : array_like, shape (m,)
+        The targets, in the same units.
+
+    Returns
+    -------
+    int
+        Row of ``points``.
+    """
+    return int(np.nanargmin(sweep_distances(points, targets)))
+
+
+def sweep_distances(points, targets):
+    """Squared distances of sweep points from the targets in the logarithms of the metrics (see
+    :func:`nearest_sweep_point`); shape (n,)."""
+    return np.sum((np.log(np.asarray(points, dtype=float)) - np.log(np.asarray(targets, dtype=float))) ** 2, axis=1)

@@ -74,7 +74,8 @@ rule active_designs:
         log_path("active_designs"),
     params:
         **ACTIVE_PARAMS,
-        active=pick("active", "alpha", "limited_form", "design_tolerance"),
+        active=pick("active", "alpha", "limited_form", "design_tolerance", "design_diff_step", "q_bounds"),
+        corrected_targets=config["best"]["corrected_targets"],
         qsusp_code=library_code("active_designs.py"),
     script:
         f"{SCRIPTS}/active_designs.py"

@@ -36,7 +36,7 @@ rule slowactive_designs:
     params:
         **SLOWACTIVE_PARAMS,
         slowactive=pick("slowactive", *LAW_KEYS, "body_force_weight", "design_cutoff_hz", "log_q1_lines",
-                        "log_q2_scan"),
+                        "log_q2_scan", "design_rtol", "design_diff_step"),
         qsusp_code=library_code("slowactive_designs.py"),
     script:
         f"{SCRIPTS}/slowactive_designs.py"
@@ -55,7 +55,7 @@ rule slowactive_comparison:
     params:
         **SLOWACTIVE_PARAMS,
         slowactive=pick("slowactive", *LAW_KEYS, "body_force_weight", "design_cutoff_hz", "log_q1_lines",
-                        "log_q2_scan", "comparison"),
+                        "log_q2_scan", "design_rtol", "design_diff_step", "comparison"),
         qsusp_code=library_code("slowactive_comparison.py"),
     script:
         f"{SCRIPTS}/slowactive_comparison.py"

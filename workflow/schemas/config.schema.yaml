@@ -116,7 +116,10 @@ properties:
         required: [q1, q2]
         additionalProperties: false
       design_tolerance: {$ref: "#/definitions/positive"}
-    required: [example_weights, example_road, thesis_pi, alpha, limited_form, sweep, design_tolerance]
+      design_diff_step: {$ref: "#/definitions/positive"}
+      q_bounds: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 2, maxItems: 2}
+    required: [example_weights, example_road, thesis_pi, alpha, limited_form, sweep, design_tolerance,
+               design_diff_step, q_bounds]
     additionalProperties: false
   semiactive:
     type: object
@@ -157,7 +160,8 @@ properties:
           rtol: {$ref: "#/definitions/positive"}
           diff_step: {$ref: "#/definitions/positive"}
           starts: {type: integer, minimum: 1}
-        required: [rtol, diff_step, starts]
+          parent_gtol: {$ref: "#/definitions/positive"}
+        required: [rtol, diff_step, starts, parent_gtol]
         additionalProperties: false
     required: [lag, lags_compared, time_constant, substeps, convergence_substeps, transient, histories,
                history_profile, history_window, sweep, design]
@@ -174,6 +178,8 @@ properties:
       gtol: {$ref: "#/definitions/positive"}
       log_q1_lines: {type: array, items: {type: number}, minItems: 2}
       log_q2_scan: {type: array, items: {type: number}, minItems: 1}
+      design_rtol: {$ref: "#/definitions/positive"}
+      design_diff_step: {$ref: "#/definitions/positive"}
       filter_cutoffs_hz: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1}
       bandwidth:
         type: object
@@ -199,7 +205,8 @@ properties:
         required: [min, max, points]
         additionalProperties: false
     required: [design_cutoff_hz, filter_damping, road_alpha, control_weight, body_force_weight, law_form, gtol,
-               log_q1_lines, log_q2_scan, filter_cutoffs_hz, bandwidth, comparison, sweep_log_q]
+               log_q1_lines, log_q2_scan, design_rtol, design_diff_step, filter_cutoffs_hz, bandwidth, comparison,
+               sweep_log_q]
     additionalProperties: false
   adjustable:
     type: object

@@ -2,53 +2,22 @@
 row's SWS and at most its DTL, within the configured bounds, simulated on the chapter-3 road profiles (qsusp.search,
 batched trust-region surrogate; every row and start of the table in one simulation per iteration)."""
 
-import numpy as np
 import pandas as pd
 
 from qsusp import Band, QuarterCar
 from qsusp import semiactive as sa
 from qsusp.io import GAIN_COLUMNS as GAINS
-from qsusp.io import best_design_table, read_thesis_table, script_logger, write_csv
-from qsusp.search import (Targets, best_designs, corrections_for, dtl_floors, ensemble_ci_pct, gain_bounds,
-                          settings_from_config, table_problems)
+from qsusp.io import read_thesis_table, script_logger, write_csv
+from qsusp.search import best_problems, gain_bounds, semiactive_best_table, settings_from_config
 
-log = script_logger(snakemake.log[0])
-table = f"table_6_{snakemake.wildcards.n}"
-best, simulation = snakemake.params.best, dict(snakemake.params.simulation)
-vehicle = QuarterCar(**snakemake.params.vehicle, name="quarter car")
-band = Band(**snakemake.params.band)
+script_logger(snakemake.log[0])
+table, best = f"table_6_{snakemake.wildcards.n}", snakemake.params.best
 y, fs = sa.profile_arrays(pd.read_csv(snakemake.input.profiles))
-family = sa.TABLE_FAMILIES[table]
-thesis = read_thesis_table(snakemake.input.thesis)
-weight_family = pd.read_csv(snakemake.input.weight_family)
+thesis, weight_family = read_thesis_table(snakemake.input.thesis), pd.read_csv(snakemake.input.weight_family)
 method, settings = settings_from_config(best["semiactive"])
-bounds = gain_bounds(GAINS, **best["bounds"]["active"])
-problems, notes = table_problems(
-    thesis, GAINS, lambda sws, dtl: Targets(sws, dtl, best["sws_rtol"], best["dtl_rtol"]),
-    corrections_for(best["corrected_targets"], table), weight_family, best["starts"]["spread"],
-    best["starts"]["sigma"], best["starts"]["seed"], table=table)
-structure = sa.law_structure(vehicle, family, y, fs, band=band, **simulation)
-outcomes = best_designs(structure, problems, bounds, settings, method)
-# where a row is not met: the least DTL the family reaches at the row's SWS (all such rows in one search)
-unmet = [k for k, o in enumerate(outcomes) if not o.targets_met]
-floors = np.full(len(outcomes), np.nan)
-if unmet:
-    floors[unmet] = [o.dtl for o in dtl_floors(structure, [problems[k] for k in unmet], bounds, settings, method)]
-
-# the chosen laws once more, for their ensemble confidence intervals and off fractions
-gains = np.array([[o.parameters[g] for g in GAINS] for o in outcomes])
-found = np.all(np.isfinite(gains), axis=1)
-ci, off = np.full(len(outcomes), np.nan), np.full(len(outcomes), np.nan)
-if found.any():
-    result = sa.simulate(vehicle, sa.semiactive_law(gains[found], family), y, fs, band=band, **simulation)
-    ci[found] = ensemble_ci_pct(result.ensemble.rcp, best["confidence"])
-    off[found] = result.off_fraction
-for o in outcomes:
-    log.info("%s: %s, RCP %.4f, DTL %.1f N, SWS %.4f cm, from %s, %d designs in %.2f s%s%s", o.name, o.status, o.rcp,
-             o.dtl, 100 * o.sws, o.start, o.evaluations, o.seconds, f", on bound {o.on_bound}" if o.on_bound else "",
-             f": {o.reason}" if o.reason else "")
-frame = best_design_table(thesis, outcomes, notes, GAINS, weight_family=weight_family)
-frame.insert(frame.columns.get_loc("seconds") + 1, "rcp_ci_pct", ci)
-frame.insert(frame.columns.get_loc("rcp_ci_pct") + 1, "off_fraction", off)
-frame["dtl_floor_n"] = floors
+problems, notes = best_problems(thesis, weight_family, best, table)
+frame = semiactive_best_table(QuarterCar(**snakemake.params.vehicle, name="quarter car"), sa.TABLE_FAMILIES[table], y,
+                              fs, thesis, problems, notes, gain_bounds(GAINS, **best["bounds"]["active"]), settings,
+                              method, GAINS, weight_family, best["confidence"],
+                              dict(snakemake.params.simulation, band=Band(**snakemake.params.band)))
 write_csv(frame, snakemake.output[0])

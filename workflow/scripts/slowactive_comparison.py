@@ -9,16 +9,15 @@ from qsusp import Band, QuarterCar, Road, damping_coefficient, evaluate, two_mas
 from qsusp.io import GAIN_COLUMNS as GAINS
 from qsusp.io import attach_thesis, read_thesis_table, response_frame, script_logger, write_csv
 from qsusp.linear import frequency_response, output_psd
-from qsusp.search import slowactive_design_for_targets
-from qsusp.slowactive import law_settings, slow_active
+from qsusp.search import slowactive_design_for_targets, slowactive_search_settings
+from qsusp.slowactive import slow_active
 
 log = script_logger(snakemake.log[0])
 cfg, vc, rd = snakemake.params.slowactive, snakemake.params.vehicle, snakemake.params.road
 vehicle = QuarterCar(**vc, name="quarter car")
 road, band = Road(**rd), Band(**snakemake.params.band)
 REDUCTIONS = ["rcp_reduction_pct", "dtl_reduction_pct", "sws_reduction_pct"]
-search_options = dict(law_settings(cfg, rd), log_q1_lines=cfg["log_q1_lines"], log_q2_scan=cfg["log_q2_scan"],
-                      q3=cfg["body_force_weight"])
+search_options = slowactive_search_settings(cfg, rd)
 fc = cfg["design_cutoff_hz"]
 
 ks = cfg["comparison"]["ks"]

@@ -1,0 +1,146 @@
+"""The row loop of every best-design table (``table_<t>_best.csv``), written once: a best-design method
+(:data:`qsusp.search.METHODS`) on every row's :class:`DesignProblem`, each unmet row's DTL floor, the table."""
+
+import logging
+
+import numpy as np
+
+from ..io import best_design_table
+from .best import best_designs, dtl_floors
+
+
+__all__ = ["best_problems", "best_table", "semiactive_best_table"]
+
+_log = logging.getLogger("qsusp.search")
+
+
+def best_table(thesis, problems, notes, structures, bounds, settings, method, parameters, weight_family=None,
+               fixed=()):
+    """A best-designs table (``table_<t>_best.csv``): the least-RCP design of every row, and the DTL floors.
+
+    Parameters
+    ----------
+    thesis : DataFrame
+        The published table.
+    problems : sequence of DesignProblem
+        One per row (:func:`qsusp.search.table_problems`).
+    notes : sequence of str
+        Per row, the corrected target (empty if the printed one is used).
+    structures : callable or sequence of callable
+        One structure for every row (then all rows are searched in one call of the method, as the batched
+        surrogate wants), or one structure per row (each row searched on its own).
+    bounds : Bounds
+    settings : SLSQPSettings or SurrogateSettings
+    method : str
+        A key of :data:`qsusp.search.METHODS`.
+    parameters : sequence of str
+        The design's parameter columns.
+    weight_family : DataFrame, optional
+        The thesis-method designs of the same table (their RCP is reported beside).
+    fixed : sequence of str, optional
+        Published columns held fixed in every row's structure (the printed ``ks, cs`` of Table 7.1).
+
+    Returns
+    -------
+    frame : DataFrame
+        The table, ``dtl_floor_n`` last: the least DTL the row's structure reaches at the row's SWS, where the row
+        is not met (NaN where it is).
+    outcomes : list of DesignOutcome
+        One per row, in the table's order.
+    """
+    if callable(structures):
+        outcomes = best_designs(structures, problems, bounds, settings, method)
+        unmet = [k for k, o in enumerate(outcomes) if not o.targets_met]
+        floors = np.full(len(outcomes), np.nan)
+        if unmet:  # all unmet rows in one search
+            floors[unmet] = [o.dtl for o in dtl_floors(structures, [problems[k] for k in unmet], bounds, settings,
+                                                       method)]
+        floors = list(floors)
+    else:
+        structures = list(structures)
+        outcomes = [best_designs(structure, [problem], bounds, settings, method)[0]
+                    for structure, problem in zip(structures, problems)]
+        floors = [dtl_floors(structure, [problem], bounds, settings, method)[0].dtl if not o.targets_met
+                  else float("nan") for structure, problem, o in zip(structures, problems, outcomes)]
+    for o in outcomes:
+        _log.info("%s: %s, RCP %.4f, DTL %.1f N, SWS %.4f cm, from %s, %d designs in %.2f s%s%s", o.name, o.status,
+                  o.rcp, o.dtl, 100 * o.sws, o.start, o.evaluations, o.seconds,
+                  f", on bound {o.on_bound}" if o.on_bound else "", f": {o.reason}" if o.reason else "")
+    frame = best_design_table(thesis, outcomes, notes, parameters, fixed=list(fixed), weight_family=weight_family)
+    frame["dtl_floor_n"] = floors
+    return frame, outcomes
+
+
+def semiactive_best_table(vehicle, family, profiles, sample_rate, thesis, problems, notes, bounds, settings, method,
+                          parameters, weight_family, confidence, simulation):
+    """A semi-active best-designs table (Tables 6.1-6.3): :func:`best_table` on the batch simulation of the
+    table's law family (every row and start in one simulation per iteration), with the chosen laws' ensemble
+    confidence intervals and off fractions.
+
+    Parameters
+    ----------
+    vehicle : QuarterCar
+    family : str
+        The table's law family (:data:`qsusp.semiactive.TABLE_FAMILIES`).
+    profiles, sample_rate
+        The road profiles (:func:`qsusp.semiactive.profile_arrays`).
+    thesis, problems, notes, bounds, settings, method, parameters, weight_family
+        As for :func:`best_table`.
+    confidence : float
+        Level of the RCP interval over the road ensembles (config ``best.confidence``).
+    simulation : mapping
+        Keywords of :func:`qsusp.semiactive.simulate` (lag, time_constant, substeps, transient, band).
+
+    Returns
+    -------
+    DataFrame
+        The table, with ``rcp_ci_pct`` (half-width of the interval, % of the RCP) and ``off_fraction`` after
+        ``seconds``.
+    """
+    from .. import semiactive as sa  # the compiled simulator, loaded only where a semi-active table is searched
+    from .problems import ensemble_ci_pct
+
+    structure = sa.law_structure(vehicle, family, profiles, sample_rate, **simulation)
+    frame, outcomes = best_table(thesis, problems, notes, structure, bounds, settings, method, parameters,
+                                 weight_family=weight_family)
+    # the chosen laws once more, for their ensemble confidence intervals and off fractions
+    gains = np.array([[o.parameters[g] for g in parameters] for o in outcomes])
+    found = np.all(np.isfinite(gains), axis=1)
+    ci, off = np.full(len(outcomes), np.nan), np.full(len(outcomes), np.nan)
+    if found.any():
+        result = sa.simulate(vehicle, sa.semiactive_law(gains[found], family), profiles, sample_rate, **simulation)
+        ci[found] = ensemble_ci_pct(result.ensemble.rcp, confidence)
+        off[found] = result.off_fraction
+    frame.insert(frame.columns.get_loc("seconds") + 1, "rcp_ci_pct", ci)
+    frame.insert(frame.columns.get_loc("rcp_ci_pct") + 1, "off_fraction", off)
+    return frame
+
+
+def best_problems(thesis, weight_family, best, table):
+    """The rows' problems of a best-designs table from the config's ``best`` section.
+
+    Parameters
+    ----------
+    thesis : DataFrame
+        The published table.
+    weight_family : DataFrame
+        The thesis-method designs of the same table (a met one is a start).
+    best : mapping
+        The config's ``best``: ``sws_rtol``, ``dtl_rtol``, ``corrected_targets`` and ``starts`` (``spread``,
+        ``sigma``, ``seed``).
+    table : str
+        ``"table_5_1"`` ...
+
+    Returns
+    -------
+    problems : list of DesignProblem
+    notes : list of str
+        As :func:`qsusp.search.table_problems`.
+    """
+    from ..io import GAIN_COLUMNS
+    from .problems import Targets, corrections_for, table_problems
+
+    starts = best["starts"]
+    return table_problems(thesis, GAIN_COLUMNS, lambda sws, dtl: Targets(sws, dtl, best["sws_rtol"], best["dtl_rtol"]),
+                          corrections_for(best["corrected_targets"], table), weight_family, starts["spread"],
+                          starts["sigma"], starts["seed"], table=table)
