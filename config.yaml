@@ -36,6 +36,7 @@ passive:             # chapter 4
   map_gammas: [0.2, 0.283, 0.4, 0.566, 0.8, 1.131, 1.6]
   absorber_ratios: [0.0, 0.05, 0.1, 0.15, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0]
   absorber_comparison: {mass_ratio: 0.125, absorber_ratio: 0.2, sws_cm: 2.5}
+  fn_bracket_hz: [0.05, 10.0]   # bracket of the root finds of fn at a working space (Tables 4.1, 4.2)
 
 active:              # chapters 2 and 5: optimal full- and limited-state active laws
   example_weights: [4.05e+9, 3.35e+8]   # q1, q2 of the examples of section 2.4 (R = 1)
@@ -111,6 +112,8 @@ adjustable:          # appendix: adjustable passive systems of a production car
     b: {roughness: 5.0e-6, speed: 20.0}
     c: {roughness: 30.0e-6, speed: 13.33}
   sws_limit_cm: 4.0
+  cs_bracket: [10.0, 100000.0]      # N s/m: bracket of the root finds of the damping that uses the working space
+  damping_interval: [20.0, 20000.0] # N s/m: interval of the best-damping searches (an optimum on its end is refused)
   identification:
     start: [300.0, 40.0, 150000.0, 50.0]   # mb, mw, Kt, Ct
     model_floor: 0.002     # relative model uncertainty added to each printed value's rounding
@@ -129,7 +132,11 @@ adjustable:          # appendix: adjustable passive systems of a production car
       - {ks: 2490.0, cs: 261.0, fn_hz: 0.43, gamma: 0.14, fn_tol: 0.005, gamma_tol: 0.005}
       - {ks: 5094.0, cs: 1054.0, fn_hz: 0.615, gamma: 0.4, fn_tol: 0.0005, gamma_tol: 0.05}
       - {ks: 16419.0, cs: 2679.0, fn_hz: 1.1, gamma: 0.57, fn_tol: 0.05, gamma_tol: 0.005}
-  standard: {ks: 21000.0, condition: a}   # conventional car; its damping is fitted to its Table A.2 row
+  standard:              # conventional car; its damping is fitted to its Table A.2 row
+    ks: 21000.0
+    condition: a
+    cs_start: 1000.0       # N s/m, start of the fit
+    fit_floor: 1.0e-3      # relative model uncertainty of the fit (the identification's model_floor is 0.002)
   systems: {5a: [a, 5], 4b: [b, 4], 3c: [c, 3]}   # Table A.2 systems: [group, no] of Table A.1
   switch_stiffnesses: [21000.0, 10500.0]   # Fig A.8 and the switched-stiffness strategy
   wide_stiffnesses: [21000.0, 10500.0, 5250.0]   # a wider switching range (chapter 8's 'small additional benefits')

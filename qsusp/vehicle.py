@@ -26,14 +26,17 @@ class QuarterCar:
     tyre_stiffness : float
         Tyre vertical stiffness Kt, N/m.
     tyre_damping : float, optional
-        Tyre damping Ct, N s/m (used by the appendix model of eq A.1).
+        Tyre damping Ct, N s/m (used by the appendix model of eq A.1); 0, the default, is a tyre without a
+        damper (the model of chapters 4-7), not a value of one.
     name : str, optional
         Label used in error messages and tables.
+
+    There is no default car: the thesis's (250 kg, 50 kg, 120 kN/m) is the config's ``vehicle``.
     """
 
-    body_mass: float = 250.0
-    wheel_mass: float = 50.0
-    tyre_stiffness: float = 120000.0
+    body_mass: float
+    wheel_mass: float
+    tyre_stiffness: float
     tyre_damping: float = 0.0
     name: str = "quarter car"
 
@@ -49,6 +52,23 @@ class QuarterCar:
     def mass_ratio(self):
         """Wheel-to-body mass ratio mw/mb."""
         return self.wheel_mass / self.body_mass
+
+    def with_mass_ratio(self, mass_ratio, name=None):
+        """The same body and tyre with the wheel mass ``mass_ratio`` x the body mass.
+
+        Parameters
+        ----------
+        mass_ratio : float
+            mw/mb.
+        name : str, optional
+            Label of the new car (default ``"mw/mb=<ratio>"``).
+
+        Returns
+        -------
+        QuarterCar
+        """
+        return QuarterCar(self.body_mass, mass_ratio * self.body_mass, self.tyre_stiffness, self.tyre_damping,
+                          name=f"mw/mb={mass_ratio:g}" if name is None else name)
 
 
 def spring_stiffness(fn_hz, body_mass):

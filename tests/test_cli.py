@@ -33,7 +33,7 @@ def test_passive_by_fn_gamma_reproduces_table_4_1(capsys, thesis_dir):
 def test_passive_by_ks_cs_equals_the_library_on_another_car_and_road(capsys):
     rows = run_json(capsys, "passive", "--ks", "16000", "--cs", "1200", "--body-mass", "300", "--wheel-mass", "40",
                     "--speed", "30", "--roughness", "5e-6")
-    metrics = evaluate(two_mass(QuarterCar(300, 40), 16000, 1200), Road(5e-6, 2.5, 30), Band(0.25, 15.0, 0.25))
+    metrics = evaluate(two_mass(QuarterCar(300, 40, 120000.0), 16000, 1200), Road(5e-6, 2.5, 30), Band(0.25, 15.0, 0.25))
     (row,) = rows
     expected = (float(metrics.rcp), float(metrics.dtl), float(metrics.sws_cm))  # pytest 9.2 refuses 0-d arrays
     assert (row["rcp"], row["dtl_n"], row["sws_cm"]) == pytest.approx(expected,
@@ -49,7 +49,7 @@ def test_config_file_then_options(capsys, tmp_path):
     (row,) = run_json(capsys, "passive", "--fn", "1.2", "--gamma", "0.4", "--config", str(tmp_path / "c.yaml"),
                       "--speed", "10")
     ks = spring_stiffness(1.2, 250.0)
-    metrics = evaluate(two_mass(QuarterCar(250, 31.25), ks, damping_coefficient(0.4, ks, 250.0)),
+    metrics = evaluate(two_mass(QuarterCar(250, 31.25, 120000.0), ks, damping_coefficient(0.4, ks, 250.0)),
                        Road(3.14e-6, 2.5, 10.0), Band(0.25, 15.0, 0.25))
     assert row["rcp"] == pytest.approx(float(metrics.rcp), rel=1e-12)
 
@@ -73,7 +73,7 @@ def test_active_table_output_and_unstable_law(capsys):
     text = capsys.readouterr().out
     header, line = text.strip().splitlines()
     assert header.split() == ["system", "ks", "cs", "k1", "k2", "k3", "k4", "rcp", "dtl_n", "sws_cm"]
-    metrics = evaluate(two_mass(QuarterCar(), 0, 0, gains=np.array(gains, float), road_relative=True),
+    metrics = evaluate(two_mass(QuarterCar(250.0, 50.0, 120000.0), 0, 0, gains=np.array(gains, float), road_relative=True),
                        Road(3.14e-6, 2.5, 20.0), Band(0.25, 15.0, 0.25))
     assert float(line.split()[-3]) == pytest.approx(float(metrics.rcp), rel=1e-4)
     # no spring and no damping: the body floats on an undamped actuator-free wheel
@@ -89,7 +89,7 @@ def test_semiactive_equals_the_simulator(capsys):
     f = Band(0.25, 15.0, 0.25).frequencies
     t = np.arange(3072) / 512.0
     y = sine_sum_profiles(t, f, Road(3.14e-6, 2.5, 20.0).psd(f), 0.25, random_phases(2, f.size, 7))
-    result = sa.simulate(QuarterCar(), sa.semiactive_law([gains], "limited_state"), y, 512.0, lag="gate",
+    result = sa.simulate(QuarterCar(250.0, 50.0, 120000.0), sa.semiactive_law([gains], "limited_state"), y, 512.0, lag="gate",
                          band=Band(0.25, 15.0, 0.25))
     assert row["rcp"] == pytest.approx(float(result.metrics.rcp[0]), rel=1e-12)
     assert row["sws_cm"] == pytest.approx(float(result.metrics.sws_cm[0]), rel=1e-12)
@@ -142,7 +142,7 @@ def test_bad_config_file_is_one_line_and_exit_2(capsys, tmp_path, text, message)
 def test_partial_config_with_yaml_1_2_numbers(capsys, tmp_path):
     (tmp_path / "c.yaml").write_text("vehicle: {body_mass: 3e+2}\nroad: {roughness: 5e-6}\n")
     (row,) = run_json(capsys, "passive", "--ks", "16000", "--cs", "1200", "--config", str(tmp_path / "c.yaml"))
-    metrics = evaluate(two_mass(QuarterCar(300, 50), 16000, 1200), Road(5e-6, 2.5, 20.0), Band(0.25, 15.0, 0.25))
+    metrics = evaluate(two_mass(QuarterCar(300, 50, 120000.0), 16000, 1200), Road(5e-6, 2.5, 20.0), Band(0.25, 15.0, 0.25))
     assert row["rcp"] == pytest.approx(float(metrics.rcp), rel=1e-12)
 
 
@@ -165,7 +165,7 @@ def test_json_is_strict_and_batches_are_chunked(capsys, monkeypatch):
     fn = [f"{1 + 0.01 * i:.2f}" for i in range(5)]
     text = (main(["passive", "--fn", *fn, "--gamma", "0.4", "--json"]), capsys.readouterr().out)[1]
     rows = json.loads(text, parse_constant=lambda name: pytest.fail(f"non-strict JSON constant {name}"))
-    whole = evaluate(two_mass(QuarterCar(), spring_stiffness(np.array(fn, float), 250.0),
+    whole = evaluate(two_mass(QuarterCar(250.0, 50.0, 120000.0), spring_stiffness(np.array(fn, float), 250.0),
                               damping_coefficient(0.4, spring_stiffness(np.array(fn, float), 250.0), 250.0)),
                      Road(3.14e-6, 2.5, 20.0), Band(0.25, 15.0, 0.25))
     assert [r["rcp"] for r in rows] == pytest.approx(whole.rcp, rel=1e-12)

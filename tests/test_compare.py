@@ -58,7 +58,7 @@ def test_bandwidth_fraction():
 
 
 def test_static_stiffness_of_a_spring_and_of_a_law():
-    car = QuarterCar()
+    car = QuarterCar(250.0, 50.0, 120000.0)
     assert static_stiffness(car, np.zeros(4), ks=20000.0) == pytest.approx(20000.0)
     # u = k2 x2 alone: body x2 = F / -k2, wheel x1 = F / Kt, so the stiffness is 1 / (1/-k2 - 1/Kt)
     k = static_stiffness(car, [0.0, -10000.0, 0.0, 0.0])
@@ -96,7 +96,7 @@ def _thesis_results():
 
 
 def test_claims_on_the_thesis_tables():
-    claims = claims_frame(evaluate_claims(_thesis_results(), THRESHOLDS, QuarterCar())).set_index("claim")
+    claims = claims_frame(evaluate_claims(_thesis_results(), THRESHOLDS, QuarterCar(250.0, 50.0, 120000.0))).set_index("claim")
     assert list(claims.columns) == ["id", "chapter", "evidence", "value", "holds"]
     find = lambda words: claims[claims.index.str.contains(words)].iloc[0]
     # the thesis's own numbers support these statements ...
@@ -160,12 +160,12 @@ def test_claim_registry_ids_are_unique_identifiers_and_thresholds_are_configured
 def test_each_claim_is_decided_alone_and_skipped_without_its_tables(claim_id):
     results = {**_thesis_results(), **_other_results()}
     results["table_6_1"] = results["table_6_1"].assign(off_fraction=0.1)  # simulated only, not printed
-    claims = evaluate_claims(results, THRESHOLDS, QuarterCar(), ids=[claim_id])
+    claims = evaluate_claims(results, THRESHOLDS, QuarterCar(250.0, 50.0, 120000.0), ids=[claim_id])
     assert [c.id for c in claims] == [claim_id]  # reads only the thresholds it declares (else KeyError)
     claim = claims[0]
     assert claim.chapter in ("8", "9", "8, 9") and claim.evidence and isinstance(claim.holds, bool)
     for name in CLAIMS[claim_id].tables:
-        assert evaluate_claims({k: v for k, v in results.items() if k != name}, THRESHOLDS, QuarterCar(),
+        assert evaluate_claims({k: v for k, v in results.items() if k != name}, THRESHOLDS, QuarterCar(250.0, 50.0, 120000.0),
                                ids=[claim_id]) == []
 
 

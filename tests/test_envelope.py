@@ -10,7 +10,7 @@ from qsusp.semiactive import semiactive_law, simulate
 from qsusp.slowactive import slow_active
 from qsusp.weighting import wk
 
-CAR = QuarterCar()
+CAR = QuarterCar(250.0, 50.0, 120000.0)
 
 
 def test_travel_probability_is_the_gaussian_tail():

@@ -6,7 +6,7 @@ from qsusp.errors import InfeasibleDesignError, UnstableSystemError
 from qsusp.io import read_thesis_table
 from qsusp import optimal as opt
 
-CAR = QuarterCar()
+CAR = QuarterCar(250.0, 50.0, 120000.0)
 Q1, Q2 = 40.5e8, 3.35e8
 V_THESIS = opt.road_noise_intensity(1e-6, 20.0, pi=3.14)
 HAC = dict(alpha=0.005, speed=20.0)  # Hac's road of the "separate" form at the thesis's speed

@@ -90,7 +90,7 @@ def test_iso_road_is_the_single_slope_road_in_the_thesis_form():
     assert gd_n0(wavy) == pytest.approx(256e-6)
 
 
-CAR = QuarterCar()
+CAR = QuarterCar(250.0, 50.0, 120000.0)
 
 
 def test_iso_road_through_the_evaluator_matches_the_white_velocity_closed_form():

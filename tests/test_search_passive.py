@@ -7,6 +7,7 @@ from qsusp.search import cs_for_sws, fn_for_sws, optimal_absorber, solve_scalar
 
 ROAD, BAND = Road(3.14e-6, 2.5, 20.0), Band(0.25, 15.0, 0.25)
 MB = 250.0
+FN_BRACKET = (0.05, 10.0)  # the config's passive.fn_bracket_hz
 # Table 4.2 c1's printed fn gives 2.487 cm, not 2.5 cm (an erratum of the report): checked forward instead.
 PRINTED_AT_OTHER_SWS = {("table_4_2", "c", 1)}
 
@@ -21,7 +22,7 @@ def test_tables_4_1_and_4_2_within_one_percent(thesis_dir, table, ratio):
     for row in thesis.itertuples():
         if (table, row.group, row.no) in PRINTED_AT_OTHER_SWS:
             continue
-        fn = fn_for_sws(car(ratio), row.gamma, row.sws_cm / 100, ROAD, BAND)
+        fn = fn_for_sws(car(ratio), row.gamma, row.sws_cm / 100, ROAD, BAND, fn_range=FN_BRACKET)
         ks = spring_stiffness(fn, MB)
         m = evaluate(two_mass(car(ratio), ks, damping_coefficient(row.gamma, ks, MB)), ROAD, BAND)
         assert m.sws_cm == pytest.approx(row.sws_cm, rel=1e-6)
@@ -40,7 +41,7 @@ def test_table_4_2_c1_forward_from_its_printed_fn(thesis_dir):
 
 
 def test_cs_for_sws_meets_target():
-    cs = cs_for_sws(car(0.2), 16000.0, 0.02, ROAD, BAND)
+    cs = cs_for_sws(car(0.2), 16000.0, 0.02, ROAD, BAND, cs_range=(10.0, 1e5))
     assert evaluate(two_mass(car(0.2), 16000.0, cs), ROAD, BAND).sws == pytest.approx(0.02, rel=1e-8)
 
 
@@ -64,7 +65,7 @@ def test_least_dtl_absorber_is_a_minimum_and_gives_the_published_gains():
             p[i] *= step
             assert evaluate(three_mass(vehicle, *p[:2], design.absorber_mass, *p[2:]), ROAD, BAND).dtl > design.dtl
     # against system (3) of Table 4.2 (2.5 cm): the thesis reports 9 % comfort and 4 % tyre-load gains
-    fn = fn_for_sws(vehicle, 0.4, 0.025, ROAD, BAND)
+    fn = fn_for_sws(vehicle, 0.4, 0.025, ROAD, BAND, fn_range=FN_BRACKET)
     ks = spring_stiffness(fn, MB)
     two = evaluate(two_mass(vehicle, ks, damping_coefficient(0.4, ks, MB)), ROAD, BAND)
     assert 100 * (two.rcp - design.rcp) / design.rcp == pytest.approx(9.0, abs=1.0)

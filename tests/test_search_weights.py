@@ -6,7 +6,7 @@ from qsusp.search import active_design_for_targets, weights_for_targets
 from qsusp.errors import InfeasibleDesignError, UnstableSystemError
 from qsusp.optimal import quarter_car_full_state
 
-CAR = QuarterCar()
+CAR = QuarterCar(250.0, 50.0, 120000.0)
 
 #: The thesis config's weight-search settings (active.design_tolerance, design_diff_step, q_bounds).
 SOLVER = {"rtol": 1e-6, "diff_step": 1e-5}

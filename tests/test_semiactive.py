@@ -10,7 +10,7 @@ from qsusp.road import Road, random_phases, sine_sum_profiles
 from qsusp.vehicle import QuarterCar
 
 FS = 512.0
-VEHICLE = QuarterCar()
+VEHICLE = QuarterCar(250.0, 50.0, 120000.0)
 ROAD = Road(3.14e-6, 2.5, 20.0)
 BAND = Band(0.25, 15.0, 0.25)
 GAINS_COLUMNS = ["k1", "k2", "k3", "k4"]
@@ -207,10 +207,10 @@ def test_a_diverging_law_is_reported_not_returned():
     gains = [[42714.0, -44000.0, 1326.0, -4500.0], [-42714.0, 44000.0, -1326.0, 4500.0]]  # a1, then a negative spring
     with pytest.raises(SimulationDivergedError, match=r"negative spring\[1\]: the simulation diverges on road "
                                                       r"profile 1: .* at sample \d+ \(t = [0-9.]+ s") as caught:
-        sa.simulate(QuarterCar(), sa.semiactive_law(gains, "limited_state", name="negative spring"), y, 512.0, band=Band(0.25, 15.0, 0.25))
+        sa.simulate(QuarterCar(250.0, 50.0, 120000.0), sa.semiactive_law(gains, "limited_state", name="negative spring"), y, 512.0, band=Band(0.25, 15.0, 0.25))
     assert isinstance(caught.value, UnstableSystemError)
     # the stable law alone still simulates, with finite metrics
-    result = sa.simulate(QuarterCar(), sa.semiactive_law(gains[:1], "limited_state"), y, 512.0, band=Band(0.25, 15.0, 0.25))
+    result = sa.simulate(QuarterCar(250.0, 50.0, 120000.0), sa.semiactive_law(gains[:1], "limited_state"), y, 512.0, band=Band(0.25, 15.0, 0.25))
     assert np.isfinite(result.metrics.rcp).all()
 
 
@@ -219,11 +219,11 @@ def test_a_diverging_law_in_a_search_batch_gives_nan_and_the_rest_is_unchanged()
     y = sine_sum_profiles(np.arange(3072) / 512.0, f, Road(3.14e-6, 2.5, 20.0).psd(f), 0.25, random_phases(2, f.size, 7))
     gains = [[42714.0, -44000.0, 1326.0, -4500.0], [-42714.0, 44000.0, -1326.0, 4500.0]]
     law = sa.semiactive_law(gains, "limited_state")
-    batch = sa.simulate(QuarterCar(), law, y, 512.0, diverged="nan", band=Band(0.25, 15.0, 0.25))
-    alone = sa.simulate(QuarterCar(), sa.semiactive_law(gains[:1], "limited_state"), y, 512.0, band=Band(0.25, 15.0, 0.25))
+    batch = sa.simulate(QuarterCar(250.0, 50.0, 120000.0), law, y, 512.0, diverged="nan", band=Band(0.25, 15.0, 0.25))
+    alone = sa.simulate(QuarterCar(250.0, 50.0, 120000.0), sa.semiactive_law(gains[:1], "limited_state"), y, 512.0, band=Band(0.25, 15.0, 0.25))
     assert np.isnan([batch.metrics.rcp[1], batch.metrics.dtl[1], batch.metrics.sws[1]]).all()
     assert batch.metrics.rcp[0] == alone.metrics.rcp[0] and batch.metrics.sws[0] == alone.metrics.sws[0]
-    structure = sa.law_structure(QuarterCar(), "limited_state", y, 512.0, band=Band(0.25, 15.0, 0.25))
+    structure = sa.law_structure(QuarterCar(250.0, 50.0, 120000.0), "limited_state", y, 512.0, band=Band(0.25, 15.0, 0.25))
     assert np.isnan(structure(np.array(gains)).rcp[1])
     with pytest.raises(ValueError, match="diverged must be"):
-        sa.simulate(QuarterCar(), law, y, 512.0, diverged="ignore", band=Band(0.25, 15.0, 0.25))
+        sa.simulate(QuarterCar(250.0, 50.0, 120000.0), law, y, 512.0, diverged="ignore", band=Band(0.25, 15.0, 0.25))

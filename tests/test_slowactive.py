@@ -25,7 +25,7 @@ from qsusp.optimal import limited_state_cost
 from qsusp.search import slowactive_design_for_targets
 
 TABLE_7_1 = Path(__file__).resolve().parents[1] / "workflow/resources/thesis/table_7_1.csv"
-VEHICLE = QuarterCar()
+VEHICLE = QuarterCar(250.0, 50.0, 120000.0)
 ROAD = Road(3.14e-6, 2.5, 20.0)
 BAND = Band(0.25, 15.0, 0.25)
 GAINS = ["k1", "k2", "k3", "k4"]

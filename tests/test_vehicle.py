@@ -20,8 +20,14 @@ def test_one_hertz_body_by_hand():
 @pytest.mark.parametrize("field", ["body_mass", "wheel_mass", "tyre_stiffness"])
 def test_non_positive_parameters_are_refused(field):
     with pytest.raises(ValueError, match=field):
-        QuarterCar(**{field: 0.0})
+        QuarterCar(**{"body_mass": 250.0, "wheel_mass": 50.0, "tyre_stiffness": 120000.0, field: 0.0})
 
 
 def test_mass_ratio():
-    assert QuarterCar(wheel_mass=31.25).mass_ratio == pytest.approx(0.125)
+    assert QuarterCar(250.0, 31.25, 120000.0).mass_ratio == pytest.approx(0.125)
+
+
+def test_with_mass_ratio_keeps_body_and_tyre():
+    car = QuarterCar(300.0, 60.0, 150000.0, 80.0).with_mass_ratio(0.125)
+    assert (car.body_mass, car.wheel_mass, car.tyre_stiffness, car.tyre_damping) == (300.0, 37.5, 150000.0, 80.0)
+    assert car.name == "mw/mb=0.125"

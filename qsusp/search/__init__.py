@@ -52,6 +52,8 @@ _DEFINED_IN = {
     "cs_for_sws": "passive",
     "AbsorberDesign": "passive",
     "optimal_absorber": "passive",
+    "absorber_sweep": "passive",
+    "absorber_start": "passive",
     "WeightSearch": "weights",
     "weights_for_targets": "weights",
     "nearest_sweep_point": "weights",

@@ -11,7 +11,8 @@ from ..models import three_mass, two_mass
 from ..vehicle import damping_coefficient, spring_stiffness
 
 
-__all__ = ["solve_scalar", "fn_for_sws", "cs_for_sws", "AbsorberDesign", "optimal_absorber"]
+__all__ = ["solve_scalar", "fn_for_sws", "cs_for_sws", "AbsorberDesign", "optimal_absorber", "absorber_sweep",
+           "absorber_start"]
 
 
 def solve_scalar(residual, lo, hi, name, xtol=1e-10):
@@ -43,7 +44,7 @@ def solve_scalar(residual, lo, hi, name, xtol=1e-10):
     return optimize.brentq(residual, lo, hi, xtol=xtol)
 
 
-def fn_for_sws(vehicle, gamma, sws_target, road, band, fn_range=(0.05, 10.0)):
+def fn_for_sws(vehicle, gamma, sws_target, road, band, *, fn_range):
     """Body natural frequency fn at which the two-mass passive system has a given r.m.s. SWS.
 
     Parameters
@@ -55,8 +56,8 @@ def fn_for_sws(vehicle, gamma, sws_target, road, band, fn_range=(0.05, 10.0)):
         R.m.s. working space, m.
     road : Road
     band : Band
-    fn_range : tuple of float, optional
-        Search bracket, Hz. SWS falls monotonically as fn rises at fixed gamma.
+    fn_range : tuple of float
+        Search bracket, Hz (config ``passive.fn_bracket_hz``). SWS falls monotonically as fn rises at fixed gamma.
 
     Returns
     -------
@@ -73,7 +74,7 @@ def fn_for_sws(vehicle, gamma, sws_target, road, band, fn_range=(0.05, 10.0)):
     return float(np.exp(_solve_for_sws(model, sws_target, road, band, np.log(fn_range), name)))
 
 
-def cs_for_sws(vehicle, ks, sws_target, road, band, cs_range=(10.0, 1e5)):
+def cs_for_sws(vehicle, ks, sws_target, road, band, *, cs_range):
     """Suspension damping Cs at which the two-mass passive system of stiffness Ks has a given SWS.
 
     Parameters
@@ -85,8 +86,8 @@ def cs_for_sws(vehicle, ks, sws_target, road, band, cs_range=(10.0, 1e5)):
         R.m.s. working space, m.
     road : Road
     band : Band
-    cs_range : tuple of float, optional
-        Search bracket, N s/m. SWS falls monotonically as damping rises.
+    cs_range : tuple of float
+        Search bracket, N s/m (config ``adjustable.cs_bracket``). SWS falls monotonically as damping rises.
 
     Returns
     -------
@@ -183,3 +184,73 @@ def optimal_absorber(vehicle, absorber_mass, road, band, start, sws_target=None)
     final = metrics(result.x)
     return AbsorberDesign(float(absorber_mass), float(ks), float(cs), float(ka), float(ca),
                           float(final.rcp), float(final.dtl), float(final.sws), bool(result.success), int(result.nfev))
+
+
+#: Start of the first (two-mass) search of an absorber sweep: fn = 1 Hz with this damping (N s/m). The searches
+#: are local: the starts only choose which minimum of the flat DTL surface is followed, and every later search of a
+#: sweep starts from the previous design.
+FIRST_START_DAMPING = 2000.0
+#: Absorber damping of the first absorber's start, as a fraction of its critical damping 2 sqrt(Ka ma) / 2.
+FIRST_ABSORBER_DAMPING = 0.2
+#: Start of a comparison absorber with no sweep design to start from: Ka / ma (N/m per kg) and Ca (N s/m).
+FALLBACK_ABSORBER_RATE, FALLBACK_ABSORBER_DAMPING = 3000.0, 50.0
+
+
+def absorber_sweep(vehicle, absorber_ratios, road, band, log=None):
+    """The least-DTL system at each absorber mass ratio ma/mw, each search warm-started from the last.
+
+    The first search (ratio 0, the two-mass system, if given) starts from fn = 1 Hz; the first absorber is tuned
+    near the wheel-hop frequency (Ka = ma Kt / mw), lightly damped; every later search starts from the previous
+    design, so the sweep follows one branch of minima.
+
+    Parameters
+    ----------
+    vehicle : QuarterCar
+    absorber_ratios : sequence of float
+        ma/mw, searched in increasing order.
+    road, band
+    log : logging.Logger, optional
+        Progress lines.
+
+    Returns
+    -------
+    list of (float, AbsorberDesign)
+        (ma/mw, design), in increasing ma/mw.
+    """
+    start = (4.0 * np.pi**2 * vehicle.body_mass, FIRST_START_DAMPING, 0.0, 0.0)
+    designs = []
+    for absorber_ratio in sorted(absorber_ratios):
+        ma = absorber_ratio * vehicle.wheel_mass
+        if ma > 0 and start[2] == 0.0:
+            ka = ma * vehicle.tyre_stiffness / vehicle.wheel_mass
+            start = (start[0], start[1], ka, FIRST_ABSORBER_DAMPING * np.sqrt(ka * ma))
+        design = optimal_absorber(vehicle, ma, road, band, start)
+        designs.append((absorber_ratio, design))
+        start = (design.ks, design.cs, design.ka, design.ca)
+        if log is not None:
+            log.info("%s ma/mw=%g: DTL %.2f N, RCP %.4f, SWS %.3f cm", vehicle.name, absorber_ratio, design.dtl,
+                     design.rcp, 100 * design.sws)
+    return designs
+
+
+def absorber_start(swept, ks, cs, absorber_mass):
+    """Start of a single absorber search: a swept design of the same absorber, else the given two-mass Ks, Cs
+    with a moderate absorber.
+
+    Parameters
+    ----------
+    swept : sequence of float or None
+        (Ks, Cs, Ka, Ca) of the sweep's design of this absorber mass, if there is one.
+    ks, cs : float
+        The two-mass system the absorber is added to.
+    absorber_mass : float
+        ma, kg.
+
+    Returns
+    -------
+    tuple of float
+        (Ks, Cs, Ka, Ca).
+    """
+    if swept is not None:
+        return tuple(swept)
+    return (ks, cs, absorber_mass * FALLBACK_ABSORBER_RATE, FALLBACK_ABSORBER_DAMPING)

@@ -1,7 +1,7 @@
 # Appendix: adjustable passive systems of a production car (identified vehicle, Tables A.1-A.2, Figs A.2-A.8).
 
 
-SETUP_KEYS = ("vehicle", "band", "exponent", "conditions", "sws_limit_cm")  # qsusp.adjustable.appendix_setup
+SETUP_KEYS = ("vehicle", "band", "exponent", "conditions", "sws_limit_cm", "cs_bracket", "damping_interval")  # qsusp.adjustable.appendix_setup
 
 
 rule adjustable_identify:

@@ -38,7 +38,7 @@ rule passive_tables:
         vehicle=config["vehicle"],
         road=config["road"],
         band=config["band"],
-        passive=pick("passive", "mass_ratios"),
+        passive=pick("passive", "mass_ratios", "fn_bracket_hz"),
         qsusp_code=library_code("passive_tables.py"),
     script:
         f"{SCRIPTS}/passive_tables.py"

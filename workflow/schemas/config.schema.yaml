@@ -91,7 +91,8 @@ properties:
           sws_cm: {$ref: "#/definitions/positive"}
         required: [mass_ratio, absorber_ratio, sws_cm]
         additionalProperties: false
-    required: [mass_ratios, map_fn_hz, map_gammas, absorber_ratios, absorber_comparison]
+      fn_bracket_hz: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 2, maxItems: 2}
+    required: [mass_ratios, map_fn_hz, map_gammas, absorber_ratios, absorber_comparison, fn_bracket_hz]
     additionalProperties: false
   active:
     type: object
@@ -233,6 +234,8 @@ properties:
           required: [roughness, speed]
           additionalProperties: false
       sws_limit_cm: {$ref: "#/definitions/positive"}
+      cs_bracket: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 2, maxItems: 2}
+      damping_interval: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 2, maxItems: 2}
       identification:
         type: object
         properties:
@@ -262,7 +265,9 @@ properties:
         properties:
           ks: {$ref: "#/definitions/positive"}
           condition: {type: string}
-        required: [ks, condition]
+          cs_start: {$ref: "#/definitions/positive"}
+          fit_floor: {$ref: "#/definitions/nonnegative"}
+        required: [ks, condition, cs_start, fit_floor]
         additionalProperties: false
       systems:
         type: object
@@ -290,7 +295,8 @@ properties:
         required: [min, max, points]
         additionalProperties: false
       map_gammas: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1}
-    required: [vehicle, band, exponent, conditions, sws_limit_cm, identification, standard, systems,
+    required: [vehicle, band, exponent, conditions, sws_limit_cm, cs_bracket, damping_interval, identification, standard,
+               systems,
                switch_stiffnesses, wide_stiffnesses, damping_range, map_ks, map_gammas]
     additionalProperties: false
   best:

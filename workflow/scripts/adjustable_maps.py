@@ -23,7 +23,7 @@ for condition, road in roads.items():
     frames.append(pd.DataFrame({"condition": condition, "ks": KS.ravel(), "gamma": G.ravel(), "cs": CS.ravel(),
                                 "fn_hz": np.sqrt(KS.ravel() / mb) / (2 * np.pi), "rcp": m.rcp.ravel(),
                                 "dtl_n": m.dtl.ravel(), "sws_cm": m.sws_cm.ravel()}))
-    cs4 = np.array([cs_for_sws(vehicle, k, limit, road, band) for k in ks])
+    cs4 = np.array([cs_for_sws(vehicle, k, limit, road, band, cs_range=setup.cs_bracket) for k in ks])
     m4 = evaluate(two_mass(vehicle, ks, cs4), road, band)
     along.append(pd.DataFrame({"condition": condition, "ks": ks, "cs": cs4, "fn_hz": np.sqrt(ks / mb) / (2 * np.pi),
                                "gamma": cs4 / (2 * np.sqrt(ks * mb)), "rcp": m4.rcp, "dtl_n": m4.dtl, "sws_cm": m4.sws_cm}))

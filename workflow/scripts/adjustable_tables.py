@@ -6,21 +6,22 @@ Uses the configured appendix vehicle and band (identified by adjustable_identify
 import numpy as np
 import pandas as pd
 
-from qsusp.adjustable import appendix_setup, best_damping, limited_damping, setting, switched_stiffness
+from qsusp.adjustable import (appendix_setup, best_damping, fit_standard_damping, limited_damping, setting,
+                               switched_stiffness)
 from qsusp.search import cs_for_sws
-from qsusp.identification import identify, rounding_sigma
 from qsusp.io import attach_thesis, read_thesis_table, script_logger, write_csv, write_json
 
 log = script_logger(snakemake.log[0])
 p = snakemake.params.adjustable
 setup = appendix_setup(p)
 vehicle, band, roads, limit = setup.vehicle, setup.band, setup.roads, setup.sws_limit
+interval = setup.damping_interval
 
 # Table A.1: for each printed Ks, the Cs giving the working-space limit, and its RCP and DTL.
 a1 = read_thesis_table(snakemake.input.table_a_1)
 rows = []
 for group, no, ks in zip(a1["group"], a1["no"], a1["ks"]):
-    cs = cs_for_sws(vehicle, ks, limit, roads[group], band)
+    cs = cs_for_sws(vehicle, ks, limit, roads[group], band, cs_range=setup.cs_bracket)
     s = setting(vehicle, ks, cs, roads[group], band)
     rows.append({"group": group, "no": int(no), "rcp": s.rcp, "dtl_n": s.dtl, "ks": ks, "cs": cs, "sws_cm": s.sws_cm,
                  "fn_hz": np.sqrt(ks / vehicle.body_mass) / (2 * np.pi), "gamma": cs / (2 * np.sqrt(ks * vehicle.body_mass))})
@@ -32,18 +33,10 @@ log.info("Table A.1 done")
 a2 = read_thesis_table(snakemake.input.table_a_2)
 std_ks, std_condition = p["standard"]["ks"], p["standard"]["condition"]
 printed = a2[(a2["system"] == "standard") & (a2["condition"] == std_condition)].iloc[0]
-obs = np.array([printed["rcp"], printed["dtl_n"], printed["sws_cm"] / 100.0])
-sig = rounding_sigma([printed["rcp"], printed["dtl_n"], printed["sws_cm"]], [4, 0, 3], 1e-3)
-
-
-def standard_residual(values):
-    s = setting(vehicle, std_ks, values[0], roads[std_condition], band)
-    return np.log(np.array([s.rcp, s.dtl, s.sws]) / obs) / sig
-
-
-standard_fit = identify(standard_residual, [1000.0], ["cs"])
-std_cs = float(standard_fit.values[0])
-log.info("standard damping %.1f +- %.1f", std_cs, standard_fit.std_errors[0])
+standard_fit = fit_standard_damping(vehicle, std_ks, roads[std_condition], band, printed, p["standard"]["cs_start"],
+                                    p["standard"]["fit_floor"])
+std_cs = standard_fit.cs
+log.info("standard damping %.1f +- %.1f", std_cs, standard_fit.std_error)
 
 # Table A.2: the best system of each condition, and the standard vehicle, under every condition.
 systems = {name: tuple(table_a_1[(table_a_1["group"] == g) & (table_a_1["no"] == n)][["ks", "cs"]].iloc[0])
@@ -66,7 +59,7 @@ thesis_best = read_thesis_table(snakemake.input.best_damping).set_index(["ks", "
 rows = []
 for ks in p["switch_stiffnesses"]:
     for output in ("rcp", "dtl"):
-        b = best_damping(vehicle, ks, roads[first], band, output)
+        b = best_damping(vehicle, ks, roads[first], band, output, setup.damping_interval)
         published = thesis_best.loc[(ks, output)] if (ks, output) in thesis_best.index else {"cs": np.nan, "sws_cm": np.nan}
         rows.append({"ks": ks, "criterion": output, "cs": b.cs, "cs_thesis": published["cs"],
                      "gamma": b.cs / (2 * np.sqrt(ks * vehicle.body_mass)), "rcp": b.rcp, "dtl_n": b.dtl,
@@ -81,9 +74,10 @@ rows = []
 for condition, road in roads.items():
     std = setting(vehicle, std_ks, std_cs, road, band)
     strategies = {"standard": std,
-                  "adjustable damping": limited_damping(vehicle, std_ks, road, band, limit),
-                  "switched stiffness": switched_stiffness(vehicle, p["switch_stiffnesses"], road, band, limit),
-                  "switched stiffness (wide range)": switched_stiffness(vehicle, p["wide_stiffnesses"], road, band, limit)}
+                  "adjustable damping": limited_damping(vehicle, std_ks, road, band, limit, "rcp", interval),
+                  "switched stiffness": switched_stiffness(vehicle, p["switch_stiffnesses"], road, band, limit, interval),
+                  "switched stiffness (wide range)": switched_stiffness(vehicle, p["wide_stiffnesses"], road, band, limit,
+                                                                        interval)}
     for name, s in strategies.items():
         rows.append({"condition": condition, "strategy": name, "ks": s.ks, "cs": s.cs, "rcp": s.rcp, "dtl_n": s.dtl,
                      "sws_cm": s.sws_cm, "sws_limited": s.limited, "rcp_ratio": s.rcp / std.rcp,
@@ -91,8 +85,8 @@ for condition, road in roads.items():
                      "cs_over_standard": s.cs / std_cs})
 strategy = pd.DataFrame(rows)
 write_csv(strategy, snakemake.output.strategy)
-write_json({"standard_cs": std_cs, "standard_cs_std_error": float(standard_fit.std_errors[0]),
-            "standard_fit_residual_pct": 100 * np.expm1(standard_fit.residuals * sig),
+write_json({"standard_cs": std_cs, "standard_cs_std_error": standard_fit.std_error,
+            "standard_fit_residual_pct": standard_fit.residual_pct,
             "standard_ks": std_ks, "standard_condition": std_condition,
             "standard_gamma": std_cs / (2 * np.sqrt(std_ks * vehicle.body_mass)),
             "max_adjustable_cs_over_standard": float(strategy[strategy["strategy"] == "adjustable damping"]["cs_over_standard"].max()),

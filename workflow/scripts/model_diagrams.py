@@ -31,7 +31,7 @@ def fig_4_12():
     three_mass = gain[gain["absorber_ratio"] > 0]
     design = three_mass.loc[(three_mass["sws_cm"] - comparison["sws_cm"]).abs().idxmin()]
     ratio = comparison["mass_ratio"]
-    car = QuarterCar(vehicle.body_mass, ratio * vehicle.body_mass, vehicle.tyre_stiffness)
+    car = vehicle.with_mass_ratio(ratio, name="quarter car")
     return absorber_diagram(car, p.passive["absorber_ratios"], design.to_dict(), road)
 
 

@@ -4,7 +4,7 @@ import numpy as np
 import pandas as pd
 
 from qsusp import Band, QuarterCar, Road, three_mass, two_mass
-from qsusp.search import optimal_absorber
+from qsusp.search import absorber_start, absorber_sweep, optimal_absorber
 from qsusp.io import read_thesis_table, response_frame, script_logger, write_csv
 from qsusp.linear import frequency_response, output_psd
 
@@ -12,12 +12,7 @@ log = script_logger(snakemake.log[0])
 p = snakemake.params.passive
 vc = snakemake.params.vehicle
 road, band = Road(**snakemake.params.road), Band(**snakemake.params.band)
-mb = vc["body_mass"]
 FITTED = ["rcp", "dtl_n", "sws_cm", "ks", "cs", "ka", "ca"]
-
-
-def vehicle_for(ratio):
-    return QuarterCar(mb, ratio * mb, vc["tyre_stiffness"], name=f"mw/mb={ratio:g}")
 
 
 def row(design, ratio, absorber_ratio):
@@ -26,21 +21,9 @@ def row(design, ratio, absorber_ratio):
             "converged": design.converged}
 
 
-rows = []
-for ratio in p["mass_ratios"]:
-    vehicle = vehicle_for(ratio)
-    start = (4.0 * np.pi**2 * mb, 2000.0, 0.0, 0.0)  # fn = 1 Hz, then warm starts along the ratio
-    for absorber_ratio in sorted(p["absorber_ratios"]):
-        ma = absorber_ratio * vehicle.wheel_mass
-        if ma > 0 and start[2] == 0.0:
-            # first absorber: tuned near the wheel-hop frequency, lightly damped
-            ka = ma * vehicle.tyre_stiffness / vehicle.wheel_mass
-            start = (start[0], start[1], ka, 0.2 * np.sqrt(ka * ma))
-        design = optimal_absorber(vehicle, ma, road, band, start)
-        rows.append(row(design, ratio, absorber_ratio))
-        start = (design.ks, design.cs, design.ka, design.ca)
-        log.info("mw/mb=%g ma/mw=%g: DTL %.2f N, RCP %.4f, SWS %.3f cm", ratio, absorber_ratio, design.dtl,
-                 design.rcp, 100 * design.sws)
+rows = [row(design, ratio, absorber_ratio) for ratio in p["mass_ratios"]
+        for absorber_ratio, design in absorber_sweep(QuarterCar(**vc).with_mass_ratio(ratio), p["absorber_ratios"],
+                                                     road, band, log)]
 optima = pd.DataFrame(rows)
 # The thesis smoothed its search results with cubic least-squares fits (flat DTL near the minimum).
 for ratio, group in optima.groupby("mass_ratio"):
@@ -52,12 +35,12 @@ write_csv(optima, snakemake.output.optima)
 # Comparison at the chosen working space: system 3 of Table 4.2 against the least-DTL absorber system,
 # both as the search finds it (its SWS is the thesis's "same" 2.5 cm) and constrained to exactly the target SWS.
 cmp = p["absorber_comparison"]
-vehicle = vehicle_for(cmp["mass_ratio"])
+vehicle = QuarterCar(**vc).with_mass_ratio(cmp["mass_ratio"])
 two = pd.read_csv(snakemake.input.table_4_2)
 base = two[(two["group"] == "c") & (two["no"] == 3)].iloc[0]
 seed = optima[(optima["mass_ratio"] == cmp["mass_ratio"]) & np.isclose(optima["absorber_ratio"], cmp["absorber_ratio"])]
 ma = cmp["absorber_ratio"] * vehicle.wheel_mass
-start = tuple(seed[["ks", "cs", "ka", "ca"]].iloc[0]) if len(seed) else (base["ks"], base["cs"], ma * 3000.0, 50.0)
+start = absorber_start(seed[["ks", "cs", "ka", "ca"]].iloc[0] if len(seed) else None, base["ks"], base["cs"], ma)
 free = optimal_absorber(vehicle, ma, road, band, start)
 fixed = optimal_absorber(vehicle, ma, road, band, start, sws_target=cmp["sws_cm"] / 100.0)
 systems = [("two-mass, Table 4.2 system c3", base["rcp"], base["dtl_n"], base["sws_cm"], base["ks"], base["cs"], 0, 0)]

@@ -14,7 +14,7 @@ fn = np.geomspace(p["map_fn_hz"]["min"], p["map_fn_hz"]["max"], p["map_fn_hz"]["
 gamma = np.asarray(p["map_gammas"], dtype=float)
 frames = []
 for ratio in p["mass_ratios"]:
-    vehicle = QuarterCar(mb, ratio * mb, vehicle_config["tyre_stiffness"], name=f"mw/mb={ratio:g}")
+    vehicle = QuarterCar(**vehicle_config).with_mass_ratio(ratio)
     fn_grid, gamma_grid = np.meshgrid(fn, gamma, indexing="ij")
     ks = spring_stiffness(fn_grid, mb)
     cs = damping_coefficient(gamma_grid, ks, mb)

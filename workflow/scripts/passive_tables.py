@@ -17,8 +17,9 @@ COLUMNS = ["sws_cm", "rcp", "dtl_n", "fn_hz"]
 reproduced, responses = {}, []
 for table, ratio in zip(("table_4_1", "table_4_2"), p["mass_ratios"]):
     thesis = read_thesis_table(snakemake.input[table])
-    vehicle = QuarterCar(mb, ratio * mb, vc["tyre_stiffness"], name=f"mw/mb={ratio:g}")
-    fn = np.array([fn_for_sws(vehicle, g, s / 100.0, road, band) for g, s in zip(thesis["gamma"], thesis["sws_cm"])])
+    vehicle = QuarterCar(**vc).with_mass_ratio(ratio)
+    fn = np.array([fn_for_sws(vehicle, g, s / 100.0, road, band, fn_range=p["fn_bracket_hz"])
+                   for g, s in zip(thesis["gamma"], thesis["sws_cm"])])
     ks = spring_stiffness(fn, mb)
     cs = damping_coefficient(thesis["gamma"].to_numpy(), ks, mb)
     model = two_mass(vehicle, ks, cs, name=vehicle.name)
