@@ -35,6 +35,7 @@ __all__ = ["benchmark", "solve_ivp_simulation", "main"]
 SAMPLE_RATE = 512.0
 DURATION = 6.0
 N_PROFILES = 5
+TRANSIENT = 2.0  # s dropped before the analysed window, as the thesis config
 VEHICLE = QuarterCar(250.0, 50.0, 120000.0)
 ROAD = Road(3.14e-6, 2.5, 20.0)
 BAND = Band(0.25, 15.0, 0.25)
@@ -154,7 +155,7 @@ def benchmark(n_systems=1000, n_baseline=3, repeats=3, rtols=(1e-3, 1e-4, 1e-5, 
     phases = random_phases(N_PROFILES, f.size, seed)
     profiles = sine_sum_profiles(t, f, road.psd(f), band.df, phases)
     law = _laws(vehicle, n_systems, seed)
-    options = dict(lag=lag, substeps=substeps, band=band)
+    options = dict(lag=lag, time_constant=sa.LAG_TIME_CONSTANT, substeps=substeps, transient=TRANSIENT, band=band)
 
     sa.simulate(vehicle, _subset(law, [0]), profiles, SAMPLE_RATE, **options)  # compile/load outside the timing
     batch_seconds = _best_time(lambda: sa.simulate(vehicle, law, profiles, SAMPLE_RATE, **options), repeats)
@@ -164,7 +165,7 @@ def benchmark(n_systems=1000, n_baseline=3, repeats=3, rtols=(1e-3, 1e-4, 1e-5, 
     pick = np.arange(n_baseline) % n_systems
     sub_law = _subset(law, pick)
     profile_of = np.arange(n_baseline) % N_PROFILES
-    reference = sa.simulate(vehicle, sub_law, profiles, SAMPLE_RATE, lag=lag, substeps=32, band=band).ensemble
+    reference = sa.simulate(vehicle, sub_law, profiles, SAMPLE_RATE, **{**options, "substeps": 32}).ensemble
     batch = sa.simulate(vehicle, sub_law, profiles, SAMPLE_RATE, **options).ensemble
     rows = np.arange(n_baseline)
 

@@ -36,7 +36,7 @@ from .config import load_yaml, merge_configs, validate_config, work_size
 from .errors import ConfigError, QsuspError, UnstableSystemError
 from .linear import Band, evaluate
 from .models import two_mass
-from .road import Road, random_phases, sine_sum_profiles
+from .road import Road, road_profiles
 from .vehicle import QuarterCar, damping_coefficient, natural_frequency, damping_ratio, spring_stiffness
 
 __all__ = ["main", "build_parser", "run", "check", "EXIT_BAD_INPUT", "EXIT_UNSTABLE"]
@@ -219,18 +219,14 @@ def _passive_design(args, vehicle):
 
 
 def _simulate_chunked(vehicle, gains, family, road, band, profiles, semi):
-    f = band.frequencies
     t = np.arange(int(round(profiles["duration"] * profiles["sample_rate"]))) / profiles["sample_rate"]
-    phases = random_phases(int(profiles["n_profiles"]), f.size, profiles["seed"])
-    y = sine_sum_profiles(t, f, road.psd(f), band.df, phases)
+    y = road_profiles(road, band, t, int(profiles["n_profiles"]), profiles["seed"])
     from . import semiactive as sa
 
     parts = []
     for rows in _chunks(len(gains), CHUNK_LAWS):
         law = sa.semiactive_law(gains[rows], family, name=f"semi-active {family} law")
-        result = sa.simulate(vehicle, law, y, profiles["sample_rate"], lag=semi["lag"],
-                             time_constant=semi["time_constant"], substeps=semi["substeps"],
-                             transient=semi["transient"], band=band)
+        result = sa.simulate(vehicle, law, y, profiles["sample_rate"], **sa.simulation_settings(semi, band))
         parts.append(result)
     metrics = tuple(np.concatenate([getattr(r.metrics, k) for r in parts]) for k in ("rcp", "dtl", "sws_cm"))
     return metrics, np.concatenate([r.off_fraction for r in parts])

@@ -34,6 +34,8 @@ __all__ = [
     "profile_arrays",
     "LAGS",
     "LAG_TIME_CONSTANT",
+    "SIMULATION_KEYS",
+    "simulation_settings",
     "DIVERGENCE_FACTOR",
     "SemiActiveLaw",
     "SimulationResult",
@@ -126,7 +128,7 @@ def semiactive_law(gains, family, name=None):
     return SemiActiveLaw(spring=k1, damper=damper, saf=saf, name=name or f"semi-active {family} law")
 
 
-def always_on_model(vehicle, law, lag="gate", time_constant=LAG_TIME_CONSTANT):
+def always_on_model(vehicle, law, lag, time_constant):
     """The linear system a law becomes if the damper never switches off.
 
     With the lag on the force or on the command, the delivered force is the S.A.F.
@@ -137,9 +139,10 @@ def always_on_model(vehicle, law, lag="gate", time_constant=LAG_TIME_CONSTANT):
     ----------
     vehicle : QuarterCar
     law : SemiActiveLaw
-    lag : str, optional
-        One of :data:`LAGS`.
-    time_constant : float, optional
+    lag : str
+        One of :data:`LAGS` (config ``semiactive.lag``).
+    time_constant : float
+        Lag time constant, s (config ``semiactive.time_constant``).
 
     Returns
     -------
@@ -541,9 +544,8 @@ class SimulationResult:
     f: np.ndarray
 
 
-def simulate(vehicle, law, profiles, sample_rate, *, lag="gate", time_constant=LAG_TIME_CONSTANT,
-             band, switching=True, substeps=1, transient=2.0, engine="numba", chunk=1024, aw_weighting=None,
-             diverged="raise"):
+def simulate(vehicle, law, profiles, sample_rate, *, lag, time_constant, band, substeps, transient, switching=True,
+             engine="numba", chunk=1024, aw_weighting=None, diverged="raise"):
     """Simulate every law over every road profile and analyse the steady state spectrally.
 
     Parameters
@@ -555,17 +557,18 @@ def simulate(vehicle, law, profiles, sample_rate, *, lag="gate", time_constant=L
         Road displacements sampled at ``sample_rate`` from t = 0 (eq 3.3 profiles).
     sample_rate : float
         Hz.
-    lag : str, optional
-        Placement of the switching lag, one of :data:`LAGS`.
-    time_constant : float, optional
-        Lag time constant, s.
+    lag : str
+        Placement of the switching lag, one of :data:`LAGS` (config ``semiactive.lag``).
+    time_constant : float
+        Lag time constant, s (config ``semiactive.time_constant``).
     switching : bool, optional
         False keeps the damper always on (the law is then linear; see
         :func:`always_on_model`).
-    substeps : int, optional
-        Runge-Kutta steps per sample interval (step = 1 / (sample_rate * substeps)).
-    transient : float, optional
-        Seconds discarded before the analysed window (which runs to the end).
+    substeps : int
+        Runge-Kutta steps per sample interval (step = 1 / (sample_rate * substeps); config
+        ``semiactive.substeps``).
+    transient : float
+        Seconds discarded before the analysed window (which runs to the end; config ``semiactive.transient``).
     band : Band
         Lines and limits of the analysis (must be multiples of the window's line spacing).
     engine : {'numba', 'numpy'}, optional
@@ -677,8 +680,8 @@ class History:
     on: np.ndarray
 
 
-def simulate_history(vehicle, law, profiles, sample_rate, *, lag="gate", time_constant=LAG_TIME_CONSTANT,
-                     switching=True, substeps=1, transient=2.0, engine="numba"):
+def simulate_history(vehicle, law, profiles, sample_rate, *, lag, time_constant, substeps, transient, switching=True,
+                     engine="numba"):
     """Full time histories at the sample times (for figures such as 6.7-6.11).
 
     Parameters are as for :func:`simulate` (``transient`` only fixes the period tried
@@ -723,3 +726,25 @@ def law_structure(vehicle, family, profiles, sample_rate, **simulation):
                         **simulation).metrics
 
     return structure
+
+
+#: The config keys of the ``semiactive`` section that fix a simulation (:func:`simulation_settings`).
+SIMULATION_KEYS = ("lag", "time_constant", "substeps", "transient")
+
+
+def simulation_settings(section, band):
+    """The keywords of :func:`simulate` that fix a study's simulations, from the config, built once.
+
+    Parameters
+    ----------
+    section : mapping
+        The config's ``semiactive`` section (at least :data:`SIMULATION_KEYS`).
+    band : Band
+        The analysis band.
+
+    Returns
+    -------
+    dict
+        ``lag, time_constant, substeps, transient, band``.
+    """
+    return {**{key: section[key] for key in SIMULATION_KEYS}, "band": band}

@@ -90,7 +90,7 @@ def test_semiactive_equals_the_simulator(capsys):
     t = np.arange(3072) / 512.0
     y = sine_sum_profiles(t, f, Road(3.14e-6, 2.5, 20.0).psd(f), 0.25, random_phases(2, f.size, 7))
     result = sa.simulate(QuarterCar(250.0, 50.0, 120000.0), sa.semiactive_law([gains], "limited_state"), y, 512.0, lag="gate",
-                         band=Band(0.25, 15.0, 0.25))
+                         time_constant=9.764e-3, substeps=1, transient=2.0, band=Band(0.25, 15.0, 0.25))
     assert row["rcp"] == pytest.approx(float(result.metrics.rcp[0]), rel=1e-12)
     assert row["sws_cm"] == pytest.approx(float(result.metrics.sws_cm[0]), rel=1e-12)
     assert 0 < row["off_fraction"] < 1

@@ -89,8 +89,9 @@ def test_semiactive_simulation_scales_with_the_road_like_a_linear_one():
     band, t = Band(0.25, 15.0, 0.25), np.arange(3072) / 512.0
     law = semiactive_law(np.array([[10555, -9111, 911, -2178]]), "limited_state")
     y = road_profiles(iso_road("C", 20.0), band, t, 2, seed=3)
-    one = simulate(CAR, law, y, 512.0, band=band, aw_weighting=wk)
-    two = simulate(CAR, law, 2.0 * y, 512.0, band=band, aw_weighting=wk)
+    thesis = {"lag": "gate", "time_constant": 9.764e-3, "substeps": 1, "transient": 2.0}  # the config's semiactive
+    one = simulate(CAR, law, y, 512.0, band=band, aw_weighting=wk, **thesis)
+    two = simulate(CAR, law, 2.0 * y, 512.0, band=band, aw_weighting=wk, **thesis)
     for name in ("rcp", "dtl", "sws", "aw"):
         assert getattr(two.metrics, name) / getattr(one.metrics, name) == pytest.approx(2.0, rel=1e-9)
     # but it is not linear in the law: the always-on damper differs

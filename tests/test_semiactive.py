@@ -15,6 +15,13 @@ ROAD = Road(3.14e-6, 2.5, 20.0)
 BAND = Band(0.25, 15.0, 0.25)
 GAINS_COLUMNS = ["k1", "k2", "k3", "k4"]
 TABLES = {1: "full_state", 2: "limited_state", 3: "limited_state_damper"}
+#: The thesis config's simulation settings (semiactive.lag, time_constant, substeps, transient).
+SIMULATION = {"lag": "gate", "time_constant": 9.764e-3, "substeps": 1, "transient": 2.0}
+
+
+def simulate(*args, **options):
+    """qsusp.semiactive.simulate with the thesis config's settings, unless given."""
+    return sa.simulate(*args, **{**SIMULATION, **options})
 
 
 @pytest.fixture(scope="module")
@@ -52,7 +59,7 @@ def test_bad_family_and_lag_raise():
         sa.semiactive_law([1, 2, 3, 4], "skyhook")
     law = sa.semiactive_law([1e4, -1e4, 1e3, -1e3], "limited_state")
     with pytest.raises(ValueError, match="lag"):
-        sa.always_on_model(VEHICLE, law, lag="valve")
+        sa.always_on_model(VEHICLE, law, lag="valve", time_constant=SIMULATION["time_constant"])
 
 
 @pytest.mark.parametrize("n, road_relative", [(1, True), (2, False), (3, False)])
@@ -60,7 +67,7 @@ def test_always_on_model_is_the_parent_active_system(thesis_dir, n, road_relativ
     table, law = thesis(thesis_dir, n)
     f = BAND.frequencies
     active = two_mass(VEHICLE, 0.0, 0.0, table[GAINS_COLUMNS].to_numpy(), road_relative=road_relative)
-    np.testing.assert_allclose(frequency_response(sa.always_on_model(VEHICLE, law, "none"), f),
+    np.testing.assert_allclose(frequency_response(sa.always_on_model(VEHICLE, law, "none", SIMULATION["time_constant"]), f),
                                frequency_response(active, f), rtol=1e-9)
 
 
@@ -91,8 +98,8 @@ def test_refine_road_is_exact_for_the_periodic_profile(profiles):
 @pytest.mark.parametrize("n, lag", [(1, "none"), (1, "force"), (2, "gate"), (3, "command")])
 def test_never_switching_law_equals_frequency_domain(thesis_dir, profiles, n, lag):
     _, law = thesis(thesis_dir, n)
-    sim = sa.simulate(VEHICLE, law, profiles, FS, band=BAND, lag=lag, switching=False)
-    lin = evaluate(sa.always_on_model(VEHICLE, law, lag), ROAD, BAND)
+    sim = simulate(VEHICLE, law, profiles, FS, band=BAND, lag=lag, switching=False)
+    lin = evaluate(sa.always_on_model(VEHICLE, law, lag, SIMULATION["time_constant"]), ROAD, BAND)
     for a, b in ((sim.metrics.rcp, lin.rcp), (sim.metrics.dtl, lin.dtl), (sim.metrics.sws, lin.sws)):
         assert rel(a, b) < 0.005
     assert np.all(sim.off_fraction == 0.0)
@@ -101,7 +108,7 @@ def test_never_switching_law_equals_frequency_domain(thesis_dir, profiles, n, la
 def test_zero_saf_is_the_passive_system_and_always_off(profiles):
     ks, cs = 15000.0, 1200.0
     law = sa.semiactive_law([ks, -ks, cs, -cs], "limited_state_damper")
-    sim = sa.simulate(VEHICLE, law, profiles, FS, band=BAND, lag="gate")
+    sim = simulate(VEHICLE, law, profiles, FS, band=BAND, lag="gate")
     lin = evaluate(two_mass(VEHICLE, ks, cs), ROAD, BAND)
     assert rel(sim.metrics.rcp, lin.rcp) < 0.005 and rel(sim.metrics.sws, lin.sws) < 0.005
     assert sim.off_fraction == 1.0
@@ -110,8 +117,8 @@ def test_zero_saf_is_the_passive_system_and_always_off(profiles):
 @pytest.mark.parametrize("lag", ["gate", "force"])
 def test_step_convergence(thesis_dir, profiles, lag):
     _, law = thesis(thesis_dir, 2)
-    coarse = sa.simulate(VEHICLE, law, profiles, FS, band=BAND, lag=lag, substeps=1).metrics
-    fine = sa.simulate(VEHICLE, law, profiles, FS, band=BAND, lag=lag, substeps=8).metrics
+    coarse = simulate(VEHICLE, law, profiles, FS, band=BAND, lag=lag, substeps=1).metrics
+    fine = simulate(VEHICLE, law, profiles, FS, band=BAND, lag=lag, substeps=8).metrics
     for a, b in ((coarse.rcp, fine.rcp), (coarse.dtl, fine.dtl), (coarse.sws, fine.sws)):
         assert rel(a, b) < 2e-3  # far below the 4 % target and the ~2 % ensemble scatter
 
@@ -120,8 +127,8 @@ def test_step_convergence(thesis_dir, profiles, lag):
 def test_numpy_lanes_equal_numba_lanes(thesis_dir, profiles, lag):
     _, law = thesis(thesis_dir, 3)
     small = sa.SemiActiveLaw(law.spring[:2], law.damper[:2], law.saf[:2])
-    a = sa.simulate(VEHICLE, small, profiles[:2], FS, band=BAND, lag=lag, engine="numpy")
-    b = sa.simulate(VEHICLE, small, profiles[:2], FS, band=BAND, lag=lag)
+    a = simulate(VEHICLE, small, profiles[:2], FS, band=BAND, lag=lag, engine="numpy")
+    b = simulate(VEHICLE, small, profiles[:2], FS, band=BAND, lag=lag)
     np.testing.assert_allclose(a.ensemble.rcp, b.ensemble.rcp, rtol=1e-10)
     np.testing.assert_allclose(a.off_fraction, b.off_fraction)
 
@@ -129,9 +136,9 @@ def test_numpy_lanes_equal_numba_lanes(thesis_dir, profiles, lag):
 def test_batch_shape_and_history(thesis_dir, profiles):
     table, law = thesis(thesis_dir, 2)
     gains = table[GAINS_COLUMNS].to_numpy().reshape(3, 3, 4)
-    res = sa.simulate(VEHICLE, sa.semiactive_law(gains, "limited_state"), profiles, FS, band=BAND)
+    res = simulate(VEHICLE, sa.semiactive_law(gains, "limited_state"), profiles, FS, band=BAND)
     assert res.metrics.rcp.shape == (3, 3) and res.ensemble.dtl.shape == (3, 3, 5) and res.psd.shape == (3, 3, 60, 3)
-    hist = sa.simulate_history(VEHICLE, law, profiles[:1], FS)
+    hist = sa.simulate_history(VEHICLE, law, profiles[:1], FS, **SIMULATION)
     assert hist.sws.shape == (9, 1, 3072)
     np.testing.assert_allclose(hist.road[0, 0], profiles[0], atol=1e-12)
     # the gate lag scales the demand by a gate in [0, 1]; it decays while the damper is off
@@ -149,7 +156,7 @@ def test_batch_shape_and_history(thesis_dir, profiles):
 def test_published_tables_with_the_gate_lag(thesis_dir, profiles, n, tolerance):
     """Tables 6.1-6.3 from their printed gains (Table 6.3 group (a) SWS is the known outlier)."""
     table, law = thesis(thesis_dir, n)
-    m = sa.simulate(VEHICLE, law, profiles, FS, band=BAND, lag="gate").metrics
+    m = simulate(VEHICLE, law, profiles, FS, band=BAND, lag="gate").metrics
     assert rel(m.rcp, table.rcp) < tolerance["rcp"]
     assert rel(m.dtl, table.dtl_n) < tolerance["dtl"]
     assert rel(m.sws_cm, table.sws_cm) < tolerance["sws"]
@@ -157,8 +164,8 @@ def test_published_tables_with_the_gate_lag(thesis_dir, profiles, n, tolerance):
 
 def test_lag_on_the_force_does_not_fit_table_6_1(thesis_dir, profiles):
     table, law = thesis(thesis_dir, 1)
-    gate = sa.simulate(VEHICLE, law, profiles, FS, band=BAND, lag="gate").metrics
-    force = sa.simulate(VEHICLE, law, profiles, FS, band=BAND, lag="force").metrics
+    gate = simulate(VEHICLE, law, profiles, FS, band=BAND, lag="gate").metrics
+    force = simulate(VEHICLE, law, profiles, FS, band=BAND, lag="force").metrics
     assert rel(gate.rcp, table.rcp) < 0.03 < np.min(force.rcp / table.rcp - 1.0)
 
 
@@ -168,10 +175,10 @@ def test_design_recovers_the_weights_of_a_simulated_law(profiles):
 
     q = np.array([2.0e9, 3.0e8])
     law = sa.semiactive_law(quarter_car_full_state(VEHICLE, *q).gains, "full_state")
-    target = sa.simulate(VEHICLE, law, profiles, FS, band=BAND).metrics
+    target = simulate(VEHICLE, law, profiles, FS, band=BAND).metrics
     design = semiactive_design_for_targets(VEHICLE, "full_state", profiles, FS, float(target.sws), float(target.dtl),
                                    np.log(q) + [0.3, -0.3], speed=ROAD.speed, form="separate", gtol=1e-6, rtol=1e-3, diff_step=1e-2,
-                                   band=BAND)
+                                   band=BAND, **SIMULATION)
     assert rel(design.result.metrics.sws, target.sws) < 1e-3 and rel(design.result.metrics.dtl, target.dtl) < 1e-3
     np.testing.assert_allclose([design.q1, design.q2], q, rtol=0.05)
 
@@ -207,10 +214,10 @@ def test_a_diverging_law_is_reported_not_returned():
     gains = [[42714.0, -44000.0, 1326.0, -4500.0], [-42714.0, 44000.0, -1326.0, 4500.0]]  # a1, then a negative spring
     with pytest.raises(SimulationDivergedError, match=r"negative spring\[1\]: the simulation diverges on road "
                                                       r"profile 1: .* at sample \d+ \(t = [0-9.]+ s") as caught:
-        sa.simulate(QuarterCar(250.0, 50.0, 120000.0), sa.semiactive_law(gains, "limited_state", name="negative spring"), y, 512.0, band=Band(0.25, 15.0, 0.25))
+        simulate(QuarterCar(250.0, 50.0, 120000.0), sa.semiactive_law(gains, "limited_state", name="negative spring"), y, 512.0, band=Band(0.25, 15.0, 0.25))
     assert isinstance(caught.value, UnstableSystemError)
     # the stable law alone still simulates, with finite metrics
-    result = sa.simulate(QuarterCar(250.0, 50.0, 120000.0), sa.semiactive_law(gains[:1], "limited_state"), y, 512.0, band=Band(0.25, 15.0, 0.25))
+    result = simulate(QuarterCar(250.0, 50.0, 120000.0), sa.semiactive_law(gains[:1], "limited_state"), y, 512.0, band=Band(0.25, 15.0, 0.25))
     assert np.isfinite(result.metrics.rcp).all()
 
 
@@ -219,11 +226,12 @@ def test_a_diverging_law_in_a_search_batch_gives_nan_and_the_rest_is_unchanged()
     y = sine_sum_profiles(np.arange(3072) / 512.0, f, Road(3.14e-6, 2.5, 20.0).psd(f), 0.25, random_phases(2, f.size, 7))
     gains = [[42714.0, -44000.0, 1326.0, -4500.0], [-42714.0, 44000.0, -1326.0, 4500.0]]
     law = sa.semiactive_law(gains, "limited_state")
-    batch = sa.simulate(QuarterCar(250.0, 50.0, 120000.0), law, y, 512.0, diverged="nan", band=Band(0.25, 15.0, 0.25))
-    alone = sa.simulate(QuarterCar(250.0, 50.0, 120000.0), sa.semiactive_law(gains[:1], "limited_state"), y, 512.0, band=Band(0.25, 15.0, 0.25))
+    batch = simulate(QuarterCar(250.0, 50.0, 120000.0), law, y, 512.0, diverged="nan", band=Band(0.25, 15.0, 0.25))
+    alone = simulate(QuarterCar(250.0, 50.0, 120000.0), sa.semiactive_law(gains[:1], "limited_state"), y, 512.0, band=Band(0.25, 15.0, 0.25))
     assert np.isnan([batch.metrics.rcp[1], batch.metrics.dtl[1], batch.metrics.sws[1]]).all()
     assert batch.metrics.rcp[0] == alone.metrics.rcp[0] and batch.metrics.sws[0] == alone.metrics.sws[0]
-    structure = sa.law_structure(QuarterCar(250.0, 50.0, 120000.0), "limited_state", y, 512.0, band=Band(0.25, 15.0, 0.25))
+    structure = sa.law_structure(QuarterCar(250.0, 50.0, 120000.0), "limited_state", y, 512.0, band=Band(0.25, 15.0, 0.25),
+                                 **SIMULATION)
     assert np.isnan(structure(np.array(gains)).rcp[1])
     with pytest.raises(ValueError, match="diverged must be"):
-        sa.simulate(QuarterCar(250.0, 50.0, 120000.0), law, y, 512.0, diverged="ignore", band=Band(0.25, 15.0, 0.25))
+        simulate(QuarterCar(250.0, 50.0, 120000.0), law, y, 512.0, diverged="ignore", band=Band(0.25, 15.0, 0.25))

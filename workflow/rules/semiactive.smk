@@ -23,7 +23,7 @@ rule semiactive_check:
         vehicle=config["vehicle"],
         road=config["road"],
         band=config["band"],
-        semiactive=pick("semiactive", *SIMULATION_KEYS, "lags_compared", "convergence_substeps"),
+        semiactive=pick("semiactive", *SIMULATION_KEYS, "lags_compared", "convergence_substeps", "design"),
         active=pick("active", "alpha", "limited_form"),
         qsusp_code=library_code("semiactive_check.py"),
     script:

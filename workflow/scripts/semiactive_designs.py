@@ -13,8 +13,7 @@ p, act, n = snakemake.params.semiactive, snakemake.params.active, snakemake.wild
 y, fs = sa.profile_arrays(pd.read_csv(snakemake.input.profiles))
 family = sa.TABLE_FAMILIES[f"table_6_{n}"]
 sweep = pd.read_csv(snakemake.input.sweep)
-simulation = dict({k: p[k] for k in ("lag", "time_constant", "substeps", "transient")},
-                  band=Band(**snakemake.params.band))
+simulation = sa.simulation_settings(p, Band(**snakemake.params.band))
 frame = semiactive_design_table(QuarterCar(**snakemake.params.vehicle), family, y, fs,
                                 read_thesis_table(snakemake.input.thesis), sweep[sweep["family"] == family],
                                 f"Table 6.{n}", speed=snakemake.params.road["speed"], form=act["limited_form"],
