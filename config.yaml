@@ -85,6 +85,7 @@ slowactive:          # chapter 7: band-limited actuator in series with the sprin
   body_force_weight: 1.0 # q3 of eq 7.5 (held; q1 and q2 are searched)
   law_form: equal_displacement   # Ks1 = Ks2 (see the report); "free" lets the index cancel the spring statically
   gtol: 1.0e-7           # relative-gradient tolerance of the limited-state optimiser
+  gain_scale: 0.1        # typical gain magnitude (m/m, m s/m) scaling the optimiser's variables
   log_q1_lines: [10.0, 14.0, 18.0, 22.0, 26.0, 30.0]   # weight searches: the SWS is met on each line of constant log q1,
   log_q2_scan: [10.0, 14.0, 18.0, 22.0, 26.0, 30.0]    # (started from the best of these log q2), then SWS and DTL together
   design_rtol: 1.0e-6    # largest |log(metric / target)| accepted by the weight searches (Table 7.1, section 7.3)

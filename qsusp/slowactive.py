@@ -82,7 +82,7 @@ LAW_FORMS = {
 """Parametrisations of the gains searched by :func:`optimal_law` (bases of u = Ks . (M x))."""
 
 
-def filter_response(f, fc, damping=FILTER_DAMPING):
+def filter_response(f, fc, damping):
     """Frequency response of the actuator filter wf^2 / (s^2 + 2 zeta wf s + wf^2) (eq 7.2, Fig 7.2).
 
     Parameters
@@ -91,8 +91,8 @@ def filter_response(f, fc, damping=FILTER_DAMPING):
         Frequencies, Hz.
     fc : array_like
         Cut-off frequencies wf / 2 pi, Hz (positive); any shape.
-    damping : float, optional
-        Filter damping ratio zeta.
+    damping : float
+        Filter damping ratio zeta (config ``slowactive.filter_damping``).
 
     Returns
     -------
@@ -106,7 +106,7 @@ def filter_response(f, fc, damping=FILTER_DAMPING):
     return wf**2 / (s**2 + 2.0 * damping * wf * s + wf**2)
 
 
-def slow_active(vehicle, ks, cs, gains, fc, filter_damping=FILTER_DAMPING, name="slow-active quarter car"):
+def slow_active(vehicle, ks, cs, gains, fc, filter_damping, name="slow-active quarter car"):
     """The slow-active quarter car (eq 7.1-7.3) as a batch of linear models.
 
     Degrees of freedom are the wheel x1, the body x2 and the filter state x5 (whose
@@ -229,8 +229,8 @@ class SlowActiveProblem:
         return self.Cz.T @ self.Q @ self.Cz
 
 
-def slow_active_problem(vehicle, ks, cs, fc, weights, road_rate, noise_intensity=1.0, control_weight=1.0,
-                        filter_damping=FILTER_DAMPING, name=None):
+def slow_active_problem(vehicle, ks, cs, fc, weights, road_rate, noise_intensity, control_weight, filter_damping,
+                        name=None):
     """Matrices of the optimisation problem of eq 7.3-7.6 for one design.
 
     Parameters
@@ -292,19 +292,21 @@ def law_settings(section, road):
     ----------
     section : mapping
         ``road_alpha`` (Hac's road constant of eq 7.4, cycles/m), ``control_weight`` (R),
-        ``law_form``, ``gtol`` and ``filter_damping`` (the workflow's ``slowactive`` section).
+        ``law_form``, ``gtol``, ``gain_scale`` and ``filter_damping`` (the workflow's ``slowactive`` section).
     road : mapping
         ``roughness`` and ``speed`` of the road (B and U).
 
     Returns
     -------
     dict
-        ``road_rate``, ``noise_intensity``, ``control_weight``, ``form``, ``gtol``, ``filter_damping``.
+        ``road_rate``, ``noise_intensity``, ``control_weight``, ``form``, ``gtol``, ``gain_scale``,
+        ``filter_damping``.
     """
     return dict(road_rate=hac_road_rate(section["road_alpha"], road["speed"]),
                 noise_intensity=hac_noise_intensity(road["roughness"], road["speed"]),
                 control_weight=float(section["control_weight"]), form=section["law_form"],
-                gtol=float(section["gtol"]), filter_damping=float(section["filter_damping"]))
+                gtol=float(section["gtol"]), gain_scale=float(section["gain_scale"]),
+                filter_damping=float(section["filter_damping"]))
 
 
 @dataclass(frozen=True)
@@ -336,8 +338,8 @@ class SlowActiveLaw:
     iterations: int
 
 
-def optimal_law(vehicle, ks, cs, fc, weights, road_rate, noise_intensity=1.0, control_weight=1.0, start=None,
-                form="equal_displacement", gtol=1e-8, gain_scale=0.1, filter_damping=FILTER_DAMPING):
+def optimal_law(vehicle, ks, cs, fc, weights, road_rate, noise_intensity, control_weight, start=None,
+                form="equal_displacement", *, gtol, gain_scale, filter_damping):
     """The optimal 4-gain slow-active law for one design and cut-off (section 7.2).
 
     Builds :func:`slow_active_problem` and minimises its index with the shared
@@ -360,11 +362,12 @@ def optimal_law(vehicle, ks, cs, fc, weights, road_rate, noise_intensity=1.0, co
     form : str, optional
         A key of :data:`LAW_FORMS`: "equal_displacement" (Ks1 = Ks2, three parameters)
         or "free" (four).
-    gtol : float, optional
-        Convergence tolerance on the relative gradient.
-    gain_scale : float, optional
-        Typical gain magnitude, scaling the search variables.
-    filter_damping : float, optional
+    gtol : float
+        Convergence tolerance on the relative gradient (config ``slowactive.gtol``).
+    gain_scale : float
+        Typical gain magnitude, scaling the search variables (config ``slowactive.gain_scale``).
+    filter_damping : float
+        Of the actuator filter (config ``slowactive.filter_damping``).
 
     Returns
     -------
@@ -392,7 +395,7 @@ def optimal_law(vehicle, ks, cs, fc, weights, road_rate, noise_intensity=1.0, co
                          iterations=result.iterations)
 
 
-def optimal_laws_over_cutoff(vehicle, ks, cs, cutoffs, weights, road_rate, noise_intensity=1.0, control_weight=1.0,
+def optimal_laws_over_cutoff(vehicle, ks, cs, cutoffs, weights, road_rate, noise_intensity, control_weight,
                              start=None, **options):
     """Optimal laws along a sweep of filter cut-offs, each search started from the previous optimum.
 

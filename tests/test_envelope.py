@@ -38,7 +38,7 @@ def test_stack_models_pads_without_changing_any_output():
     band, road = Band(0.25, 15.0, 0.25), Road(3.14e-6, 2.5, 20.0)
     models = [two_mass(CAR, np.array([12000.0, 16000.0]), np.array([1000.0, 1200.0])),
               three_mass(CAR, 12000.0, 1000.0, 10.0, 5000.0, 60.0),
-              slow_active(CAR, 6000.0, 980.0, np.array([-0.003, -0.010, 0.025, 0.036]), 4.0)]
+              slow_active(CAR, 6000.0, 980.0, np.array([-0.003, -0.010, 0.025, 0.036]), 4.0, 0.707)]
     stacked = stack_models(models)
     assert stacked.batch_shape == (4,) and stacked.n_states == max(m.n_states for m in models)
     m = evaluate(stacked, road, band)

@@ -125,7 +125,7 @@ def slowactive_design_for_targets(vehicle, ks, cs, fc, sws_target, dtl_target, r
         log_w = valid[int(np.argmin(np.abs(np.log(valid[:, 3] / dtl_target)))), :2]
     trials.last_gains = None
     law = trials.law_at(log_w)
-    m = evaluate(slow_active(vehicle, ks, cs, law.gains, fc, name=name), road, band)
+    m = evaluate(slow_active(vehicle, ks, cs, law.gains, fc, options["filter_damping"], name=name), road, band)
     return SlowActiveDesign(law=law, rcp=float(m.rcp), dtl=float(m.dtl), sws=float(m.sws),
                             both_met=bool(solutions), lines=lines, evaluations=trials.evaluations)
 
@@ -166,8 +166,8 @@ class _LawTrials:
 
     def metrics_of(self, log_w):
         law = self.law_at(np.asarray(log_w, dtype=float))
-        m = evaluate(slow_active(self.vehicle, self.ks, self.cs, law.gains, self.fc, name=self.name), self.road,
-                     self.band)
+        m = evaluate(slow_active(self.vehicle, self.ks, self.cs, law.gains, self.fc, self.options["filter_damping"],
+                                 name=self.name), self.road, self.band)
         return np.array([float(m.sws), float(m.dtl), float(m.rcp)])
 
 

@@ -2,7 +2,7 @@
 
 SLOWACTIVE_FIGURES = [f"fig_7_{n}" for n in range(2, 12)]
 SLOWACTIVE_PARAMS = dict(vehicle=config["vehicle"], road=config["road"], band=config["band"])
-LAW_KEYS = ("filter_damping", "road_alpha", "control_weight", "law_form", "gtol")  # qsusp.slowactive.law_settings
+LAW_KEYS = ("filter_damping", "road_alpha", "control_weight", "law_form", "gtol", "gain_scale")  # qsusp.slowactive.law_settings
 
 
 rule slowactive_check:

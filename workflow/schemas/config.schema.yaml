@@ -177,6 +177,7 @@ properties:
       body_force_weight: {$ref: "#/definitions/positive"}
       law_form: {enum: [equal_displacement, free]}
       gtol: {$ref: "#/definitions/positive"}
+      gain_scale: {$ref: "#/definitions/positive"}
       log_q1_lines: {type: array, items: {type: number}, minItems: 2}
       log_q2_scan: {type: array, items: {type: number}, minItems: 1}
       design_rtol: {$ref: "#/definitions/positive"}
@@ -205,7 +206,7 @@ properties:
           points: {type: integer, minimum: 2}
         required: [min, max, points]
         additionalProperties: false
-    required: [design_cutoff_hz, filter_damping, road_alpha, control_weight, body_force_weight, law_form, gtol,
+    required: [design_cutoff_hz, filter_damping, road_alpha, control_weight, body_force_weight, law_form, gtol, gain_scale,
                log_q1_lines, log_q2_scan, design_rtol, design_diff_step, filter_cutoffs_hz, bandwidth, comparison,
                sweep_log_q]
     additionalProperties: false
