@@ -49,6 +49,9 @@ active:              # chapters 2 and 5: optimal full- and limited-state active 
     q1: {min: 1.0e+8, max: 1.0e+11, points: 13}
     q2: {min: 1.0e+6, max: 3.0e+10, points: 19}
   design_tolerance: 1.0e-6   # largest |log(metric / target)| accepted by the weight searches
+  gtol: 1.0e-9               # relative-gradient tolerance of the limited-state optimiser (sweeps, Table 5.2)
+  noise_intensity: 1.0       # V of the optimisation's road noise: the J columns of the sweeps and Tables 5.1, 5.2 are
+                             # the index at this intensity ("J at unit noise"); the gains do not depend on it
   design_diff_step: 1.0e-5   # relative finite-difference step in log(q1, q2) of the weight searches
   q_bounds: [1.0e+4, 1.0e+14]   # range of q1 and q2 searched; decides which closest design an unmet Table 5.2 row gets
 

@@ -47,7 +47,7 @@ def _laws(vehicle, n_systems, seed):
     n_unique = min(n_systems, 32)
     q1 = np.exp(rng.uniform(np.log(1e8), np.log(6e9), n_unique))
     q2 = np.exp(rng.uniform(np.log(4e6), np.log(2e9), n_unique))
-    gains = np.array([quarter_car_full_state(vehicle, a, b).gains for a, b in zip(q1, q2)])
+    gains = np.array([quarter_car_full_state(vehicle, a, b, 1.0).gains for a, b in zip(q1, q2)])  # gains: any V
     return sa.semiactive_law(gains[np.arange(n_systems) % n_unique], "full_state", name="benchmark law")
 
 

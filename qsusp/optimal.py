@@ -448,7 +448,7 @@ class LimitedStateResult:
     message: str = field(default="")
 
 
-def optimise_limited_state(problem, K0, scale=None, gtol=1e-9, maxiter=1000, method="BFGS", restarts=1):
+def optimise_limited_state(problem, K0, scale=None, *, gtol, maxiter=1000, method="BFGS", restarts=1):
     """Minimise the limited-state performance index by quasi-Newton search (section 2.2.2).
 
     The free parameters theta (see :class:`LimitedStateProblem`) are scaled,
@@ -464,8 +464,8 @@ def optimise_limited_state(problem, K0, scale=None, gtol=1e-9, maxiter=1000, met
     scale : array_like, shape (n_par,), optional
         Typical magnitude of each free parameter. Default: |theta0| of the start,
         with zeros replaced by the mean non-zero magnitude.
-    gtol : float, optional
-        Convergence tolerance on max_i |scale_i dJ/dtheta_i| / J. When BFGS stalls above it
+    gtol : float
+        Convergence tolerance on max_i |scale_i dJ/dtheta_i| / J (config ``active.gtol``, ``slowactive.gtol``). When BFGS stalls above it
         (loss of precision in its line search, typical below 1e-7 on the quarter car), Newton
         steps on a finite-difference Hessian of the analytic gradient finish the search.
     maxiter : int, optional
@@ -787,7 +787,7 @@ class QuarterCarLaw:
     result: LimitedStateResult | None = None
 
 
-def quarter_car_full_state(vehicle, q1, q2, noise_intensity=1.0, name=None):
+def quarter_car_full_state(vehicle, q1, q2, noise_intensity, name=None):
     """Full-state optimal law of section 2.3.1 on Thompson's transformed 4-state system.
 
     Parameters
@@ -795,8 +795,9 @@ def quarter_car_full_state(vehicle, q1, q2, noise_intensity=1.0, name=None):
     vehicle : QuarterCar
     q1, q2 : float
         Weights of the tyre deflection (x1 - x0) and working space (x2 - x1); R = 1.
-    noise_intensity : float, optional
-        V of the road velocity white noise, for J (see :func:`road_noise_intensity`).
+    noise_intensity : float
+        V of the road velocity white noise, for J (see :func:`road_noise_intensity`); the gains do not depend
+        on it (config ``active.noise_intensity``).
     name : str, optional
 
     Returns
@@ -812,8 +813,7 @@ def quarter_car_full_state(vehicle, q1, q2, noise_intensity=1.0, name=None):
                          eigenvalues=law.eigenvalues, K=law.F)
 
 
-def quarter_car_limited_state_problem(vehicle, q1, q2, form, noise_intensity=1.0, alpha=None, speed=None,
-                                      name=None):
+def quarter_car_limited_state_problem(vehicle, q1, q2, form, noise_intensity, alpha=None, speed=None, name=None):
     """The limited-state problem of section 2.3.2 for one of the measurement forms of 2.4.2.
 
     Parameters
@@ -823,8 +823,8 @@ def quarter_car_limited_state_problem(vehicle, q1, q2, form, noise_intensity=1.0
         Weights of (x1 - x0) and (x2 - x1); R = 1.
     form : str
         A key of :data:`MEASUREMENT_FORMS`.
-    noise_intensity : float, optional
-        V of the white noise xi.
+    noise_intensity : float
+        V of the white noise xi (scales J only).
     alpha, speed : float, optional
         Hac's road constant (cycles/m) and U (m/s), required by (and used by) the "separate" form only.
     name : str, optional
@@ -847,8 +847,8 @@ def quarter_car_limited_state_problem(vehicle, q1, q2, form, noise_intensity=1.0
     return problem, coordinates
 
 
-def quarter_car_limited_state(vehicle, q1, q2, form, K0, noise_intensity=1.0, alpha=None, speed=None,
-                              gtol=1e-9, name=None):
+def quarter_car_limited_state(vehicle, q1, q2, form, K0, noise_intensity, alpha=None, speed=None, *, gtol,
+                              name=None):
     """Optimal limited-state law for a measurement form of section 2.4.2.
 
     Parameters
@@ -861,9 +861,11 @@ def quarter_car_limited_state(vehicle, q1, q2, form, K0, noise_intensity=1.0, al
         Starting gain in the optimiser's convention u = -K g (g = M x), e.g.
         (-30000, -1000, 3000) for "relative_displacement". None starts from the
         full-state law of the same weights (:func:`limited_state_start`).
-    noise_intensity, alpha, speed : float, optional
+    noise_intensity : float
         As in :func:`quarter_car_limited_state_problem`.
-    gtol : float, optional
+    alpha, speed : float, optional
+        As in :func:`quarter_car_limited_state_problem`.
+    gtol : float
         Convergence tolerance, see :func:`optimise_limited_state`.
     name : str, optional
 
@@ -875,7 +877,7 @@ def quarter_car_limited_state(vehicle, q1, q2, form, K0, noise_intensity=1.0, al
     problem, coordinates = quarter_car_limited_state_problem(vehicle, q1, q2, form, noise_intensity, alpha,
                                                              speed, name)
     if K0 is None:
-        K0 = limited_state_start(quarter_car_full_state(vehicle, q1, q2), form)
+        K0 = limited_state_start(quarter_car_full_state(vehicle, q1, q2, noise_intensity), form)
     result = optimise_limited_state(problem, np.reshape(K0, (1, -1)), gtol=gtol)
     if not result.converged:
         growth = np.abs(result.gains).max() / max(np.abs(np.asarray(K0, float)).max(), 1e-300)
@@ -993,7 +995,8 @@ def stationary_weights(vehicle, gains, form, alpha=None, speed=None):
     return q, (G[:, :2] @ q + G[:, 2]) / J, J
 
 
-def quarter_car_law(vehicle, q1, q2, kind="full", form="separate", K0=None, alpha=None, speed=None, name=None):
+def quarter_car_law(vehicle, q1, q2, kind, form, K0=None, alpha=None, speed=None, name=None, *, noise_intensity,
+                    gtol):
     """The optimal full- or limited-state quarter-car law of weights (q1, q2), one entry point for both.
 
     Parameters
@@ -1010,19 +1013,24 @@ def quarter_car_law(vehicle, q1, q2, kind="full", form="separate", K0=None, alph
         Hac's road constant and U of the "separate" form (required by it; the full-state law
         and the Thompson-coordinate forms do not depend on them).
     name : str, optional
+    noise_intensity : float
+        V of the road noise; scales J only (config ``active.noise_intensity``).
+    gtol : float
+        Convergence tolerance of a limited-state search (config ``active.gtol``).
 
     Returns
     -------
     QuarterCarLaw
     """
     if kind == "full":
-        return quarter_car_full_state(vehicle, q1, q2, name=name)
+        return quarter_car_full_state(vehicle, q1, q2, noise_intensity, name=name)
     if kind == "limited":
-        return quarter_car_limited_state(vehicle, q1, q2, form, K0, alpha=alpha, speed=speed, name=name)
+        return quarter_car_limited_state(vehicle, q1, q2, form, K0, noise_intensity, alpha=alpha, speed=speed,
+                                         gtol=gtol, name=name)
     raise ValueError(f"quarter_car_law: kind must be 'full' or 'limited', got {kind!r}")
 
 
-def active_sweep(vehicle, road, band, q1_values, q2_values, kind="full", form="separate", alpha=None):
+def active_sweep(vehicle, road, band, q1_values, q2_values, kind, form, alpha=None, *, noise_intensity, gtol):
     """Optimal active laws over a grid of weights and their performance (Figs 5.1, 5.2).
 
     Limited-state searches along each row of constant q1 warm-start from the previous
@@ -1042,6 +1050,8 @@ def active_sweep(vehicle, road, band, q1_values, q2_values, kind="full", form="s
         Measurement form of limited-state laws.
     alpha : float, optional
         Hac's road constant of the "separate" form (required by it).
+    noise_intensity, gtol : float
+        As for :func:`quarter_car_law` (the ``J`` returned is at this noise intensity).
 
     Returns
     -------
@@ -1058,7 +1068,8 @@ def active_sweep(vehicle, road, band, q1_values, q2_values, kind="full", form="s
         K = None
         for j, q2 in enumerate(q2_values):
             try:
-                law = quarter_car_law(vehicle, q1, q2, kind, form, K, alpha=alpha, speed=road.speed)
+                law = quarter_car_law(vehicle, q1, q2, kind, form, K, alpha=alpha, speed=road.speed,
+                                      noise_intensity=noise_intensity, gtol=gtol)
                 K = law.K if kind == "limited" else None
             except QsuspError:
                 K = None

@@ -50,7 +50,8 @@ def _deviation_pct(a, b):
     return 100.0 * (np.asarray(a) / np.asarray(b) - 1.0)
 
 
-def semiactive_checks(vehicle, published, profiles, sample_rate, road, band, section, form, alpha, parent_gtol):
+def semiactive_checks(vehicle, published, profiles, sample_rate, road, band, section, form, alpha, noise_intensity,
+                      parent_gtol):
     """Every check of the semi-active simulation on the thesis's printed laws.
 
     Parameters
@@ -65,8 +66,8 @@ def semiactive_checks(vehicle, published, profiles, sample_rate, road, band, sec
     section : mapping
         The config's ``semiactive``: :data:`qsusp.semiactive.SIMULATION_KEYS`, ``lags_compared``,
         ``convergence_substeps``.
-    form, alpha : str, float
-        Measurement form and Hac constant of the limited-state index (config ``active``).
+    form, alpha, noise_intensity : str, float, float
+        Measurement form, Hac constant and noise intensity of the limited-state index (config ``active``).
     parent_gtol : float
         Tolerance of the limited-state optimisation from a printed law (config ``semiactive.design.parent_gtol``).
 
@@ -135,20 +136,21 @@ def semiactive_checks(vehicle, published, profiles, sample_rate, road, band, sec
         # are the printed limited-state laws optima of the limited-state index? (the weights closest to making
         # them stationary, then the optimiser started from the printed law at those weights)
         if family != "full_state":
-            stationarity_rows += _stationarity(vehicle, name, thesis, road, form, alpha, parent_gtol)
+            stationarity_rows += _stationarity(vehicle, name, thesis, road, form, alpha, noise_intensity, parent_gtol)
 
     return SemiActiveChecks(tables, pd.DataFrame(lag_rows), pd.DataFrame(convergence_rows), pd.DataFrame(cross_rows),
                             pd.DataFrame(stationarity_rows))
 
 
-def _stationarity(vehicle, name, thesis, road, form, alpha, gtol):
+def _stationarity(vehicle, name, thesis, road, form, alpha, noise_intensity, gtol):
     rows = []
     for (_, row), gains in zip(thesis.iterrows(), thesis[GAIN_COLUMNS].to_numpy(dtype=float)):
         q, relative_grad, _ = stationary_weights(vehicle, gains, form, alpha=alpha, speed=road.speed)
         record = {"table": name, "group": row["group"], "no": row["no"], "q1": q[0], "q2": q[1],
                   "relative_grad_max": np.max(np.abs(relative_grad))}
         try:
-            law = quarter_car_limited_state(vehicle, *np.abs(q), form, -gains, alpha=alpha, speed=road.speed, gtol=gtol)
+            law = quarter_car_limited_state(vehicle, *np.abs(q), form, -gains, noise_intensity, alpha=alpha,
+                                            speed=road.speed, gtol=gtol)
             record.update(optimum="converged", **{f"optimum_{k}": v for k, v in zip(GAIN_COLUMNS, law.gains)},
                           optimum_gain_ratio=np.max(np.abs(law.gains / gains)))
         except QsuspError as exc:

@@ -10,6 +10,8 @@ CAR = QuarterCar(250.0, 50.0, 120000.0)
 Q1, Q2 = 40.5e8, 3.35e8
 V_THESIS = opt.road_noise_intensity(1e-6, 20.0, pi=3.14)
 HAC = dict(alpha=0.005, speed=20.0)  # Hac's road of the "separate" form at the thesis's speed
+GTOL = 1e-9  # the config's active.gtol
+LAW = dict(noise_intensity=1.0, gtol=GTOL)  # the config's active.noise_intensity and gtol
 
 
 # --- structural tests (section 2.3) ------------------------------------------------------------
@@ -51,7 +53,7 @@ def test_scalar_riccati_by_hand():
 # --- full-state law of section 2.4.1 --------------------------------------------------------------
 
 def test_riccati_reproduces_printed_full_state_law():
-    law = opt.quarter_car_full_state(CAR, Q1, Q2)
+    law = opt.quarter_car_full_state(CAR, Q1, Q2, 1.0)
     assert law.gains == pytest.approx([30118, -18303, 1204, -3170], abs=1.0)
     assert law.road_relative
     assert np.all(law.eigenvalues.real < 0)
@@ -63,7 +65,7 @@ def test_limited_state_with_full_measurement_converges_to_riccati_law():
     Q = Cs.T @ np.diag([Q1, Q2]) @ Cs
     full = opt.full_state_law(As, Bs, Q, 1.0, V=V_THESIS * Gs @ Gs.T)
     problem = opt.LimitedStateProblem(As, Bs, np.eye(4), Q, np.eye(1), V_THESIS * Gs @ Gs.T, name="M = I")
-    result = opt.optimise_limited_state(problem, [[-25000, 15000, -1000, 3000]])
+    result = opt.optimise_limited_state(problem, [[-25000, 15000, -1000, 3000]], gtol=GTOL)
     assert result.converged
     assert result.gains == pytest.approx(full.F, rel=1e-6)
     assert result.J == pytest.approx(full.J, rel=1e-10)
@@ -133,7 +135,7 @@ def test_cost_refuses_unstable_gain():
 ])
 def test_converged_limited_state_optimum_is_stationary_stable_and_beats_printed_law(form, K0, printed):
     problem, _ = opt.quarter_car_limited_state_problem(CAR, Q1, Q2, form, V_THESIS, **HAC)
-    result = opt.optimise_limited_state(problem, [K0])
+    result = opt.optimise_limited_state(problem, [K0], gtol=GTOL)
     assert result.converged and result.relative_grad <= 1e-9
     assert np.all(result.eigenvalues.real < 0)
     J_printed, grad_printed = problem.cost([printed])
@@ -142,7 +144,7 @@ def test_converged_limited_state_optimum_is_stationary_stable_and_beats_printed_
     rel_printed = np.max(np.abs(grad_printed * np.asarray(printed))) / J_printed
     assert rel_printed > 1e-4 > 1e4 * result.relative_grad
     # and the converged optimum does not depend on where the search starts
-    again = opt.optimise_limited_state(problem, [1.1 * np.asarray(printed, float)])
+    again = opt.optimise_limited_state(problem, [1.1 * np.asarray(printed, float)], gtol=GTOL)
     assert again.gains == pytest.approx(result.gains, rel=1e-7)
 
 
@@ -151,18 +153,18 @@ def test_fixed_entries_are_held_and_the_free_ones_are_stationary():
     free = np.array([[True, False, True], [False, True, True]])
     K0 = np.array([[0.0, 0.3, 0.0], [-0.2, 0.0, 0.0]])
     held = opt.LimitedStateProblem(**{**problem.__dict__, "free": free})
-    result = opt.optimise_limited_state(held, K0)
+    result = opt.optimise_limited_state(held, K0, gtol=GTOL)
     assert result.converged
     assert result.gains[~free] == pytest.approx(K0[~free])
     assert np.abs(result.grad[free]).max() <= 1e-6 * result.J
-    full = opt.optimise_limited_state(problem, K0)
+    full = opt.optimise_limited_state(problem, K0, gtol=GTOL)
     assert full.J <= result.J
 
 
 def test_unstable_start_is_refused():
     problem = _relative_displacement_problem()
     with pytest.raises(UnstableSystemError, match="starting gain"):
-        opt.optimise_limited_state(problem, [[30000.0, 1000.0, 3000.0]])
+        opt.optimise_limited_state(problem, [[30000.0, 1000.0, 3000.0]], gtol=GTOL)
 
 
 def test_printed_gains_conversion():
@@ -173,7 +175,7 @@ def test_printed_gains_conversion():
 
 
 def test_limited_state_law_wrapper_matches_frequency_model():
-    law = opt.quarter_car_limited_state(CAR, Q1, Q2, "relative_displacement", [-30000, -1000, 3000])
+    law = opt.quarter_car_limited_state(CAR, Q1, Q2, "relative_displacement", [-30000, -1000, 3000], 1.0, gtol=GTOL)
     assert law.gains[0] == pytest.approx(-law.gains[1])
     model = opt.law_model(CAR, law)
     # the state-space closed loop of the optimisation and the frequency-domain model share eigenvalues
@@ -195,7 +197,7 @@ def test_published_gains_reproduce_tables(thesis_dir, table, road_relative):
 
 
 def test_stationary_weights_recover_the_weights_of_a_converged_law_and_flag_printed_ones():
-    law = opt.quarter_car_limited_state(CAR, Q1, Q2, "separate", [-30000, 30000, -1000, 3000], **HAC)
+    law = opt.quarter_car_limited_state(CAR, Q1, Q2, "separate", [-30000, 30000, -1000, 3000], 1.0, **HAC, gtol=GTOL)
     q, rel, _ = opt.stationary_weights(CAR, law.gains, "separate", **HAC)
     assert q == pytest.approx([Q1, Q2], rel=1e-5)
     assert np.abs(rel).max() < 1e-8
@@ -205,7 +207,7 @@ def test_stationary_weights_recover_the_weights_of_a_converged_law_and_flag_prin
 
 def test_diverging_limited_state_search_is_reported_as_having_no_minimiser():
     with pytest.raises(InfeasibleDesignError, match="no finite minimiser"):
-        opt.quarter_car_limited_state(CAR, 3e9, 3.16e7, "separate", None, **HAC)
+        opt.quarter_car_limited_state(CAR, 3e9, 3.16e7, "separate", None, 1.0, **HAC, gtol=GTOL)
 
 
 def test_table_5_1_row_a3_printed_dtl_has_transposed_digits(thesis_dir):
@@ -240,19 +242,19 @@ def test_thompson_full_state_law_does_not_depend_on_the_speed():
 
     As, Bs, _, Cs = opt.thompson_subsystem(opt.quarter_car_system(CAR))
     K, _, _ = control.lqr(As, Bs, Cs.T @ np.diag([Q1, Q2]) @ Cs, np.eye(1), method="scipy")
-    law = opt.quarter_car_law(CAR, Q1, Q2, kind="full")
+    law = opt.quarter_car_law(CAR, Q1, Q2, kind="full", form="separate", **LAW)
     np.testing.assert_allclose(law.K, K, rtol=1e-8)
 
 
 def test_separate_form_limited_state_law_is_designed_for_the_given_speed():
-    laws = {U: opt.quarter_car_law(CAR, Q1, Q2, "limited", "separate", alpha=0.005, speed=U) for U in (20.0, 30.0)}
+    laws = {U: opt.quarter_car_law(CAR, Q1, Q2, "limited", "separate", alpha=0.005, speed=U, **LAW) for U in (20.0, 30.0)}
     assert np.max(np.abs(laws[30.0].gains / laws[20.0].gains - 1)) > 1e-3
     # each is stationary for its own road and not for the other's
     _, rel_own, _ = opt.stationary_weights(CAR, laws[30.0].gains, "separate", alpha=0.005, speed=30.0)
     _, rel_other, _ = opt.stationary_weights(CAR, laws[30.0].gains, "separate", alpha=0.005, speed=20.0)
     assert np.abs(rel_own).max() < 1e-6 < np.abs(rel_other).max()
     with pytest.raises(ValueError, match="configured speed"):
-        opt.quarter_car_law(CAR, Q1, Q2, "limited", "separate", alpha=0.005)
+        opt.quarter_car_law(CAR, Q1, Q2, "limited", "separate", alpha=0.005, **LAW)
 
 
 def test_active_sweep_designs_its_limited_state_laws_at_the_road_speed():
@@ -260,6 +262,7 @@ def test_active_sweep_designs_its_limited_state_laws_at_the_road_speed():
 
     band = Band(0.25, 15.0, 0.25)
     for U in (20.0, 30.0):
-        s = active_sweep(CAR, Road(3.14e-6, 2.5, U), band, [Q1], [Q2], kind="limited", alpha=0.005)
-        law = opt.quarter_car_law(CAR, Q1, Q2, "limited", "separate", alpha=0.005, speed=U)
+        s = active_sweep(CAR, Road(3.14e-6, 2.5, U), band, [Q1], [Q2], kind="limited", form="separate", alpha=0.005,
+                         **LAW)
+        law = opt.quarter_car_law(CAR, Q1, Q2, "limited", "separate", alpha=0.005, speed=U, **LAW)
         np.testing.assert_allclose(s["gains"][0, 0], law.gains, rtol=1e-6)

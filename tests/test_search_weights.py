@@ -10,7 +10,7 @@ CAR = QuarterCar(250.0, 50.0, 120000.0)
 
 #: The thesis config's weight-search settings (active.design_tolerance, design_diff_step, q_bounds).
 SOLVER = {"rtol": 1e-6, "diff_step": 1e-5}
-ACTIVE = {**SOLVER, "q_bounds": (1e4, 1e14)}
+ACTIVE = {**SOLVER, "q_bounds": (1e4, 1e14), "noise_intensity": 1.0, "gtol": 1e-9}
 
 
 def test_two_equation_search_on_a_hand_solvable_map():
@@ -48,7 +48,7 @@ def test_metric_errors_count_as_failed_trials():
 
 def test_full_state_weights_recovered_from_their_own_performance():
     road, band = Road(3.14e-6, 2.5, 20.0), Band(0.25, 15.0, 0.25)
-    law = quarter_car_full_state(CAR, 40.5e8, 3.35e8)
+    law = quarter_car_full_state(CAR, 40.5e8, 3.35e8, 1.0)
     m = evaluate(two_mass(CAR, gains=law.gains, road_relative=True), road, band)
     design = active_design_for_targets(CAR, road, band, float(m.sws), float(m.dtl), np.log([1e9, 1e8]),
                                        kind="full", form="separate", name="Table 5.1 b1", **ACTIVE)
@@ -62,9 +62,10 @@ def test_sweep_matches_single_laws_and_marks_weights_without_minimiser():
     from qsusp.optimal import quarter_car_limited_state
 
     road, band = Road(3.14e-6, 2.5, 20.0), Band(0.25, 15.0, 0.25)
-    s = active_sweep(CAR, road, band, [4.05e9], [3.35e8, 3.16e7], kind="limited", alpha=0.005)
+    s = active_sweep(CAR, road, band, [4.05e9], [3.35e8, 3.16e7], kind="limited", form="separate", alpha=0.005,
+                     noise_intensity=1.0, gtol=1e-9)
     assert s["ok"].tolist() == [[True, False]]  # (4.05e9, 3.16e7): the gains diverge, no finite optimum
-    law = quarter_car_limited_state(CAR, 4.05e9, 3.35e8, "separate", None, alpha=0.005, speed=20.0)
+    law = quarter_car_limited_state(CAR, 4.05e9, 3.35e8, "separate", None, 1.0, alpha=0.005, speed=20.0, gtol=1e-9)
     assert s["gains"][0, 0] == pytest.approx(law.gains, rel=1e-6)
     m = evaluate(two_mass(CAR, gains=law.gains), road, band)
     assert s["sws"][0, 0] == pytest.approx(float(m.sws), rel=1e-9)

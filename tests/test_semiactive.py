@@ -174,11 +174,11 @@ def test_design_recovers_the_weights_of_a_simulated_law(profiles):
     from qsusp.optimal import quarter_car_full_state
 
     q = np.array([2.0e9, 3.0e8])
-    law = sa.semiactive_law(quarter_car_full_state(VEHICLE, *q).gains, "full_state")
+    law = sa.semiactive_law(quarter_car_full_state(VEHICLE, *q, 1.0).gains, "full_state")
     target = simulate(VEHICLE, law, profiles, FS, band=BAND).metrics
     design = semiactive_design_for_targets(VEHICLE, "full_state", profiles, FS, float(target.sws), float(target.dtl),
                                    np.log(q) + [0.3, -0.3], speed=ROAD.speed, form="separate", gtol=1e-6, rtol=1e-3, diff_step=1e-2,
-                                   band=BAND, **SIMULATION)
+                                   noise_intensity=1.0, band=BAND, **SIMULATION)
     assert rel(design.result.metrics.sws, target.sws) < 1e-3 and rel(design.result.metrics.dtl, target.dtl) < 1e-3
     np.testing.assert_allclose([design.q1, design.q2], q, rtol=0.05)
 

@@ -56,7 +56,8 @@ def active_law_metrics(vehicle, law, road, band, name):
 
 
 def active_design_for_targets(vehicle, road, band, sws_target, dtl_target, log_q0, *, kind, form, rtol, diff_step,
-                              q_bounds, K0=None, alpha=None, name="active design", closest=False):
+                              q_bounds, noise_intensity, gtol, K0=None, alpha=None, name="active design",
+                              closest=False):
     """The (q1, q2) whose optimal active law has a given SWS and DTL (Tables 5.1, 5.2).
 
     Parameters
@@ -87,6 +88,8 @@ def active_design_for_targets(vehicle, road, band, sws_target, dtl_target, log_q
     q_bounds : (float, float)
         Range of both weights for the least-squares search and the closest point (config ``active.q_bounds``):
         it decides which closest design a row that cannot be met reports.
+    noise_intensity, gtol : float
+        Of the optimal laws (:func:`qsusp.optimal.quarter_car_law`; ``J`` is the index at this noise intensity).
     closest : bool, optional
         Return the closest reachable design (``search.met`` False) when no optimal law meets
         both targets, instead of raising.
@@ -99,7 +102,8 @@ def active_design_for_targets(vehicle, road, band, sws_target, dtl_target, log_q
 
     def law_of(log_q):
         q1, q2 = np.exp(log_q)
-        law = quarter_car_law(vehicle, q1, q2, kind, form, start["K"], alpha=alpha, speed=road.speed, name=name)
+        law = quarter_car_law(vehicle, q1, q2, kind, form, start["K"], alpha=alpha, speed=road.speed, name=name,
+                              noise_intensity=noise_intensity, gtol=gtol)
         if kind == "limited":
             start["K"] = law.K
         return law
@@ -134,7 +138,7 @@ def active_row_design(vehicle, road, band, row, kind, sweep, settings, name, dtl
         "separate" form from that point's gains.
     settings : mapping
         The config's ``active`` section: ``limited_form``, ``alpha``, ``design_tolerance``,
-        ``design_diff_step``, ``q_bounds``.
+        ``design_diff_step``, ``q_bounds``, ``noise_intensity``, ``gtol``.
     name : str
     dtl : float, optional
         A DTL target other than the printed one (an erratum).
@@ -153,6 +157,7 @@ def active_row_design(vehicle, road, band, row, kind, sweep, settings, name, dtl
                                      np.log(start[["q1", "q2"]].to_numpy(float)), kind=kind, form=form, K0=K0,
                                      alpha=settings["alpha"], name=name, rtol=settings["design_tolerance"],
                                      diff_step=settings["design_diff_step"], q_bounds=tuple(settings["q_bounds"]),
+                                     noise_intensity=settings["noise_intensity"], gtol=settings["gtol"],
                                      closest=kind == "limited")
 
 

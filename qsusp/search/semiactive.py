@@ -77,7 +77,8 @@ def semiactive_design_start(log_q, sws, dtl, sws_target, dtl_target):
 
 
 def semiactive_design_for_targets(vehicle, family, profiles, sample_rate, sws_target, dtl_target, log_q0, *, speed,
-                                  form, gtol, rtol, diff_step, alpha=None, K0=None, name="semi-active design",
+                                  form, gtol, rtol, diff_step, noise_intensity, alpha=None, K0=None,
+                                  name="semi-active design",
                                   **simulation):
     """The parent active law whose semi-active version has a given r.m.s. SWS and DTL.
 
@@ -109,6 +110,8 @@ def semiactive_design_for_targets(vehicle, family, profiles, sample_rate, sws_ta
     gtol : float
         Convergence tolerance of each parent limited-state optimisation (config
         ``semiactive.design.parent_gtol``).
+    noise_intensity : float
+        Of the parent laws' index (config ``active.noise_intensity``; their gains do not depend on it).
     rtol, diff_step : float
         Accepted |log(metric / target)| and the relative finite-difference step (config
         ``semiactive.design.rtol``, ``semiactive.design.diff_step``).
@@ -135,8 +138,9 @@ def semiactive_design_for_targets(vehicle, family, profiles, sample_rate, sws_ta
         q1, q2 = np.exp(log_q)
         try:
             if family == "full_state":
-                return quarter_car_full_state(vehicle, q1, q2, name=name)
-            law = quarter_car_limited_state(vehicle, q1, q2, form, warm["K"], alpha=alpha, speed=speed, gtol=gtol,
+                return quarter_car_full_state(vehicle, q1, q2, noise_intensity, name=name)
+            law = quarter_car_limited_state(vehicle, q1, q2, form, warm["K"], noise_intensity, alpha=alpha, speed=speed,
+                                            gtol=gtol,
                                             name=name)
         except (ValueError, np.linalg.LinAlgError) as exc:  # weights so extreme that the matrices break down
             raise InfeasibleDesignError(name, f"no parent law at q1={q1:.4g}, q2={q2:.4g}: {exc}") from exc
@@ -188,7 +192,7 @@ def semiactive_design_starts(sweep, sws_target, dtl_target, starts):
 
 
 def semiactive_design_table(vehicle, family, profiles, sample_rate, thesis, sweep, table, *, speed, form, alpha,
-                            design, simulation):
+                            noise_intensity, design, simulation):
     """One of Tables 6.1-6.3 by the thesis's method: for each row, the parent law whose semi-active version meets
     the row's SWS and DTL; of the searches from several starts the best comfort is kept.
 
@@ -207,8 +211,8 @@ def semiactive_design_table(vehicle, family, profiles, sample_rate, thesis, swee
         Printed name for the rows (``"Table 6.2"``).
     speed : float
         U of the parent laws' Hac road.
-    form, alpha
-        The parent limited-state laws' measurement form and Hac constant.
+    form, alpha, noise_intensity
+        The parent limited-state laws' measurement form, Hac constant and noise intensity (config ``active``).
     design : mapping
         The config's ``semiactive.design``: ``rtol``, ``diff_step``, ``starts``, ``parent_gtol``.
     simulation : mapping
@@ -236,6 +240,7 @@ def semiactive_design_table(vehicle, family, profiles, sample_rate, thesis, swee
                     designs.append(semiactive_design_for_targets(
                         vehicle, family, profiles, sample_rate, *targets, start, speed=speed, form=form, alpha=alpha,
                         K0=K0, gtol=design["parent_gtol"], rtol=design["rtol"], diff_step=design["diff_step"],
+                        noise_intensity=noise_intensity,
                         name=name, **simulation))
                 except InfeasibleDesignError as exc:
                     failures.append(str(exc))

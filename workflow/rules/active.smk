@@ -16,7 +16,7 @@ rule active_ch2:
         log_path("active_ch2"),
     params:
         **ACTIVE_PARAMS,
-        active=pick("active", "example_weights", "example_road", "thesis_pi", "alpha"),
+        active=pick("active", "example_weights", "example_road", "thesis_pi", "alpha", "gtol"),
         qsusp_code=library_code("active_ch2.py"),
     script:
         f"{SCRIPTS}/active_ch2.py"
@@ -52,7 +52,7 @@ rule active_sweep:
         log_path("active_sweep"),
     params:
         **ACTIVE_PARAMS,
-        active=pick("active", "alpha", "limited_form", "sweep"),
+        active=pick("active", "alpha", "limited_form", "sweep", "noise_intensity", "gtol"),
         qsusp_code=library_code("active_sweep.py"),
     script:
         f"{SCRIPTS}/active_sweep.py"
@@ -74,7 +74,8 @@ rule active_designs:
         log_path("active_designs"),
     params:
         **ACTIVE_PARAMS,
-        active=pick("active", "alpha", "limited_form", "design_tolerance", "design_diff_step", "q_bounds"),
+        active=pick("active", "alpha", "limited_form", "design_tolerance", "design_diff_step", "q_bounds",
+                    "noise_intensity", "gtol"),
         corrected_targets=config["best"]["corrected_targets"],
         qsusp_code=library_code("active_designs.py"),
     script:

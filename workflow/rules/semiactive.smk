@@ -24,7 +24,7 @@ rule semiactive_check:
         road=config["road"],
         band=config["band"],
         semiactive=pick("semiactive", *SIMULATION_KEYS, "lags_compared", "convergence_substeps", "design"),
-        active=pick("active", "alpha", "limited_form"),
+        active=pick("active", "alpha", "limited_form", "noise_intensity"),
         qsusp_code=library_code("semiactive_check.py"),
     script:
         f"{SCRIPTS}/semiactive_check.py"
@@ -86,7 +86,7 @@ rule semiactive_designs:
         road=config["road"],
         band=config["band"],
         semiactive=pick("semiactive", *SIMULATION_KEYS, "design"),
-        active=pick("active", "alpha", "limited_form"),
+        active=pick("active", "alpha", "limited_form", "noise_intensity"),
         qsusp_code=library_code("semiactive_designs.py"),
     script:
         f"{SCRIPTS}/semiactive_designs.py"

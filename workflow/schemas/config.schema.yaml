@@ -118,9 +118,11 @@ properties:
         additionalProperties: false
       design_tolerance: {$ref: "#/definitions/positive"}
       design_diff_step: {$ref: "#/definitions/positive"}
+      gtol: {$ref: "#/definitions/positive"}
+      noise_intensity: {$ref: "#/definitions/positive"}
       q_bounds: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 2, maxItems: 2}
     required: [example_weights, example_road, thesis_pi, alpha, limited_form, sweep, design_tolerance,
-               design_diff_step, q_bounds]
+               design_diff_step, q_bounds, gtol, noise_intensity]
     additionalProperties: false
   semiactive:
     type: object

@@ -43,7 +43,7 @@ for form, entry in thesis["limited_state"].items():
     to_gains = lambda K: opt.printed_gains(-(np.atleast_2d(K) @ problem.M)[0], coordinates)
     printed = np.atleast_2d(entry["printed"]).astype(float)
     J_printed, grad_printed = problem.cost(printed)
-    result = opt.optimise_limited_state(problem, np.atleast_2d(entry["start"]).astype(float))
+    result = opt.optimise_limited_state(problem, np.atleast_2d(entry["start"]).astype(float), gtol=cfg["gtol"])
     q_fit, rel_fit, _ = opt.stationary_weights(vehicle, to_gains(printed), form, alpha=cfg["alpha"], speed=U)
     record = {
         "measurements": {"relative_displacement": "x1 - x2, x1', x2' (eq 2.30)",

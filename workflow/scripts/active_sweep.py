@@ -16,7 +16,7 @@ q2_descending = grid["q2"][::-1]  # warm starts run from stiff (small SWS) to so
 
 for kind in ("full", "limited"):
     s = active_sweep(vehicle, road, band, grid["q1"], q2_descending, kind=kind, form=cfg["limited_form"],
-                     alpha=cfg["alpha"])
+                     alpha=cfg["alpha"], noise_intensity=cfg["noise_intensity"], gtol=cfg["gtol"])
     frame = pd.DataFrame({
         "q1": s["q1"].ravel(), "q2": s["q2"].ravel(), "ok": s["ok"].ravel(),
         **{f"k{i + 1}": s["gains"][..., i].ravel() for i in range(4)},

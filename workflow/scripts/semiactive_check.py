@@ -14,7 +14,7 @@ y, fs = sa.profile_arrays(pd.read_csv(snakemake.input.profiles))
 published = {name: read_thesis_table(snakemake.input[name]) for name in sa.TABLE_FAMILIES}
 checks = semiactive_checks(QuarterCar(**snakemake.params.vehicle), published, y, fs, Road(**snakemake.params.road),
                            Band(**snakemake.params.band), p, act["limited_form"], act["alpha"],
-                           p["design"]["parent_gtol"])
+                           act["noise_intensity"], p["design"]["parent_gtol"])
 for name, frame in checks.tables.items():
     write_csv(frame, snakemake.output[name])
 write_csv(checks.stationarity, snakemake.output.stationarity)

@@ -17,5 +17,6 @@ simulation = sa.simulation_settings(p, Band(**snakemake.params.band))
 frame = semiactive_design_table(QuarterCar(**snakemake.params.vehicle), family, y, fs,
                                 read_thesis_table(snakemake.input.thesis), sweep[sweep["family"] == family],
                                 f"Table 6.{n}", speed=snakemake.params.road["speed"], form=act["limited_form"],
-                                alpha=act["alpha"], design=p["design"], simulation=simulation)
+                                alpha=act["alpha"], noise_intensity=act["noise_intensity"], design=p["design"],
+                                simulation=simulation)
 write_csv(frame, snakemake.output[0])
