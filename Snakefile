@@ -20,14 +20,19 @@ for _note in _notes:
     print(f"config: {_note}", file=sys.stderr)
 
 
+# The chapters in dependency order: a rule file may use the names of the files above it (compare.smk and
+# envelope.smk read best.smk's BEST_TABLES; every file common.smk's helpers and REPORT_INPUTS), and report.smk
+# reads what every chapter put in REPORT_INPUTS. A new chapter's file is added here, below what it reads.
 include: "workflow/rules/common.smk"
-
-
-for _rules in sorted(Path(workflow.basedir, "workflow/rules").glob("*.smk")):
-    if _rules.stem not in ("common", "report"):
-        include: str(_rules)
-
-
+include: "workflow/rules/road.smk"
+include: "workflow/rules/passive.smk"
+include: "workflow/rules/active.smk"
+include: "workflow/rules/semiactive.smk"
+include: "workflow/rules/slowactive.smk"
+include: "workflow/rules/adjustable.smk"
+include: "workflow/rules/best.smk"
+include: "workflow/rules/compare.smk"
+include: "workflow/rules/envelope.smk"
 include: "workflow/rules/report.smk"
 
 
