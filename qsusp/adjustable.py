@@ -13,17 +13,19 @@ comfort optimum), which is what the appendix recommends.
 from dataclasses import dataclass
 
 import numpy as np
+import pandas as pd
 from scipy import optimize
 
 from .search import cs_for_sws
 from .errors import InfeasibleDesignError
+from .io import attach_thesis
 from .identification import VEHICLE_PARAMETERS, identify, quarter_car, rounding_sigma
 from .linear import Band, evaluate
 from .models import two_mass
 from .road import Road
 
 __all__ = ["AppendixSetup", "appendix_setup", "DampingSetting", "setting", "best_damping", "limited_damping",
-           "switched_stiffness", "StandardDamping", "fit_standard_damping"]
+           "switched_stiffness", "StandardDamping", "fit_standard_damping", "AppendixTables", "appendix_tables"]
 
 _OUTPUTS = {"rcp": 0, "dtl": 1, "sws": 2}
 
@@ -261,3 +263,136 @@ def fit_standard_damping(vehicle, ks, road, band, printed, cs_start, fit_floor):
 
     fit = identify(residual, [cs_start], ["cs"])
     return StandardDamping(float(fit.values[0]), float(fit.std_errors[0]), 100 * np.expm1(fit.residuals * sigma))
+
+
+@dataclass(frozen=True)
+class AppendixTables:
+    """The appendix's tables (:func:`appendix_tables`).
+
+    Attributes
+    ----------
+    table_a_1 : DataFrame
+        For each printed Ks, the Cs that uses the working-space limit, its RCP and DTL, beside the printed ones.
+    table_a_2 : DataFrame
+        The best system of each condition and the standard vehicle under every condition.
+    best_damping : DataFrame
+        The comfort-best and tyre-load-best damping of each switchable stiffness (Fig A.8's optima).
+    strategy : DataFrame
+        Under each condition: the standard setting, adjustable damping, switched stiffness (and a wider range).
+    standard : StandardDamping
+        The standard vehicle's fitted damping.
+    summary : dict
+        The standard fit and the largest adjustable damping relative to the standard's.
+    """
+
+    table_a_1: pd.DataFrame
+    table_a_2: pd.DataFrame
+    best_damping: pd.DataFrame
+    strategy: pd.DataFrame
+    standard: StandardDamping
+    summary: dict
+
+
+def _fn_gamma(ks, cs, body_mass):
+    return np.sqrt(ks / body_mass) / (2 * np.pi), cs / (2 * np.sqrt(ks * body_mass))
+
+
+def appendix_tables(setup, section, a1, a2, printed_best, printed_ratios, log=None):
+    """Tables A.1 and A.2, the standard vehicle's damping, Fig A.8's optima and the adjustment strategies.
+
+    Parameters
+    ----------
+    setup : AppendixSetup
+    section : mapping
+        The config's ``adjustable``: ``standard`` (``ks``, ``condition``, ``cs_start``, ``fit_floor``),
+        ``systems`` (name -> [group, no] of Table A.1), ``switch_stiffnesses``, ``wide_stiffnesses``,
+        ``vehicle`` and ``band`` (reported).
+    a1, a2 : DataFrame
+        Tables A.1 and A.2 as published.
+    printed_best : DataFrame
+        The printed best damping of Fig A.8 (``ks, criterion, cs, sws_cm``).
+    printed_ratios : DataFrame
+        The printed RCP ratios of the strategies (``condition, strategy, rcp_ratio``).
+    log : logging.Logger, optional
+
+    Returns
+    -------
+    AppendixTables
+    """
+    vehicle, band, roads, limit, interval = (setup.vehicle, setup.band, setup.roads, setup.sws_limit,
+                                             setup.damping_interval)
+    mb = vehicle.body_mass
+
+    # Table A.1: for each printed Ks, the Cs giving the working-space limit, and its RCP and DTL.
+    rows = []
+    for group, no, ks in zip(a1["group"], a1["no"], a1["ks"]):
+        cs = cs_for_sws(vehicle, ks, limit, roads[group], band, cs_range=setup.cs_bracket)
+        s = setting(vehicle, ks, cs, roads[group], band)
+        fn, gamma = _fn_gamma(ks, cs, mb)
+        rows.append({"group": group, "no": int(no), "rcp": s.rcp, "dtl_n": s.dtl, "ks": ks, "cs": cs,
+                     "sws_cm": s.sws_cm, "fn_hz": fn, "gamma": gamma})
+    table_a_1 = pd.DataFrame(rows)
+
+    # The standard vehicle: Ks from the text, Cs fitted to its printed row of Table A.2 under its condition.
+    standard = section["standard"]
+    std_ks, std_condition = standard["ks"], standard["condition"]
+    printed = a2[(a2["system"] == "standard") & (a2["condition"] == std_condition)].iloc[0]
+    fit = fit_standard_damping(vehicle, std_ks, roads[std_condition], band, printed, standard["cs_start"],
+                               standard["fit_floor"])
+    std_cs = fit.cs
+    if log is not None:
+        log.info("standard damping %.1f +- %.1f", std_cs, fit.std_error)
+
+    # Table A.2: the best system of each condition, and the standard vehicle, under every condition.
+    systems = {name: tuple(table_a_1[(table_a_1["group"] == g) & (table_a_1["no"] == n)][["ks", "cs"]].iloc[0])
+               for name, (g, n) in section["systems"].items()}
+    systems["standard"] = (std_ks, std_cs)
+    rows = []
+    for name, (ks, cs) in systems.items():
+        for condition, road in roads.items():
+            s = setting(vehicle, ks, cs, road, band)
+            rows.append({"system": name, "condition": condition, "rcp": s.rcp, "dtl_n": s.dtl, "sws_cm": s.sws_cm,
+                         "ks": ks, "cs": cs, "exceeds_limit": bool(s.sws > limit * (1 + 1e-6))})
+    table_a_2 = attach_thesis(pd.DataFrame(rows), a2, ["system", "condition"], ["rcp", "dtl_n", "sws_cm"])
+    table_a_2 = table_a_2.merge(a2[["system", "condition", "flagged"]].rename(columns={"flagged": "exceeds_limit_thesis"}),
+                                on=["system", "condition"], how="left")
+
+    # Fig A.8 optima: comfort-best and tyre-load-best damping of each switchable stiffness (road-independent).
+    first = next(iter(roads))
+    thesis_best = printed_best.set_index(["ks", "criterion"])
+    rows = []
+    for ks in section["switch_stiffnesses"]:
+        for output in ("rcp", "dtl"):
+            b = best_damping(vehicle, ks, roads[first], band, output, interval)
+            published = thesis_best.loc[(ks, output)] if (ks, output) in thesis_best.index else \
+                {"cs": np.nan, "sws_cm": np.nan}
+            rows.append({"ks": ks, "criterion": output, "cs": b.cs, "cs_thesis": published["cs"],
+                         "gamma": _fn_gamma(ks, b.cs, mb)[1], "rcp": b.rcp, "dtl_n": b.dtl, "sws_cm": b.sws_cm,
+                         "sws_cm_thesis": published["sws_cm"], "condition": first})
+    best = pd.DataFrame(rows)
+
+    # Strategies under each condition: fixed standard, adjustable damping at the standard stiffness, switched stiffness.
+    ratio_thesis = printed_ratios.set_index(["condition", "strategy"])["rcp_ratio"]
+    rows = []
+    for condition, road in roads.items():
+        std = setting(vehicle, std_ks, std_cs, road, band)
+        strategies = {"standard": std,
+                      "adjustable damping": limited_damping(vehicle, std_ks, road, band, limit, "rcp", interval),
+                      "switched stiffness": switched_stiffness(vehicle, section["switch_stiffnesses"], road, band,
+                                                               limit, interval),
+                      "switched stiffness (wide range)": switched_stiffness(vehicle, section["wide_stiffnesses"],
+                                                                            road, band, limit, interval)}
+        for name, s in strategies.items():
+            rows.append({"condition": condition, "strategy": name, "ks": s.ks, "cs": s.cs, "rcp": s.rcp,
+                         "dtl_n": s.dtl, "sws_cm": s.sws_cm, "sws_limited": s.limited, "rcp_ratio": s.rcp / std.rcp,
+                         "rcp_ratio_thesis": ratio_thesis.get((condition, name), np.nan),
+                         "cs_over_standard": s.cs / std_cs})
+    strategy = pd.DataFrame(rows)
+    summary = {"standard_cs": std_cs, "standard_cs_std_error": fit.std_error,
+               "standard_fit_residual_pct": fit.residual_pct,
+               "standard_ks": std_ks, "standard_condition": std_condition,
+               "standard_gamma": _fn_gamma(std_ks, std_cs, mb)[1],
+               "max_adjustable_cs_over_standard": float(strategy[strategy["strategy"] == "adjustable damping"]
+                                                        ["cs_over_standard"].max()),
+               "vehicle": section["vehicle"], "band": section["band"]}
+    return AppendixTables(table_a_1, table_a_2, best, strategy, fit, summary)
