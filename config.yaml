@@ -120,6 +120,8 @@ adjustable:          # appendix: adjustable passive systems of a production car
   damping_interval: [20.0, 20000.0] # N s/m: interval of the best-damping searches (an optimum on its end is refused)
   identification:
     start: [300.0, 40.0, 150000.0, 50.0]   # mb, mw, Kt, Ct
+    lower: [1.0, 1.0, 1.0e+3, 1.0e-3]      # bounds of the fit, same order
+    upper: [5.0e+3, 1.0e+3, 1.0e+8, 1.0e+5]
     model_floor: 0.002     # relative model uncertainty added to each printed value's rounding
     candidate_bands:       # [f_min, f_max, df] tried; the least-cost one is reported
       - [0.25, 15.0, 0.25]

@@ -243,6 +243,8 @@ properties:
         type: object
         properties:
           start: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 4, maxItems: 4}
+          lower: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 4, maxItems: 4}
+          upper: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 4, maxItems: 4}
           model_floor: {$ref: "#/definitions/nonnegative"}
           candidate_bands:
             type: array
@@ -261,7 +263,7 @@ properties:
                 gamma_tol: {$ref: "#/definitions/positive"}
               required: [ks, cs, fn_hz, gamma, fn_tol, gamma_tol]
               additionalProperties: false
-        required: [start, model_floor, candidate_bands, hints]
+        required: [start, lower, upper, model_floor, candidate_bands, hints]
         additionalProperties: false
       standard:
         type: object
