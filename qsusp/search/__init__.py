@@ -54,6 +54,7 @@ _DEFINED_IN = {
     "optimal_absorber": "passive",
     "absorber_sweep": "passive",
     "absorber_start": "passive",
+    "absorber_comparison": "passive",
     "WeightSearch": "weights",
     "weights_for_targets": "weights",
     "nearest_sweep_point": "weights",

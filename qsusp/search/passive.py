@@ -3,6 +3,7 @@
 from dataclasses import dataclass
 
 import numpy as np
+import pandas as pd
 from scipy import optimize
 
 from ..errors import InfeasibleDesignError
@@ -12,7 +13,7 @@ from ..vehicle import damping_coefficient, spring_stiffness
 
 
 __all__ = ["solve_scalar", "fn_for_sws", "cs_for_sws", "AbsorberDesign", "optimal_absorber", "absorber_sweep",
-           "absorber_start"]
+           "absorber_start", "absorber_comparison"]
 
 
 def solve_scalar(residual, lo, hi, name, xtol=1e-10):
@@ -254,3 +255,53 @@ def absorber_start(swept, ks, cs, absorber_mass):
     if swept is not None:
         return tuple(swept)
     return (ks, cs, absorber_mass * FALLBACK_ABSORBER_RATE, FALLBACK_ABSORBER_DAMPING)
+
+
+def absorber_comparison(vehicle, base, optima, comparison, published, road, band):
+    """Section 4.3's comparison: a two-mass system against the least-DTL absorber system at its working space.
+
+    The absorber system both as the search finds it (its SWS is the thesis's "same" working space) and
+    constrained to exactly the target SWS, started from the sweep's design of the same absorber.
+
+    Parameters
+    ----------
+    vehicle : QuarterCar
+        The car of the comparison's mass ratio.
+    base : mapping
+        The two-mass system compared (a row of Table 4.2: ``rcp, dtl_n, sws_cm, ks, cs``).
+    optima : DataFrame
+        The absorber sweep (``mass_ratio, absorber_ratio, ks, cs, ka, ca``).
+    comparison : mapping
+        The config's ``passive.absorber_comparison``: ``mass_ratio``, ``absorber_ratio``, ``sws_cm``.
+    published : mapping
+        The published gains ``rcp_gain_pct``, ``dtl_gain_pct``.
+    road, band
+
+    Returns
+    -------
+    gain : DataFrame
+        The three systems with ``rcp_gain_pct``, ``dtl_gain_pct`` relative to the improved system (the
+        convention of Table 4.3) beside the published ones.
+    models : list of LinearModel
+        The two-mass and the free absorber system, for their responses.
+    labels : list of str
+    """
+    ratio = comparison["absorber_ratio"]
+    seed = optima[(optima["mass_ratio"] == comparison["mass_ratio"]) & np.isclose(optima["absorber_ratio"], ratio)]
+    ma = ratio * vehicle.wheel_mass
+    start = absorber_start(seed[["ks", "cs", "ka", "ca"]].iloc[0] if len(seed) else None, base["ks"], base["cs"], ma)
+    free = optimal_absorber(vehicle, ma, road, band, start)
+    fixed = optimal_absorber(vehicle, ma, road, band, start, sws_target=comparison["sws_cm"] / 100.0)
+    systems = [("two-mass, Table 4.2 system c3", base["rcp"], base["dtl_n"], base["sws_cm"], base["ks"], base["cs"], 0,
+                0)]
+    for label, d in (("three-mass, least DTL", free),
+                     (f"three-mass, least DTL at SWS {comparison['sws_cm']:g} cm", fixed)):
+        systems.append((label, d.rcp, d.dtl, 100 * d.sws, d.ks, d.cs, d.ka, d.ca))
+    gain = pd.DataFrame(systems, columns=["system", "rcp", "dtl_n", "sws_cm", "ks", "cs", "ka", "ca"])
+    gain.insert(1, "absorber_ratio", [0.0, ratio, ratio])
+    gain["rcp_gain_pct"] = 100 * (base["rcp"] - gain["rcp"]) / gain["rcp"]
+    gain["rcp_gain_pct_thesis"] = [np.nan, published["rcp_gain_pct"], published["rcp_gain_pct"]]
+    gain["dtl_gain_pct"] = 100 * (base["dtl_n"] - gain["dtl_n"]) / gain["dtl_n"]
+    gain["dtl_gain_pct_thesis"] = [np.nan, published["dtl_gain_pct"], published["dtl_gain_pct"]]
+    models = [two_mass(vehicle, base["ks"], base["cs"]), three_mass(vehicle, free.ks, free.cs, ma, free.ka, free.ca)]
+    return gain, models, ["two-mass (Table 4.2, c3)", f"three-mass, ma/mw={ratio:g}"]
