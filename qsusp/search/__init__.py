@@ -71,12 +71,14 @@ _DEFINED_IN = {
     "active_design_at": "active",
     "SemiActiveDesign": "semiactive",
     "semiactive_design_start": "semiactive",
+    "semiactive_design_starts": "semiactive",
     "semiactive_design_for_targets": "semiactive",
     "semiactive_design_table": "semiactive",
     "semiactive_best_table": "best_tables",
     "SlowActiveDesign": "slowactive",
     "slowactive_design_for_targets": "slowactive",
     "slowactive_design_table": "slowactive",
+    "slowactive_search_settings": "slowactive",
 }
 
 __all__ = list(_DEFINED_IN)
