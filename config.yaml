@@ -36,6 +36,7 @@ passive:             # chapter 4
   map_gammas: [0.2, 0.283, 0.4, 0.566, 0.8, 1.131, 1.6]
   absorber_ratios: [0.0, 0.05, 0.1, 0.15, 0.2, 0.3, 0.4, 0.5, 0.6, 0.7, 0.8, 0.9, 1.0]
   absorber_comparison: {mass_ratio: 0.125, absorber_ratio: 0.2, sws_cm: 2.5}
+  fn_bracket_hz: [0.05, 10.0]   # bracket of the root finds of fn at a working space (Tables 4.1, 4.2)
 
 active:              # chapters 2 and 5: optimal full- and limited-state active laws
   example_weights: [4.05e+9, 3.35e+8]   # q1, q2 of the examples of section 2.4 (R = 1)
@@ -48,6 +49,11 @@ active:              # chapters 2 and 5: optimal full- and limited-state active 
     q1: {min: 1.0e+8, max: 1.0e+11, points: 13}
     q2: {min: 1.0e+6, max: 3.0e+10, points: 19}
   design_tolerance: 1.0e-6   # largest |log(metric / target)| accepted by the weight searches
+  gtol: 1.0e-9               # relative-gradient tolerance of the limited-state optimiser (sweeps, Table 5.2)
+  noise_intensity: 1.0       # V of the optimisation's road noise: the J columns of the sweeps and Tables 5.1, 5.2 are
+                             # the index at this intensity ("J at unit noise"); the gains do not depend on it
+  design_diff_step: 1.0e-5   # relative finite-difference step in log(q1, q2) of the weight searches
+  q_bounds: [1.0e+4, 1.0e+14]   # range of q1 and q2 searched; decides which closest design an unmet Table 5.2 row gets
 
 semiactive:          # chapter 6: semi-active dampers (eq 6.1-6.4) simulated on the road profiles of chapter 3
   lag: gate              # where the 16.3 Hz switching lag sits, chosen by Tables 6.1-6.3 (see the lag comparison)
@@ -72,6 +78,7 @@ semiactive:          # chapter 6: semi-active dampers (eq 6.1-6.4) simulated on 
     rtol: 3.0e-3           # |log(metric / target)|, far below the ~2 % ensemble scatter
     diff_step: 1.0e-2      # relative finite-difference step in log(q1, q2), above the simulation's noise
     starts: 3              # searches per row (the weights-to-metrics map folds); the best comfort is kept
+    parent_gtol: 1.0e-6    # relative-gradient tolerance of each parent limited-state optimisation (Tables 6.2, 6.3)
 
 slowactive:          # chapter 7: band-limited actuator in series with the spring (eq 7.1-7.6)
   design_cutoff_hz: 4.0  # actuator bandwidth of Table 7.1 and Figs 7.6-7.11
@@ -81,8 +88,11 @@ slowactive:          # chapter 7: band-limited actuator in series with the sprin
   body_force_weight: 1.0 # q3 of eq 7.5 (held; q1 and q2 are searched)
   law_form: equal_displacement   # Ks1 = Ks2 (see the report); "free" lets the index cancel the spring statically
   gtol: 1.0e-7           # relative-gradient tolerance of the limited-state optimiser
+  gain_scale: 0.1        # typical gain magnitude (m/m, m s/m) scaling the optimiser's variables
   log_q1_lines: [10.0, 14.0, 18.0, 22.0, 26.0, 30.0]   # weight searches: the SWS is met on each line of constant log q1,
   log_q2_scan: [10.0, 14.0, 18.0, 22.0, 26.0, 30.0]    # (started from the best of these log q2), then SWS and DTL together
+  design_rtol: 1.0e-6    # largest |log(metric / target)| accepted by the weight searches (Table 7.1, section 7.3)
+  design_diff_step: 1.0e-5   # their relative finite-difference step in log(q1, q2)
   filter_cutoffs_hz: [1.0, 2.0, 4.0, 8.0, 16.0]      # Fig 7.2
   bandwidth:             # Figs 7.3-7.5: fc = 0 is the passive system
     stiffnesses: [16000.0, 10000.0, 4000.0]
@@ -106,8 +116,12 @@ adjustable:          # appendix: adjustable passive systems of a production car
     b: {roughness: 5.0e-6, speed: 20.0}
     c: {roughness: 30.0e-6, speed: 13.33}
   sws_limit_cm: 4.0
+  cs_bracket: [10.0, 100000.0]      # N s/m: bracket of the root finds of the damping that uses the working space
+  damping_interval: [20.0, 20000.0] # N s/m: interval of the best-damping searches (an optimum on its end is refused)
   identification:
     start: [300.0, 40.0, 150000.0, 50.0]   # mb, mw, Kt, Ct
+    lower: [1.0, 1.0, 1.0e+3, 1.0e-3]      # bounds of the fit, same order
+    upper: [5.0e+3, 1.0e+3, 1.0e+8, 1.0e+5]
     model_floor: 0.002     # relative model uncertainty added to each printed value's rounding
     candidate_bands:       # [f_min, f_max, df] tried; the least-cost one is reported
       - [0.25, 15.0, 0.25]
@@ -124,7 +138,11 @@ adjustable:          # appendix: adjustable passive systems of a production car
       - {ks: 2490.0, cs: 261.0, fn_hz: 0.43, gamma: 0.14, fn_tol: 0.005, gamma_tol: 0.005}
       - {ks: 5094.0, cs: 1054.0, fn_hz: 0.615, gamma: 0.4, fn_tol: 0.0005, gamma_tol: 0.05}
       - {ks: 16419.0, cs: 2679.0, fn_hz: 1.1, gamma: 0.57, fn_tol: 0.05, gamma_tol: 0.005}
-  standard: {ks: 21000.0, condition: a}   # conventional car; its damping is fitted to its Table A.2 row
+  standard:              # conventional car; its damping is fitted to its Table A.2 row
+    ks: 21000.0
+    condition: a
+    cs_start: 1000.0       # N s/m, start of the fit
+    fit_floor: 1.0e-3      # relative model uncertainty of the fit (the identification's model_floor is 0.002)
   systems: {5a: [a, 5], 4b: [b, 4], 3c: [c, 3]}   # Table A.2 systems: [group, no] of Table A.1
   switch_stiffnesses: [21000.0, 10500.0]   # Fig A.8 and the switched-stiffness strategy
   wide_stiffnesses: [21000.0, 10500.0, 5250.0]   # a wider switching range (chapter 8's 'small additional benefits')

@@ -10,7 +10,7 @@ from qsusp.semiactive import semiactive_law, simulate
 from qsusp.slowactive import slow_active
 from qsusp.weighting import wk
 
-CAR = QuarterCar()
+CAR = QuarterCar(250.0, 50.0, 120000.0)
 
 
 def test_travel_probability_is_the_gaussian_tail():
@@ -38,7 +38,7 @@ def test_stack_models_pads_without_changing_any_output():
     band, road = Band(0.25, 15.0, 0.25), Road(3.14e-6, 2.5, 20.0)
     models = [two_mass(CAR, np.array([12000.0, 16000.0]), np.array([1000.0, 1200.0])),
               three_mass(CAR, 12000.0, 1000.0, 10.0, 5000.0, 60.0),
-              slow_active(CAR, 6000.0, 980.0, np.array([-0.003, -0.010, 0.025, 0.036]), 4.0)]
+              slow_active(CAR, 6000.0, 980.0, np.array([-0.003, -0.010, 0.025, 0.036]), 4.0, 0.707)]
     stacked = stack_models(models)
     assert stacked.batch_shape == (4,) and stacked.n_states == max(m.n_states for m in models)
     m = evaluate(stacked, road, band)
@@ -89,8 +89,9 @@ def test_semiactive_simulation_scales_with_the_road_like_a_linear_one():
     band, t = Band(0.25, 15.0, 0.25), np.arange(3072) / 512.0
     law = semiactive_law(np.array([[10555, -9111, 911, -2178]]), "limited_state")
     y = road_profiles(iso_road("C", 20.0), band, t, 2, seed=3)
-    one = simulate(CAR, law, y, 512.0, band=band, aw_weighting=wk)
-    two = simulate(CAR, law, 2.0 * y, 512.0, band=band, aw_weighting=wk)
+    thesis = {"lag": "gate", "time_constant": 9.764e-3, "substeps": 1, "transient": 2.0}  # the config's semiactive
+    one = simulate(CAR, law, y, 512.0, band=band, aw_weighting=wk, **thesis)
+    two = simulate(CAR, law, 2.0 * y, 512.0, band=band, aw_weighting=wk, **thesis)
     for name in ("rcp", "dtl", "sws", "aw"):
         assert getattr(two.metrics, name) / getattr(one.metrics, name) == pytest.approx(2.0, rel=1e-9)
     # but it is not linear in the law: the always-on damper differs

@@ -2,7 +2,7 @@
 
 SLOWACTIVE_FIGURES = [f"fig_7_{n}" for n in range(2, 12)]
 SLOWACTIVE_PARAMS = dict(vehicle=config["vehicle"], road=config["road"], band=config["band"])
-LAW_KEYS = ("filter_damping", "road_alpha", "control_weight", "law_form", "gtol")  # qsusp.slowactive.law_settings
+LAW_KEYS = ("filter_damping", "road_alpha", "control_weight", "law_form", "gtol", "gain_scale")  # qsusp.slowactive.law_settings
 
 
 rule slowactive_check:
@@ -36,7 +36,7 @@ rule slowactive_designs:
     params:
         **SLOWACTIVE_PARAMS,
         slowactive=pick("slowactive", *LAW_KEYS, "body_force_weight", "design_cutoff_hz", "log_q1_lines",
-                        "log_q2_scan"),
+                        "log_q2_scan", "design_rtol", "design_diff_step"),
         qsusp_code=library_code("slowactive_designs.py"),
     script:
         f"{SCRIPTS}/slowactive_designs.py"
@@ -55,7 +55,7 @@ rule slowactive_comparison:
     params:
         **SLOWACTIVE_PARAMS,
         slowactive=pick("slowactive", *LAW_KEYS, "body_force_weight", "design_cutoff_hz", "log_q1_lines",
-                        "log_q2_scan", "comparison"),
+                        "log_q2_scan", "design_rtol", "design_diff_step", "comparison"),
         qsusp_code=library_code("slowactive_comparison.py"),
     script:
         f"{SCRIPTS}/slowactive_comparison.py"

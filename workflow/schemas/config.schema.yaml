@@ -94,7 +94,8 @@ properties:
           sws_cm: {type: number, minimum: 0.5, maximum: 10}   # cm, within the SWS the tables search
         required: [mass_ratio, absorber_ratio, sws_cm]
         additionalProperties: false
-    required: [mass_ratios, map_fn_hz, map_gammas, absorber_ratios, absorber_comparison]
+      fn_bracket_hz: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 2, maxItems: 2}
+    required: [mass_ratios, map_fn_hz, map_gammas, absorber_ratios, absorber_comparison, fn_bracket_hz]
     additionalProperties: false
   active:
     type: object
@@ -119,7 +120,12 @@ properties:
         required: [q1, q2]
         additionalProperties: false
       design_tolerance: {$ref: "#/definitions/positive"}
-    required: [example_weights, example_road, thesis_pi, alpha, limited_form, sweep, design_tolerance]
+      design_diff_step: {$ref: "#/definitions/positive"}
+      gtol: {$ref: "#/definitions/positive"}
+      noise_intensity: {$ref: "#/definitions/positive"}
+      q_bounds: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 2, maxItems: 2}
+    required: [example_weights, example_road, thesis_pi, alpha, limited_form, sweep, design_tolerance,
+               design_diff_step, q_bounds, gtol, noise_intensity]
     additionalProperties: false
   semiactive:
     type: object
@@ -160,7 +166,8 @@ properties:
           rtol: {$ref: "#/definitions/positive"}
           diff_step: {$ref: "#/definitions/positive"}
           starts: {type: integer, minimum: 1}
-        required: [rtol, diff_step, starts]
+          parent_gtol: {$ref: "#/definitions/positive"}
+        required: [rtol, diff_step, starts, parent_gtol]
         additionalProperties: false
     required: [lag, lags_compared, time_constant, substeps, convergence_substeps, transient, histories,
                history_profile, history_window, sweep, design]
@@ -175,8 +182,11 @@ properties:
       body_force_weight: {$ref: "#/definitions/positive"}
       law_form: {enum: [equal_displacement, free]}
       gtol: {$ref: "#/definitions/positive"}
+      gain_scale: {$ref: "#/definitions/positive"}
       log_q1_lines: {type: array, items: {type: number}, minItems: 2}
       log_q2_scan: {type: array, items: {type: number}, minItems: 1}
+      design_rtol: {$ref: "#/definitions/positive"}
+      design_diff_step: {$ref: "#/definitions/positive"}
       filter_cutoffs_hz: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1}
       bandwidth:
         type: object
@@ -201,8 +211,9 @@ properties:
           points: {type: integer, minimum: 2}
         required: [min, max, points]
         additionalProperties: false
-    required: [design_cutoff_hz, filter_damping, road_alpha, control_weight, body_force_weight, law_form, gtol,
-               log_q1_lines, log_q2_scan, filter_cutoffs_hz, bandwidth, comparison, sweep_log_q]
+    required: [design_cutoff_hz, filter_damping, road_alpha, control_weight, body_force_weight, law_form, gtol, gain_scale,
+               log_q1_lines, log_q2_scan, design_rtol, design_diff_step, filter_cutoffs_hz, bandwidth, comparison,
+               sweep_log_q]
     additionalProperties: false
   adjustable:
     type: object
@@ -229,10 +240,14 @@ properties:
           required: [roughness, speed]
           additionalProperties: false
       sws_limit_cm: {$ref: "#/definitions/positive"}
+      cs_bracket: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 2, maxItems: 2}
+      damping_interval: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 2, maxItems: 2}
       identification:
         type: object
         properties:
           start: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 4, maxItems: 4}
+          lower: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 4, maxItems: 4}
+          upper: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 4, maxItems: 4}
           model_floor: {$ref: "#/definitions/nonnegative"}
           candidate_bands:
             type: array
@@ -251,14 +266,16 @@ properties:
                 gamma_tol: {$ref: "#/definitions/positive"}
               required: [ks, cs, fn_hz, gamma, fn_tol, gamma_tol]
               additionalProperties: false
-        required: [start, model_floor, candidate_bands, hints]
+        required: [start, lower, upper, model_floor, candidate_bands, hints]
         additionalProperties: false
       standard:
         type: object
         properties:
           ks: {$ref: "#/definitions/positive"}
           condition: {type: string}
-        required: [ks, condition]
+          cs_start: {$ref: "#/definitions/positive"}
+          fit_floor: {$ref: "#/definitions/nonnegative"}
+        required: [ks, condition, cs_start, fit_floor]
         additionalProperties: false
       systems:
         type: object
@@ -286,7 +303,8 @@ properties:
         required: [min, max, points]
         additionalProperties: false
       map_gammas: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1}
-    required: [vehicle, band, exponent, conditions, sws_limit_cm, identification, standard, systems,
+    required: [vehicle, band, exponent, conditions, sws_limit_cm, cs_bracket, damping_interval, identification, standard,
+               systems,
                switch_stiffnesses, wide_stiffnesses, damping_range, map_ks, map_gammas]
     additionalProperties: false
   best:
