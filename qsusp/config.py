@@ -795,10 +795,6 @@ def _check_envelope_systems(section):
 # Runnable: the preconditions of the chapters' searches, checked on the config's car, road and band before any
 # job (each costs one batched frequency-domain evaluation, milliseconds).
 
-#: The fn bracket of the passive SWS root searches (``qsusp.search.fn_for_sws``'s ``fn_range``; a test holds the
-#: two equal), Hz.
-PASSIVE_FN_BRACKET_HZ = (0.05, 10.0)
-
 #: Fewest analysis lines of a band: the r.m.s. values are trapezoidal integrals over the lines.
 MIN_LINES = 2
 
@@ -816,7 +812,7 @@ def _thesis_column_rows(table, columns):
 
 def check_runnable(config):
     """Refuse a config on which a chapter's search cannot start: too few band lines, or a passive SWS target of
-    Tables 4.1/4.2 that the root search's fn bracket (:data:`PASSIVE_FN_BRACKET_HZ`) does not bracket on this car,
+    Tables 4.1/4.2 that the root search's fn bracket (``passive.fn_bracket_hz``) does not bracket on this car,
     road and band (the r.m.s. SWS falls as fn rises, so both ends are evaluated, all rows in one batch).
 
     Raises
@@ -840,7 +836,7 @@ def check_runnable(config):
 
     vc, band, road = config["vehicle"], Band(**config["band"]), Road(**config["road"])
     mb = vc["body_mass"]
-    fn = np.asarray(PASSIVE_FN_BRACKET_HZ)
+    fn = np.asarray(config["passive"]["fn_bracket_hz"], dtype=float)
     for table, ratio in zip(_PASSIVE_TABLES, config["passive"]["mass_ratios"]):
         rows = _thesis_column_rows(table, ("gamma", "sws_cm"))
         gamma = np.array([[g] for g, _ in rows])
@@ -855,7 +851,7 @@ def check_runnable(config):
             i = int(np.flatnonzero(~bracketed)[0])
             raise ConfigError("road", f"with vehicle, road and band as configured, the {table} target SWS "
                                       f"{100 * target[i]:g} cm at gamma {gamma[i, 0]:g} (mass ratio {ratio:g}) is not "
-                                      f"reached for fn in {fn[0]:g}..{fn[1]:g} Hz (SWS {100 * sws[i, 0]:.3g} to "
+                                      f"reached for fn in {fn[0]:g}..{fn[1]:g} Hz (passive.fn_bracket_hz; SWS {100 * sws[i, 0]:.3g} to "
                                       f"{100 * sws[i, 1]:.3g} cm); the passive chapter cannot run: make the road "
                                       f"smoother or slower (road.roughness, road.speed, road.exponent) or change "
                                       f"the vehicle")

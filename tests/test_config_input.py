@@ -217,13 +217,13 @@ def test_configs_no_chapter_can_run_are_refused(config, change, message):
         validate_config(merge_configs(config, change), SCHEMA)
 
 
-def test_the_bracket_checked_is_the_passive_search_s():
-    import inspect
+def test_the_bracket_checked_is_the_passive_search_s(config):
+    """The precondition reads the same bracket as the root search (passive.fn_bracket_hz): a bracket that holds no
+    thesis row's fn is refused before any job, naming it."""
+    from qsusp.config import merge_configs
 
-    from qsusp.config import PASSIVE_FN_BRACKET_HZ
-    from qsusp.search import fn_for_sws
-
-    assert inspect.signature(fn_for_sws).parameters["fn_range"].default == PASSIVE_FN_BRACKET_HZ
+    with pytest.raises(ConfigError, match=r"passive\.fn_bracket_hz"):
+        validate_config(merge_configs(config, {"passive": {"fn_bracket_hz": [2.0, 3.0]}}), SCHEMA)
 
 
 @pytest.mark.parametrize("outdir, message", [
