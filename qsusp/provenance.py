@@ -9,7 +9,6 @@ import ast
 import hashlib
 import json
 import platform
-import re
 import subprocess
 from dataclasses import dataclass
 from importlib import metadata
@@ -18,7 +17,7 @@ from pathlib import Path
 import numpy as np
 
 __all__ = ["PACKAGES", "Provenance", "git_commit", "config_hash", "package_versions", "read_benchmarks",
-           "collect", "library_modules", "code_hash"]
+           "collect", "library_modules", "library_module_names", "script_imports", "code_hash"]
 
 #: Packages whose versions the report records.
 PACKAGES = ("qsusp", "numpy", "scipy", "control", "pandas", "matplotlib", "numba", "jinja2", "snakemake",
@@ -187,45 +186,155 @@ def collect(root, config, benchmark_dir, rules=None, generated=None):
                       packages=package_versions(), timings=read_benchmarks(benchmark_dir, rules))
 
 
-#: Import statements at the start of a line (any indentation), parenthesised name lists included.
-_IMPORT_LINE = re.compile(r"^[ \t]*(?:from[ \t]+[\w.]+[ \t]+import[ \t]+(?:\([^)]*\)|[^\n]*)|import[ \t]+[^\n]*)", re.M)
+@dataclass(frozen=True)
+class _ModuleImports:
+    """What executing one module of the package imports (dotted names, relative imports resolved).
+
+    ``eager`` are its module-level imports (run when it is loaded), ``deferred`` the imports inside its functions
+    (run when they are called), each a tuple of ``(module, names)`` with ``names`` None for ``import a.b``;
+    ``lazy`` maps the public names of a package ``__init__`` that loads them on first use (PEP 562
+    ``__getattr__`` over a ``_DEFINED_IN`` table of name -> submodule) to the module defining them.
+    """
+
+    eager: tuple
+    deferred: tuple
+    lazy: dict
 
 
-def _import_statements(source):
-    """The import statements of a source, parsed one by one (much faster than walking the whole module's tree)."""
+def _is_type_checking(test):
+    return (isinstance(test, ast.Name) and test.id == "TYPE_CHECKING"
+            or isinstance(test, ast.Attribute) and test.attr == "TYPE_CHECKING")
+
+
+def _absolute(module, level, current, is_package):
+    """The absolute name of a (possibly relative) import made in module ``current``."""
+    if not level:
+        return module
+    parts = current.split(".") if is_package else current.split(".")[:-1]
+    base = parts[:len(parts) - (level - 1)]
+    return ".".join(base + ([module] if module else []))
+
+
+def _parse_imports(source, current, is_package):
+    """The imports of a module's source, split into module-level and function-level ones."""
+    tree = ast.parse(source)
+    eager, deferred, lazy = [], [], {}
+
+    def record(node, into):
+        if isinstance(node, ast.Import):
+            into.extend((alias.name, None) for alias in node.names)
+        elif isinstance(node, ast.ImportFrom):
+            into.append((_absolute(node.module, node.level, current, is_package),
+                         tuple(alias.name for alias in node.names)))
+
+    def walk(body, into):
+        for node in body:
+            if isinstance(node, (ast.Import, ast.ImportFrom)):
+                record(node, into)
+            elif isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef, ast.Lambda)):
+                for inner in ast.walk(node):
+                    record(inner, deferred)
+            elif isinstance(node, ast.ClassDef):
+                walk(node.body, into)  # a class body runs when the module is loaded; its methods do not
+            elif isinstance(node, ast.If) and _is_type_checking(node.test):
+                continue  # imports for type checkers only, never run
+            elif isinstance(node, (ast.If, ast.Try, ast.With, ast.For, ast.While)) or type(node).__name__ == "TryStar":
+                for field in ("body", "orelse", "finalbody"):
+                    walk(getattr(node, field, []), into)
+                for handler in getattr(node, "handlers", []):
+                    walk(handler.body, into)
+            elif (is_package and isinstance(node, (ast.Assign, ast.AnnAssign))
+                  and any(isinstance(target, ast.Name) and target.id == "_DEFINED_IN"
+                          for target in (node.targets if isinstance(node, ast.Assign) else [node.target]))):
+                table = ast.literal_eval(node.value)  # name -> submodule, for the package's __getattr__
+                lazy.update({name: f"{current}.{module.lstrip('.')}" for name, module in table.items()})
+
+    walk(tree.body, eager)
+    return _ModuleImports(tuple(eager), tuple(deferred), lazy)
+
+
+class _Package:
+    """The modules of one package on disk, each parsed once (shared by every script of a run)."""
+
+    def __init__(self, package_dir, cache):
+        self.root = Path(package_dir)
+        self.name = self.root.name
+        self.cache = cache
+
+    def path(self, module):
+        """Source file of a dotted module name of the package, or None if it is not one of its modules."""
+        parts = module.split(".")
+        if parts[0] != self.name:
+            return None
+        base = self.root.joinpath(*parts[1:])
+        if (base / "__init__.py").is_file():
+            return base / "__init__.py"
+        if len(parts) > 1 and base.with_suffix(".py").is_file():
+            return base.with_suffix(".py")
+        return None
+
+    def imports(self, module):
+        if module not in self.cache:
+            path = self.path(module)
+            self.cache[module] = _parse_imports(path.read_text(), module, path.name == "__init__.py")
+        return self.cache[module]
+
+    def load(self, module, loaded):
+        """Add to ``loaded`` the modules that ``import <module>`` executes: every package on its path, the module
+        and, transitively, their module-level imports."""
+        parts = module.split(".")
+        for end in range(1, len(parts) + 1):
+            name = ".".join(parts[:end])
+            if name in loaded or self.path(name) is None:
+                continue
+            loaded.add(name)
+            for imported in self.imports(name).eager:
+                self.execute(imported, loaded)
+
+    def execute(self, statement, loaded):
+        """Add to ``loaded`` what one import statement ``(module, names)`` executes."""
+        module, names = statement
+        if self.path(module) is None:
+            return
+        self.load(module, loaded)
+        for name in names or ():
+            if self.path(f"{module}.{name}") is not None:
+                self.load(f"{module}.{name}", loaded)  # from pkg import submodule
+            elif name in self.imports(module).lazy:
+                self.load(self.imports(module).lazy[name], loaded)  # a package's name loaded on first use
+
+    def closure(self, statements):
+        """Modules run by import statements, then by the function-level imports of every module they load."""
+        loaded = set()
+        for statement in statements:
+            self.execute(statement, loaded)
+        done = set()
+        while loaded - done:
+            module = min(loaded - done)
+            done.add(module)
+            for statement in self.imports(module).deferred:
+                self.execute(statement, loaded)
+        return loaded
+
+
+def script_imports(script):
+    """Every import statement of a script, as ``(module, names)`` pairs (``names`` None for ``import a.b``)."""
     statements = []
-    for match in _IMPORT_LINE.finditer(source):
-        text = match.group(0).strip().split("#")[0].rstrip("\\ ")
-        try:
-            statements.extend(ast.parse(text).body)
-        except SyntaxError:  # an 'import' in a docstring or a string, not a statement
-            continue
+    for node in ast.walk(ast.parse(Path(script).read_text())):
+        if isinstance(node, ast.Import):
+            statements.extend((alias.name, None) for alias in node.names)
+        elif isinstance(node, ast.ImportFrom) and not node.level:
+            statements.append((node.module, tuple(alias.name for alias in node.names)))
     return statements
 
 
-def _imported(tree, package, current=None, depth=1):
-    """Module names of ``package`` that a parsed source imports (``current``: its own module, for relative imports;
-    ``depth``: 2 for a module of a subpackage, whose ``..`` imports reach the package's modules)."""
-    found = set()
-    for node in tree:
-        if depth == 2 and isinstance(node, ast.ImportFrom) and node.level:
-            if node.level == 2 and node.module:
-                found.add(node.module.split(".")[0])
-            continue  # `from .x import` inside the subpackage: its modules are all included
-        if isinstance(node, ast.Import):
-            found |= {alias.name.split(".")[1] for alias in node.names if alias.name.startswith(package + ".")}
-        elif isinstance(node, ast.ImportFrom):
-            if node.level == 0 and node.module == package or node.level == 1 and current and not node.module:
-                found |= {alias.name for alias in node.names}  # from qsusp import x / from . import x
-            elif node.level == 0 and node.module and node.module.startswith(package + "."):
-                found.add(node.module.split(".")[1])
-            elif node.level == 1 and current and node.module:
-                found.add(node.module.split(".")[0])
-    return found
+def library_module_names(script, package_dir, cache=None):
+    """The dotted names of the package's modules that a script runs.
 
-
-def library_modules(script, package_dir, cache=None):
-    """The modules of a package that a script uses, directly or through the modules it imports.
+    These are the modules defining the names it imports (re-exports and lazily exported names of a package
+    resolved to the module that defines them), every module those import at module level, transitively, and the
+    modules imported inside the functions of any of them (run when called). The package's own top-level
+    ``__init__`` is included: every import of the package runs it.
 
     Parameters
     ----------
@@ -234,44 +343,43 @@ def library_modules(script, package_dir, cache=None):
     package_dir : path
         The package's folder (``qsusp/``).
     cache : dict, optional
-        Module name -> the package modules it imports; pass the same dict for many scripts
-        so that each module is parsed once.
+        Module name -> its parsed imports; pass the same dict for many scripts so that each module is parsed once.
+
+    Returns
+    -------
+    set of str
+    """
+    package = _Package(package_dir, {} if cache is None else cache)
+    return package.closure(script_imports(script))
+
+
+def library_modules(script, package_dir, cache=None):
+    """The source files of the package that a script runs (see :func:`library_module_names`).
 
     Returns
     -------
     list of Path
-        Source files of the package, sorted; names that are not modules (``from qsusp import Band``)
-        are left out, and so is the package's ``__init__``.
+        Sorted; the top-level package's ``__init__`` (its table of names, run by every script) is left out, so
+        that a new public name reruns nothing.
     """
-    package_dir = Path(package_dir)
-    package = package_dir.name
+    package = _Package(package_dir, {} if cache is None else cache)
+    names = package.closure(script_imports(script)) - {package.name}
+    return sorted(package.path(name) for name in names)
+
+
+def code_hash(paths, cache=None):
+    """SHA-256 (first 16 hex digits) of the contents of source files, in the order given.
+
+    Parameters
+    ----------
+    paths : iterable of path
+    cache : dict, optional
+        Path -> digest of its contents; pass the same dict for many calls so that each file is read once.
+    """
     cache = {} if cache is None else cache
-    pending = _imported(_import_statements(Path(script).read_text()), package)
-    seen = set()
-    paths = set()
-    while pending:
-        name = pending.pop()
-        if name in seen:
-            continue
-        if (package_dir / name).is_dir():  # a subpackage (qsusp.search): every module of it, conservatively
-            files = sorted((package_dir / name).glob("*.py"))
-        elif (package_dir / f"{name}.py").exists():
-            files = [package_dir / f"{name}.py"]
-        else:
-            continue
-        seen.add(name)
-        if name not in cache:
-            cache[name] = set().union(*(_imported(_import_statements(path.read_text()), package, current=name,
-                                                  depth=len(path.relative_to(package_dir).parts))
-                                        for path in files))
-        paths.update(files)
-        pending |= cache[name]
-    return sorted(paths)
-
-
-def code_hash(paths):
-    """SHA-256 (first 16 hex digits) of the contents of source files, in the order given."""
     digest = hashlib.sha256()
-    for path in paths:
-        digest.update(Path(path).name.encode() + b"\0" + Path(path).read_bytes() + b"\0")
+    for path in map(Path, paths):
+        if path not in cache:
+            cache[path] = hashlib.sha256(path.read_bytes()).digest()
+        digest.update(f"{path.parent.name}/{path.name}".encode() + b"\0" + cache[path])
     return digest.hexdigest()[:16]

@@ -32,11 +32,13 @@ def pick(section, *keys):
 
 
 # Library code as a rerun trigger. Snakemake reruns a rule when its script changes, but not when the qsusp modules
-# the script imports change. Each script rule declares the parameter `qsusp_code=library_code("<script>.py")`, a
-# hash of the sources of the qsusp modules its script uses (from its import statements, transitively), so a change
-# to the numerics reruns exactly the rules that use them (Snakemake's "params" rerun trigger), and a fresh clone
-# reruns nothing.
+# the script runs change. Each script rule declares the parameter `qsusp_code=library_code("<script>.py")`, a hash
+# of the sources of the qsusp modules its script runs: those defining the names it imports (re-exports of a package
+# resolved), what they import, transitively, and nothing else (qsusp.provenance.library_modules), so a change to
+# the numerics reruns exactly the rules that use them (Snakemake's "params" rerun trigger), and a fresh clone
+# reruns nothing. Each module is parsed and hashed once per run.
 _PARSED_MODULES = {}
+_MODULE_DIGESTS = {}
 
 
 def library_code(script_name):
@@ -44,7 +46,7 @@ def library_code(script_name):
     from qsusp.provenance import code_hash, library_modules
 
     script = Path(workflow.basedir, "workflow", "scripts", script_name)
-    return code_hash(library_modules(script, Path(qsusp.__file__).parent, _PARSED_MODULES))
+    return code_hash(library_modules(script, Path(qsusp.__file__).parent, _PARSED_MODULES), _MODULE_DIGESTS)
 
 
 def figure_outputs(chapter, names):

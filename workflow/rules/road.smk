@@ -37,14 +37,15 @@ rule road_figures:
 def _rule_modules(wildcards):
     """The qsusp modules each rule's script uses (directly or through other modules), by rule name."""
     import qsusp as _qsusp
-    from qsusp.provenance import library_modules
+    from qsusp.provenance import library_module_names
 
     package, cache, modules = Path(_qsusp.__file__).parent, {}, {}
     for rule_ in workflow.rules:
         if rule_.script:
             script = Path(rule_.basedir.get_path_or_uri(secret_free=True), rule_.script)
             if script.exists():
-                modules[rule_.name] = [path.stem for path in library_modules(script, package, cache)]
+                modules[rule_.name] = sorted(name.split(".", 1)[1] for name in library_module_names(script, package, cache)
+                                              if "." in name)
     return modules
 
 
