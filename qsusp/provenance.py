@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 
 __all__ = ["PACKAGES", "Provenance", "git_commit", "config_hash", "package_versions", "read_benchmarks",
-           "collect", "library_modules", "library_module_names", "script_imports", "code_hash"]
+           "collect", "canonical", "library_modules", "library_module_names", "script_imports", "code_hash"]
 
 #: Packages whose versions the report records.
 PACKAGES = ("qsusp", "numpy", "scipy", "control", "pandas", "matplotlib", "numba", "jinja2", "snakemake",
@@ -62,6 +62,55 @@ def config_hash(config):
     """
     text = json.dumps(config, sort_keys=True, separators=(",", ":"), default=str)
     return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+def _schema_at(schema, node):
+    """A schema node with its ``$ref`` (``#/definitions/...``) followed."""
+    while isinstance(node, dict) and "$ref" in node:
+        target = schema
+        for part in node["$ref"].lstrip("#/").split("/"):
+            target = target[part]
+        node = target
+    return node if isinstance(node, dict) else {}
+
+
+def canonical(value, schema, node=None):
+    """A configuration value in one canonical form, so that equal settings compare equal as rule params.
+
+    Mappings get sorted keys; an integer where the schema says ``number`` becomes a float (``20`` and ``20.0``
+    are one speed). Snakemake compares params by their text, so without this a restated value or another key order
+    reruns jobs.
+
+    Parameters
+    ----------
+    value : object
+        A parsed config value (the whole config with ``node`` None).
+    schema : mapping
+        The config's JSON schema.
+    node : mapping, optional
+        The schema node describing ``value``; the schema's root by default.
+
+    Returns
+    -------
+    object
+    """
+    node = _schema_at(schema, schema if node is None else node)
+    if isinstance(value, dict):
+        properties = node.get("properties", {})
+        extra = node.get("additionalProperties")
+        return {key: canonical(value[key], schema, properties.get(key, extra if isinstance(extra, dict) else {}))
+                for key in sorted(value)}
+    if isinstance(value, list):
+        items = node.get("items", {})
+        return [canonical(item, schema, items if isinstance(items, dict) else {}) for item in value]
+    types = node.get("type")
+    types = {types} if isinstance(types, str) else set(types or ())
+    for branch in node.get("anyOf", []) + node.get("oneOf", []):
+        branch_type = _schema_at(schema, branch).get("type")
+        types |= {branch_type} if isinstance(branch_type, str) else set(branch_type or ())
+    if isinstance(value, int) and not isinstance(value, bool) and "number" in types and "integer" not in types:
+        return float(value)
+    return value
 
 
 def package_versions(names=PACKAGES):

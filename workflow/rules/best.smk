@@ -24,8 +24,9 @@ rule best_linear:
         vehicle=config["vehicle"],
         road=config["road"],
         band=config["band"],
-        best=config["best"],
-        filter={k: config["slowactive"][k] for k in ("design_cutoff_hz", "filter_damping")},
+        best=pick("best", "linear", "bounds.active", "bounds.slowactive", "sws_rtol", "dtl_rtol", "corrected_targets",
+                  "starts"),
+        filter=pick("slowactive", "design_cutoff_hz", "filter_damping"),
         qsusp_code=library_code("best_linear.py"),
     script:
         f"{SCRIPTS}/best_linear.py"
@@ -47,8 +48,9 @@ rule best_semiactive:
     params:
         vehicle=config["vehicle"],
         band=config["band"],
-        best=config["best"],
-        simulation={k: config["semiactive"][k] for k in ("lag", "time_constant", "substeps", "transient")},
+        best=pick("best", "semiactive", "bounds.active", "sws_rtol", "dtl_rtol", "corrected_targets", "starts",
+                  "confidence"),
+        simulation=pick("semiactive", "lag", "time_constant", "substeps", "transient"),
         qsusp_code=library_code("best_semiactive.py"),
     script:
         f"{SCRIPTS}/best_semiactive.py"

@@ -1,4 +1,9 @@
 # Shared helpers for every chapter's rules.
+from qsusp.provenance import canonical as _canonical
+
+# Params compare by value: sorted keys, numbers as floats where the schema says number, so that a variant restating
+# a value (road: {speed: 20.0}) or listing keys in another order reruns nothing.
+config.update(_canonical(dict(config), load_schema(Path(workflow.basedir, "workflow/schemas/config.schema.yaml"))))
 OUTDIR = config["outdir"]
 THESIS = "workflow/resources/thesis"
 SCRIPTS = "../scripts"
@@ -27,8 +32,19 @@ def bench(rule_name, wildcards=()):
 
 
 def pick(section, *keys):
-    """The keys of a config section that a rule reads (changing any other key of it reruns none of its jobs)."""
-    return {key: config[section][key] for key in keys}
+    """The keys of a config section that a rule reads (changing any other key of it reruns none of its jobs).
+
+    A dotted key picks within a subsection: ``pick("best", "sws_rtol", "bounds.active")`` gives
+    ``{"bounds": {"active": ...}, "sws_rtol": ...}``; keys come out sorted, as the config does.
+    """
+    picked = {}
+    for key in sorted(keys):
+        *parents, leaf = key.split(".")
+        source, target = config[section], picked
+        for parent in parents:
+            source, target = source[parent], target.setdefault(parent, {})
+        target[leaf] = source[leaf]
+    return picked
 
 
 # Library code as a rerun trigger. Snakemake reruns a rule when its script changes, but not when the qsusp modules

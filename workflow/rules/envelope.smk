@@ -63,12 +63,14 @@ rule envelope_study:
         vehicle=config["vehicle"],
         road=config["road"],
         band=config["band"],
-        profiles=config["road_profiles"],
-        semiactive=config["semiactive"],
-        slowactive=config["slowactive"],
-        passive=config["passive"],
-        adjustable=config["adjustable"],
-        envelope=config["envelope"],
+        profiles=pick("road_profiles", "n_profiles", "duration", "sample_rate", "seed"),
+        semiactive=pick("semiactive", "lag", "time_constant", "substeps", "transient"),
+        slowactive=pick("slowactive", "design_cutoff_hz", "filter_damping"),
+        passive=pick("passive", "absorber_comparison"),
+        adjustable=pick("adjustable", "switch_stiffnesses", "vehicle"),
+        # best_designs chooses inputs (the best tables), not a value the script reads
+        envelope=pick("envelope", "candidates", "classes", "hold_dtl", "speeds", "sws_limit_cm", "systems",
+                      "thesis_road", "travel_limit_cm", "waviness"),
         qsusp_code=library_code("envelope_study.py"),
     script:
         f"{SCRIPTS}/envelope_study.py"
@@ -90,7 +92,7 @@ rule envelope_figures:
         log_path("envelope_figures"),
     params:
         road=config["road"],
-        envelope=config["envelope"],
+        envelope=pick("envelope", "travel_limit_cm"),
         qsusp_code=library_code("envelope_figures.py"),
     script:
         f"{SCRIPTS}/envelope_figures.py"
