@@ -14,7 +14,7 @@ configfile: "config.yaml"
 # Validated at parse time: a bad config (NaN, unknown key, too much work, unwritable outdir) stops snakemake before
 # any job, touching no output. Numbers YAML 1.1 reads as text (1.0e6) are read as numbers, with a note.
 _notes = []
-config.update(validate_config(config, load_schema(workflow.source_path("workflow/schemas/config.schema.yaml")),
+config.update(validate_config(config, load_schema(),
                               notes=_notes))
 for _note in _notes:
     print(f"config: {_note}", file=sys.stderr)

@@ -24,6 +24,7 @@ eigenvalue) or a diverging simulation (naming the step and time).
 """
 
 import argparse
+from importlib import resources
 import json
 import math
 import sys
@@ -42,7 +43,7 @@ from .vehicle import QuarterCar, damping_coefficient, natural_frequency, damping
 __all__ = ["main", "build_parser", "run", "check", "EXIT_BAD_INPUT", "EXIT_UNSTABLE"]
 
 #: The thesis's study: the workflow's config.yaml, installed beside this module (the defaults of every option).
-THESIS_CONFIG = Path(__file__).with_name("thesis_config.yaml")
+THESIS_CONFIG = resources.files(__package__) / "thesis_config.yaml"  # package data
 
 #: The config sections the command reads.
 SECTIONS = ("vehicle", "road", "band", "road_profiles", "semiactive")

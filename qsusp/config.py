@@ -9,7 +9,7 @@ Snakemake before any job, and no output is touched) and by ``qsusp --config`` an
 2. numbers written as YAML 1.1 reads text (``1.0e6``, ``3e-6``: PyYAML, and so
    Snakemake, need a dot and a signed exponent, ``1.0e+6``) are read as numbers where
    the schema wants a number;
-3. the schema (``workflow/schemas/config.schema.yaml``): types, physical ranges, no
+3. the schema (``qsusp/config.schema.yaml``, package data): types, physical ranges, no
    unknown key at any level (a misspelt key is named with the nearest known one);
 4. cross-field rules (``f_min < f_max``, the band below the profiles' Nyquist frequency);
 5. the size of the work (:func:`work_size`) against the ``limits`` section;
@@ -17,6 +17,7 @@ Snakemake before any job, and no output is touched) and by ``qsusp --config`` an
 """
 
 import copy
+from importlib import resources
 import difflib
 import math
 import os
@@ -34,7 +35,8 @@ __all__ = ["SCHEMA_PATH", "DEFAULT_LIMITS", "ConfigLoader", "load_schema", "load
            "work_size", "check_work_size", "check_outdir", "validate_config"]
 
 #: The schema of the workflow config (also used by the ``qsusp`` command).
-SCHEMA_PATH = Path(__file__).resolve().parents[1] / "workflow" / "schemas" / "config.schema.yaml"
+#: the config schema, package data (read through importlib.resources: it ships in the wheel)
+SCHEMA_PATH = resources.files(__package__) / "config.schema.yaml"
 
 #: Work-size limits used when a config has no ``limits`` section (the command line); config.yaml states the same.
 DEFAULT_LIMITS = {"max_lines": 20000, "max_profile_samples": 2000000, "max_batch_elements": 2000000}
@@ -54,7 +56,8 @@ ConfigLoader.add_implicit_resolver("tag:yaml.org,2002:float", _FLOAT, list("-+01
 
 def load_schema(path=SCHEMA_PATH):
     """Read a YAML JSON-schema file."""
-    return yaml.load(Path(path).read_text(), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
+    text = (Path(path) if isinstance(path, (str, Path)) else path).read_text()  # a path or a package resource
+    return yaml.load(text, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
 
 
 def load_yaml(path):
@@ -269,7 +272,7 @@ def validate_config(config, schema=None, *, partial=False, notes=None):
     config : dict
         The parsed configuration (not changed).
     schema : dict, optional
-        JSON schema (default: ``workflow/schemas/config.schema.yaml``).
+        JSON schema (default: the package's ``config.schema.yaml``).
     partial : bool, optional
         True for the ``qsusp`` command: top-level sections may be missing and ``outdir``
         is not checked. False (the workflow): every required section must be there and

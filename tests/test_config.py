@@ -9,7 +9,7 @@ from qsusp.config import DEFAULT_LIMITS, load_schema, load_yaml, validate_config
 from qsusp.errors import ConfigError
 
 ROOT = Path(__file__).resolve().parents[1]
-SCHEMA = load_schema(ROOT / "workflow" / "schemas" / "config.schema.yaml")
+SCHEMA = load_schema()  # the package's schema
 CONFIG = yaml.safe_load((ROOT / "config.yaml").read_text())
 
 

@@ -1,9 +1,10 @@
 # Shared helpers for every chapter's rules.
+from qsusp.config import load_schema
 from qsusp.provenance import canonical as _canonical
 
 # Params compare by value: sorted keys, numbers as floats where the schema says number, so that a variant restating
 # a value (road: {speed: 20.0}) or listing keys in another order reruns nothing.
-config.update(_canonical(dict(config), load_schema(Path(workflow.basedir, "workflow/schemas/config.schema.yaml"))))
+config.update(_canonical(dict(config), load_schema()))
 OUTDIR = config["outdir"]
 THESIS = "workflow/resources/thesis"
 SCRIPTS = "../scripts"
