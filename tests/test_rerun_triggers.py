@@ -211,3 +211,24 @@ def test_editing_a_module_plans_exactly_the_rules_that_run_it(finished_copy, loa
         source.write_bytes(original)
     assert changed == users
     assert users <= planned <= users | descendants(root, users)
+
+
+def test_rules_running_the_numba_simulator_declare_threads_and_pass_them_on():
+    """A rule declares ``threads:`` exactly when its script hands them to numba (qsusp.parallel.use_threads), and
+    every script that runs the compiled simulator (directly or through a semi-active search) is one of them."""
+    threaded, passing, simulating = set(), set(), set()
+    for path in sorted((ROOT / "workflow" / "rules").glob("*.smk")):
+        for name, body in _RULE.findall(path.read_text()):
+            script = _SCRIPT.search(body)
+            if script and re.search(r"^\s+threads:", body, re.M):
+                threaded.add(script.group(1))
+    for script in SCRIPTS:
+        text = script.read_text()
+        if "use_threads(snakemake.threads)" in text:
+            passing.add(script.stem)
+        if re.search(r"\b(simulate|simulate_history|semiactive_design_for_targets|semiactive_envelope)\(", text) or (
+                "best_designs(" in text and "qsusp.search.surrogate" in library_module_names(script, ROOT / "qsusp")
+                and "semiactive" in script.stem):
+            simulating.add(script.stem)
+    assert threaded == passing
+    assert simulating <= passing

@@ -52,6 +52,7 @@ rule best_semiactive:
                   "confidence"),
         simulation=pick("semiactive", "lag", "time_constant", "substeps", "transient"),
         qsusp_code=library_code("best_semiactive.py"),
+    threads: NUMBA_THREADS
     script:
         f"{SCRIPTS}/best_semiactive.py"
 

@@ -8,6 +8,9 @@ config.update(_canonical(dict(config), load_schema()))
 OUTDIR = config["outdir"]
 THESIS = "workflow/resources/thesis"
 SCRIPTS = "../scripts"
+#: threads of a rule that runs the numba simulator (its script passes them on through qsusp.parallel.use_threads);
+#: capped by --cores, and the SLURM profile's --cpus-per-task follows them
+NUMBA_THREADS = 2
 
 # chapter key -> every file its report section reads; filled by each chapter's .smk
 REPORT_INPUTS = {}

@@ -72,6 +72,7 @@ rule envelope_study:
         envelope=pick("envelope", "candidates", "classes", "hold_dtl", "speeds", "sws_limit_cm", "systems",
                       "thesis_road", "travel_limit_cm", "waviness"),
         qsusp_code=library_code("envelope_study.py"),
+    threads: NUMBA_THREADS
     script:
         f"{SCRIPTS}/envelope_study.py"
 

@@ -26,6 +26,7 @@ rule semiactive_check:
         semiactive=pick("semiactive", *SIMULATION_KEYS, "lags_compared", "convergence_substeps"),
         active=pick("active", "alpha", "limited_form"),
         qsusp_code=library_code("semiactive_check.py"),
+    threads: NUMBA_THREADS
     script:
         f"{SCRIPTS}/semiactive_check.py"
 
@@ -44,6 +45,7 @@ rule semiactive_histories:
         vehicle=config["vehicle"],
         semiactive=pick("semiactive", *SIMULATION_KEYS, "histories", "history_profile"),
         qsusp_code=library_code("semiactive_histories.py"),
+    threads: NUMBA_THREADS
     script:
         f"{SCRIPTS}/semiactive_histories.py"
 
@@ -64,6 +66,7 @@ rule semiactive_sweep:
         band=config["band"],
         semiactive=pick("semiactive", *SIMULATION_KEYS),
         qsusp_code=library_code("semiactive_sweep.py"),
+    threads: NUMBA_THREADS
     script:
         f"{SCRIPTS}/semiactive_sweep.py"
 
@@ -88,6 +91,7 @@ rule semiactive_designs:
         semiactive=pick("semiactive", *SIMULATION_KEYS, "design"),
         active=pick("active", "alpha", "limited_form"),
         qsusp_code=library_code("semiactive_designs.py"),
+    threads: NUMBA_THREADS
     script:
         f"{SCRIPTS}/semiactive_designs.py"
 

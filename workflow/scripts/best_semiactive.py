@@ -11,8 +11,10 @@ from qsusp.io import GAIN_COLUMNS as GAINS
 from qsusp.io import best_design_table, read_thesis_table, script_logger, write_csv
 from qsusp.search import (Targets, best_designs, corrections_for, dtl_floors, ensemble_ci_pct, gain_bounds,
                           settings_from_config, table_problems)
+from qsusp.parallel import use_threads
 
 log = script_logger(snakemake.log[0])
+use_threads(snakemake.threads)  # numba's parallel loops get the job's threads, no more
 table = f"table_6_{snakemake.wildcards.n}"
 best, simulation = snakemake.params.best, dict(snakemake.params.simulation)
 vehicle = QuarterCar(**snakemake.params.vehicle, name="quarter car")

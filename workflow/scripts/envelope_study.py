@@ -18,8 +18,10 @@ from qsusp.road import gd_n0, iso_class_of, road_profiles
 from qsusp.semiactive import TABLE_FAMILIES, simulate
 from qsusp.vehicle import damping_coefficient, spring_stiffness
 from qsusp.weighting import comfort_reaction, wk
+from qsusp.parallel import use_threads
 
 log = script_logger(snakemake.log[0])
+use_threads(snakemake.threads)  # numba's parallel loops get the job's threads, no more
 cfg = snakemake.params.envelope
 vc = snakemake.params.vehicle
 vehicle = QuarterCar(**vc, name="quarter car")

@@ -12,8 +12,10 @@ from qsusp.errors import QsuspError
 from qsusp.io import GAIN_COLUMNS as GAINS
 from qsusp.io import attach_thesis, read_thesis_table, script_logger, write_csv
 from qsusp.optimal import quarter_car_limited_state, stationary_weights
+from qsusp.parallel import use_threads
 
 log = script_logger(snakemake.log[0])
+use_threads(snakemake.threads)  # numba's parallel loops get the job's threads, no more
 p = snakemake.params.semiactive
 vehicle = QuarterCar(**snakemake.params.vehicle)
 road, band = Road(**snakemake.params.road), Band(**snakemake.params.band)

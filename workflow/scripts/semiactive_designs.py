@@ -12,8 +12,10 @@ from qsusp.search import semiactive_design_for_targets, semiactive_design_start,
 from qsusp.errors import InfeasibleDesignError
 from qsusp.io import GAIN_COLUMNS as GAINS
 from qsusp.io import attach_thesis, read_thesis_table, script_logger, write_csv
+from qsusp.parallel import use_threads
 
 log = script_logger(snakemake.log[0])
+use_threads(snakemake.threads)  # numba's parallel loops get the job's threads, no more
 p, act = snakemake.params.semiactive, snakemake.params.active
 vehicle = QuarterCar(**snakemake.params.vehicle)
 y, fs = sa.profile_arrays(pd.read_csv(snakemake.input.profiles))

@@ -5,8 +5,10 @@ import pandas as pd
 from qsusp import QuarterCar
 from qsusp import semiactive as sa
 from qsusp.io import read_thesis_table, script_logger, write_csv
+from qsusp.parallel import use_threads
 
 log = script_logger(snakemake.log[0])
+use_threads(snakemake.threads)  # numba's parallel loops get the job's threads, no more
 p = snakemake.params.semiactive
 vehicle = QuarterCar(**snakemake.params.vehicle)
 profiles, fs = sa.profile_arrays(pd.read_csv(snakemake.input.profiles))

@@ -8,8 +8,10 @@ from qsusp import Band, QuarterCar
 from qsusp import semiactive as sa
 from qsusp.io import GAIN_COLUMNS as GAINS
 from qsusp.io import script_logger, write_csv
+from qsusp.parallel import use_threads
 
 log = script_logger(snakemake.log[0])
+use_threads(snakemake.threads)  # numba's parallel loops get the job's threads, no more
 p = snakemake.params.semiactive
 vehicle = QuarterCar(**snakemake.params.vehicle)
 y, fs = sa.profile_arrays(pd.read_csv(snakemake.input.profiles))

@@ -27,15 +27,10 @@ default-resources:
   runtime: 15                # minutes of wall time per job
   mem_mb: 2000
 
-# Rules that use more. Threads become --cpus-per-task; runtime is in minutes. The semi-active simulator's
-# numba kernel runs its lanes in parallel threads, so its rules get two CPUs. Measured on 2 cores (report's
+# Rules that use more; runtime is in minutes. The rules running the semi-active simulator's numba kernel declare
+# `threads:` (NUMBA_THREADS in workflow/rules/common.smk), which the plugin passes as --cpus-per-task. Measured on 2 cores (report's
 # provenance table): semi-active designs about 15 s per table, active and slow-active designs 12-18 s each,
 # the PDF about 14 s; every job fits the default 15 minutes with a wide margin.
-set-threads:
-  semiactive_check: 2
-  semiactive_designs: 2
-  semiactive_sweep: 2
-  semiactive_histories: 2
 set-resources:
   adjustable_identify:       # least squares over candidate bands
     runtime: 20

@@ -1,0 +1,242 @@
+"""Benchmark of the batch semi-active simulator: ``python -m qsusp.bench --json``.
+
+Measures, in one run and on the same model (eq 6.1 with a full-state semi-active law of
+eq 6.2, the configured lag, the thesis's five 6 s road profiles at 512 Hz):
+
+* the batch simulator (``qsusp.semiactive.simulate``: many systems x 5 ensembles in one
+  compiled fixed-step call, spectral analysis included), in six-second simulations per second;
+* the same simulations one at a time with ``scipy.integrate.solve_ivp`` (RK45, dense output at
+  the samples, the same spectral analysis), at the loosest tolerance whose r.m.s. error against a
+  fine-step reference is no larger than the batch simulator's;
+* the numpy lane-vectorised path of the same simulator code (what numba buys).
+
+Timings are wall-clock; each batch figure is the best of ``repeats`` runs after a warm-up.
+"""
+
+import argparse
+import os
+import sys
+import time
+
+import numba
+import numpy as np
+from scipy.integrate import solve_ivp
+
+from . import semiactive as sa
+from .bench_pipeline import print_result
+from .linear import Band
+from .optimal import quarter_car_full_state
+from .road import Road, random_phases, sine_sum_profiles
+from .vehicle import QuarterCar
+
+__all__ = ["benchmark", "solve_ivp_simulation", "main"]
+
+# The benchmark's fixed case: the thesis's car, road (B1 = 3.14e-6, n1 = 2.5, U = 20 m/s), band and profiles.
+SAMPLE_RATE = 512.0
+DURATION = 6.0
+N_PROFILES = 5
+VEHICLE = QuarterCar(250.0, 50.0, 120000.0)
+ROAD = Road(3.14e-6, 2.5, 20.0)
+BAND = Band(0.25, 15.0, 0.25)
+
+
+def _laws(vehicle, n_systems, seed):
+    """Full-state optimal laws for log-uniform weights spanning Table 6.1's designs."""
+    rng = np.random.default_rng(seed)
+    n_unique = min(n_systems, 32)
+    q1 = np.exp(rng.uniform(np.log(1e8), np.log(6e9), n_unique))
+    q2 = np.exp(rng.uniform(np.log(4e6), np.log(2e9), n_unique))
+    gains = np.array([quarter_car_full_state(vehicle, a, b).gains for a, b in zip(q1, q2)])
+    return sa.semiactive_law(gains[np.arange(n_systems) % n_unique], "full_state", name="benchmark law")
+
+
+def _subset(law, rows):
+    return sa.SemiActiveLaw(law.spring[rows], law.damper[rows], law.saf[rows], law.name)
+
+
+def solve_ivp_simulation(vehicle, law, index, lines, sample_rate, n_samples, rtol, lag="gate",
+                         time_constant=sa.LAG_TIME_CONSTANT, transient=2.0, band=BAND):
+    """One semi-active simulation by scipy's RK45 (the one-at-a-time baseline).
+
+    Parameters
+    ----------
+    vehicle : QuarterCar
+    law : SemiActiveLaw
+    index : int
+        Which law of the batch.
+    lines : tuple (f, amplitude, phase)
+        The road's sine lines (eq 3.3), so the integrator sees the road at any time.
+    sample_rate : float
+    n_samples : int
+        Samples of the whole record from t = 0.
+    rtol : float
+        Relative tolerance (absolute tolerances scale with it).
+    lag, time_constant, transient, band
+        As in :func:`qsusp.semiactive.simulate`.
+
+    Returns
+    -------
+    Metrics
+        Of the analysed window.
+    """
+    f, amplitude, phase = lines
+    omega = 2.0 * np.pi * f
+    par = np.concatenate([[np.ravel(law.spring)[index], np.ravel(law.damper)[index]],
+                          np.reshape(law.saf, (-1, 5))[index]])
+    p = tuple(par) + (1.0 / vehicle.wheel_mass, 1.0 / vehicle.body_mass, vehicle.tyre_stiffness,
+                      vehicle.tyre_damping, 1.0 / time_constant)
+    code = sa.LAGS.index(lag)
+
+    def road(t):
+        angle = np.multiply.outer(t, omega) + phase
+        return np.sin(angle) @ amplitude, np.cos(angle) @ (amplitude * omega)
+
+    def rhs(t, z):
+        x0, x0d = road(t)
+        return sa._rhs(z[0], z[1], z[2], z[3], z[4], x0, x0d, p, code, True)[:5]
+
+    t = np.arange(n_samples) / sample_rate
+    scale = np.array([0.01, 0.01, 0.1, 0.1, 1.0 if lag == "gate" else 1000.0])
+    sol = solve_ivp(rhs, (0.0, t[-1]), np.zeros(5), method="RK45", t_eval=t, rtol=rtol, atol=rtol * scale)
+    if not sol.success:
+        raise RuntimeError(f"solve_ivp failed: {sol.message}")
+    first = int(round(transient * sample_rate))
+    x1, x2, v1, v2, w = sol.y[:, first:]
+    x0, x0d = road(t[first:])
+    d = sa._rhs(x1, x2, v1, v2, w, x0, x0d, p, code, True)
+    records = np.stack([d[3], vehicle.tyre_stiffness * (x0 - x1) + vehicle.tyre_damping * (x0d - v1), x1 - x2])
+    return sa.spectral_metrics(records, sample_rate, band)[0]
+
+
+def _max_error(metrics, reference):
+    return max(float(np.max(np.abs(np.asarray(a) / np.asarray(b) - 1.0)))
+               for a, b in zip((metrics.rcp, metrics.dtl, metrics.sws), (reference.rcp, reference.dtl, reference.sws)))
+
+
+def _best_time(run, repeats):
+    best = np.inf
+    for _ in range(repeats):
+        start = time.perf_counter()
+        run()
+        best = min(best, time.perf_counter() - start)
+    return best
+
+
+def benchmark(n_systems=1000, n_baseline=3, repeats=3, rtols=(1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8),
+              n_numpy=100, lag="gate", substeps=1, seed=1):
+    """Run the benchmark and return its figures as a dict.
+
+    Parameters
+    ----------
+    n_systems : int
+        Laws in the batch (each simulated on the 5 profiles).
+    n_baseline : int
+        Simulations run one at a time by solve_ivp per tolerance tried.
+    repeats : int
+        Best-of repeats of the batch timing.
+    rtols : sequence of float
+        Tolerances tried for solve_ivp, loosest first; the first as accurate as the batch wins.
+    n_numpy : int
+        Laws of the numpy-lane timing (0 to skip).
+    lag : str
+    substeps : int
+        Runge-Kutta steps per sample of the batch simulator.
+    seed : int
+
+    Returns
+    -------
+    dict
+    """
+    vehicle, road, band = VEHICLE, ROAD, BAND
+    f = band.frequencies
+    n_samples = int(round(DURATION * SAMPLE_RATE))
+    t = np.arange(n_samples) / SAMPLE_RATE
+    phases = random_phases(N_PROFILES, f.size, seed)
+    profiles = sine_sum_profiles(t, f, road.psd(f), band.df, phases)
+    law = _laws(vehicle, n_systems, seed)
+    options = dict(lag=lag, substeps=substeps, band=band)
+
+    sa.simulate(vehicle, _subset(law, [0]), profiles, SAMPLE_RATE, **options)  # compile/load outside the timing
+    batch_seconds = _best_time(lambda: sa.simulate(vehicle, law, profiles, SAMPLE_RATE, **options), repeats)
+    batch_sims = n_systems * N_PROFILES
+
+    # accuracy of the batch scheme and of solve_ivp, against a fine-step reference, on the same sims
+    pick = np.arange(n_baseline) % n_systems
+    sub_law = _subset(law, pick)
+    profile_of = np.arange(n_baseline) % N_PROFILES
+    reference = sa.simulate(vehicle, sub_law, profiles, SAMPLE_RATE, lag=lag, substeps=32, band=band).ensemble
+    batch = sa.simulate(vehicle, sub_law, profiles, SAMPLE_RATE, **options).ensemble
+    rows = np.arange(n_baseline)
+
+    def picked(m):
+        return type(m)(m.rcp[rows, profile_of], m.dtl[rows, profile_of], m.sws[rows, profile_of])
+
+    reference, batch_error = picked(reference), _max_error(picked(batch), picked(reference))
+    amplitude = np.sqrt(2.0 * road.psd(f) * band.df)
+    baseline = None
+    for rtol in rtols:
+        start = time.perf_counter()
+        results = [solve_ivp_simulation(vehicle, sub_law, k, (f, amplitude, phases[profile_of[k]]), SAMPLE_RATE,
+                                        n_samples, rtol, lag=lag) for k in range(n_baseline)]
+        seconds = time.perf_counter() - start
+        metrics = type(reference)(*(np.array([getattr(r, c) for r in results]) for c in ("rcp", "dtl", "sws")))
+        baseline = {"rtol": rtol, "seconds": seconds, "error": _max_error(metrics, reference)}
+        if baseline["error"] <= batch_error:
+            break
+
+    numpy_rate = None
+    if n_numpy:
+        small = _subset(law, np.arange(min(n_numpy, n_systems)))
+        numpy_seconds = _best_time(lambda: sa.simulate(vehicle, small, profiles, SAMPLE_RATE, engine="numpy",
+                                                       **options), 1)
+        numpy_rate = small.saf.shape[0] * N_PROFILES / numpy_seconds
+
+    semiactive_rate = batch_sims / batch_seconds
+    baseline_rate = n_baseline / baseline["seconds"]
+    return {
+        "semiactive_sims_per_s": semiactive_rate,
+        "baseline_sims_per_s": baseline_rate,
+        "semiactive_speedup_vs_solve_ivp": semiactive_rate / baseline_rate,
+        "batch_sims": batch_sims,
+        "batch_seconds": batch_seconds,
+        "batch_max_rel_error": batch_error,
+        "baseline_method": "scipy.integrate.solve_ivp RK45, one simulation at a time",
+        "baseline_rtol": baseline["rtol"],
+        "baseline_max_rel_error": baseline["error"],
+        "baseline_equal_accuracy": bool(baseline["error"] <= batch_error),
+        "baseline_sims": n_baseline,
+        "numpy_sims_per_s": numpy_rate,
+        "numba_threads": numba.get_num_threads(),
+        "cpu_count": os.cpu_count(),
+        "lag": lag,
+        "substeps": substeps,
+        "step_s": 1.0 / (SAMPLE_RATE * substeps),
+        "simulated_seconds": DURATION,
+    }
+
+
+def main(argv=None):
+    """Command line: ``python -m qsusp.bench [--json] [--systems N] [--baseline N]``.
+
+    ``--pipeline`` benchmarks the workflow instead (cold run, no-op rerun, restyled plot; see
+    :mod:`qsusp.bench_pipeline`, whose options follow it).
+    """
+    argv = list(sys.argv[1:] if argv is None else argv)
+    if "--pipeline" in argv:
+        from .bench_pipeline import main as pipeline_main
+
+        return pipeline_main([a for a in argv if a != "--pipeline"])
+    parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
+    parser.add_argument("--json", action="store_true", help="print one JSON line")
+    parser.add_argument("--systems", type=int, default=1000, help="laws in the batch (x 5 profiles)")
+    parser.add_argument("--baseline", type=int, default=3, help="solve_ivp simulations per tolerance")
+    parser.add_argument("--repeats", type=int, default=3)
+    parser.add_argument("--lag", default="gate", choices=sa.LAGS)
+    args = parser.parse_args(argv)
+    result = benchmark(n_systems=args.systems, n_baseline=args.baseline, repeats=args.repeats, lag=args.lag)
+    print_result(result, args.json)
+    return result
+
+
+if __name__ == "__main__":
+    main()

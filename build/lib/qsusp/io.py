@@ -1,0 +1,210 @@
+"""Reading published thesis tables and writing reproducible result files.
+
+Kept apart from the numerics: only workflow scripts and the report call these.
+"""
+
+import contextlib
+import json
+import logging
+import os
+from pathlib import Path
+
+import numpy as np
+import pandas as pd
+
+# table columns of a four-gain control law (k1..k4 as the thesis prints them)
+GAIN_COLUMNS = ["k1", "k2", "k3", "k4"]
+
+__all__ = ["GAIN_COLUMNS", "read_thesis_table", "attach_thesis", "atomic_path", "write_csv", "write_json",
+           "write_text", "deviation", "response_frame", "response_arrays", "script_logger", "best_design_table"]
+
+
+def read_thesis_table(path):
+    """A published table transcribed to CSV (``workflow/resources/thesis/*.csv``)."""
+    return pd.read_csv(path, comment="#")
+
+
+def attach_thesis(reproduced, thesis, key, columns):
+    """Put each published column ``c`` beside the reproduced one as ``c_thesis``.
+
+    Parameters
+    ----------
+    reproduced : DataFrame
+    thesis : DataFrame
+        Published values; must hold every ``key`` and ``columns`` column.
+    key : list of str
+        Columns identifying a row (for example ``["group", "no"]``).
+    columns : list of str
+        Published columns to attach.
+
+    Returns
+    -------
+    DataFrame
+        ``reproduced`` with ``c_thesis`` inserted right after each ``c``.
+    """
+    missing = [c for c in list(key) + list(columns) if c not in thesis.columns]
+    if missing:
+        raise KeyError(f"thesis table lacks columns {missing}")
+    published = thesis[list(key) + list(columns)].rename(columns={c: f"{c}_thesis" for c in columns})
+    merged = reproduced.merge(published, on=list(key), how="left", validate="one_to_one")
+    order = []
+    for c in reproduced.columns:
+        order.append(c)
+        if c in columns:
+            order.append(f"{c}_thesis")
+    return merged[order + [c for c in merged.columns if c not in order]]
+
+
+def deviation(reproduced, published):
+    """Relative deviation (reproduced - published) / |published|."""
+    reproduced, published = np.asarray(reproduced, dtype=float), np.asarray(published, dtype=float)
+    return (reproduced - published) / np.abs(published)
+
+
+@contextlib.contextmanager
+def atomic_path(path):
+    """A temporary file beside ``path`` to write to; renamed onto ``path`` only when the block succeeds.
+
+    No reader ever sees a half-written file: ``path`` is either absent, the old file or the
+    complete new one (``os.replace`` is atomic on one file system). On an error the
+    temporary file is removed and ``path`` is left as it was. The temporary name keeps the
+    suffix, so writers that choose the format by extension (``savefig``) still work.
+
+    Yields
+    ------
+    Path
+    """
+    path = Path(path)
+    path.parent.mkdir(parents=True, exist_ok=True)
+    temporary = path.with_name(f".{path.name}.{os.getpid()}.tmp{path.suffix}")
+    try:
+        yield temporary
+        os.replace(temporary, path)
+    finally:
+        temporary.unlink(missing_ok=True)
+
+
+def write_text(text, path):
+    """Write a text file through :func:`atomic_path`."""
+    with atomic_path(path) as temporary:
+        temporary.write_text(text)
+
+
+def write_csv(frame, path, digits=6):
+    """Write a table with fixed significant digits so that reruns are byte-identical (atomically)."""
+    with atomic_path(path) as temporary:
+        frame.to_csv(temporary, index=False, float_format=f"%.{digits}g", lineterminator="\n")
+
+
+def write_json(data, path, digits=8):
+    """Write JSON with floats rounded to fixed significant digits and sorted keys (atomically)."""
+    def clean(value):
+        if isinstance(value, dict):
+            return {str(k): clean(v) for k, v in value.items()}
+        if isinstance(value, (list, tuple, np.ndarray)):
+            return [clean(v) for v in value]
+        if isinstance(value, (float, np.floating)):
+            return float(f"{float(value):.{digits}g}")
+        if isinstance(value, np.integer):
+            return int(value)
+        if isinstance(value, np.bool_):
+            return bool(value)
+        return value
+
+    write_text(json.dumps(clean(data), indent=2, sort_keys=True) + "\n", path)
+
+
+def response_frame(f, response, psd, systems):
+    """Long table of frequency responses and PSDs, for plotting rules to read.
+
+    Parameters
+    ----------
+    f : ndarray, shape (nf,)
+    response : ndarray, shape (nsys, nf, 3), complex
+    psd : ndarray, shape (nsys, nf, 3)
+    systems : DataFrame, nsys rows
+        Identifying columns of each system (for example group, no, label).
+
+    Returns
+    -------
+    DataFrame
+        One row per system and frequency: the identifying columns, ``f_hz``, then
+        ``gain_<output>`` (|H|) and ``psd_<output>`` for the outputs ``acc``, ``dtl``, ``sws``.
+    """
+    names = ("acc", "dtl", "sws")
+    nsys, nf = response.shape[:2]
+    frame = systems.loc[systems.index.repeat(nf)].reset_index(drop=True)
+    frame["f_hz"] = np.tile(f, nsys)
+    for i, name in enumerate(names):
+        frame[f"gain_{name}"] = np.abs(response[..., i]).ravel()
+    for i, name in enumerate(names):
+        frame[f"psd_{name}"] = psd[..., i].ravel()
+    return frame
+
+
+def response_arrays(frame, by):
+    """Inverse of :func:`response_frame`: (f, |H| (nsys, nf, 3), psd (nsys, nf, 3), system keys).
+
+    Keys are tuples for several ``by`` columns and plain values for one.
+    """
+    names = ("acc", "dtl", "sws")
+    groups = list(frame.groupby(by, sort=False))
+    f = groups[0][1]["f_hz"].to_numpy()
+    gain = np.stack([g[[f"gain_{n}" for n in names]].to_numpy() for _, g in groups])
+    psd = np.stack([g[[f"psd_{n}" for n in names]].to_numpy() for _, g in groups])
+    keys = [key[0] if isinstance(key, tuple) and len(key) == 1 else key for key, _ in groups]
+    return f, gain, psd, keys
+
+
+def script_logger(log_file, name="qsusp"):
+    """A logger writing progress lines to a rule's log file (and nothing to stdout)."""
+    logger = logging.getLogger(name)
+    logger.setLevel(logging.INFO)
+    handler = logging.FileHandler(log_file, mode="w")
+    handler.setFormatter(logging.Formatter("%(asctime)s %(levelname)s %(message)s"))
+    logger.handlers[:] = [handler]
+    return logger
+
+
+def best_design_table(thesis, outcomes, notes, parameters, fixed=(), weight_family=None):
+    """The best-designs table of a published table (``table_<t>_best.csv``).
+
+    Parameters
+    ----------
+    thesis : DataFrame
+        The published table (``group``, ``no``, ``sws_cm``, ``dtl_n``, ``rcp`` and the parameters).
+    outcomes : sequence of qsusp.search.DesignOutcome
+        One per row, in the table's order.
+    notes : sequence of str
+        Per row, the corrected target (empty if the printed one is used).
+    parameters : sequence of str
+        The design's parameter columns.
+    fixed : sequence of str, optional
+        Published columns held fixed in the design (e.g. ``ks``, ``cs`` of Table 7.1), copied.
+    weight_family : DataFrame, optional
+        The table's weight-family designs; their RCP where they met the targets is put beside
+        (``rcp_weight_family``).
+
+    Returns
+    -------
+    DataFrame
+        ``group, no``, fixed columns, each parameter and ``rcp, dtl_n, sws_cm`` beside its
+        ``_thesis``, then ``rcp_gain_pct`` = (thesis - best) / thesis x 100, ``targets_met``,
+        ``on_bound``, ``evaluations``, ``seconds`` and the rest of the outcome.
+    """
+    rows = []
+    for (_, row), outcome, note in zip(thesis.iterrows(), outcomes, notes):
+        record = outcome.record()
+        rows.append({"group": row["group"], "no": row["no"], **{c: row[c] for c in fixed},
+                     **{c: record[c] for c in parameters}, "rcp": record["rcp"], "dtl_n": record["dtl_n"],
+                     "sws_cm": record["sws_cm"], "targets_met": record["targets_met"], "on_bound": record["on_bound"],
+                     "evaluations": record["evaluations"], "seconds": record["seconds"],
+                     "target_note": note, "status": record["status"], "start": record["start"],
+                     "reason": record["reason"], **outcome.details})
+    frame = attach_thesis(pd.DataFrame(rows), thesis, ["group", "no"], list(parameters) + ["rcp", "dtl_n", "sws_cm"])
+    position = frame.columns.get_loc("sws_cm_thesis") + 1
+    frame.insert(position, "rcp_gain_pct", 100.0 * (frame["rcp_thesis"] - frame["rcp"]) / frame["rcp_thesis"])
+    if weight_family is not None:
+        met = weight_family[weight_family["targets_met"].astype(bool)][["group", "no", "rcp"]]
+        frame = frame.merge(met.rename(columns={"rcp": "rcp_weight_family"}), on=["group", "no"], how="left")
+    return frame

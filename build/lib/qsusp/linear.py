@@ -1,0 +1,341 @@
+"""One vectorised frequency-response and r.m.s. evaluator for every linear model.
+
+Every linear quarter-car variant (passive two- and three-mass, active, slow-active,
+adjustable) is a :class:`LinearModel`: a batch of state spaces driven by the road
+displacement x0 and its derivative,
+
+    x' = A x + B [x0, x0'],     y = C x + D [x0, x0'],
+
+whose outputs are, in this order, the body acceleration (m/s^2), the dynamic tyre
+load (N) and the suspension working space x1 - x2 (m). Leading array dimensions are
+design batches; :func:`frequency_response` evaluates them all in one call.
+"""
+
+from dataclasses import dataclass, field
+
+import numpy as np
+
+from .errors import UnstableSystemError
+from .weighting import comfort_weighting
+
+__all__ = [
+    "OUTPUTS",
+    "Band",
+    "line_count",
+    "LinearModel",
+    "Metrics",
+    "frequency_response",
+    "output_psd",
+    "evaluate",
+    "output_weights",
+    "metrics_from_psd",
+    "is_stable",
+    "check_stable",
+    "stack_models",
+]
+
+OUTPUTS = ("body_acceleration", "tyre_load", "sws")
+
+
+def line_count(f_min, f_max, df):
+    """Number of lines f_min, f_min + df, ..., f_max of a band (computed without building them)."""
+    return int(round((f_max - f_min) / df)) + 1
+
+
+@dataclass(frozen=True)
+class Band:
+    """Analysis band: lines f_min, f_min + df, ..., f_max (Hz).
+
+    The thesis integrates its spectra by the trapezoidal rule over 0.25..15 Hz in
+    0.25 Hz steps, the same 60 lines as its road profiles.
+    """
+
+    f_min: float
+    f_max: float
+    df: float
+
+    def __post_init__(self):
+        if not (self.f_min > 0 and self.df > 0 and self.f_max > self.f_min):
+            raise ValueError(f"Band: need 0 < f_min < f_max and df > 0, got {self}")
+
+    @property
+    def frequencies(self):
+        """The band's lines, Hz."""
+        return self.f_min + self.df * np.arange(line_count(self.f_min, self.f_max, self.df))
+
+
+@dataclass(frozen=True)
+class LinearModel:
+    """A batch of linear systems with road displacement and velocity as inputs.
+
+    Parameters
+    ----------
+    A : ndarray, shape (..., n, n)
+    B : ndarray, shape (..., n, 2)
+        Input matrix for [x0, x0'].
+    C : ndarray, shape (..., 3, n)
+        Output matrix for (body acceleration, tyre load, SWS).
+    D : ndarray, shape (..., 3, 2)
+    name : str
+        Used in error messages.
+    states : tuple of str, optional
+        State names, for display.
+    """
+
+    A: np.ndarray
+    B: np.ndarray
+    C: np.ndarray
+    D: np.ndarray
+    name: str = "linear model"
+    states: tuple = field(default=())
+
+    @property
+    def batch_shape(self):
+        """Broadcast shape of the design batch."""
+        return np.broadcast_shapes(self.A.shape[:-2], self.B.shape[:-2], self.C.shape[:-2], self.D.shape[:-2])
+
+    @property
+    def n_states(self):
+        return self.A.shape[-1]
+
+    def eigenvalues(self):
+        """Eigenvalues of A, shape (..., n)."""
+        return np.linalg.eigvals(self.A)
+
+    def design(self, index):
+        """The single system at batch ``index`` as a (non-batched) LinearModel."""
+        shape = self.batch_shape
+        pick = lambda m: np.broadcast_to(m, shape + m.shape[-2:])[index]
+        return LinearModel(pick(self.A), pick(self.B), pick(self.C), pick(self.D), f"{self.name}[{index}]", self.states)
+
+    def to_statespace(self):
+        """The (single) system as a python-control StateSpace with inputs [x0, x0']."""
+        import control
+
+        if self.batch_shape:
+            raise ValueError(f"{self.name}: to_statespace needs a single design, batch is {self.batch_shape}")
+        return control.ss(self.A, self.B, self.C, self.D, inputs=["x0", "x0_dot"], outputs=list(OUTPUTS))
+
+
+@dataclass(frozen=True)
+class Metrics:
+    """R.m.s. performance of a batch of designs.
+
+    Attributes
+    ----------
+    rcp : ndarray
+        Ride comfort parameter, sqrt of the integral of W2 times the body-acceleration PSD, m/s^2.
+    dtl : ndarray
+        R.m.s. dynamic tyre load, N.
+    sws : ndarray
+        R.m.s. suspension working space, m.
+    aw : ndarray or None
+        Body acceleration weighted by a second weighting (ISO 2631-1 Wk for a_w), m/s^2,
+        when :func:`evaluate` was given one.
+    """
+
+    rcp: np.ndarray
+    dtl: np.ndarray
+    sws: np.ndarray
+    aw: np.ndarray = None
+
+    @property
+    def sws_cm(self):
+        return 100.0 * self.sws
+
+
+def frequency_response(model, f):
+    """Complex response of the three outputs to unit road displacement.
+
+    Parameters
+    ----------
+    model : LinearModel
+    f : array_like, shape (nf,)
+        Frequencies, Hz.
+
+    Returns
+    -------
+    ndarray, shape (..., nf, 3)
+        H[..., k, i] is output i per metre of road displacement at f[k].
+    """
+    f = np.asarray(f, dtype=float)
+    jw = 2j * np.pi * f
+    n = model.n_states
+    shape = model.batch_shape
+    A = np.broadcast_to(model.A, shape + (n, n))[..., None, :, :]
+    road = np.stack([np.ones_like(jw), jw], axis=-1)  # (nf, 2): [x0, x0'] per unit x0
+    rhs = np.einsum("...ij,kj->...ki", model.B, road)  # (..., nf, n)
+    rhs = np.broadcast_to(rhs, shape + (f.size, n))
+    resolvent = jw[:, None, None] * np.eye(n) - A
+    x = np.linalg.solve(resolvent, rhs[..., None])[..., 0]
+    return np.einsum("...ij,...kj->...ki", model.C, x) + np.einsum("...ij,kj->...ki", model.D, road)
+
+
+def output_psd(model, road, f):
+    """One-sided PSDs of the outputs, with the comfort weighting applied to the acceleration.
+
+    Parameters
+    ----------
+    model : LinearModel
+    road : Road
+        Provides ``psd(f)``; a batch of roads (``psd(f)`` of shape road_batch + (nf,))
+        broadcasts against the design batch.
+    f : array_like
+        Frequencies, Hz.
+
+    Returns
+    -------
+    ndarray, shape (..., nf, 3)
+        Weighted body acceleration ((m/s^2)^2/Hz), tyre load (N^2/Hz) and SWS (m^2/Hz).
+    """
+    f = np.asarray(f, dtype=float)
+    h2 = np.abs(frequency_response(model, f)) ** 2
+    road_psd = np.asarray(road.psd(f), dtype=float)
+    batch = road_psd.shape[:-1]
+    h2 = h2.reshape(h2.shape[:-2] + (1,) * len(batch) + h2.shape[-2:]) if batch else h2
+    return h2 * (road_psd[..., None] * output_weights(f))
+
+
+def output_weights(f):
+    """Weights applied to the output PSDs: W2 on the body acceleration, 1 on tyre load and SWS.
+
+    Parameters
+    ----------
+    f : array_like, shape (nf,)
+        Hz.
+
+    Returns
+    -------
+    ndarray, shape (nf, 3)
+    """
+    f = np.asarray(f, dtype=float)
+    return np.stack([comfort_weighting(f), np.ones_like(f), np.ones_like(f)], axis=-1)
+
+
+def metrics_from_psd(psd, f):
+    """R.m.s. metrics from (weighted) output PSDs by the trapezoidal rule over ``f``.
+
+    The one integration convention shared by the frequency-domain analysis
+    (:func:`evaluate`) and the spectral analysis of simulations (``qsusp.semiactive``).
+
+    Parameters
+    ----------
+    psd : ndarray, shape (..., nf, 3)
+        One-sided PSDs of (weighted body acceleration, tyre load, SWS) at ``f``, as
+        returned by :func:`output_psd`.
+    f : array_like, shape (nf,)
+        Hz.
+
+    Returns
+    -------
+    Metrics
+    """
+    rms = np.sqrt(np.trapezoid(psd, np.asarray(f, dtype=float), axis=-2))
+    return Metrics(rcp=rms[..., 0], dtl=rms[..., 1], sws=rms[..., 2])
+
+
+def is_stable(model):
+    """True where every eigenvalue of A has a negative real part (batch shape)."""
+    return np.all(np.linalg.eigvals(model.A).real < 0, axis=-1)
+
+
+def check_stable(model):
+    """Raise :class:`UnstableSystemError` naming the first unstable design of a batch."""
+    stable = is_stable(model)
+    if not np.all(stable):
+        bad = tuple(int(i) for i in np.argwhere(~np.asarray(stable))[0])
+        eig = np.linalg.eigvals(model.design(bad).A if bad else model.A)
+        worst = eig[np.argmax(eig.real)]
+        raise UnstableSystemError(
+            f"{model.name}{list(bad) if bad else ''}",
+            f"eigenvalue {worst.real:.4g}{worst.imag:+.4g}j has non-negative real part",
+        )
+
+
+def evaluate(model, road, band, require_stable=True, aw_weighting=None):
+    """R.m.s. RCP, DTL and SWS by trapezoidal integration of the output PSDs over a band.
+
+    Parameters
+    ----------
+    model : LinearModel
+    road : Road
+        One road, or a batch of roads (array fields): the result then has shape
+        design batch + road batch, the frequency response being computed once per design.
+    band : Band or array_like
+        A Band, or explicit frequencies (Hz) to integrate over.
+    require_stable : bool, optional
+        If True (default) an unstable design raises UnstableSystemError; otherwise
+        its metrics are NaN.
+    aw_weighting : callable, optional
+        f -> amplitude factor of a second acceleration weighting (``qsusp.weighting.wk``
+        for the ISO 2631-1 a_w); its weighted r.m.s. is returned as ``Metrics.aw``.
+
+    Returns
+    -------
+    Metrics
+    """
+    f = band.frequencies if isinstance(band, Band) else np.asarray(band, dtype=float)
+    if require_stable:
+        check_stable(model)
+    h2 = np.abs(frequency_response(model, f)) ** 2
+    weights = output_weights(f)
+    if aw_weighting is not None:  # a fourth output: the acceleration under the second weighting
+        h2 = np.concatenate([h2, h2[..., :1]], axis=-1)
+        weights = np.concatenate([weights, (aw_weighting(f) ** 2)[:, None]], axis=-1)
+    road_psd = np.asarray(road.psd(f), dtype=float)
+    if road_psd.ndim == 1:
+        mean_square = np.trapezoid(h2 * (road_psd[:, None] * weights), f, axis=-2)
+    else:  # a road batch: the same trapezoidal sums, contracted without forming every PSD
+        batch = road_psd.shape[:-1]
+        spectra = road_psd.reshape(-1, f.size) * _trapezoid_weights(f)
+        mean_square = np.einsum("...fc,rf->...rc", h2 * weights, spectra)
+        mean_square = mean_square.reshape(mean_square.shape[:-2] + batch + mean_square.shape[-1:])
+    values = list(np.moveaxis(np.sqrt(mean_square), -1, 0))
+    if not require_stable:
+        stable = is_stable(model)
+        stable = stable.reshape(stable.shape + (1,) * (values[0].ndim - stable.ndim))
+        values = [np.where(stable, m, np.nan) for m in values]
+    return Metrics(*values)
+
+
+def _trapezoid_weights(f):
+    """w such that sum(w * y) is np.trapezoid(y, f)."""
+    d = np.diff(f)
+    w = np.zeros(f.size)
+    w[:-1] += 0.5 * d
+    w[1:] += 0.5 * d
+    return w
+
+
+def stack_models(models, name="stacked models"):
+    """One batch of linear models of different sizes, for one call of the evaluator.
+
+    Each model's batch is flattened and its state space padded to the largest state
+    count with decoupled, stable states (x' = -x, not driven, not observed), which
+    change no output.
+
+    Parameters
+    ----------
+    models : sequence of LinearModel
+    name : str, optional
+
+    Returns
+    -------
+    LinearModel
+        Batch shape (N,), N the total number of designs, in the order given.
+    """
+    n = max(m.n_states for m in models)
+    parts = {key: [] for key in "ABCD"}
+    for m in models:
+        shape, k = m.batch_shape, m.n_states
+        count = int(np.prod(shape)) if shape else 1
+        A = np.broadcast_to(-np.eye(n), (count, n, n)).copy()
+        A[:, :k, :k] = np.broadcast_to(m.A, shape + (k, k)).reshape(count, k, k)
+        B = np.zeros((count, n, 2))
+        B[:, :k] = np.broadcast_to(m.B, shape + (k, 2)).reshape(count, k, 2)
+        C = np.zeros((count, 3, n))
+        C[:, :, :k] = np.broadcast_to(m.C, shape + (3, k)).reshape(count, 3, k)
+        D = np.broadcast_to(m.D, shape + (3, 2)).reshape(count, 3, 2)
+        for key, value in zip("ABCD", (A, B, C, D)):
+            parts[key].append(value)
+    return LinearModel(*(np.concatenate(parts[key]) for key in "ABCD"), name=name)

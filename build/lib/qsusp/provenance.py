@@ -1,0 +1,434 @@
+"""Provenance of a reproduction run: code version, configuration, packages and rule run times.
+
+Small functions that describe where a set of results came from, for the report's
+provenance section. Nothing here touches the numerics; the only I/O is reading
+benchmark files (Snakemake's ``benchmark:`` TSVs) and asking git for the commit.
+"""
+
+import ast
+import hashlib
+import json
+import platform
+import subprocess
+from dataclasses import dataclass
+from importlib import metadata
+from pathlib import Path
+
+import numpy as np
+
+__all__ = ["PACKAGES", "Provenance", "git_commit", "config_hash", "package_versions", "read_benchmarks",
+           "collect", "canonical", "library_modules", "library_module_names", "script_imports", "code_hash"]
+
+#: Packages whose versions the report records.
+PACKAGES = ("qsusp", "numpy", "scipy", "control", "pandas", "matplotlib", "numba", "jinja2", "snakemake",
+            "weasyprint")
+
+
+def git_commit(root):
+    """The git commit of ``root`` (with ``-dirty`` if the tree has uncommitted changes), or ``"unknown"``.
+
+    Parameters
+    ----------
+    root : path
+        A directory inside the repository.
+
+    Returns
+    -------
+    str
+    """
+    def git(*args):
+        return subprocess.run(["git", "-C", str(root), *args], capture_output=True, text=True, timeout=10,
+                              check=True).stdout.strip()
+
+    try:
+        commit = git("rev-parse", "HEAD")
+        dirty = git("status", "--porcelain", "--untracked-files=no")
+    except (OSError, subprocess.SubprocessError):
+        return "unknown"
+    return commit + ("-dirty" if dirty else "")
+
+
+def config_hash(config):
+    """SHA-256 (first 16 hex digits) of a configuration, independent of key order.
+
+    Parameters
+    ----------
+    config : mapping
+        The parsed configuration (JSON-serialisable values).
+
+    Returns
+    -------
+    str
+    """
+    text = json.dumps(config, sort_keys=True, separators=(",", ":"), default=str)
+    return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+def _schema_at(schema, node):
+    """A schema node with its ``$ref`` (``#/definitions/...``) followed."""
+    while isinstance(node, dict) and "$ref" in node:
+        target = schema
+        for part in node["$ref"].lstrip("#/").split("/"):
+            target = target[part]
+        node = target
+    return node if isinstance(node, dict) else {}
+
+
+def canonical(value, schema, node=None):
+    """A configuration value in one canonical form, so that equal settings compare equal as rule params.
+
+    Mappings get sorted keys; an integer where the schema says ``number`` becomes a float (``20`` and ``20.0``
+    are one speed). Snakemake compares params by their text, so without this a restated value or another key order
+    reruns jobs.
+
+    Parameters
+    ----------
+    value : object
+        A parsed config value (the whole config with ``node`` None).
+    schema : mapping
+        The config's JSON schema.
+    node : mapping, optional
+        The schema node describing ``value``; the schema's root by default.
+
+    Returns
+    -------
+    object
+    """
+    node = _schema_at(schema, schema if node is None else node)
+    if isinstance(value, dict):
+        properties = node.get("properties", {})
+        extra = node.get("additionalProperties")
+        return {key: canonical(value[key], schema, properties.get(key, extra if isinstance(extra, dict) else {}))
+                for key in sorted(value)}
+    if isinstance(value, list):
+        items = node.get("items", {})
+        return [canonical(item, schema, items if isinstance(items, dict) else {}) for item in value]
+    types = node.get("type")
+    types = {types} if isinstance(types, str) else set(types or ())
+    for branch in node.get("anyOf", []) + node.get("oneOf", []):
+        branch_type = _schema_at(schema, branch).get("type")
+        types |= {branch_type} if isinstance(branch_type, str) else set(branch_type or ())
+    if isinstance(value, int) and not isinstance(value, bool) and "number" in types and "integer" not in types:
+        return float(value)
+    return value
+
+
+def package_versions(names=PACKAGES):
+    """Python's version and the installed version of each named distribution (``"not installed"`` when absent).
+
+    Returns
+    -------
+    dict
+        ``python`` (with the platform), then name -> version string, in the order given.
+    """
+    versions = {"python": f"{platform.python_version()} ({platform.platform(terse=True)})"}
+    for name in names:
+        try:
+            versions[name] = metadata.version(name)
+        except metadata.PackageNotFoundError:
+            versions[name] = "not installed"
+    return versions
+
+
+def _read_tsv(path):
+    import pandas as pd  # imported where used: the Snakefile hashes library code through this module
+
+    try:
+        frame = pd.read_csv(path, sep="\t", na_values=["-", "NA"])
+    except (pd.errors.EmptyDataError, pd.errors.ParserError):
+        return None
+    if not len(frame):
+        return None
+    last = frame.iloc[-1]
+    return tuple(float(last.get(column, float("nan"))) for column in ("s", "max_rss", "cpu_time"))
+
+
+def read_benchmarks(directory, rules=None):
+    """Wall-clock time and peak memory of each rule from Snakemake benchmark files.
+
+    Parameters
+    ----------
+    directory : path
+        Folder of ``<rule>.tsv`` files written by ``benchmark:`` directives; a rule
+        with wildcards has a folder ``<rule>/`` of one file per job.
+    rules : iterable of str, optional
+        Rules to list. A rule without a benchmark file is listed with empty
+        values; by default every rule found is listed.
+
+    Returns
+    -------
+    DataFrame
+        Columns ``rule, jobs, seconds, max_rss_mb, cpu_seconds``, sorted by rule name;
+        times are summed over a rule's jobs and memory is their peak.
+    """
+    import pandas as pd  # imported where used: the Snakefile hashes library code through this module
+
+    directory = Path(directory)
+    found = {}
+    if directory.is_dir():
+        found = {p.stem: [p] for p in directory.glob("*.tsv")}
+        for folder in (p for p in directory.iterdir() if p.is_dir()):
+            found.setdefault(folder.name, []).extend(sorted(folder.glob("*.tsv")))
+    names = sorted(set(rules) if rules is not None else found)
+    rows = []
+    for name in names:
+        records = [r for r in (_read_tsv(path) for path in found.get(name, [])) if r is not None]
+        if records:
+            seconds, rss, cpu = np.array(records).T
+            rows.append({"rule": name, "jobs": len(records), "seconds": seconds.sum(), "max_rss_mb": rss.max(),
+                         "cpu_seconds": cpu.sum()})
+        else:
+            rows.append({"rule": name, "jobs": 0, "seconds": np.nan, "max_rss_mb": np.nan, "cpu_seconds": np.nan})
+    return pd.DataFrame(rows, columns=["rule", "jobs", "seconds", "max_rss_mb", "cpu_seconds"])
+
+
+@dataclass(frozen=True)
+class Provenance:
+    """Everything the report says about where its numbers came from.
+
+    Attributes
+    ----------
+    generated : str
+        Time stamp of the report (UTC, ISO 8601).
+    commit : str
+    config_hash : str
+    packages : dict
+        name -> version.
+    timings : DataFrame
+        As returned by :func:`read_benchmarks`.
+    """
+
+    generated: str
+    commit: str
+    config_hash: str
+    packages: dict
+    timings: "pandas.DataFrame"
+
+    @property
+    def total_seconds(self):
+        """Sum of the rules' recorded wall-clock times (rules without a record count 0)."""
+        return float(self.timings["seconds"].fillna(0).sum())
+
+
+def collect(root, config, benchmark_dir, rules=None, generated=None):
+    """Gather the provenance of a run.
+
+    Parameters
+    ----------
+    root : path
+        Repository (workflow) directory, for the git commit.
+    config : mapping
+    benchmark_dir : path
+    rules : iterable of str, optional
+        Rules expected to have benchmark files.
+    generated : str, optional
+        Time stamp; defaults to now (UTC).
+
+    Returns
+    -------
+    Provenance
+    """
+    if generated is None:
+        from datetime import datetime, timezone
+        generated = datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M:%S UTC")
+    return Provenance(generated=generated, commit=git_commit(root), config_hash=config_hash(config),
+                      packages=package_versions(), timings=read_benchmarks(benchmark_dir, rules))
+
+
+@dataclass(frozen=True)
+class _ModuleImports:
+    """What executing one module of the package imports (dotted names, relative imports resolved).
+
+    ``eager`` are its module-level imports (run when it is loaded), ``deferred`` the imports inside its functions
+    (run when they are called), each a tuple of ``(module, names)`` with ``names`` None for ``import a.b``;
+    ``lazy`` maps the public names of a package ``__init__`` that loads them on first use (PEP 562
+    ``__getattr__`` over a ``_DEFINED_IN`` table of name -> submodule) to the module defining them.
+    """
+
+    eager: tuple
+    deferred: tuple
+    lazy: dict
+
+
+def _is_type_checking(test):
+    return (isinstance(test, ast.Name) and test.id == "TYPE_CHECKING"
+            or isinstance(test, ast.Attribute) and test.attr == "TYPE_CHECKING")
+
+
+def _absolute(module, level, current, is_package):
+    """The absolute name of a (possibly relative) import made in module ``current``."""
+    if not level:
+        return module
+    parts = current.split(".") if is_package else current.split(".")[:-1]
+    base = parts[:len(parts) - (level - 1)]
+    return ".".join(base + ([module] if module else []))
+
+
+def _parse_imports(source, current, is_package):
+    """The imports of a module's source, split into module-level and function-level ones."""
+    tree = ast.parse(source)
+    eager, deferred, lazy = [], [], {}
+
+    def record(node, into):
+        if isinstance(node, ast.Import):
+            into.extend((alias.name, None) for alias in node.names)
+        elif isinstance(node, ast.ImportFrom):
+            into.append((_absolute(node.module, node.level, current, is_package),
+                         tuple(alias.name for alias in node.names)))
+
+    def walk(body, into):
+        for node in body:
+            if isinstance(node, (ast.Import, ast.ImportFrom)):
+                record(node, into)
+            elif isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef, ast.Lambda)):
+                for inner in ast.walk(node):
+                    record(inner, deferred)
+            elif isinstance(node, ast.ClassDef):
+                walk(node.body, into)  # a class body runs when the module is loaded; its methods do not
+            elif isinstance(node, ast.If) and _is_type_checking(node.test):
+                continue  # imports for type checkers only, never run
+            elif isinstance(node, (ast.If, ast.Try, ast.With, ast.For, ast.While)) or type(node).__name__ == "TryStar":
+                for field in ("body", "orelse", "finalbody"):
+                    walk(getattr(node, field, []), into)
+                for handler in getattr(node, "handlers", []):
+                    walk(handler.body, into)
+            elif (is_package and isinstance(node, (ast.Assign, ast.AnnAssign))
+                  and any(isinstance(target, ast.Name) and target.id == "_DEFINED_IN"
+                          for target in (node.targets if isinstance(node, ast.Assign) else [node.target]))):
+                table = ast.literal_eval(node.value)  # name -> submodule, for the package's __getattr__
+                lazy.update({name: f"{current}.{module.lstrip('.')}" for name, module in table.items()})
+
+    walk(tree.body, eager)
+    return _ModuleImports(tuple(eager), tuple(deferred), lazy)
+
+
+class _Package:
+    """The modules of one package on disk, each parsed once (shared by every script of a run)."""
+
+    def __init__(self, package_dir, cache):
+        self.root = Path(package_dir)
+        self.name = self.root.name
+        self.cache = cache
+
+    def path(self, module):
+        """Source file of a dotted module name of the package, or None if it is not one of its modules."""
+        parts = module.split(".")
+        if parts[0] != self.name:
+            return None
+        base = self.root.joinpath(*parts[1:])
+        if (base / "__init__.py").is_file():
+            return base / "__init__.py"
+        if len(parts) > 1 and base.with_suffix(".py").is_file():
+            return base.with_suffix(".py")
+        return None
+
+    def imports(self, module):
+        if module not in self.cache:
+            path = self.path(module)
+            self.cache[module] = _parse_imports(path.read_text(), module, path.name == "__init__.py")
+        return self.cache[module]
+
+    def load(self, module, loaded):
+        """Add to ``loaded`` the modules that ``import <module>`` executes: every package on its path, the module
+        and, transitively, their module-level imports."""
+        parts = module.split(".")
+        for end in range(1, len(parts) + 1):
+            name = ".".join(parts[:end])
+            if name in loaded or self.path(name) is None:
+                continue
+            loaded.add(name)
+            for imported in self.imports(name).eager:
+                self.execute(imported, loaded)
+
+    def execute(self, statement, loaded):
+        """Add to ``loaded`` what one import statement ``(module, names)`` executes."""
+        module, names = statement
+        if self.path(module) is None:
+            return
+        self.load(module, loaded)
+        for name in names or ():
+            if self.path(f"{module}.{name}") is not None:
+                self.load(f"{module}.{name}", loaded)  # from pkg import submodule
+            elif name in self.imports(module).lazy:
+                self.load(self.imports(module).lazy[name], loaded)  # a package's name loaded on first use
+
+    def closure(self, statements):
+        """Modules run by import statements, then by the function-level imports of every module they load."""
+        loaded = set()
+        for statement in statements:
+            self.execute(statement, loaded)
+        done = set()
+        while loaded - done:
+            module = min(loaded - done)
+            done.add(module)
+            for statement in self.imports(module).deferred:
+                self.execute(statement, loaded)
+        return loaded
+
+
+def script_imports(script):
+    """Every import statement of a script, as ``(module, names)`` pairs (``names`` None for ``import a.b``)."""
+    statements = []
+    for node in ast.walk(ast.parse(Path(script).read_text())):
+        if isinstance(node, ast.Import):
+            statements.extend((alias.name, None) for alias in node.names)
+        elif isinstance(node, ast.ImportFrom) and not node.level:
+            statements.append((node.module, tuple(alias.name for alias in node.names)))
+    return statements
+
+
+def library_module_names(script, package_dir, cache=None):
+    """The dotted names of the package's modules that a script runs.
+
+    These are the modules defining the names it imports (re-exports and lazily exported names of a package
+    resolved to the module that defines them), every module those import at module level, transitively, and the
+    modules imported inside the functions of any of them (run when called). The package's own top-level
+    ``__init__`` is included: every import of the package runs it.
+
+    Parameters
+    ----------
+    script : path
+        A Python source file (a workflow script).
+    package_dir : path
+        The package's folder (``qsusp/``).
+    cache : dict, optional
+        Module name -> its parsed imports; pass the same dict for many scripts so that each module is parsed once.
+
+    Returns
+    -------
+    set of str
+    """
+    package = _Package(package_dir, {} if cache is None else cache)
+    return package.closure(script_imports(script))
+
+
+def library_modules(script, package_dir, cache=None):
+    """The source files of the package that a script runs (see :func:`library_module_names`).
+
+    Returns
+    -------
+    list of Path
+        Sorted; the top-level package's ``__init__`` (its table of names, run by every script) is left out, so
+        that a new public name reruns nothing.
+    """
+    package = _Package(package_dir, {} if cache is None else cache)
+    names = package.closure(script_imports(script)) - {package.name}
+    return sorted(package.path(name) for name in names)
+
+
+def code_hash(paths, cache=None):
+    """SHA-256 (first 16 hex digits) of the contents of source files, in the order given.
+
+    Parameters
+    ----------
+    paths : iterable of path
+    cache : dict, optional
+        Path -> digest of its contents; pass the same dict for many calls so that each file is read once.
+    """
+    cache = {} if cache is None else cache
+    digest = hashlib.sha256()
+    for path in map(Path, paths):
+        if path not in cache:
+            cache[path] = hashlib.sha256(path.read_bytes()).digest()
+        digest.update(f"{path.parent.name}/{path.name}".encode() + b"\0" + cache[path])
+    return digest.hexdigest()[:16]

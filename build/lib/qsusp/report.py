@@ -1,0 +1,515 @@
+"""Assemble the reproduction report from result files and per-chapter section specifications.
+
+Each chapter's ``report/sections/<chapter>.yaml`` names its tables, figures and
+errata; this module reads only those result files (it never recomputes), sets
+each reproduced value beside the published one with its deviation, and renders
+one HTML document with Jinja2. (pandas and Jinja2 are imported where used: the Snakefile
+reads the section files through :func:`read_section_spec` at parse time.)
+"""
+
+import json
+import re
+from dataclasses import dataclass, field
+from pathlib import Path
+
+import numpy as np
+import yaml
+
+__all__ = ["ComparedTable", "compare_table", "read_section_spec", "load_section", "build_report", "write_pdf",
+           "format_number", "format_scientific", "Finding", "FINDING_READERS", "finding_reader", "build_findings"]
+
+
+def format_number(value):
+    """Compact display of a table value (4 significant figures, integers for large magnitudes)."""
+    if value is None or (isinstance(value, float) and np.isnan(value)):
+        return ""
+    if isinstance(value, (bool, np.bool_)):
+        return "yes" if value else "no"
+    if isinstance(value, (int, np.integer)):
+        return str(int(value))
+    if isinstance(value, (float, np.floating)):
+        magnitude = abs(float(value))
+        if magnitude >= 1e7:
+            return f"{value:.4g}"
+        if magnitude >= 1000:
+            return f"{value:.0f}"
+        if magnitude >= 1e-3 or magnitude == 0:
+            return f"{value:.4g}"
+        return f"{value:.3e}"
+    return str(value)
+
+
+@dataclass
+class ComparedTable:
+    """A thesis table with reproduced values, published values and deviations.
+
+    Attributes
+    ----------
+    name, caption, file : str
+    header : list of str
+    rows : list of list of dict
+        Cells ``{"text": ..., "cls": ...}``; ``cls`` marks deviations beyond tolerance.
+    cells : int
+        Number of compared cells.
+    within : int
+        Compared cells within tolerance.
+    worst : float
+        Largest relative (or absolute, for absolute tolerances) deviation.
+    """
+
+    name: str
+    caption: str
+    file: str
+    header: list
+    rows: list
+    cells: int = 0
+    within: int = 0
+    worst: float = 0.0
+    worst_label: str = ""
+    compared: bool = True
+    notes: list = field(default_factory=list)
+
+
+def _shown_class(value):
+    """Cell class of a plain (not compared) value: text left-aligned, booleans marked yes/no."""
+    if isinstance(value, (bool, np.bool_)):
+        return "yes" if value else "no"
+    if isinstance(value, str):
+        return "text"
+    return ""
+
+
+def _tolerance(spec):
+    if isinstance(spec, dict):
+        return ("abs", float(spec["abs"]))
+    return ("rel", float(spec))
+
+
+def compare_table(frame, spec):
+    """Lay out one table: key columns, then reproduced / thesis / deviation per compared column.
+
+    Parameters
+    ----------
+    frame : DataFrame
+        The result file, holding ``c`` and ``c_thesis`` for every compared column ``c``.
+    spec : dict
+        The table's entry of a section file (``name``, ``file``, ``key``, ``compare``, ``show``,
+        optionally ``max_rows`` to show only the first rows).
+
+    Returns
+    -------
+    ComparedTable
+    """
+    import pandas as pd
+
+    key = list(spec.get("key", []))
+    compare = dict(spec.get("compare", {}) or {})
+    show = list(spec.get("show", []) or [])
+    missing = [c for c in key + show + list(compare) + [f"{c}_thesis" for c in compare] if c not in frame.columns]
+    if missing:
+        raise KeyError(f"{spec['name']} ({spec['file']}): missing columns {missing}")
+    if not compare and not key and not show:
+        show = list(frame.columns)
+    header = key + show
+    for column in compare:
+        header += [column, f"{column} (thesis)", "deviation"]
+    table = ComparedTable(spec["name"], spec.get("caption", ""), spec["file"], header, [], compared=bool(compare))
+    worst = -1.0
+    shown = frame if spec.get("max_rows") is None else frame.head(int(spec["max_rows"]))
+    for _, record in shown.iterrows():
+        cells = [{"text": format_number(record[c]), "cls": "key"} for c in key]
+        cells += [{"text": format_number(record[c]), "cls": _shown_class(record[c])} for c in show]
+        for column, tol_spec in compare.items():
+            value, published = record[column], record[f"{column}_thesis"]
+            kind, tol = _tolerance(tol_spec)
+            cells.append({"text": format_number(value), "cls": "repro"})
+            cells.append({"text": format_number(published), "cls": "thesis"})
+            if pd.isna(published) or pd.isna(value):
+                cells.append({"text": "", "cls": ""})
+                continue
+            if kind == "abs":
+                dev = float(value - published)
+                text, size = f"{dev:+.2f}", abs(dev)
+            else:
+                dev = float((value - published) / abs(published)) if published != 0 else np.inf
+                text, size = f"{100 * dev:+.2f} %", abs(dev)
+            ok = size <= tol * (1 + 1e-9)
+            table.cells += 1
+            table.within += int(ok)
+            if size > worst:
+                worst = size
+                table.worst_label = text
+            cells.append({"text": text, "cls": "ok" if ok else "bad"})
+        table.rows.append(cells)
+    table.worst = max(worst, 0.0)
+    return table
+
+
+def _holds(column):
+    """A claims table's ``holds`` column as booleans (accepts bools, 0/1 and true/yes strings)."""
+    if column.dtype == bool:
+        return column
+    return column.astype(str).str.strip().str.lower().isin(["true", "yes", "1", "1.0"])
+
+
+class _SectionLoader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):
+    """YAML 1.1 without yes/no/on/off booleans: section files name a column ``no``. (libyaml's parser where
+    installed: the Snakefile reads every section file at parse time.)"""
+
+
+_SectionLoader.yaml_implicit_resolvers = {
+    first: [(tag, regex) for tag, regex in resolvers if tag != "tag:yaml.org,2002:bool"]
+    for first, resolvers in yaml.SafeLoader.yaml_implicit_resolvers.items()
+}
+_SectionLoader.add_implicit_resolver("tag:yaml.org,2002:bool", re.compile(r"^(?:true|True|TRUE|false|False|FALSE)$"),
+                                     list("tTfF"))
+
+
+def read_section_spec(path):
+    """The parsed section file alone (no result files read); ``no`` stays a column name, not False."""
+    return yaml.load(Path(path).read_text(), Loader=_SectionLoader)
+
+
+def format_scientific(value):
+    """HTML of a number in scientific notation, as the method texts print road constants: 3.14&times;10<sup>-6</sup>."""
+    text = f"{float(value):.3g}"
+    if "e" not in text:
+        return text
+    mantissa, exponent = text.split("e")
+    power = f"10<sup>{int(exponent)}</sup>"
+    return power if mantissa == "1" else f"{mantissa}&times;{power}"
+
+
+_COUNT_WORDS = dict(enumerate(["zero", "one", "two", "three", "four", "five", "six", "seven", "eight", "nine", "ten"]))
+
+
+def _method_environment():
+    import jinja2
+
+    env = jinja2.Environment()
+    env.filters["sci"] = format_scientific
+    env.filters["g"] = lambda value: f"{float(value):g}"
+    env.filters["words"] = lambda n: _COUNT_WORDS.get(int(n), str(int(n)))
+    return env
+
+
+def _run_values(config):
+    """Derived values of the run's configuration that the method texts print (band lines, profile samples)."""
+    if not config:
+        return {}
+    band, profiles = config["band"], config["road_profiles"]
+    rate = profiles["sample_rate"]
+    return {"lines": int(round((band["f_max"] - band["f_min"]) / band["df"])) + 1,
+            "samples": int(round(profiles["duration"] * rate)),
+            "analysed_samples": int(round((profiles["duration"] - config["semiactive"]["transient"]) * rate))}
+
+
+def load_section(path, outdir, config=None):
+    """Read a section file and the result files it names.
+
+    Parameters
+    ----------
+    path, outdir : str or Path
+        The section file and the run's output directory.
+    config : dict, optional
+        The run's configuration: the method text prints its road, band and profile settings
+        (as ``config`` and the derived ``run.lines``, ``run.samples``, ``run.analysed_samples``).
+
+    Returns
+    -------
+    dict
+        The section with ``tables`` as :class:`ComparedTable`, ``frames`` (name -> DataFrame),
+        ``data`` (name -> parsed JSON) and rendered ``method`` HTML.
+    """
+    import pandas as pd
+
+    spec = read_section_spec(path)
+    outdir = Path(outdir)
+    frames = {t["name"]: pd.read_csv(outdir / t["file"]) for t in spec.get("tables", [])}
+    data = {d["name"]: json.loads((outdir / d["file"]).read_text()) for d in spec.get("data", [])}
+    tables = [compare_table(frames[t["name"]], t) for t in spec.get("tables", [])]
+    try:
+        method = _method_environment().from_string(spec.get("method", "")).render(
+            tables=frames, data=data, np=np, config=config or {}, run=_run_values(config))
+    except Exception as error:  # a template error names the section whose method text failed
+        raise ValueError(f"{path}: the method text does not render: {type(error).__name__}: {error}") from error
+    for figure in spec.get("figures", []):
+        if not (outdir / figure["file"]).exists():
+            raise FileNotFoundError(f"{path}: figure {figure['file']} is not in {outdir}")
+    return {**spec, "key": Path(path).stem, "method": method, "tables": tables, "frames": frames, "data": data}
+
+
+@dataclass(frozen=True)
+class Finding:
+    """One line of the report's findings page.
+
+    Attributes
+    ----------
+    topic : str
+        The group it is listed under ("Tables reproduced", "Errata", ...).
+    text : str
+        The line (HTML), every number in it read from a results file.
+    source : str
+        The results file (relative to the output directory) or section it was read from.
+    bad : bool
+        Marks a deviation, a claim that does not hold, and so on.
+    """
+
+    topic: str
+    text: str
+    source: str = ""
+    bad: bool = False
+
+
+# Results files that add findings when they are among the report's inputs: regular expression on the path
+# relative to the output directory -> function(frame, match, path) returning a list of Finding. A chapter adds a
+# finding by writing its file and registering a reader with @finding_reader.
+FINDING_READERS = {}
+
+
+def finding_reader(pattern):
+    """Register ``function(frame, match, path) -> list of Finding`` for the results files matching ``pattern``."""
+    def register(function):
+        FINDING_READERS[re.compile(pattern)] = function
+        return function
+    return register
+
+
+def _pct(value):
+    return f"{value:+.1f} %"
+
+
+@finding_reader(r"(?:^|/)tables/table_(?P<table>\w+?)_best\.csv$")
+def _best_design_findings(frame, match, path):
+    """Own best designs of one thesis table: rows meeting their targets and beating the published RCP."""
+    name = "Table " + match.group("table").replace("_", ".")
+    line, = best_design_lines({name: frame})
+    text = f"{name}: the best designs meet their targets in {line.met} of {line.rows} rows"
+    if line.beat:
+        row = f", row {line.largest_gain_row}" if line.largest_gain_row else ""
+        text += (f"; {line.beat} of them beat the published RCP, by {line.beat_mean_pct:.1f} % on average "
+                 f"(at most {line.largest_gain_pct:.1f} %{row})")
+    else:
+        text += "; none beats the published RCP"
+    if line.met:
+        text += f"; mean RCP gain over the rows meeting their targets {line.mean_gain_pct:.1f} %"
+    return [Finding("Best designs", text + ".", path, bad=not line.beat)]
+
+
+@finding_reader(r"(?:^|/)tables/envelope\.csv$")
+def _envelope_findings(frame, match, path):
+    """The operating envelope: how many cases, the comfort verdicts, the worst tyre load and travel."""
+    cases = (f"{len(frame)} cases ({frame['system'].nunique()} systems, {frame['road'].nunique()} roads, "
+             f"{frame['speed_ms'].nunique()} speeds)")
+    verdicts = frame["comfort"].astype(str).value_counts()
+    text = f"Envelope: {cases}; comfort " + ", ".join(f"{v}: {n}" for v, n in verdicts.items())
+    for column, what, fmt in (("dtl_ratio", "largest DTL ratio", "{:.3g}"), ("p_travel", "largest travel probability",
+                                                                              "{:.3g}")):
+        if column in frame.columns and frame[column].notna().any():
+            worst = frame.loc[frame[column].idxmax()]
+            text += (f"; {what} {fmt.format(worst[column])} ({worst['system']}, {worst['road']}, "
+                     f"{format_number(worst['speed_ms'])} m/s)")
+    return [Finding("Envelope", text + ".", path)]
+
+
+_ABBREVIATIONS = ("Fig", "Figs", "eq", "eqs", "Eq", "e.g", "i.e", "vs", "approx", "No", "cf", "al", "r.m.s", "m.p.h")
+
+
+def _first_sentence(text, limit=260):
+    """The first sentence of an erratum (HTML kept); past ``limit`` characters the plain text is cut at a word."""
+    end = len(text)
+    for match in re.finditer(r"[.;](?=\s+[A-Z(<'\"])", text):
+        before = re.search(r"(&?[\w.#]+)$", text[:match.start()])
+        if before and (before.group(1) in _ABBREVIATIONS or before.group(1).startswith("&")):
+            continue  # an abbreviation, or the ';' of an HTML entity
+        end = match.start() + 1
+        break
+    sentence = text[:end].strip()
+    if len(re.sub(r"<[^>]+>", "", sentence)) > limit:
+        plain = re.sub(r"<[^>]+>", "", sentence)
+        sentence = plain[:limit].rsplit(" ", 1)[0] + " &hellip;"
+    return sentence
+
+
+def _claim_margin(evidence):
+    """'the deciding number, holds if ...' from a claims table's evidence text."""
+    match = re.search(r"value = (?P<what>[^;]+?); holds if (?P<rule>.+?)(?: \(left out|$)", str(evidence))
+    if match:
+        return match.group("what"), match.group("rule")
+    match = re.search(r"holds if (?P<rule>.+?)(?: \(left out|$)", str(evidence))
+    return ("value", match.group("rule")) if match else (None, None)
+
+
+def build_findings(sections, files=(), outdir=None):
+    """The findings page: what the reproduction found, every number read from results files.
+
+    Parameters
+    ----------
+    sections : list of dict
+        As returned by :func:`load_section` (their compared tables, errata and claims tables).
+    files : sequence of path, optional
+        The report's input files; each one a reader of :data:`FINDING_READERS` matches adds its findings
+        (read from ``outdir``).
+    outdir : path, optional
+        The output directory the relative paths are under (default: paths as given).
+
+    Returns
+    -------
+    list of Finding
+        Tables reproduced and the worst deviations, the claims that do not hold and by how much, one line per
+        erratum, then the findings of the matched files, in that order.
+    """
+    import pandas as pd
+
+    sections = sorted(sections, key=lambda s: s.get("order", 0))
+    findings = []
+    tables = [(s["title"], t) for s in sections for t in s["tables"] if t.compared]
+    if tables:
+        exact = sum(t.within == t.cells for _, t in tables)
+        within, cells = sum(t.within for _, t in tables), sum(t.cells for _, t in tables)
+        findings.append(Finding("Tables reproduced", (
+            f"{len(tables)} tables compared with the thesis: {exact} entirely within tolerance; {within} of {cells} "
+            f"compared cells ({100 * within / cells:.1f} %) within tolerance." if cells else
+            f"{len(tables)} tables compared."), "summary"))
+        off = sorted((t for _, t in tables if t.within < t.cells), key=lambda t: (t.within - t.cells, -t.worst))
+        for t in off:
+            findings.append(Finding("Tables reproduced", (
+                f"<a href=\"#{t.name.replace(' ', '-')}\">{t.name}</a>: {t.cells - t.within} of {t.cells} cells beyond "
+                f"tolerance, worst deviation {t.worst_label}."), t.file, bad=True))
+    for s in sections:
+        for name, frame in s.get("frames", {}).items():
+            if "holds" not in frame.columns:
+                continue
+            holds = _holds(frame["holds"])
+            spec = next((t for t in s.get("tables", []) if t.name == name), None)
+            findings.append(Finding("Claims", f"{name}: {int(holds.sum())} of {len(frame)} claims hold.",
+                                    spec.file if spec else name))
+            for _, row in frame[~holds].iterrows():
+                what, rule = _claim_margin(row.get("evidence", ""))
+                text = f"Does not hold: {str(row['claim']).rstrip('.')}"
+                if what is not None:
+                    text += f" ({what} = {format_number(row['value'])}; holds if {rule})."
+                elif "value" in frame.columns:
+                    text += f" (value {format_number(row['value'])})."
+                findings.append(Finding("Claims", text, spec.file if spec else name, bad=True))
+    for s in sections:
+        for erratum in s.get("errata", []) or []:
+            findings.append(Finding("Errata", _first_sentence(str(erratum)),
+                                    f"report/sections/{s['key']}.yaml" if "key" in s else s["title"]))
+    root = Path(outdir) if outdir is not None else None
+    relative = {}
+    for path in sorted({str(p) for p in files}):
+        inside = root is not None and Path(path).is_relative_to(root)
+        relative[str(Path(path).relative_to(root)) if inside else path] = path
+    for pattern, reader in FINDING_READERS.items():  # in the order the readers were registered
+        for name, path in relative.items():
+            match = pattern.search(name)
+            if match:
+                findings.extend(reader(pd.read_csv(path), match, name))
+    return findings
+
+
+@dataclass
+class BestDesignLine:
+    """Summary of one best-designs table: rows met and at least as good as the published row, mean improvement.
+
+    ``beat`` counts the rows met and strictly better than published, ``beat_mean_pct`` is their mean gain, and
+    ``largest_gain_pct`` / ``largest_gain_row`` the largest gain among them (NaN / "" when there is none).
+    """
+
+    name: str
+    rows: int
+    met: int
+    as_good: int
+    beat_1pct: int
+    mean_gain_pct: float
+    on_bound: int
+    beat: int = 0
+    beat_mean_pct: float = float("nan")
+    largest_gain_pct: float = float("nan")
+    largest_gain_row: str = ""
+
+
+def best_design_lines(frames):
+    """A :class:`BestDesignLine` per best-designs table among ``frames`` (name -> DataFrame).
+
+    A best-designs table is one with ``targets_met`` and ``rcp_gain_pct`` (= (published - best)
+    / published x 100); a row counts as at least as good when it meets its targets and its gain
+    is not negative. The mean improvement is over the rows that meet their targets.
+    """
+    lines = []
+    for name, frame in frames.items():
+        if not {"targets_met", "rcp_gain_pct"} <= set(frame.columns):
+            continue
+        met = _holds(frame["targets_met"])
+        gain = frame["rcp_gain_pct"].where(met)
+        bound = frame["on_bound"].fillna("").astype(str).str.strip() if "on_bound" in frame.columns else None
+        beat = gain[gain > 0]
+        top = frame.loc[beat.idxmax()] if len(beat) else None
+        row = "".join(str(top[c]) for c in ("group", "no") if c in frame.columns) if top is not None else ""
+        lines.append(BestDesignLine(name, len(frame), int(met.sum()), int((gain >= 0).sum()), int((gain > 1).sum()),
+                                    float(gain.mean()) if met.any() else float("nan"),
+                                    int((bound != "").sum()) if bound is not None else 0, len(beat),
+                                    float(beat.mean()) if len(beat) else float("nan"),
+                                    float(beat.max()) if len(beat) else float("nan"), row))
+    return lines
+
+
+def build_report(sections, template_path, stylesheet_path, extra=None, findings=None):
+    """Render the report HTML.
+
+    Parameters
+    ----------
+    sections : list of dict
+        As returned by :func:`load_section`.
+    template_path, stylesheet_path : path
+    extra : dict, optional
+        Further template variables (provenance and so on).
+    findings : list of Finding, optional
+        The findings page (default: :func:`build_findings` of the sections alone).
+
+    Returns
+    -------
+    str
+        HTML.
+    """
+    import jinja2
+
+    sections = sorted(sections, key=lambda s: s.get("order", 0))
+    # result paths are relative to outdir and the report sits in <outdir>/report
+    prefix = Path("..")
+    summary = [(s["title"], t) for s in sections for t in s["tables"] if t.compared]
+    errata = [(s["title"], e) for s in sections for e in s.get("errata", []) or []]
+    claims = [(s["title"], name, int(_holds(frame["holds"]).sum()), len(frame))
+              for s in sections for name, frame in s.get("frames", {}).items() if "holds" in frame.columns]
+    grouped = {}
+    for finding in (build_findings(sections) if findings is None else findings):
+        grouped.setdefault(finding.topic, []).append(finding)
+    best = [(s["title"], line) for s in sections for line in best_design_lines(
+        {t.name: s["frames"][t.name] for t in s["tables"] if t.file.endswith("_best.csv")})]
+    env = jinja2.Environment(loader=jinja2.FileSystemLoader(str(Path(template_path).parent)),
+                             autoescape=False, undefined=jinja2.StrictUndefined)
+    template = env.get_template(Path(template_path).name)
+    return template.render(sections=sections, summary=summary, errata=errata, claims=claims, best=best,
+                           findings=list(grouped.items()),
+                           figure_prefix=str(prefix), fmt=format_number,
+                           stylesheet=Path(stylesheet_path).read_text(), **(extra or {}))
+
+
+def write_pdf(html_path, pdf_path):
+    """Render the report HTML to PDF with WeasyPrint (figures resolve relative to the HTML file).
+
+    Returns
+    -------
+    int
+        Number of pages.
+    """
+    import weasyprint
+
+    html_path = Path(html_path)
+    document = weasyprint.HTML(filename=str(html_path), base_url=str(html_path.parent)).render()
+    from .io import atomic_path  # (qsusp.io imports pandas; the Snakefile reads section files through this module)
+
+    with atomic_path(pdf_path) as temporary:  # no reader sees a half-written PDF
+        document.write_pdf(str(temporary))
+    return len(document.pages)

@@ -1,0 +1,104 @@
+"""The best-design front end: the methods by name, the least-RCP design of a structure per row, DTL floors."""
+
+from dataclasses import replace
+
+import numpy as np
+
+from ..linear import Metrics
+from .problems import DesignProblem, Targets
+from .slsqp import SLSQPSettings, slsqp_designs
+from .surrogate import SurrogateSettings, surrogate_designs
+
+
+__all__ = ["settings_from_config", "METHODS", "best_designs", "dtl_floors"]
+
+
+def settings_from_config(section):
+    """The method name and its settings from a config block ``{method: ..., <settings>}``.
+
+    Parameters
+    ----------
+    section : dict
+        ``method`` (a key of :data:`METHODS`) and exactly the fields of its settings class.
+
+    Returns
+    -------
+    method : str
+    settings : SLSQPSettings or SurrogateSettings
+    """
+    method = section["method"]
+    if method not in METHODS:
+        raise ValueError(f"design method must be one of {sorted(METHODS)}, got {method!r}")
+    kind = METHODS[method][1]
+    fields = set(kind.__dataclass_fields__)
+    given = set(section) - {"method"}
+    if given != fields:
+        raise ValueError(f"{method} settings need exactly {sorted(fields)}; missing {sorted(fields - given)}, "
+                         f"unknown {sorted(given - fields)}")
+    return method, kind(**{name: section[name] for name in fields})
+
+
+METHODS = {"slsqp": (slsqp_designs, SLSQPSettings), "surrogate": (surrogate_designs, SurrogateSettings)}
+
+
+def best_designs(structure, problems, bounds, settings, method):
+    """Best designs of a structure for each problem, by a method of :data:`METHODS`.
+
+    Parameters
+    ----------
+    structure : callable
+        X (n, p) -> Metrics of shape (n,), NaN where a design is invalid.
+    problems : sequence of DesignProblem
+    bounds : Bounds
+    settings : SLSQPSettings or SurrogateSettings
+    method : str
+        ``"slsqp"`` for smooth structures (the linear systems), ``"surrogate"`` for batch
+        simulations whose metrics carry switching noise (the semi-active systems).
+
+    Returns
+    -------
+    list of DesignOutcome
+    """
+    if method not in METHODS:
+        raise ValueError(f"best_designs: method must be one of {sorted(METHODS)}, got {method!r}")
+    function, kind = METHODS[method]
+    if not isinstance(settings, kind):
+        raise TypeError(f"best_designs: method {method!r} needs {kind.__name__}, got {type(settings).__name__}")
+    return function(structure, problems, bounds, settings)
+
+
+def dtl_floors(structure, problems, bounds, settings, method):
+    """The least DTL each problem's structure reaches at its SWS target (why a row cannot be met).
+
+    The same search on the structure with DTL in the objective's place and no DTL limit:
+    minimise DTL subject to SWS = target, within the bounds.
+
+    Parameters
+    ----------
+    structure, problems, bounds, settings, method
+        As for :func:`best_designs`.
+
+    Returns
+    -------
+    list of DesignOutcome
+        The least-DTL design of each problem with its true RCP, DTL and SWS; ``targets_met``
+        says whether it meets the SWS target (its DTL limit is not applied).
+    """
+    def dtl_as_objective(X):
+        m = structure(X)
+        return Metrics(rcp=m.dtl, dtl=np.full(np.shape(m.dtl), 0.5), sws=m.sws)  # DTL slot: always within 1 N
+
+    relaxed = [DesignProblem(f"{p.name} (least DTL)", Targets(p.targets.sws, 1.0, p.targets.sws_rtol, 0.0), p.starts,
+                             p.start_labels) for p in problems]
+    floors = best_designs(dtl_as_objective, relaxed, bounds, settings, method)
+    X = np.array([[o.parameters[name] for name in bounds.names] for o in floors])
+    found = np.all(np.isfinite(X), axis=1)
+    true = structure(X[found]) if found.any() else None
+    outcomes, k = [], 0
+    for o, ok in zip(floors, found):
+        if ok:
+            o = replace(o, rcp=float(np.asarray(true.rcp)[k]), dtl=float(np.asarray(true.dtl)[k]),
+                        sws=float(np.asarray(true.sws)[k]))
+            k += 1
+        outcomes.append(o)
+    return outcomes

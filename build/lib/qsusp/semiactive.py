@@ -1,0 +1,725 @@
+"""Semi-active suspensions (thesis ch. 6): a batch time-domain simulator and its spectral analysis.
+
+The quarter car of eq 6.1 (wheel x1, body x2; mw x1'' = Kt (x0 - x1) - u, mb x2'' = u)
+carries a force u made of a passive part (a spring, and for eq 6.4 a damper) and a
+semi-active force S.A.F. that is delivered only while (x1' - x2') S.A.F. > 0, the
+switching passing through a first-order lag (time constant 9.764e-3 s, 16.3 Hz).
+
+A law is split once into its passive part and the S.A.F. coefficients
+(:func:`semiactive_law`), so the simulator knows no law family. Many systems and
+road ensembles are integrated together by a fixed-step classical Runge-Kutta scheme
+(compiled with numba, one lane per system and ensemble; a numpy lane-vectorised path
+runs the same code). The road between its samples is reconstructed exactly by
+trigonometric interpolation of the periodic eq 3.3 profile (its velocity by spectral
+differentiation), falling back to a cubic spline for a non-periodic profile.
+
+The analysed window (the last 2048 samples at 512 Hz) is transformed by FFT into
+one-sided PSDs on the band's lines, weighted and integrated by
+:func:`qsusp.linear.metrics_from_psd`, exactly as the linear analysis.
+"""
+
+from dataclasses import dataclass
+
+import numba
+import numpy as np
+from numba.extending import register_jitable
+
+from .errors import InfeasibleDesignError, SimulationDivergedError
+from .linear import LinearModel, Metrics, metrics_from_psd, output_weights
+from .optimal import quarter_car_full_state, quarter_car_limited_state
+
+__all__ = [
+    "FAMILIES",
+    "TABLE_FAMILIES",
+    "profile_arrays",
+    "LAGS",
+    "LAG_TIME_CONSTANT",
+    "DIVERGENCE_FACTOR",
+    "SemiActiveLaw",
+    "SimulationResult",
+    "History",
+    "semiactive_law",
+    "refine_road",
+    "one_sided_psd",
+    "spectral_metrics",
+    "simulate",
+    "simulate_history",
+    "always_on_model",
+    "law_structure",
+]
+
+#: Law families: eq 6.2 (full state), 6.3 (limited state), 6.4 (limited state with a passive damper).
+FAMILIES = ("full_state", "limited_state", "limited_state_damper")
+
+#: The law family of each of the thesis's tables 6.1-6.3.
+TABLE_FAMILIES = {"table_6_1": "full_state", "table_6_2": "limited_state", "table_6_3": "limited_state_damper"}
+
+#: Where the switching lag sits: on the delivered force, on the on/off gate, on the force command
+#: (before the damper's sign constraint), or nowhere (instantaneous switching).
+LAGS = ("force", "gate", "command", "none")
+
+#: Time constant of the switching lag, s (break frequency 16.3 Hz).
+LAG_TIME_CONSTANT = 9.764e-3
+
+# Columns of the S.A.F. coefficient vector.
+_SAF_STATES = ("x1", "x2", "x1_dot", "x2_dot", "x0")
+
+
+@dataclass(frozen=True)
+class SemiActiveLaw:
+    """A batch of semi-active laws split into passive part and semi-active force.
+
+    Attributes
+    ----------
+    spring : ndarray, shape (...)
+        Passive spring stiffness between wheel and body, N/m.
+    damper : ndarray, shape (...)
+        Passive damper coefficient in parallel, N s/m.
+    saf : ndarray, shape (..., 5)
+        S.A.F. = saf . (x1, x2, x1', x2', x0), the force (on the body, reacting on
+        the wheel) asked of the semi-active damper.
+    name : str
+    """
+
+    spring: np.ndarray
+    damper: np.ndarray
+    saf: np.ndarray
+    name: str = "semi-active law"
+
+    @property
+    def batch_shape(self):
+        return self.saf.shape[:-1]
+
+
+def semiactive_law(gains, family, name=None):
+    """Split active gains into the passive part and the S.A.F. of eq 6.2, 6.3 or 6.4.
+
+    Parameters
+    ----------
+    gains : array_like, shape (..., 4)
+        (k1, k2, k3, k4) as printed in Tables 6.1-6.3. For ``full_state`` the active
+        law is u = k1 (x1 - x0) + k2 (x2 - x0) + k3 x1' + k4 x2' (eq 6.2); for the
+        limited-state families u = k1 x1 + k2 x2 + k3 x1' + k4 x2' (eq 6.3, 6.4).
+    family : {'full_state', 'limited_state', 'limited_state_damper'}
+        How u is shared: eq 6.2 and 6.3 keep the spring k1 (x1 - x2) passive; eq 6.4
+        also keeps the damper k3 (x1' - x2') passive.
+    name : str, optional
+
+    Returns
+    -------
+    SemiActiveLaw
+    """
+    if family not in FAMILIES:
+        raise ValueError(f"semiactive_law: family must be one of {FAMILIES}, got {family!r}")
+    g = np.asarray(gains, dtype=float)
+    if g.shape[-1:] != (4,):
+        raise ValueError(f"semiactive_law: gains need a last axis of 4, got shape {g.shape}")
+    k1, k2, k3, k4 = np.moveaxis(g, -1, 0)
+    zero = np.zeros_like(k1)
+    stiffness = k1 + k2  # the absolute (skyhook) displacement gain left after the spring
+    if family == "full_state":  # S.A.F. = k3 x1' + k4 x2' + (k1 + k2)(x2 - x0)
+        saf, damper = np.stack([zero, stiffness, k3, k4, -stiffness], axis=-1), zero
+    elif family == "limited_state":  # S.A.F. = k3 x1' + k4 x2' + (k1 + k2) x2
+        saf, damper = np.stack([zero, stiffness, k3, k4, zero], axis=-1), zero
+    else:  # S.A.F. = (k1 + k2) x2 + (k3 + k4) x2'
+        saf, damper = np.stack([zero, stiffness, zero, k3 + k4, zero], axis=-1), k3
+    return SemiActiveLaw(spring=k1, damper=damper, saf=saf, name=name or f"semi-active {family} law")
+
+
+def always_on_model(vehicle, law, lag="gate", time_constant=LAG_TIME_CONSTANT):
+    """The linear system a law becomes if the damper never switches off.
+
+    With the lag on the force or on the command, the delivered force is the S.A.F.
+    through 1 / (1 + tau s) (a fifth state); with the lag on the gate (settled at 1)
+    or no lag, it is the S.A.F. itself, i.e. the parent active system.
+
+    Parameters
+    ----------
+    vehicle : QuarterCar
+    law : SemiActiveLaw
+    lag : str, optional
+        One of :data:`LAGS`.
+    time_constant : float, optional
+
+    Returns
+    -------
+    LinearModel
+        States (x1, x2, x1', x2'[, F]); outputs as every LinearModel.
+    """
+    _lag_code(lag)
+    mw, mb, kt, ct = vehicle.wheel_mass, vehicle.body_mass, vehicle.tyre_stiffness, vehicle.tyre_damping
+    shape = law.batch_shape
+    lagged = lag in ("force", "command")
+    n = 5 if lagged else 4
+    a = law.saf
+    ks, cs = np.broadcast_to(law.spring, shape), np.broadcast_to(law.damper, shape)
+    # body force u = U . states + Ur . [x0, x0']
+    U = np.zeros(shape + (n,))
+    U[..., :4] = np.stack([ks, -ks, cs, -cs], axis=-1)
+    Ur = np.zeros(shape + (2,))
+    if lagged:
+        U[..., 4] = 1.0
+    else:
+        U[..., :4] += a[..., :4]
+        Ur[..., 0] = a[..., 4]
+    A = np.zeros(shape + (n, n))
+    B = np.zeros(shape + (n, 2))
+    A[..., 0, 2] = A[..., 1, 3] = 1.0
+    A[..., 2, :] = -U / mw
+    A[..., 2, 0] -= kt / mw
+    A[..., 2, 2] -= ct / mw
+    B[..., 2, :] = (np.array([kt, ct]) - Ur) / mw
+    A[..., 3, :] = U / mb
+    B[..., 3, :] = Ur / mb
+    if lagged:
+        A[..., 4, :4] = a[..., :4] / time_constant
+        A[..., 4, 4] = -1.0 / time_constant
+        B[..., 4, 0] = a[..., 4] / time_constant
+    C = np.zeros(shape + (3, n))
+    D = np.zeros(shape + (3, 2))
+    C[..., 0, :], D[..., 0, :] = A[..., 3, :], B[..., 3, :]
+    C[..., 1, 0], C[..., 1, 2], D[..., 1, :] = -kt, -ct, [kt, ct]
+    C[..., 2, 0], C[..., 2, 1] = 1.0, -1.0
+    states = ("x1", "x2", "x1_dot", "x2_dot") + (("F",) if lagged else ())
+    return LinearModel(A, B, C, D, name=f"{law.name} (always on, lag {lag})", states=states)
+
+
+def _lag_code(lag):
+    if lag not in LAGS:
+        raise ValueError(f"lag must be one of {LAGS}, got {lag!r}")
+    return LAGS.index(lag)
+
+
+# ---------------------------------------------------------------------------------------------
+# Road between samples
+
+
+def profile_arrays(frame):
+    """Road profiles and their sample rate from a table with a column ``t`` and one column per profile.
+
+    Parameters
+    ----------
+    frame : DataFrame
+        As the ``road/profiles.csv`` output (``t``, then the profiles, m).
+
+    Returns
+    -------
+    profiles : ndarray, shape (n_profiles, nt)
+    sample_rate : float
+    """
+    t = frame["t"].to_numpy(dtype=float)
+    rate = 1.0 / (t[1] - t[0])
+    if not np.allclose(np.diff(t), 1.0 / rate, rtol=1e-6) or abs(t[0]) > 1e-12:
+        raise ValueError("profile_arrays: times must start at 0 and be evenly spaced")
+    return frame.drop(columns="t").to_numpy(dtype=float).T, rate
+
+
+def refine_road(profiles, sample_rate, factor, period=None):
+    """Road displacement and velocity on a grid ``factor`` times finer than the samples.
+
+    A profile that repeats with ``period`` samples (eq 3.3 with lines on a 1/period
+    grid does) is interpolated exactly by its Fourier series over one period, and
+    its velocity is the spectral derivative; otherwise a cubic spline is used.
+
+    Parameters
+    ----------
+    profiles : array_like, shape (n_profiles, nt)
+        Displacements sampled at ``sample_rate``, starting at t = 0.
+    sample_rate : float
+        Hz.
+    factor : int
+        Refinement; the result has (nt - 1) * factor + 1 points.
+    period : int, optional
+        Period in samples to try; default: none (spline).
+
+    Returns
+    -------
+    displacement, velocity : ndarray, shape (n_profiles, (nt - 1) * factor + 1)
+    """
+    y = np.atleast_2d(np.asarray(profiles, dtype=float))
+    nt = y.shape[-1]
+    factor = int(factor)
+    m = np.arange((nt - 1) * factor + 1)
+    scale = np.max(np.abs(y)) or 1.0
+    if period and period % 2 == 0 and nt > period and np.max(np.abs(y[:, period:] - y[:, : nt - period])) <= 1e-6 * scale:
+        spectrum = np.fft.rfft(y[:, :period], axis=-1)
+        spectrum[:, -1] *= 0.5  # split the Nyquist line between +/- on the finer grid
+        k = np.arange(spectrum.shape[-1])
+        omega = 2.0 * np.pi * k * sample_rate / period
+        n_fine = period * factor
+        one_period = np.fft.irfft(spectrum, n=n_fine, axis=-1) * factor
+        one_period_dot = np.fft.irfft(1j * omega * spectrum, n=n_fine, axis=-1) * factor
+        index = m % n_fine
+        return one_period[:, index], one_period_dot[:, index]
+    from scipy.interpolate import CubicSpline  # scipy.interpolate takes ~0.7 s to import: only where used
+
+    t = np.arange(nt) / sample_rate
+    spline = CubicSpline(t, y, axis=-1)
+    t_fine = m / (sample_rate * factor)
+    return spline(t_fine), spline(t_fine, 1)
+
+
+def one_sided_psd(x, sample_rate, f):
+    """One-sided PSD of periodic records at the lines ``f``, by FFT.
+
+    For a record of N samples the lines are k * sample_rate / N; a sine of amplitude
+    a on line k gives a^2 / (2 df), so a linear system's output PSD equals
+    |H|^2 D(f) on every input line.
+
+    Parameters
+    ----------
+    x : ndarray, shape (..., N)
+    sample_rate : float
+    f : array_like, shape (nf,)
+        Lines wanted, Hz; each must be a multiple of sample_rate / N.
+
+    Returns
+    -------
+    ndarray, shape (..., nf)
+    """
+    n = x.shape[-1]
+    df = sample_rate / n
+    f = np.asarray(f, dtype=float)
+    k = np.rint(f / df).astype(int)
+    if not np.allclose(k * df, f, rtol=0, atol=1e-9 * df) or np.any(k < 1) or np.any(k >= n // 2):
+        raise ValueError(f"one_sided_psd: lines must be multiples of {df:g} Hz inside (0, {sample_rate / 2:g}) Hz")
+    spectrum = np.fft.rfft(x, axis=-1)[..., k] / n
+    return 2.0 * np.abs(spectrum) ** 2 / df
+
+
+def spectral_metrics(records, sample_rate, band, aw_weighting=None):
+    """R.m.s. metrics of analysed records, exactly as the linear analysis integrates its PSDs.
+
+    Parameters
+    ----------
+    records : ndarray, shape (..., 3, N)
+        Body acceleration (m/s^2), tyre load (N) and SWS (m) over a whole number of
+        road periods.
+    sample_rate : float
+    band : Band
+    aw_weighting : callable, optional
+        f -> amplitude factor of a second acceleration weighting (``qsusp.weighting.wk``);
+        its weighted r.m.s. is ``metrics.aw``, integrated as :func:`qsusp.linear.evaluate` does.
+
+    Returns
+    -------
+    metrics : Metrics
+        Shape (...).
+    psd : ndarray, shape (..., nf, 3)
+        Weighted one-sided PSDs on the band lines (:func:`qsusp.linear.output_weights`).
+    """
+    f = band.frequencies
+    raw = np.swapaxes(one_sided_psd(records, sample_rate, f), -2, -1)
+    psd = raw * output_weights(f)
+    metrics = metrics_from_psd(psd, f)
+    if aw_weighting is not None:
+        aw = np.sqrt(np.trapezoid(raw[..., 0] * aw_weighting(f) ** 2, f, axis=-1))
+        metrics = Metrics(metrics.rcp, metrics.dtl, metrics.sws, aw)
+    return metrics, psd
+
+
+# ---------------------------------------------------------------------------------------------
+# Integration: one code path for scalars (numba lanes) and arrays (numpy lanes)
+
+
+@register_jitable
+def _rhs(x1, x2, v1, v2, w, x0, x0d, p, lag, switching):
+    ks, cs, a1, a2, a3, a4, a5, inv_mw, inv_mb, kt, ct, inv_tau = p
+    rel = v1 - v2
+    saf = a1 * x1 + a2 * x2 + a3 * v1 + a4 * v2 + a5 * x0
+    if lag == 2:  # command lagged, the damper's sign constraint on the lagged command
+        on = (rel * w > 0.0) if switching else (rel == rel)
+        force = w * on
+        dw = (saf - w) * inv_tau
+    else:
+        on = (rel * saf > 0.0) if switching else (rel == rel)
+        if lag == 0:  # delivered force lagged
+            force = w
+            dw = (saf * on - w) * inv_tau
+        elif lag == 1:  # on/off gate lagged
+            force = w * saf
+            dw = (1.0 * on - w) * inv_tau
+        else:  # instantaneous switching
+            force = saf * on
+            dw = 0.0 * w
+    u = ks * (x1 - x2) + cs * rel + force
+    return v1, v2, (kt * (x0 - x1) + ct * (x0d - v1) - u) * inv_mw, u * inv_mb, dw, saf, force, on
+
+
+@register_jitable
+def _rk4(x1, x2, v1, v2, w, r, rd, j, h, p, lag, switching):
+    """One classical Runge-Kutta step from t_j; road at t_j, t_j + h/2, t_j + h is r[2j..2j+2]."""
+    k1 = _rhs(x1, x2, v1, v2, w, r[2 * j], rd[2 * j], p, lag, switching)
+    g = 0.5 * h
+    k2 = _rhs(x1 + g * k1[0], x2 + g * k1[1], v1 + g * k1[2], v2 + g * k1[3], w + g * k1[4],
+              r[2 * j + 1], rd[2 * j + 1], p, lag, switching)
+    k3 = _rhs(x1 + g * k2[0], x2 + g * k2[1], v1 + g * k2[2], v2 + g * k2[3], w + g * k2[4],
+              r[2 * j + 1], rd[2 * j + 1], p, lag, switching)
+    k4 = _rhs(x1 + h * k3[0], x2 + h * k3[1], v1 + h * k3[2], v2 + h * k3[3], w + h * k3[4],
+              r[2 * j + 2], rd[2 * j + 2], p, lag, switching)
+    s = h / 6.0
+    return (x1 + s * (k1[0] + 2.0 * k2[0] + 2.0 * k3[0] + k4[0]),
+            x2 + s * (k1[1] + 2.0 * k2[1] + 2.0 * k3[1] + k4[1]),
+            v1 + s * (k1[2] + 2.0 * k2[2] + 2.0 * k3[2] + k4[2]),
+            v2 + s * (k1[3] + 2.0 * k2[3] + 2.0 * k3[3] + k4[3]),
+            w + s * (k1[4] + 2.0 * k2[4] + 2.0 * k3[4] + k4[4]))
+
+
+@register_jitable
+def _params(par, vehicle):
+    return (par[0], par[1], par[2], par[3], par[4], par[5], par[6],
+            1.0 / vehicle[0], 1.0 / vehicle[1], vehicle[2], vehicle[3], 1.0 / vehicle[4])
+
+
+@register_jitable
+def _record(out, k, x1, x2, v1, v2, w, r0, d0, p, lag, switching):
+    """Write sample k of the channels (body acceleration, tyre load, SWS[, S.A.F. demanded,
+    force delivered, on flag, road]); return 1 where the damper is off."""
+    d = _rhs(x1, x2, v1, v2, w, r0, d0, p, lag, switching)
+    out[0, k] = d[3]
+    out[1, k] = p[9] * (r0 - x1) + p[10] * (d0 - v1)
+    out[2, k] = x1 - x2
+    if out.shape[0] > 3:
+        out[3, k] = d[5]
+        out[4, k] = d[6]
+        out[5, k] = 1.0 * d[7]
+        out[6, k] = r0
+    return 1.0 - d[7]
+
+
+@register_jitable
+def _lane(par, vehicle, road, vel, h, sub, first, lag, switching, out, off):
+    """Integrate lanes from rest; numpy engine: the last axis of every array is the lane.
+
+    Records every ``sub`` steps from sample ``first`` (see :func:`_record`); ``off``
+    accumulates the samples in which the damper is off.
+    """
+    p = _params(par, vehicle)
+    n_steps = (road.shape[0] - 1) // 2
+    x1 = 0.0 * par[0]
+    x2, v1, v2, w = x1, x1, x1, x1
+    for j in range(n_steps + 1):
+        if j % sub == 0 and j // sub >= first:
+            off += _record(out, j // sub - first, x1, x2, v1, v2, w, road[2 * j], vel[2 * j], p, lag, switching)
+        if j < n_steps:
+            x1, x2, v1, v2, w = _rk4(x1, x2, v1, v2, w, road, vel, j, h, p, lag, switching)
+    return off
+
+
+_BLOCK = 32  # systems advanced together by one thread (same road): independent lanes LLVM can vectorise
+
+
+def _kernel_body(par, vehicle, road, vel, h, sub, first, lag, switching, out, off):
+    """numba engine: blocks of systems on one road profile in parallel; in a block, time outside, lanes inside."""
+    n_sys, n_ens = par.shape[0], road.shape[0]
+    n_steps = (road.shape[1] - 1) // 2
+    per_road = (n_sys + _BLOCK - 1) // _BLOCK
+    for b in numba.prange(per_road * n_ens):
+        e, lo = b // per_road, (b % per_road) * _BLOCK
+        n = min(n_sys, lo + _BLOCK) - lo
+        pb = np.empty((12, _BLOCK))
+        for m in range(n):
+            q = _params(par[lo + m], vehicle)
+            for c in range(12):
+                pb[c, m] = q[c]
+        z = np.zeros((5, _BLOCK))
+        count = np.zeros(_BLOCK)
+        r, rd = road[e], vel[e]
+        for j in range(n_steps + 1):
+            if j % sub == 0 and j // sub >= first:
+                for m in range(n):
+                    p = (pb[0, m], pb[1, m], pb[2, m], pb[3, m], pb[4, m], pb[5, m], pb[6, m], pb[7, m], pb[8, m],
+                         pb[9, m], pb[10, m], pb[11, m])
+                    count[m] += _record(out[(lo + m) * n_ens + e], j // sub - first, z[0, m], z[1, m], z[2, m],
+                                        z[3, m], z[4, m], r[2 * j], rd[2 * j], p, lag, switching)
+            if j == n_steps:
+                break
+            for m in range(n):
+                p = (pb[0, m], pb[1, m], pb[2, m], pb[3, m], pb[4, m], pb[5, m], pb[6, m], pb[7, m], pb[8, m],
+                     pb[9, m], pb[10, m], pb[11, m])
+                z[0, m], z[1, m], z[2, m], z[3, m], z[4, m] = _rk4(z[0, m], z[1, m], z[2, m], z[3, m], z[4, m],
+                                                                   r, rd, j, h, p, lag, switching)
+        for m in range(n):
+            off[(lo + m) * n_ens + e] = count[m]
+
+
+_JIT = dict(cache=True, fastmath=True, error_model="numpy")
+_kernel = numba.njit(parallel=True, **_JIT)(_kernel_body)
+# small batches run on one thread: waking a second thread on a shared core costs more than it saves
+_kernel_serial = numba.njit(**_JIT)(_kernel_body)
+_SERIAL_BELOW = 8 * _BLOCK  # lanes
+
+
+def _integrate(par, vehicle, road, vel, h, sub, first, lag, switching, n_channels, n_record, engine):
+    """Records (n_sys * n_ens, n_channels, n_record) and off counts of every lane."""
+    n_lanes = par.shape[0] * road.shape[0]
+    if engine == "numba":
+        out = np.empty((n_lanes, n_channels, n_record))
+        off = np.empty(n_lanes)
+        kernel = _kernel_serial if n_lanes < _SERIAL_BELOW else _kernel
+        kernel(par, vehicle, road, vel, h, sub, first, lag, switching, out, off)
+        return out, off
+    if engine != "numpy":
+        raise ValueError(f"engine must be 'numba' or 'numpy', got {engine!r}")
+    # numpy lanes: the same _lane code on arrays whose last axis is the lane
+    lanes = np.arange(n_lanes)
+    s, e = lanes // road.shape[0], lanes % road.shape[0]
+    out = np.empty((n_channels, n_record, n_lanes))
+    off = _lane(par[s].T, vehicle, road[e].T, vel[e].T, h, sub, first, lag, switching, out, 0.0 * lanes)
+    return np.moveaxis(out, -1, 0), off
+
+
+def _prepare(vehicle, law, profiles, sample_rate, lag, time_constant, substeps):
+    if int(substeps) < 1:
+        raise ValueError(f"substeps must be a positive integer, got {substeps!r}")
+    if not time_constant > 0:
+        raise ValueError(f"time_constant must be positive, got {time_constant!r}")
+    code = _lag_code(lag)
+    y = np.atleast_2d(np.asarray(profiles, dtype=float))
+    shape = law.batch_shape
+    passive = [np.broadcast_to(v, shape).reshape(-1, 1) for v in (law.spring, law.damper)]
+    par = np.concatenate(passive + [np.reshape(law.saf, (-1, 5))], axis=1)
+    veh = np.array([vehicle.wheel_mass, vehicle.body_mass, vehicle.tyre_stiffness, vehicle.tyre_damping,
+                    time_constant])
+    return code, y, np.ascontiguousarray(par), veh, int(substeps)
+
+
+#: A simulation has diverged when its working space exceeds this multiple of the largest road displacement.
+DIVERGENCE_FACTOR = 1000.0
+_RECORD_ELEMENTS = 8_000_000  # recorded samples per integration call (64 MB); 1024 lanes of the thesis's 4 s
+
+
+def _first_unbounded(out, bound):
+    """(lane, sample) of the first record that is non-finite or whose |SWS| exceeds ``bound``, or None.
+
+    ``out`` holds records (lanes, channels, samples); NaN compares False, hence the explicit test.
+    """
+    bad = ~np.isfinite(out).all(axis=1) | (np.abs(out[:, 2]) > bound)
+    if not bad.any():
+        return None
+    lanes = np.flatnonzero(bad.any(axis=1))
+    lane = int(lanes[0])
+    return lane, int(np.argmax(bad[lane]))
+
+
+def _diverged(law, index, profile, out, sample, bound, sample_rate, sub):
+    """The error for lane records ``out`` (channels, samples from t = 0) first unbounded at ``sample``."""
+    x = out[:, sample]
+    what = "non-finite states" if not np.isfinite(x).all() else \
+        f"|SWS| = {abs(x[2]):.3g} m, over {bound:.3g} m ({DIVERGENCE_FACTOR:g} x the largest road displacement)"
+    return SimulationDivergedError(
+        f"{law.name}{list(index) if index else ''}",
+        f"the simulation diverges on road profile {profile}: {what} at sample {sample} "
+        f"(t = {sample / sample_rate:.4g} s, Runge-Kutta step {sample * sub})")
+
+
+@dataclass(frozen=True)
+class SimulationResult:
+    """Semi-active performance of a batch of laws over road ensembles.
+
+    Attributes
+    ----------
+    metrics : Metrics
+        Ensemble means of the r.m.s. values, shape (...) (the law batch).
+    spread : Metrics
+        Ensemble standard deviation over mean of each r.m.s. value (0 for one ensemble).
+    ensemble : Metrics
+        Per-ensemble r.m.s. values, shape (..., n_ensembles).
+    off_fraction : ndarray, shape (...)
+        Fraction of the analysed samples in which the damper is switched off
+        (the sign condition fails), averaged over the ensembles.
+    psd : ndarray, shape (..., nf, 3)
+        Ensemble-mean weighted output PSDs on the band lines.
+    f : ndarray, shape (nf,)
+    """
+
+    metrics: Metrics
+    spread: Metrics
+    ensemble: Metrics
+    off_fraction: np.ndarray
+    psd: np.ndarray
+    f: np.ndarray
+
+
+def simulate(vehicle, law, profiles, sample_rate, *, lag="gate", time_constant=LAG_TIME_CONSTANT,
+             band, switching=True, substeps=1, transient=2.0, engine="numba", chunk=1024, aw_weighting=None,
+             diverged="raise"):
+    """Simulate every law over every road profile and analyse the steady state spectrally.
+
+    Parameters
+    ----------
+    vehicle : QuarterCar
+    law : SemiActiveLaw
+        A batch of laws (any batch shape).
+    profiles : array_like, shape (n_ensembles, nt)
+        Road displacements sampled at ``sample_rate`` from t = 0 (eq 3.3 profiles).
+    sample_rate : float
+        Hz.
+    lag : str, optional
+        Placement of the switching lag, one of :data:`LAGS`.
+    time_constant : float, optional
+        Lag time constant, s.
+    switching : bool, optional
+        False keeps the damper always on (the law is then linear; see
+        :func:`always_on_model`).
+    substeps : int, optional
+        Runge-Kutta steps per sample interval (step = 1 / (sample_rate * substeps)).
+    transient : float, optional
+        Seconds discarded before the analysed window (which runs to the end).
+    band : Band
+        Lines and limits of the analysis (must be multiples of the window's line spacing).
+    engine : {'numba', 'numpy'}, optional
+    chunk : int, optional
+        Lanes (system x ensemble) integrated together, bounding memory.
+    aw_weighting : callable, optional
+        A second acceleration weighting (``qsusp.weighting.wk``): its weighted r.m.s. is
+        returned as ``metrics.aw`` and ``ensemble.aw`` (a_w).
+    diverged : {'raise', 'nan'}, optional
+        What a diverging law gives: the error below, or NaN metrics for that law (on every
+        ensemble) while the rest of the batch is analysed, as a design search needs.
+
+    Returns
+    -------
+    SimulationResult
+
+    Raises
+    ------
+    SimulationDivergedError
+        If a law's simulation diverges (non-finite states, or a working space over
+        :data:`DIVERGENCE_FACTOR` times the largest road displacement, within the
+        analysed window), naming the law, the profile and the sample where it was found.
+    """
+    code, y, par, veh, sub = _prepare(vehicle, law, profiles, sample_rate, lag, time_constant, substeps)
+    n_ens, nt = y.shape
+    first = int(round(transient * sample_rate))
+    n_record = nt - first
+    if n_record < 2:
+        raise ValueError(f"simulate: the transient of {transient} s leaves no analysis window")
+    road, vel = refine_road(y, sample_rate, 2 * sub, period=n_record)
+    f = band.frequencies
+    h = 1.0 / (sample_rate * sub)
+    n_sys = par.shape[0]
+    # lanes per call: at most `chunk`, and few enough that the records stay within _RECORD_ELEMENTS
+    per_chunk = max(1, min(chunk, _RECORD_ELEMENTS // (3 * n_record)) // n_ens)
+    bound = DIVERGENCE_FACTOR * max(float(np.max(np.abs(y))), 1e-12)
+    psd = np.empty((n_sys, n_ens, f.size, 3))
+    n_out = 3 if aw_weighting is None else 4
+    rms = np.empty((n_out, n_sys, n_ens))
+    off = np.empty((n_sys, n_ens))
+    if diverged not in ("raise", "nan"):
+        raise ValueError(f"simulate: diverged must be 'raise' or 'nan', got {diverged!r}")
+    for start in range(0, n_sys, per_chunk):
+        rows = slice(start, min(n_sys, start + per_chunk))
+        out, off_count = _integrate(par[rows], veh, road, vel, h, sub, first, code, bool(switching), 3, n_record,
+                                    engine)
+        n = out.shape[0] // n_ens
+        unbounded = (~np.isfinite(out).all(axis=1) | (np.abs(out[:, 2]) > bound)).any(axis=1)
+        if diverged == "raise" and unbounded.any():
+            # integrate the first such lane again from t = 0 to find where it first left the bound
+            lane = int(np.flatnonzero(unbounded)[0])
+            s, e = start + lane // n_ens, lane % n_ens
+            whole, _ = _integrate(par[s:s + 1], veh, road[e:e + 1], vel[e:e + 1], h, sub, 0, code, bool(switching),
+                                  3, nt, engine)
+            sample = (_first_unbounded(whole, bound) or (0, first + _first_unbounded(out, bound)[1]))[1]
+            index = tuple(int(i) for i in np.unravel_index(s, law.batch_shape)) if law.batch_shape else ()
+            raise _diverged(law, index, e + 1, whole[0], sample, bound, sample_rate, sub)
+        # diverged == "nan": a law diverging on any ensemble gets NaN metrics, the others are analysed as usual
+        lost = np.repeat(unbounded.reshape(n, n_ens).any(axis=1), n_ens)
+        with np.errstate(all="ignore"):
+            metrics, chunk_psd = spectral_metrics(np.where(unbounded[:, None, None], 0.0, out) if lost.any() else out,
+                                                  sample_rate, band, aw_weighting)
+        parts = [metrics.rcp, metrics.dtl, metrics.sws] + ([metrics.aw] if aw_weighting is not None else [])
+        if lost.any():
+            parts, chunk_psd = [np.where(lost, np.nan, a) for a in parts], np.where(lost[:, None, None], np.nan, chunk_psd)
+        psd[rows] = chunk_psd.reshape(n, n_ens, f.size, 3)
+        rms[:, rows] = np.reshape(parts, (n_out, n, n_ens))
+        off[rows] = off_count.reshape(n, n_ens) / n_record
+    shape = law.batch_shape
+
+    def mean(a):
+        return np.mean(a, axis=-1).reshape(shape)
+
+    def spread(a):
+        return (np.std(a, axis=-1, ddof=1) / np.mean(a, axis=-1)).reshape(shape) if n_ens > 1 else 0.0 * mean(a)
+
+    parts = tuple(rms)
+    return SimulationResult(
+        metrics=Metrics(*(mean(a) for a in parts)),
+        spread=Metrics(*(spread(a) for a in parts)),
+        ensemble=Metrics(*(a.reshape(shape + (n_ens,)) for a in parts)),
+        off_fraction=mean(off),
+        psd=np.mean(psd, axis=1).reshape(shape + (f.size, 3)),
+        f=f,
+    )
+
+
+@dataclass(frozen=True)
+class History:
+    """Time histories of one or more simulations (shape (..., n_ensembles, nt)).
+
+    Attributes
+    ----------
+    t : ndarray, shape (nt,)
+    road, body_acceleration, tyre_load, sws, demanded, delivered : ndarray
+        Road x0 (m), body acceleration (m/s^2), dynamic tyre load (N), x1 - x2 (m),
+        S.A.F. demanded by the law and force delivered by the damper (N).
+    on : ndarray
+        1 while the sign condition holds (damper on), else 0.
+    """
+
+    t: np.ndarray
+    road: np.ndarray
+    body_acceleration: np.ndarray
+    tyre_load: np.ndarray
+    sws: np.ndarray
+    demanded: np.ndarray
+    delivered: np.ndarray
+    on: np.ndarray
+
+
+def simulate_history(vehicle, law, profiles, sample_rate, *, lag="gate", time_constant=LAG_TIME_CONSTANT,
+                     switching=True, substeps=1, transient=2.0, engine="numba"):
+    """Full time histories at the sample times (for figures such as 6.7-6.11).
+
+    Parameters are as for :func:`simulate` (``transient`` only fixes the period tried
+    by :func:`refine_road`, so the road is the one :func:`simulate` sees); the whole
+    record from t = 0 is returned.
+
+    Returns
+    -------
+    History
+    """
+    code, y, par, veh, sub = _prepare(vehicle, law, profiles, sample_rate, lag, time_constant, substeps)
+    n_ens, nt = y.shape
+    road, vel = refine_road(y, sample_rate, 2 * sub, period=nt - int(round(transient * sample_rate)))
+    out, _ = _integrate(par, veh, road, vel, 1.0 / (sample_rate * sub), sub, 0, code, bool(switching), 7, nt, engine)
+    out = out.reshape(law.batch_shape + (n_ens, 7, nt))
+    acc, tyre, sws, demanded, delivered, on, x0 = (out[..., i, :] for i in range(7))
+    return History(t=np.arange(nt) / sample_rate, road=x0, body_acceleration=acc, tyre_load=tyre, sws=sws,
+                   demanded=demanded, delivered=delivered, on=on)
+
+
+def law_structure(vehicle, family, profiles, sample_rate, **simulation):
+    """A batch evaluator of a law family's gains for the design searches of :mod:`qsusp.search`.
+
+    Parameters
+    ----------
+    vehicle : QuarterCar
+    family : str
+        One of :data:`FAMILIES`.
+    profiles : array_like, shape (n_ensembles, nt)
+    sample_rate : float
+    **simulation
+        Passed to :func:`simulate` (lag, time_constant, substeps, transient, band).
+
+    Returns
+    -------
+    callable
+        Gains X (n, 4) -> ensemble-mean Metrics of shape (n,), NaN for laws whose simulation
+        diverges (see :func:`simulate`). All n laws and every ensemble are simulated in one call.
+    """
+    def structure(X):
+        return simulate(vehicle, semiactive_law(X, family), profiles, sample_rate, diverged="nan",
+                        **simulation).metrics
+
+    return structure
