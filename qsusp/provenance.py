@@ -17,7 +17,7 @@ from pathlib import Path
 import numpy as np
 
 __all__ = ["PACKAGES", "Provenance", "git_commit", "config_hash", "package_versions", "read_benchmarks",
-           "collect", "canonical", "library_modules", "library_module_names", "script_imports", "code_hash"]
+           "collect", "canonical", "STUDY_RECORD", "FORCE_STUDY_VARIABLE", "resolved_outdir", "study_hash", "claim_outdir", "library_modules", "library_module_names", "script_imports", "code_hash"]
 
 #: Packages whose versions the report records.
 PACKAGES = ("qsusp", "numpy", "scipy", "control", "pandas", "matplotlib", "numba", "jinja2", "snakemake",
@@ -111,6 +111,79 @@ def canonical(value, schema, node=None):
     if isinstance(value, int) and not isinstance(value, bool) and "number" in types and "integer" not in types:
         return float(value)
     return value
+
+
+#: The file in an output folder naming the configuration that filled it.
+STUDY_RECORD = ".qsusp-study.json"
+
+#: Set to 1 to let a run with another configuration take over a folder (the record is then rewritten).
+FORCE_STUDY_VARIABLE = "QSUSP_FORCE_STUDY"
+
+
+def resolved_outdir(outdir, cwd=None):
+    """The output folder with every symbolic link resolved, relative to ``cwd`` when inside it.
+
+    Snakemake keeps its records and locks per path string; resolving first makes a symlinked name of a folder the
+    same paths as the folder itself, so it shares its records and its lock.
+    """
+    cwd = Path.cwd() if cwd is None else Path(cwd)
+    real = (cwd / outdir).resolve()
+    try:
+        return str(real.relative_to(cwd.resolve()))
+    except ValueError:
+        return str(real)
+
+
+def study_hash(config):
+    """The configuration hash a folder records: every setting but the folder's own name."""
+    return config_hash({key: value for key, value in config.items() if key != "outdir"})
+
+
+def claim_outdir(outdir, config, force=False, record_study=True):
+    """Check that an output folder holds this configuration's study, recording it in a new folder.
+
+    Parameters
+    ----------
+    outdir : path
+        The output folder (symlinks resolved by the caller, see :func:`resolved_outdir`).
+    config : mapping
+        The run's validated configuration.
+    force : bool
+        Take the folder over even when another configuration filled it (its record is rewritten).
+    record_study : bool
+        Write the record (a run that will fill the folder); false only checks (a dry run).
+
+    Returns
+    -------
+    str
+        The configuration's hash.
+
+    Raises
+    ------
+    ConfigError
+        When the folder's record names another configuration and ``force`` is false; the message names the folder
+        and both hashes.
+    """
+    from .errors import ConfigError
+
+    current = study_hash(config)
+    record = Path(outdir) / STUDY_RECORD
+    if record.is_file():
+        try:
+            recorded = json.loads(record.read_text()).get("config_hash")
+        except (ValueError, AttributeError):
+            recorded = None
+        if recorded == current:
+            return current
+        if not force:
+            raise ConfigError(
+                "outdir", f"{outdir} holds the results of configuration {recorded}, not of this configuration {current}: "
+                f"choose another outdir, or set {FORCE_STUDY_VARIABLE}=1 to rerun this study into it (its "
+                f"record in {record} is then rewritten)")
+    if record_study:
+        record.parent.mkdir(parents=True, exist_ok=True)
+        record.write_text(json.dumps({"config_hash": current}, indent=1) + "\n")
+    return current
 
 
 def package_versions(names=PACKAGES):

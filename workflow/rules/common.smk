@@ -1,11 +1,33 @@
 # Shared helpers for every chapter's rules.
+import os
+import sys
+
 from qsusp.config import load_schema
 from qsusp.provenance import canonical as _canonical
 
 # Params compare by value: sorted keys, numbers as floats where the schema says number, so that a variant restating
 # a value (road: {speed: 20.0}) or listing keys in another order reruns nothing.
 config.update(_canonical(dict(config), load_schema()))
-OUTDIR = config["outdir"]
+# The output folder with its symlinks resolved before any path is built: under a symlink's name a run shares the
+# folder's records and lock. The folder must hold this config's study (its .qsusp-study.json, written by the first
+# run that fills it): a run with another config stops here, before any job, unless QSUSP_FORCE_STUDY=1. Planning
+# commands (dry run, --summary, --list-changes: Snakemake does not tell the Snakefile, hence the command line) only
+# warn, so a variant can still be planned against the finished study.
+from qsusp.errors import ConfigError as _ConfigError
+from qsusp.provenance import FORCE_STUDY_VARIABLE, claim_outdir, resolved_outdir
+
+OUTDIR = resolved_outdir(config["outdir"])
+_PLANNING = any(arg in ("--dry-run", "--dryrun", "--summary", "--detailed-summary", "--list-changes", "--lc",
+                        "--rulegraph", "--dag", "--filegraph", "--list-rules", "--lint", "--unlock")
+                or (arg.startswith("-") and not arg.startswith("--") and set(arg[1:]) & set("nSDl"))
+                for arg in sys.argv[1:])
+try:
+    claim_outdir(OUTDIR, config, force=os.environ.get(FORCE_STUDY_VARIABLE) == "1", record_study=not _PLANNING)
+except _ConfigError as _error:
+    if not _PLANNING:
+        raise
+    print(f"warning: {_error}", file=sys.stderr)
+
 THESIS = "workflow/resources/thesis"
 SCRIPTS = "../scripts"
 #: threads of a rule that runs the numba simulator (its script passes them on through qsusp.parallel.use_threads);
