@@ -1,7 +1,7 @@
 """Narrow params: a config key reruns only rules whose code reads it.
 
-For every numeric leaf key of config.yaml, a variant changes that one value and ``snakemake --list-changes params``
-on a finished copy of the workflow names the outputs whose params changed. Each rule it names must read the key:
+For every numeric leaf key of config.yaml, a variant changes that one value and ``snakemake --summary`` on a
+finished copy of the workflow names the outputs whose params changed. Each rule it names must read the key:
 its name appears in the rule's script or in a library module the script runs (a section passed whole to a
 library function is read there). A rule that is given a whole section but reads one key of it fails this.
 """
@@ -12,7 +12,7 @@ import pytest
 import yaml
 
 from qsusp.provenance import library_modules
-from test_rerun_triggers import ROOT, finished_copy, rule_scripts, snakemake_in  # noqa: F401 (fixture)
+from test_rerun_triggers import ROOT, finished_copy, params_changed, rule_scripts  # noqa: F401 (fixture)
 
 
 def numeric_leaves(config, path=()):
@@ -44,7 +44,7 @@ def reads(rule_script, key):
 @pytest.mark.slow
 @pytest.mark.parametrize("path", LEAVES, ids=[".".join(p) for p in LEAVES])
 def test_a_key_reruns_only_rules_that_read_it(finished_copy, path):  # noqa: F811
-    root, outputs = finished_copy
+    root, _ = finished_copy
     variant = yaml.safe_load((root / "config.yaml").read_text())
     node = variant
     for key in path[:-1]:
@@ -52,8 +52,7 @@ def test_a_key_reruns_only_rules_that_read_it(finished_copy, path):  # noqa: F81
     node[path[-1]] = _changed(node[path[-1]])
     variant_file = root / f"variant_{'_'.join(path)}.yaml"
     variant_file.write_text(yaml.safe_dump(variant))
-    changed = {outputs[f] for f in snakemake_in(root, "--list-changes", "params", "--configfile",
-                                                str(variant_file)).stdout.split()}
+    changed = params_changed(root, "--configfile", str(variant_file))
     scripts = rule_scripts(root)
     print(".".join(path), "->", " ".join(sorted(changed)))
     assert not {rule for rule in changed if not reads(scripts[rule], path[-1])}

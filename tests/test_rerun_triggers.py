@@ -64,7 +64,7 @@ def _loaded(script):
     return set(json.loads(result.stdout)) - {"qsusp"}
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture(scope="session")
 def loaded_modules():
     """Script name -> the qsusp modules it runs (the package's own ``__init__`` left out), measured."""
     with ThreadPoolExecutor(max_workers=2) as pool:
@@ -121,18 +121,24 @@ def test_resolver_follows_lazy_exports_subpackages_and_deferred_imports(tmp_path
 
 # --- which rules a dry run plans after editing a module -------------------------------------------------------
 
-_RULE = re.compile(r"^rule (\w+):(.*?)(?=^rule |\Z)", re.M | re.S)
+_RULE = re.compile(r"^rule (\w+):(.*?)(?=^rule |^use rule |\Z)", re.M | re.S)
+_USE_RULE = re.compile(r"^use rule (\w+) as (\w+)", re.M)
 _SCRIPT = re.compile(r"\{SCRIPTS\}/(\w+)\.py")
 
 
 def rule_scripts(root=ROOT):
-    """Rule name -> its script's name, read from the rule files."""
-    found = {}
+    """Rule name -> its script's name, read from the rule files (``use rule a as b`` runs a's script)."""
+    found, derived = {}, []
     for path in sorted((root / "workflow" / "rules").glob("*.smk")):
-        for name, body in _RULE.findall(path.read_text()):
+        text = path.read_text()
+        for name, body in _RULE.findall(text):
             script = _SCRIPT.search(body)
             if script:
                 found[name] = script.group(1)
+        derived += _USE_RULE.findall(text)
+    for parent, name in derived:
+        if parent in found:
+            found[name] = found[parent]
     return found
 
 
@@ -158,11 +164,26 @@ def planned_rules(result):
     return {line.split()[0] for line in table if line.strip()} - {"all"}
 
 
-def file_rules(root):
-    """Output file -> the rule that writes it, from ``snakemake --summary``."""
-    lines = snakemake_in(root, "--summary").stdout.splitlines()
+def summary(root, *args):
+    """Output file -> (its rule, its status) from ``snakemake --summary``."""
+    lines = snakemake_in(root, "--summary", *args).stdout.splitlines()
     header = lines[0].split("\t")
-    return {fields[0]: fields[header.index("rule")] for fields in (line.split("\t") for line in lines[1:]) if fields}
+    rows = (line.split("\t") for line in lines[1:])
+    return {fields[0]: (fields[header.index("rule")], fields[header.index("status")]) for fields in rows if fields}
+
+
+def file_rules(root):
+    """Output file -> the rule that writes it."""
+    return {path: rule for path, (rule, _) in summary(root).items()}
+
+
+def params_changed(root, *args):
+    """The rules whose params differ from those recorded with their outputs.
+
+    (``--summary``'s status, not ``--list-changes params``: Snakemake 9.27 lists every recorded output there, changed
+    or not, as its ParamsChange iterates its files even when it holds no change.)
+    """
+    return {rule for rule, status in summary(root, *args).values() if status == "params changed"}
 
 
 def descendants(root, rules):
@@ -180,7 +201,7 @@ def descendants(root, rules):
     return found
 
 
-@pytest.fixture(scope="module")
+@pytest.fixture(scope="session")
 def finished_copy(tmp_path_factory):
     """A copy of the workflow (thesis config) whose every output is present and recorded as up to date: the
     outputs are created empty, then ``--touch --forceall`` records each job's params as Snakemake would."""
@@ -205,7 +226,7 @@ def test_editing_a_module_plans_exactly_the_rules_that_run_it(finished_copy, loa
     original = source.read_bytes()
     try:
         source.write_bytes(original + b"\n# an edit\n")
-        changed = {outputs[path] for path in snakemake_in(root, "--list-changes", "params").stdout.split()}
+        changed = params_changed(root)
         planned = planned_rules(snakemake_in(root, "-n"))
     finally:
         source.write_bytes(original)
