@@ -41,8 +41,11 @@ rule report_pdf:
         f"{SCRIPTS}/report_pdf.py"
 
 
+# Every file the report shows is a target of its own, so `snakemake report` restores a deleted figure or table
+# (Snakemake does not rebuild a missing input of an up-to-date output), and the report is then rebuilt from it.
 rule report:
     input:
+        lambda wildcards: [path for paths in REPORT_INPUTS.values() for path in paths],
         out("report/report.html"),
         out("report/report.pdf"),
 
