@@ -12,11 +12,73 @@ from pathlib import Path
 import numpy as np
 import pandas as pd
 
+from .errors import QsuspError
+
 # table columns of a four-gain control law (k1..k4 as the thesis prints them)
 GAIN_COLUMNS = ["k1", "k2", "k3", "k4"]
 
-__all__ = ["GAIN_COLUMNS", "read_thesis_table", "attach_thesis", "atomic_path", "write_csv", "write_json",
+__all__ = ["GAIN_COLUMNS", "DESIGN_KEYS", "ResultsTableError", "read_results_table", "read_thesis_table", "attach_thesis", "atomic_path", "write_csv", "write_json",
            "write_text", "deviation", "response_frame", "response_arrays", "script_logger", "best_design_table"]
+
+
+#: Row key of a design table (Tables 4.1-7.1 and their best-design tables): group a, b, c, each numbered 1..n.
+DESIGN_KEYS = ("group", "no")
+
+
+class ResultsTableError(QsuspError):
+    """A results table does not meet its contract (unreadable, a column or a row missing, a value not finite);
+    ``system`` is the file."""
+
+
+def read_results_table(path, columns=(), finite=(), design_rows=False):
+    """Read a results table written by the workflow and check it against its contract.
+
+    Parameters
+    ----------
+    path : path
+    columns : sequence of str
+        Columns the reader needs.
+    finite : sequence of str
+        Columns whose every value must be a finite number.
+    design_rows : bool
+        The rows are designs keyed by :data:`DESIGN_KEYS`: groups ``a``, ``b``, ``c``, each numbered ``1..n`` with
+        one ``n`` (a removed or a cut row breaks it).
+
+    Returns
+    -------
+    DataFrame
+
+    Raises
+    ------
+    ResultsTableError
+        Naming the file and what is wrong; the table's own rule rebuilds it (delete it, or ``--forcerun`` the rule).
+    """
+    def fail(reason):
+        raise ResultsTableError(str(path), f"{reason}; rerun the rule that writes it (delete the file first)")
+
+    try:
+        frame = pd.read_csv(path)
+    except (pd.errors.EmptyDataError, pd.errors.ParserError, UnicodeDecodeError) as error:
+        fail(f"not a readable table ({type(error).__name__}: {str(error).strip()})")
+    needed = list(dict.fromkeys([*columns, *finite, *(DESIGN_KEYS if design_rows else ())]))
+    missing = [column for column in needed if column not in frame.columns]
+    if missing:
+        fail(f"columns {missing} missing")
+    if not len(frame):
+        fail("no rows")
+    for column in finite:
+        values = pd.to_numeric(frame[column], errors="coerce").to_numpy(dtype=float)
+        bad = ~np.isfinite(values)
+        if bad.any():
+            fail(f"column {column!r} not finite in {int(bad.sum())} row(s), first at row {int(np.argmax(bad)) + 1}")
+    if design_rows:
+        numbers = pd.to_numeric(frame["no"], errors="coerce")
+        groups = {group: sorted(numbers[frame["group"] == group].tolist()) for group in ("a", "b", "c")}
+        count = len(groups["a"])
+        if set(frame["group"]) != set(groups) or any(rows != list(range(1, count + 1)) for rows in groups.values()):
+            fail(f"design rows are not groups a, b, c numbered 1..{count} each: "
+                 + "; ".join(f"{group}: {rows}" for group, rows in groups.items()))
+    return frame
 
 
 def read_thesis_table(path):

@@ -1,11 +1,9 @@
 """Best designs of Table 5.1, 5.2 or 7.1: for each row, the least-RCP law of the row's structure with the row's SWS
 and at most its DTL, within the configured bounds (qsusp.search, SLSQP on the one linear evaluator)."""
 
-import pandas as pd
-
 from qsusp import Band, QuarterCar, Road
 from qsusp.io import GAIN_COLUMNS as GAINS
-from qsusp.io import best_design_table, read_thesis_table, script_logger, write_csv
+from qsusp.io import best_design_table, read_results_table, read_thesis_table, script_logger, write_csv
 from qsusp.models import two_mass
 from qsusp.search import (Targets, best_designs, corrections_for, dtl_floors, gain_bounds, linear_structure,
                           settings_from_config, table_problems)
@@ -17,7 +15,7 @@ best = snakemake.params.best
 vehicle = QuarterCar(**snakemake.params.vehicle, name="quarter car")
 road, band = Road(**snakemake.params.road), Band(**snakemake.params.band)
 thesis = read_thesis_table(snakemake.input.thesis)
-family = pd.read_csv(snakemake.input.weight_family)
+family = read_results_table(snakemake.input.weight_family, finite=["sws_cm"], design_rows=True)
 method, settings = settings_from_config(best["linear"])
 slow = table == "table_7_1"
 bounds = gain_bounds(GAINS, **best["bounds"]["slowactive" if slow else "active"])

@@ -8,7 +8,7 @@ import pandas as pd
 from qsusp import Band, QuarterCar
 from qsusp import semiactive as sa
 from qsusp.io import GAIN_COLUMNS as GAINS
-from qsusp.io import best_design_table, read_thesis_table, script_logger, write_csv
+from qsusp.io import best_design_table, read_results_table, read_thesis_table, script_logger, write_csv
 from qsusp.search import (Targets, best_designs, corrections_for, dtl_floors, ensemble_ci_pct, gain_bounds,
                           settings_from_config, table_problems)
 from qsusp.parallel import use_threads
@@ -22,7 +22,7 @@ band = Band(**snakemake.params.band)
 y, fs = sa.profile_arrays(pd.read_csv(snakemake.input.profiles))
 family = sa.TABLE_FAMILIES[table]
 thesis = read_thesis_table(snakemake.input.thesis)
-weight_family = pd.read_csv(snakemake.input.weight_family)
+weight_family = read_results_table(snakemake.input.weight_family, finite=["sws_cm"], design_rows=True)
 method, settings = settings_from_config(best["semiactive"])
 bounds = gain_bounds(GAINS, **best["bounds"]["active"])
 problems, notes = table_problems(

@@ -9,7 +9,7 @@ import pandas as pd
 
 from qsusp import Band, QuarterCar, Road, evaluate, two_mass
 from qsusp.compare import GROUP_SWS_CM, sws_ratio
-from qsusp.io import attach_thesis, read_thesis_table, script_logger, write_csv
+from qsusp.io import attach_thesis, read_results_table, read_thesis_table, script_logger, write_csv
 
 log = script_logger(snakemake.log[0])
 road_cfg, band = snakemake.params.road, Band(**snakemake.params.band)
@@ -22,7 +22,7 @@ ratios = pd.DataFrame({"sws_cm": sws_cm, "ratio": sws_ratio(sws_cm / 100.0, road
                        "sws_cm_scaled": sws_cm * np.sqrt(factor)})
 write_csv(attach_thesis(ratios, read_thesis_table(snakemake.input.thesis), ["sws_cm"], ["ratio"]), snakemake.output.ratios)
 
-passive = pd.read_csv(snakemake.input.table_4_1)
+passive = read_results_table(snakemake.input.table_4_1, finite=["ks", "cs"], design_rows=True)
 vc = snakemake.params.vehicle
 vehicle = QuarterCar(**vc, name="Table 4.1 vehicle")
 model = two_mass(vehicle, passive["ks"].to_numpy(), passive["cs"].to_numpy(), name="Table 4.1 systems")

@@ -13,7 +13,7 @@ from qsusp import envelope as env
 from qsusp.errors import ConfigError
 from qsusp.identification import VEHICLE_PARAMETERS, quarter_car
 from qsusp.io import GAIN_COLUMNS as GAINS
-from qsusp.io import read_thesis_table, script_logger, write_csv, write_json
+from qsusp.io import read_results_table, read_thesis_table, script_logger, write_csv, write_json
 from qsusp.road import gd_n0, iso_class_of, road_profiles
 from qsusp.semiactive import TABLE_FAMILIES, simulate
 from qsusp.vehicle import damping_coefficient, spring_stiffness
@@ -105,7 +105,8 @@ for spec in cfg["systems"]:
         linear.append(env.switched_system(name, appendix_car, std_ks, std_cs, appendix["switch_stiffnesses"], gammas))
 
 # The best designs of the best-designs chapter, where its tables exist: their (c)2 row, if its targets are met.
-best_tables = {key[len("best_"):]: pd.read_csv(path) for key, path in snakemake.input.items() if key.startswith("best_")}
+best_tables = {key[len("best_"):]: read_results_table(path, finite=["sws_cm"], design_rows=True)
+               for key, path in snakemake.input.items() if key.startswith("best_")}
 for entry in env.best_rows(best_tables):
     kind = entry["kind"]
     if kind in ("active_full", "active_limited"):

@@ -4,14 +4,15 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
-from qsusp.io import response_arrays
+from qsusp.io import read_results_table, response_arrays
 from qsusp.plotting import apply_style, response_figure, save_figure, tradeoff_figure
 
 apply_style()
 out = snakemake.output
 ratios = snakemake.params.passive["mass_ratios"]
 passive_map = pd.read_csv(snakemake.input.passive_map)
-tables = [pd.read_csv(snakemake.input.table_4_1), pd.read_csv(snakemake.input.table_4_2)]
+tables = [read_results_table(path, finite=["sws_cm", "rcp", "dtl_n"], design_rows=True)
+          for path in (snakemake.input.table_4_1, snakemake.input.table_4_2)]
 GROUP_SWS = {"a": 1.5, "b": 2.0, "c": 2.5}
 
 # Figs 4.2, 4.3: performance against SWS along lines of constant gamma, with the table systems marked.
