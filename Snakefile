@@ -5,7 +5,12 @@
 import sys
 from pathlib import Path
 
+from snakemake.utils import min_version
+
 from qsusp.config import load_schema, validate_config
+
+# the lowest Snakemake this workflow runs on (pyproject.toml's bound; the lock file pins the tested version)
+min_version("9.0")
 
 
 configfile: "config.yaml"

@@ -9,6 +9,7 @@ import ast
 import hashlib
 import json
 import platform
+import re
 import subprocess
 from dataclasses import dataclass
 from importlib import metadata
@@ -17,7 +18,7 @@ from pathlib import Path
 import numpy as np
 
 __all__ = ["PACKAGES", "Provenance", "git_commit", "config_hash", "package_versions", "read_benchmarks",
-           "collect", "canonical", "STUDY_RECORD", "FORCE_STUDY_VARIABLE", "resolved_outdir", "study_hash", "claim_outdir", "library_modules", "library_module_names", "script_imports", "code_hash"]
+           "collect", "LOCK_FILE", "lock_status", "canonical", "STUDY_RECORD", "FORCE_STUDY_VARIABLE", "resolved_outdir", "study_hash", "claim_outdir", "library_modules", "library_module_names", "script_imports", "code_hash"]
 
 #: Packages whose versions the report records.
 PACKAGES = ("qsusp", "numpy", "scipy", "control", "pandas", "matplotlib", "numba", "jinja2", "snakemake",
@@ -255,6 +256,46 @@ def read_benchmarks(directory, rules=None):
     return pd.DataFrame(rows, columns=["rule", "jobs", "seconds", "max_rss_mb", "cpu_seconds"])
 
 
+#: The pinned environment of the reproduction, relative to the repository (see README's install command).
+LOCK_FILE = Path("requirements") / "lock-py311-linux.txt"
+
+_LOCK_LINE = re.compile(r"^([A-Za-z0-9][A-Za-z0-9._-]*)==([^\s;\\]+)", re.M)
+
+
+def _normalised(name):
+    return re.sub(r"[-_.]+", "-", name).lower()
+
+
+def lock_status(lock_file):
+    """The lock file's SHA-256 and every locked package whose installed version differs from it.
+
+    Parameters
+    ----------
+    lock_file : path
+        A ``pip-compile`` (or ``uv pip compile``) output: ``name==version`` lines.
+
+    Returns
+    -------
+    sha256 : str
+        Of the file's bytes, or ``"missing"``.
+    differing : dict
+        Package name -> ``(locked, installed)`` (``installed`` ``"not installed"`` when absent), sorted by name.
+    """
+    lock_file = Path(lock_file)
+    if not lock_file.is_file():
+        return "missing", {}
+    data = lock_file.read_bytes()
+    differing = {}
+    for name, locked in sorted(_LOCK_LINE.findall(data.decode())):
+        try:
+            installed = metadata.version(name)
+        except metadata.PackageNotFoundError:
+            installed = "not installed"
+        if _normalised(installed) != _normalised(locked):
+            differing[_normalised(name)] = (locked, installed)
+    return hashlib.sha256(data).hexdigest(), differing
+
+
 @dataclass(frozen=True)
 class Provenance:
     """Everything the report says about where its numbers came from.
@@ -269,6 +310,10 @@ class Provenance:
         name -> version.
     timings : DataFrame
         As returned by :func:`read_benchmarks`.
+    lock_sha256 : str
+        SHA-256 of the lock file (:data:`LOCK_FILE`), or ``"missing"``.
+    lock_differences : dict
+        Package -> ``(locked, installed)`` for every installed version that differs from the lock.
     """
 
     generated: str
@@ -276,6 +321,8 @@ class Provenance:
     config_hash: str
     packages: dict
     timings: "pandas.DataFrame"
+    lock_sha256: str = "missing"
+    lock_differences: dict = None
 
     @property
     def total_seconds(self):
@@ -304,8 +351,10 @@ def collect(root, config, benchmark_dir, rules=None, generated=None):
     if generated is None:
         from datetime import datetime, timezone
         generated = datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M:%S UTC")
+    lock_sha256, lock_differences = lock_status(Path(root) / LOCK_FILE)
     return Provenance(generated=generated, commit=git_commit(root), config_hash=config_hash(config),
-                      packages=package_versions(), timings=read_benchmarks(benchmark_dir, rules))
+                      packages=package_versions(), timings=read_benchmarks(benchmark_dir, rules),
+                      lock_sha256=lock_sha256, lock_differences=lock_differences)
 
 
 @dataclass(frozen=True)

@@ -86,3 +86,19 @@ def test_library_modules_follow_imports_transitively(tmp_path):
     assert code_hash(library_modules(script, pkg)) == before
     (pkg / "c.py").write_text("x = 2\n")
     assert code_hash(library_modules(script, pkg)) != before
+
+
+def test_lock_status_names_the_packages_that_differ(tmp_path):
+    from importlib import metadata
+
+    from qsusp.provenance import lock_status
+
+    numpy_version = metadata.version("numpy")
+    lock = tmp_path / "lock.txt"
+    lock.write_text(f"numpy=={numpy_version} \\\n    --hash=sha256:00\npandas==0.0.1 \\\n    --hash=sha256:11\n"
+                    "not-a-real-package-qsusp==1.0\n    # via qsusp\n")
+    sha, differing = lock_status(lock)
+    assert len(sha) == 64
+    assert differing == {"pandas": ("0.0.1", metadata.version("pandas")),
+                         "not-a-real-package-qsusp": ("1.0", "not installed")}
+    assert lock_status(tmp_path / "absent.txt") == ("missing", {})
