@@ -253,3 +253,22 @@ def test_rules_running_the_numba_simulator_declare_threads_and_pass_them_on():
             simulating.add(script.stem)
     assert threaded == passing
     assert simulating <= passing
+
+
+@pytest.mark.workflow
+@pytest.mark.slow
+def test_a_finished_study_reports_itself_current_and_an_edit_names_the_passive_rules(finished_copy):
+    """The README's check: on a finished study --summary shows every output ok and --list-changes code/input list
+    nothing; after an edit of the one linear evaluator the passive rules show "params changed"."""
+    root, _ = finished_copy
+    assert {status for _, status in summary(root).values()} == {"ok"}
+    for change in ("code", "input"):
+        assert snakemake_in(root, "--list-changes", change).stdout.split() == []
+    source = root / "qsusp" / "linear.py"
+    original = source.read_bytes()
+    try:
+        source.write_bytes(original + b"\n# an edit\n")
+        changed = params_changed(root)
+    finally:
+        source.write_bytes(original)
+    assert {"passive_map", "passive_tables", "passive_absorber"} <= changed
