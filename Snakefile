@@ -19,7 +19,8 @@ configfile: "config.yaml"
 # Validated at parse time: a bad config (NaN, unknown key, too much work, unwritable outdir) stops snakemake before
 # any job, touching no output. Numbers YAML 1.1 reads as text (1.0e6) are read as numbers, with a note.
 _notes = []
-config.update(validate_config(config, load_schema(),
+_SCHEMA = load_schema()
+config.update(validate_config(config, _SCHEMA,
                               notes=_notes))
 for _note in _notes:
     print(f"config: {_note}", file=sys.stderr)

@@ -399,26 +399,25 @@ def _parse_imports(source, current, is_package):
                          tuple(alias.name for alias in node.names)))
 
     def walk(body, into):
+        # statements only: imports are statements, so expressions are never visited (this keeps a parse cheap)
         for node in body:
             if isinstance(node, (ast.Import, ast.ImportFrom)):
                 record(node, into)
-            elif isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef, ast.Lambda)):
-                for inner in ast.walk(node):
-                    record(inner, deferred)
+            elif isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                walk(node.body, deferred)  # runs when the function is called
             elif isinstance(node, ast.ClassDef):
                 walk(node.body, into)  # a class body runs when the module is loaded; its methods do not
             elif isinstance(node, ast.If) and _is_type_checking(node.test):
-                continue  # imports for type checkers only, never run
-            elif isinstance(node, (ast.If, ast.Try, ast.With, ast.For, ast.While)) or type(node).__name__ == "TryStar":
-                for field in ("body", "orelse", "finalbody"):
-                    walk(getattr(node, field, []), into)
-                for handler in getattr(node, "handlers", []):
-                    walk(handler.body, into)
-            elif (is_package and isinstance(node, (ast.Assign, ast.AnnAssign))
+                walk(node.orelse, into)  # imports for type checkers only are never run
+            elif (is_package and into is eager and isinstance(node, (ast.Assign, ast.AnnAssign))
                   and any(isinstance(target, ast.Name) and target.id == "_DEFINED_IN"
                           for target in (node.targets if isinstance(node, ast.Assign) else [node.target]))):
                 table = ast.literal_eval(node.value)  # name -> submodule, for the package's __getattr__
                 lazy.update({name: f"{current}.{module.lstrip('.')}" for name, module in table.items()})
+            else:
+                for field in ("body", "orelse", "finalbody", "handlers", "cases"):
+                    for child in getattr(node, field, ()):
+                        walk([child] if isinstance(child, ast.stmt) else child.body, into)
 
     walk(tree.body, eager)
     return _ModuleImports(tuple(eager), tuple(deferred), lazy)
@@ -434,6 +433,12 @@ class _Package:
 
     def path(self, module):
         """Source file of a dotted module name of the package, or None if it is not one of its modules."""
+        key = ("path", module)
+        if key not in self.cache:
+            self.cache[key] = self._find(module)
+        return self.cache[key]
+
+    def _find(self, module):
         parts = module.split(".")
         if parts[0] != self.name:
             return None
@@ -489,14 +494,17 @@ class _Package:
 
 
 def script_imports(script):
-    """Every import statement of a script, as ``(module, names)`` pairs (``names`` None for ``import a.b``)."""
-    statements = []
-    for node in ast.walk(ast.parse(Path(script).read_text())):
-        if isinstance(node, ast.Import):
-            statements.extend((alias.name, None) for alias in node.names)
-        elif isinstance(node, ast.ImportFrom) and not node.level:
-            statements.append((node.module, tuple(alias.name for alias in node.names)))
-    return statements
+    """Every import statement of a script, as ``(module, names)`` pairs (``names`` None for ``import a.b``);
+    imports inside its functions included (they run when the script calls them)."""
+    imports = _parse_imports(Path(script).read_text(), "__main__", False)
+    return [(module, names) for module, names in imports.eager + imports.deferred if module]
+
+
+def _cached_script_imports(script, cache):
+    key = ("script", str(Path(script).resolve()))
+    if key not in cache:
+        cache[key] = script_imports(script)
+    return cache[key]
 
 
 def library_module_names(script, package_dir, cache=None):
@@ -520,8 +528,8 @@ def library_module_names(script, package_dir, cache=None):
     -------
     set of str
     """
-    package = _Package(package_dir, {} if cache is None else cache)
-    return package.closure(script_imports(script))
+    cache = {} if cache is None else cache
+    return _Package(package_dir, cache).closure(_cached_script_imports(script, cache))
 
 
 def library_modules(script, package_dir, cache=None):
@@ -533,8 +541,9 @@ def library_modules(script, package_dir, cache=None):
         Sorted; the top-level package's ``__init__`` (its table of names, run by every script) is left out, so
         that a new public name reruns nothing.
     """
-    package = _Package(package_dir, {} if cache is None else cache)
-    names = package.closure(script_imports(script)) - {package.name}
+    cache = {} if cache is None else cache
+    package = _Package(package_dir, cache)
+    names = package.closure(_cached_script_imports(script, cache)) - {package.name}
     return sorted(package.path(name) for name in names)
 
 

@@ -80,7 +80,7 @@ def test_library_modules_follow_imports_transitively(tmp_path):
     cache = {}
     found = library_modules(script, pkg, cache)
     assert [p.name for p in found] == ["a.py", "b.py", "c.py", "e.py"]
-    assert set(cache) == {"pkg", "pkg.a", "pkg.b", "pkg.c", "pkg.e"}
+    assert {key for key in cache if isinstance(key, str)} == {"pkg", "pkg.a", "pkg.b", "pkg.c", "pkg.e"}
     before = code_hash(found)
     (pkg / "d.py").write_text("y = 2\n")  # not used by the script
     assert code_hash(library_modules(script, pkg)) == before

@@ -2,12 +2,11 @@
 import os
 import sys
 
-from qsusp.config import load_schema
 from qsusp.provenance import canonical as _canonical
 
 # Params compare by value: sorted keys, numbers as floats where the schema says number, so that a variant restating
 # a value (road: {speed: 20.0}) or listing keys in another order reruns nothing.
-config.update(_canonical(dict(config), load_schema()))
+config.update(_canonical(dict(config), _SCHEMA))
 # The output folder with its symlinks resolved before any path is built: under a symlink's name a run shares the
 # folder's records and lock. The folder must hold this config's study (its .qsusp-study.json, written by the first
 # run that fills it): a run with another config stops here, before any job, unless QSUSP_FORCE_STUDY=1. Planning

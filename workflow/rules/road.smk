@@ -39,7 +39,7 @@ def _rule_modules(wildcards):
     import qsusp as _qsusp
     from qsusp.provenance import library_module_names
 
-    package, cache, modules = Path(_qsusp.__file__).parent, {}, {}
+    package, cache, modules = Path(_qsusp.__file__).parent, _PARSED_MODULES, {}
     for rule_ in workflow.rules:
         if rule_.script:
             script = Path(rule_.basedir.get_path_or_uri(secret_free=True), rule_.script)
