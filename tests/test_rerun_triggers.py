@@ -71,6 +71,7 @@ def loaded_modules():
         return dict(zip((script.stem for script in SCRIPTS), pool.map(_loaded, SCRIPTS)))
 
 
+@pytest.mark.workflow  # 42 fresh interpreters importing the scientific stack: minutes on a shared machine
 @pytest.mark.slow
 def test_every_script_hashes_exactly_the_modules_it_loads(loaded_modules):
     cache = {}
