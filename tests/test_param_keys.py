@@ -28,8 +28,11 @@ LEAVES = [path for path, _ in numeric_leaves(yaml.safe_load((ROOT / "config.yaml
 
 
 def _changed(value):
-    # a valid other value of the same kind: seeds, counts and physical settings all stay in range
-    return value + 1 if isinstance(value, int) else value * 1.125
+    # a valid other value of the same kind: seeds and counts up by one, fractions (levels, tolerances) down, other
+    # settings up by an eighth, all within the schema's ranges
+    if isinstance(value, int):
+        return value + 1
+    return value * 0.875 if 0 < value < 1 else value * 1.125
 
 
 def reads(rule_script, key):
