@@ -5,7 +5,12 @@
 import sys
 from pathlib import Path
 
+from snakemake.utils import min_version
+
 from qsusp.config import load_schema, workflow_config
+
+# the lowest Snakemake this workflow runs on (pyproject.toml's bound; the lock file pins the tested version)
+min_version("9.0")
 
 
 configfile: "config.yaml"
@@ -15,11 +20,12 @@ configfile: "config.yaml"
 # snakemake before any job, touching no output. Snakemake's own reader keeps the last of two equal keys, so the
 # config files are re-read through qsusp's (configfile: first, then --configfile in order, then --config).
 _notes = []
+_SCHEMA = load_schema()
 _cli_files = [Path(f).absolute() for f in workflow.overwrite_configfiles]
 _own_files = [] if workflow.config_settings.replace_workflow_config else [
     f for f in workflow.configfiles if Path(f).absolute() not in _cli_files]
 _validated = workflow_config(_own_files, _cli_files, workflow.config_settings.config,
-                             load_schema(workflow.source_path("workflow/schemas/config.schema.yaml")), notes=_notes,
+                             _SCHEMA, notes=_notes,
                              repository=workflow.basedir)
 config.clear()
 config.update(_validated)

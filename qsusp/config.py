@@ -23,7 +23,7 @@ Snakemake before any job, and no output is touched) and by ``qsusp --config`` an
    ``20`` and ``20.0`` are the same rule parameter);
 3. every number is finite, after the coercion (NaN, infinity and overflowing text such as
    ``1e400`` are refused by key name);
-4. the schema (``workflow/schemas/config.schema.yaml``): types and runnable ranges;
+4. the schema (``qsusp/config.schema.yaml``, package data): types and runnable ranges;
 5. cross-field rules, each naming both keys (:data:`CROSS_FIELD_RULES`): ordered pairs, indices
    within their lists, times within durations, names among the declared ones, rows among the
    thesis's rows;
@@ -34,6 +34,7 @@ Snakemake before any job, and no output is touched) and by ``qsusp --config`` an
 """
 
 import copy
+from importlib import resources
 import difflib
 import math
 import os
@@ -52,7 +53,8 @@ __all__ = ["SCHEMA_PATH", "DEFAULT_LIMITS", "MAX_YAML_VALUES", "ConfigLoader", "
            "validate_config"]
 
 #: The schema of the workflow config (also used by the ``qsusp`` command).
-SCHEMA_PATH = Path(__file__).resolve().parents[1] / "workflow" / "schemas" / "config.schema.yaml"
+#: the config schema, package data (read through importlib.resources: it ships in the wheel)
+SCHEMA_PATH = resources.files(__package__) / "config.schema.yaml"
 
 #: Work-size limits used when a config has no ``limits`` section (the command line); config.yaml states the same.
 DEFAULT_LIMITS = {"max_lines": 20000, "max_profile_samples": 2000000, "max_batch_elements": 2000000}
@@ -139,7 +141,8 @@ def _expanded_values(root, limit):
 
 def load_schema(path=SCHEMA_PATH):
     """Read a YAML JSON-schema file."""
-    return yaml.load(Path(path).read_text(), Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
+    text = (Path(path) if isinstance(path, (str, Path)) else path).read_text()  # a path or a package resource
+    return yaml.load(text, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
 
 
 def load_yaml(path):
@@ -553,7 +556,7 @@ def validate_config(config, schema=None, *, partial=False, notes=None, repositor
     config : dict
         The parsed configuration (not changed).
     schema : dict, optional
-        JSON schema (default: ``workflow/schemas/config.schema.yaml``).
+        JSON schema (default: the package's ``config.schema.yaml``).
     partial : bool, optional
         True for the ``qsusp`` command: top-level sections may be missing and ``outdir``
         is not checked. False (the workflow): every required section must be there and

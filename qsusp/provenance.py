@@ -18,7 +18,7 @@ from pathlib import Path
 import numpy as np
 
 __all__ = ["PACKAGES", "Provenance", "git_commit", "config_hash", "package_versions", "read_benchmarks",
-           "collect", "library_modules", "code_hash"]
+           "collect", "LOCK_FILE", "lock_status", "canonical", "STUDY_RECORD", "FORCE_STUDY_VARIABLE", "resolved_outdir", "study_hash", "claim_outdir", "library_modules", "library_module_names", "script_imports", "code_hash"]
 
 #: Packages whose versions the report records.
 PACKAGES = ("qsusp", "numpy", "scipy", "control", "pandas", "matplotlib", "numba", "jinja2", "snakemake",
@@ -63,6 +63,128 @@ def config_hash(config):
     """
     text = json.dumps(config, sort_keys=True, separators=(",", ":"), default=str)
     return hashlib.sha256(text.encode()).hexdigest()[:16]
+
+
+def _schema_at(schema, node):
+    """A schema node with its ``$ref`` (``#/definitions/...``) followed."""
+    while isinstance(node, dict) and "$ref" in node:
+        target = schema
+        for part in node["$ref"].lstrip("#/").split("/"):
+            target = target[part]
+        node = target
+    return node if isinstance(node, dict) else {}
+
+
+def canonical(value, schema, node=None):
+    """A configuration value in one canonical form, so that equal settings compare equal as rule params.
+
+    Mappings get sorted keys; an integer where the schema says ``number`` becomes a float (``20`` and ``20.0``
+    are one speed). Snakemake compares params by their text, so without this a restated value or another key order
+    reruns jobs.
+
+    Parameters
+    ----------
+    value : object
+        A parsed config value (the whole config with ``node`` None).
+    schema : mapping
+        The config's JSON schema.
+    node : mapping, optional
+        The schema node describing ``value``; the schema's root by default.
+
+    Returns
+    -------
+    object
+    """
+    node = _schema_at(schema, schema if node is None else node)
+    if isinstance(value, dict):
+        properties = node.get("properties", {})
+        extra = node.get("additionalProperties")
+        return {key: canonical(value[key], schema, properties.get(key, extra if isinstance(extra, dict) else {}))
+                for key in sorted(value)}
+    if isinstance(value, list):
+        items = node.get("items", {})
+        return [canonical(item, schema, items if isinstance(items, dict) else {}) for item in value]
+    types = node.get("type")
+    types = {types} if isinstance(types, str) else set(types or ())
+    for branch in node.get("anyOf", []) + node.get("oneOf", []):
+        branch_type = _schema_at(schema, branch).get("type")
+        types |= {branch_type} if isinstance(branch_type, str) else set(branch_type or ())
+    if isinstance(value, int) and not isinstance(value, bool) and "number" in types and "integer" not in types:
+        return float(value)
+    return value
+
+
+#: The file in an output folder naming the configuration that filled it.
+STUDY_RECORD = ".qsusp-study.json"
+
+#: Set to 1 to let a run with another configuration take over a folder (the record is then rewritten).
+FORCE_STUDY_VARIABLE = "QSUSP_FORCE_STUDY"
+
+
+def resolved_outdir(outdir, cwd=None):
+    """The output folder with every symbolic link resolved, relative to ``cwd`` when inside it.
+
+    Snakemake keeps its records and locks per path string; resolving first makes a symlinked name of a folder the
+    same paths as the folder itself, so it shares its records and its lock.
+    """
+    cwd = Path.cwd() if cwd is None else Path(cwd)
+    real = (cwd / outdir).resolve()
+    try:
+        return str(real.relative_to(cwd.resolve()))
+    except ValueError:
+        return str(real)
+
+
+def study_hash(config):
+    """The configuration hash a folder records: every setting but the folder's own name."""
+    return config_hash({key: value for key, value in config.items() if key != "outdir"})
+
+
+def claim_outdir(outdir, config, force=False, record_study=True):
+    """Check that an output folder holds this configuration's study, recording it in a new folder.
+
+    Parameters
+    ----------
+    outdir : path
+        The output folder (symlinks resolved by the caller, see :func:`resolved_outdir`).
+    config : mapping
+        The run's validated configuration.
+    force : bool
+        Take the folder over even when another configuration filled it (its record is rewritten).
+    record_study : bool
+        Write the record (a run that will fill the folder); false only checks (a dry run).
+
+    Returns
+    -------
+    str
+        The configuration's hash.
+
+    Raises
+    ------
+    ConfigError
+        When the folder's record names another configuration and ``force`` is false; the message names the folder
+        and both hashes.
+    """
+    from .errors import ConfigError
+
+    current = study_hash(config)
+    record = Path(outdir) / STUDY_RECORD
+    if record.is_file():
+        try:
+            recorded = json.loads(record.read_text()).get("config_hash")
+        except (ValueError, AttributeError):
+            recorded = None
+        if recorded == current:
+            return current
+        if not force:
+            raise ConfigError(
+                "outdir", f"{outdir} holds the results of configuration {recorded}, not of this configuration {current}: "
+                f"choose another outdir, or set {FORCE_STUDY_VARIABLE}=1 to rerun this study into it (its "
+                f"record in {record} is then rewritten)")
+    if record_study:
+        record.parent.mkdir(parents=True, exist_ok=True)
+        record.write_text(json.dumps({"config_hash": current}, indent=1) + "\n")
+    return current
 
 
 def package_versions(names=PACKAGES):
@@ -134,6 +256,46 @@ def read_benchmarks(directory, rules=None):
     return pd.DataFrame(rows, columns=["rule", "jobs", "seconds", "max_rss_mb", "cpu_seconds"])
 
 
+#: The pinned environment of the reproduction, relative to the repository (see README's install command).
+LOCK_FILE = Path("requirements") / "lock-py311-linux.txt"
+
+_LOCK_LINE = re.compile(r"^([A-Za-z0-9][A-Za-z0-9._-]*)==([^\s;\\]+)", re.M)
+
+
+def _normalised(name):
+    return re.sub(r"[-_.]+", "-", name).lower()
+
+
+def lock_status(lock_file):
+    """The lock file's SHA-256 and every locked package whose installed version differs from it.
+
+    Parameters
+    ----------
+    lock_file : path
+        A ``pip-compile`` (or ``uv pip compile``) output: ``name==version`` lines.
+
+    Returns
+    -------
+    sha256 : str
+        Of the file's bytes, or ``"missing"``.
+    differing : dict
+        Package name -> ``(locked, installed)`` (``installed`` ``"not installed"`` when absent), sorted by name.
+    """
+    lock_file = Path(lock_file)
+    if not lock_file.is_file():
+        return "missing", {}
+    data = lock_file.read_bytes()
+    differing = {}
+    for name, locked in sorted(_LOCK_LINE.findall(data.decode())):
+        try:
+            installed = metadata.version(name)
+        except metadata.PackageNotFoundError:
+            installed = "not installed"
+        if _normalised(installed) != _normalised(locked):
+            differing[_normalised(name)] = (locked, installed)
+    return hashlib.sha256(data).hexdigest(), differing
+
+
 @dataclass(frozen=True)
 class Provenance:
     """Everything the report says about where its numbers came from.
@@ -148,6 +310,10 @@ class Provenance:
         name -> version.
     timings : DataFrame
         As returned by :func:`read_benchmarks`.
+    lock_sha256 : str
+        SHA-256 of the lock file (:data:`LOCK_FILE`), or ``"missing"``.
+    lock_differences : dict
+        Package -> ``(locked, installed)`` for every installed version that differs from the lock.
     """
 
     generated: str
@@ -155,6 +321,8 @@ class Provenance:
     config_hash: str
     packages: dict
     timings: "pandas.DataFrame"
+    lock_sha256: str = "missing"
+    lock_differences: dict = None
 
     @property
     def total_seconds(self):
@@ -183,49 +351,169 @@ def collect(root, config, benchmark_dir, rules=None, generated=None):
     if generated is None:
         from datetime import datetime, timezone
         generated = datetime.now(timezone.utc).strftime("%Y-%m-%d %H:%M:%S UTC")
+    lock_sha256, lock_differences = lock_status(Path(root) / LOCK_FILE)
     return Provenance(generated=generated, commit=git_commit(root), config_hash=config_hash(config),
-                      packages=package_versions(), timings=read_benchmarks(benchmark_dir, rules))
+                      packages=package_versions(), timings=read_benchmarks(benchmark_dir, rules),
+                      lock_sha256=lock_sha256, lock_differences=lock_differences)
 
 
-#: Import statements at the start of a line (any indentation), parenthesised name lists included.
-_IMPORT_LINE = re.compile(r"^[ \t]*(?:from[ \t]+[\w.]+[ \t]+import[ \t]+(?:\([^)]*\)|[^\n]*)|import[ \t]+[^\n]*)", re.M)
+@dataclass(frozen=True)
+class _ModuleImports:
+    """What executing one module of the package imports (dotted names, relative imports resolved).
+
+    ``eager`` are its module-level imports (run when it is loaded), ``deferred`` the imports inside its functions
+    (run when they are called), each a tuple of ``(module, names)`` with ``names`` None for ``import a.b``;
+    ``lazy`` maps the public names of a package ``__init__`` that loads them on first use (PEP 562
+    ``__getattr__`` over a ``_DEFINED_IN`` table of name -> submodule) to the module defining them.
+    """
+
+    eager: tuple
+    deferred: tuple
+    lazy: dict
 
 
-def _import_statements(source):
-    """The import statements of a source, parsed one by one (much faster than walking the whole module's tree)."""
-    statements = []
-    for match in _IMPORT_LINE.finditer(source):
-        text = match.group(0).strip().split("#")[0].rstrip("\\ ")
-        try:
-            statements.extend(ast.parse(text).body)
-        except SyntaxError:  # an 'import' in a docstring or a string, not a statement
-            continue
-    return statements
+def _is_type_checking(test):
+    return (isinstance(test, ast.Name) and test.id == "TYPE_CHECKING"
+            or isinstance(test, ast.Attribute) and test.attr == "TYPE_CHECKING")
 
 
-def _imported(tree, package, current=None, depth=1):
-    """Module names of ``package`` that a parsed source imports (``current``: its own module, for relative imports;
-    ``depth``: 2 for a module of a subpackage, whose ``..`` imports reach the package's modules)."""
-    found = set()
-    for node in tree:
-        if depth == 2 and isinstance(node, ast.ImportFrom) and node.level:
-            if node.level == 2 and node.module:
-                found.add(node.module.split(".")[0])
-            continue  # `from .x import` inside the subpackage: its modules are all included
+def _absolute(module, level, current, is_package):
+    """The absolute name of a (possibly relative) import made in module ``current``."""
+    if not level:
+        return module
+    parts = current.split(".") if is_package else current.split(".")[:-1]
+    base = parts[:len(parts) - (level - 1)]
+    return ".".join(base + ([module] if module else []))
+
+
+def _parse_imports(source, current, is_package):
+    """The imports of a module's source, split into module-level and function-level ones."""
+    tree = ast.parse(source)
+    eager, deferred, lazy = [], [], {}
+
+    def record(node, into):
         if isinstance(node, ast.Import):
-            found |= {alias.name.split(".")[1] for alias in node.names if alias.name.startswith(package + ".")}
+            into.extend((alias.name, None) for alias in node.names)
         elif isinstance(node, ast.ImportFrom):
-            if node.level == 0 and node.module == package or node.level == 1 and current and not node.module:
-                found |= {alias.name for alias in node.names}  # from qsusp import x / from . import x
-            elif node.level == 0 and node.module and node.module.startswith(package + "."):
-                found.add(node.module.split(".")[1])
-            elif node.level == 1 and current and node.module:
-                found.add(node.module.split(".")[0])
-    return found
+            into.append((_absolute(node.module, node.level, current, is_package),
+                         tuple(alias.name for alias in node.names)))
+
+    def walk(body, into):
+        # statements only: imports are statements, so expressions are never visited (this keeps a parse cheap)
+        for node in body:
+            if isinstance(node, (ast.Import, ast.ImportFrom)):
+                record(node, into)
+            elif isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef)):
+                walk(node.body, deferred)  # runs when the function is called
+            elif isinstance(node, ast.ClassDef):
+                walk(node.body, into)  # a class body runs when the module is loaded; its methods do not
+            elif isinstance(node, ast.If) and _is_type_checking(node.test):
+                walk(node.orelse, into)  # imports for type checkers only are never run
+            elif (is_package and into is eager and isinstance(node, (ast.Assign, ast.AnnAssign))
+                  and any(isinstance(target, ast.Name) and target.id == "_DEFINED_IN"
+                          for target in (node.targets if isinstance(node, ast.Assign) else [node.target]))):
+                table = ast.literal_eval(node.value)  # name -> submodule, for the package's __getattr__
+                lazy.update({name: f"{current}.{module.lstrip('.')}" for name, module in table.items()})
+            else:
+                for field in ("body", "orelse", "finalbody", "handlers", "cases"):
+                    for child in getattr(node, field, ()):
+                        walk([child] if isinstance(child, ast.stmt) else child.body, into)
+
+    walk(tree.body, eager)
+    return _ModuleImports(tuple(eager), tuple(deferred), lazy)
 
 
-def library_modules(script, package_dir, cache=None):
-    """The modules of a package that a script uses, directly or through the modules it imports.
+class _Package:
+    """The modules of one package on disk, each parsed once (shared by every script of a run)."""
+
+    def __init__(self, package_dir, cache):
+        self.root = Path(package_dir)
+        self.name = self.root.name
+        self.cache = cache
+
+    def path(self, module):
+        """Source file of a dotted module name of the package, or None if it is not one of its modules."""
+        key = ("path", module)
+        if key not in self.cache:
+            self.cache[key] = self._find(module)
+        return self.cache[key]
+
+    def _find(self, module):
+        parts = module.split(".")
+        if parts[0] != self.name:
+            return None
+        base = self.root.joinpath(*parts[1:])
+        if (base / "__init__.py").is_file():
+            return base / "__init__.py"
+        if len(parts) > 1 and base.with_suffix(".py").is_file():
+            return base.with_suffix(".py")
+        return None
+
+    def imports(self, module):
+        if module not in self.cache:
+            path = self.path(module)
+            self.cache[module] = _parse_imports(path.read_text(), module, path.name == "__init__.py")
+        return self.cache[module]
+
+    def load(self, module, loaded):
+        """Add to ``loaded`` the modules that ``import <module>`` executes: every package on its path, the module
+        and, transitively, their module-level imports."""
+        parts = module.split(".")
+        for end in range(1, len(parts) + 1):
+            name = ".".join(parts[:end])
+            if name in loaded or self.path(name) is None:
+                continue
+            loaded.add(name)
+            for imported in self.imports(name).eager:
+                self.execute(imported, loaded)
+
+    def execute(self, statement, loaded):
+        """Add to ``loaded`` what one import statement ``(module, names)`` executes."""
+        module, names = statement
+        if self.path(module) is None:
+            return
+        self.load(module, loaded)
+        for name in names or ():
+            if self.path(f"{module}.{name}") is not None:
+                self.load(f"{module}.{name}", loaded)  # from pkg import submodule
+            elif name in self.imports(module).lazy:
+                self.load(self.imports(module).lazy[name], loaded)  # a package's name loaded on first use
+
+    def closure(self, statements):
+        """Modules run by import statements, then by the function-level imports of every module they load."""
+        loaded = set()
+        for statement in statements:
+            self.execute(statement, loaded)
+        done = set()
+        while loaded - done:
+            module = min(loaded - done)
+            done.add(module)
+            for statement in self.imports(module).deferred:
+                self.execute(statement, loaded)
+        return loaded
+
+
+def script_imports(script):
+    """Every import statement of a script, as ``(module, names)`` pairs (``names`` None for ``import a.b``);
+    imports inside its functions included (they run when the script calls them)."""
+    imports = _parse_imports(Path(script).read_text(), "__main__", False)
+    return [(module, names) for module, names in imports.eager + imports.deferred if module]
+
+
+def _cached_script_imports(script, cache):
+    key = ("script", str(Path(script).resolve()))
+    if key not in cache:
+        cache[key] = script_imports(script)
+    return cache[key]
+
+
+def library_module_names(script, package_dir, cache=None):
+    """The dotted names of the package's modules that a script runs.
+
+    These are the modules defining the names it imports (re-exports and lazily exported names of a package
+    resolved to the module that defines them), every module those import at module level, transitively, and the
+    modules imported inside the functions of any of them (run when called). The package's own top-level
+    ``__init__`` is included: every import of the package runs it.
 
     Parameters
     ----------
@@ -234,44 +522,44 @@ def library_modules(script, package_dir, cache=None):
     package_dir : path
         The package's folder (``qsusp/``).
     cache : dict, optional
-        Module name -> the package modules it imports; pass the same dict for many scripts
-        so that each module is parsed once.
+        Module name -> its parsed imports; pass the same dict for many scripts so that each module is parsed once.
+
+    Returns
+    -------
+    set of str
+    """
+    cache = {} if cache is None else cache
+    return _Package(package_dir, cache).closure(_cached_script_imports(script, cache))
+
+
+def library_modules(script, package_dir, cache=None):
+    """The source files of the package that a script runs (see :func:`library_module_names`).
 
     Returns
     -------
     list of Path
-        Source files of the package, sorted; names that are not modules (``from qsusp import Band``)
-        are left out, and so is the package's ``__init__``.
+        Sorted; the top-level package's ``__init__`` (its table of names, run by every script) is left out, so
+        that a new public name reruns nothing.
     """
-    package_dir = Path(package_dir)
-    package = package_dir.name
     cache = {} if cache is None else cache
-    pending = _imported(_import_statements(Path(script).read_text()), package)
-    seen = set()
-    paths = set()
-    while pending:
-        name = pending.pop()
-        if name in seen:
-            continue
-        if (package_dir / name).is_dir():  # a subpackage (qsusp.search): every module of it, conservatively
-            files = sorted((package_dir / name).glob("*.py"))
-        elif (package_dir / f"{name}.py").exists():
-            files = [package_dir / f"{name}.py"]
-        else:
-            continue
-        seen.add(name)
-        if name not in cache:
-            cache[name] = set().union(*(_imported(_import_statements(path.read_text()), package, current=name,
-                                                  depth=len(path.relative_to(package_dir).parts))
-                                        for path in files))
-        paths.update(files)
-        pending |= cache[name]
-    return sorted(paths)
+    package = _Package(package_dir, cache)
+    names = package.closure(_cached_script_imports(script, cache)) - {package.name}
+    return sorted(package.path(name) for name in names)
 
 
-def code_hash(paths):
-    """SHA-256 (first 16 hex digits) of the contents of source files, in the order given."""
+def code_hash(paths, cache=None):
+    """SHA-256 (first 16 hex digits) of the contents of source files, in the order given.
+
+    Parameters
+    ----------
+    paths : iterable of path
+    cache : dict, optional
+        Path -> digest of its contents; pass the same dict for many calls so that each file is read once.
+    """
+    cache = {} if cache is None else cache
     digest = hashlib.sha256()
-    for path in paths:
-        digest.update(Path(path).name.encode() + b"\0" + Path(path).read_bytes() + b"\0")
+    for path in map(Path, paths):
+        if path not in cache:
+            cache[path] = hashlib.sha256(path.read_bytes()).digest()
+        digest.update(f"{path.parent.name}/{path.name}".encode() + b"\0" + cache[path])
     return digest.hexdigest()[:16]

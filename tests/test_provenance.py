@@ -80,9 +80,25 @@ def test_library_modules_follow_imports_transitively(tmp_path):
     cache = {}
     found = library_modules(script, pkg, cache)
     assert [p.name for p in found] == ["a.py", "b.py", "c.py", "e.py"]
-    assert set(cache) == {"a", "b", "c", "e"}
+    assert {key for key in cache if isinstance(key, str)} == {"pkg", "pkg.a", "pkg.b", "pkg.c", "pkg.e"}
     before = code_hash(found)
     (pkg / "d.py").write_text("y = 2\n")  # not used by the script
     assert code_hash(library_modules(script, pkg)) == before
     (pkg / "c.py").write_text("x = 2\n")
     assert code_hash(library_modules(script, pkg)) != before
+
+
+def test_lock_status_names_the_packages_that_differ(tmp_path):
+    from importlib import metadata
+
+    from qsusp.provenance import lock_status
+
+    numpy_version = metadata.version("numpy")
+    lock = tmp_path / "lock.txt"
+    lock.write_text(f"numpy=={numpy_version} \\\n    --hash=sha256:00\npandas==0.0.1 \\\n    --hash=sha256:11\n"
+                    "not-a-real-package-qsusp==1.0\n    # via qsusp\n")
+    sha, differing = lock_status(lock)
+    assert len(sha) == 64
+    assert differing == {"pandas": ("0.0.1", metadata.version("pandas")),
+                         "not-a-real-package-qsusp": ("1.0", "not installed")}
+    assert lock_status(tmp_path / "absent.txt") == ("missing", {})

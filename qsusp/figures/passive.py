@@ -7,7 +7,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
-from ..io import response_arrays
+from ..io import read_results_table, response_arrays
 from ..plotting import apply_style, response_figure, save_figure, tradeoff_figure
 
 __all__ = ["passive_figures"]
@@ -29,7 +29,8 @@ def passive_figures(inp, out, params):
     out = out
     ratios = params.passive["mass_ratios"]
     passive_map = pd.read_csv(inp.passive_map)
-    tables = [pd.read_csv(inp.table_4_1), pd.read_csv(inp.table_4_2)]
+    tables = [read_results_table(path, finite=["sws_cm", "rcp", "dtl_n"], design_rows=True)
+              for path in (inp.table_4_1, inp.table_4_2)]
     GROUP_SWS = {"a": 1.5, "b": 2.0, "c": 2.5}
 
     # Figs 4.2, 4.3: performance against SWS along lines of constant gamma, with the table systems marked.

@@ -1,7 +1,37 @@
 # Shared helpers for every chapter's rules.
-OUTDIR = config["outdir"]
+import os
+import sys
+
+from qsusp.provenance import canonical as _canonical
+
+# Params compare by value: sorted keys, numbers as floats where the schema says number, so that a variant restating
+# a value (road: {speed: 20.0}) or listing keys in another order reruns nothing.
+config.update(_canonical(dict(config), _SCHEMA))
+# The output folder with its symlinks resolved before any path is built: under a symlink's name a run shares the
+# folder's records and lock. The folder must hold this config's study (its .qsusp-study.json, written by the first
+# run that fills it): a run with another config stops here, before any job, unless QSUSP_FORCE_STUDY=1. Planning
+# commands (dry run, --summary, --list-changes: Snakemake does not tell the Snakefile, hence the command line) only
+# warn, so a variant can still be planned against the finished study.
+from qsusp.errors import ConfigError as _ConfigError
+from qsusp.provenance import FORCE_STUDY_VARIABLE, claim_outdir, resolved_outdir
+
+OUTDIR = resolved_outdir(config["outdir"])
+_PLANNING = any(arg in ("--dry-run", "--dryrun", "--summary", "--detailed-summary", "--list-changes", "--lc",
+                        "--rulegraph", "--dag", "--filegraph", "--list-rules", "--lint", "--unlock")
+                or (arg.startswith("-") and not arg.startswith("--") and set(arg[1:]) & set("nSDl"))
+                for arg in sys.argv[1:])
+try:
+    claim_outdir(OUTDIR, config, force=os.environ.get(FORCE_STUDY_VARIABLE) == "1", record_study=not _PLANNING)
+except _ConfigError as _error:
+    if not _PLANNING:
+        raise
+    print(f"warning: {_error}", file=sys.stderr)
+
 THESIS = "workflow/resources/thesis"
 SCRIPTS = "../scripts"
+#: threads of a rule that runs the numba simulator (its script passes them on through qsusp.parallel.use_threads);
+#: capped by --cores, and the SLURM profile's --cpus-per-task follows them
+NUMBA_THREADS = 2
 
 # chapter key -> every file its report section reads; filled by each chapter's .smk
 REPORT_INPUTS = {}
@@ -27,16 +57,29 @@ def bench(rule_name, wildcards=()):
 
 
 def pick(section, *keys):
-    """The keys of a config section that a rule reads (changing any other key of it reruns none of its jobs)."""
-    return {key: config[section][key] for key in keys}
+    """The keys of a config section that a rule reads (changing any other key of it reruns none of its jobs).
+
+    A dotted key picks within a subsection: ``pick("best", "sws_rtol", "bounds.active")`` gives
+    ``{"bounds": {"active": ...}, "sws_rtol": ...}``; keys come out sorted, as the config does.
+    """
+    picked = {}
+    for key in sorted(keys):
+        *parents, leaf = key.split(".")
+        source, target = config[section], picked
+        for parent in parents:
+            source, target = source[parent], target.setdefault(parent, {})
+        target[leaf] = source[leaf]
+    return picked
 
 
 # Library code as a rerun trigger. Snakemake reruns a rule when its script changes, but not when the qsusp modules
-# the script imports change. Each script rule declares the parameter `qsusp_code=library_code("<script>.py")`, a
-# hash of the sources of the qsusp modules its script uses (from its import statements, transitively), so a change
-# to the numerics reruns exactly the rules that use them (Snakemake's "params" rerun trigger), and a fresh clone
-# reruns nothing.
+# the script runs change. Each script rule declares the parameter `qsusp_code=library_code("<script>.py")`, a hash
+# of the sources of the qsusp modules its script runs: those defining the names it imports (re-exports of a package
+# resolved), what they import, transitively, and nothing else (qsusp.provenance.library_modules), so a change to
+# the numerics reruns exactly the rules that use them (Snakemake's "params" rerun trigger), and a fresh clone
+# reruns nothing. Each module is parsed and hashed once per run.
 _PARSED_MODULES = {}
+_MODULE_DIGESTS = {}
 
 
 def library_code(script_name):
@@ -44,7 +87,7 @@ def library_code(script_name):
     from qsusp.provenance import code_hash, library_modules
 
     script = Path(workflow.basedir, "workflow", "scripts", script_name)
-    return code_hash(library_modules(script, Path(qsusp.__file__).parent, _PARSED_MODULES))
+    return code_hash(library_modules(script, Path(qsusp.__file__).parent, _PARSED_MODULES), _MODULE_DIGESTS)
 
 
 def figure_outputs(chapter, names):

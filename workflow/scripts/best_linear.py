@@ -1,11 +1,9 @@
 """Best designs of Table 5.1, 5.2 or 7.1: for each row, the least-RCP law of the row's structure with the row's SWS
 and at most its DTL, within the configured bounds (qsusp.search, SLSQP on the one linear evaluator)."""
 
-import pandas as pd
-
 from qsusp import Band, QuarterCar, Road
 from qsusp.io import GAIN_COLUMNS as GAINS
-from qsusp.io import read_thesis_table, script_logger, write_csv
+from qsusp.io import read_results_table, read_thesis_table, script_logger, write_csv
 from qsusp.models import two_mass
 from qsusp.search import best_problems, best_table, gain_bounds, linear_structure, settings_from_config
 from qsusp.slowactive import slow_active
@@ -14,7 +12,7 @@ script_logger(snakemake.log[0])
 table, best, filt = f"table_{snakemake.wildcards.t}", snakemake.params.best, snakemake.params.filter
 vehicle = QuarterCar(**snakemake.params.vehicle, name="quarter car")
 road, band = Road(**snakemake.params.road), Band(**snakemake.params.band)
-thesis, family = read_thesis_table(snakemake.input.thesis), pd.read_csv(snakemake.input.weight_family)
+thesis, family = read_thesis_table(snakemake.input.thesis), read_results_table(snakemake.input.weight_family, finite=["sws_cm"], design_rows=True)
 slow = table == "table_7_1"
 if slow:  # each row has its own printed spring and damper: one structure per row
     structures = [linear_structure(lambda X, ks=row["ks"], cs=row["cs"]: slow_active(

@@ -7,13 +7,15 @@ import pandas as pd
 from qsusp import Band, QuarterCar
 from qsusp import semiactive as sa
 from qsusp.io import GAIN_COLUMNS as GAINS
-from qsusp.io import read_thesis_table, script_logger, write_csv
+from qsusp.io import read_results_table, read_thesis_table, script_logger, write_csv
+from qsusp.parallel import use_threads
 from qsusp.search import best_problems, gain_bounds, semiactive_best_table, settings_from_config
 
 script_logger(snakemake.log[0])
+use_threads(snakemake.threads)  # numba's parallel loops get the job's threads, no more
 table, best = f"table_6_{snakemake.wildcards.n}", snakemake.params.best
 y, fs = sa.profile_arrays(pd.read_csv(snakemake.input.profiles))
-thesis, weight_family = read_thesis_table(snakemake.input.thesis), pd.read_csv(snakemake.input.weight_family)
+thesis, weight_family = read_thesis_table(snakemake.input.thesis), read_results_table(snakemake.input.weight_family, finite=["sws_cm"], design_rows=True)
 method, settings = settings_from_config(best["semiactive"])
 problems, notes = best_problems(thesis, weight_family, best, table)
 frame = semiactive_best_table(QuarterCar(**snakemake.params.vehicle, name="quarter car"), sa.TABLE_FAMILIES[table], y,

@@ -6,9 +6,11 @@ import pandas as pd
 from qsusp import Band, QuarterCar, Road
 from qsusp import semiactive as sa
 from qsusp.io import read_thesis_table, script_logger, write_csv
+from qsusp.parallel import use_threads
 from qsusp.semiactive_checks import semiactive_checks
 
 log = script_logger(snakemake.log[0])
+use_threads(snakemake.threads)  # numba's parallel loops get the job's threads, no more
 p, act = snakemake.params.semiactive, snakemake.params.active
 y, fs = sa.profile_arrays(pd.read_csv(snakemake.input.profiles))
 published = {name: read_thesis_table(snakemake.input[name]) for name in sa.TABLE_FAMILIES}

@@ -6,9 +6,11 @@ import pandas as pd
 from qsusp import Band, QuarterCar
 from qsusp import semiactive as sa
 from qsusp.io import read_thesis_table, script_logger, write_csv
+from qsusp.parallel import use_threads
 from qsusp.search import semiactive_design_table
 
 script_logger(snakemake.log[0])
+use_threads(snakemake.threads)  # numba's parallel loops get the job's threads, no more
 p, act, n = snakemake.params.semiactive, snakemake.params.active, snakemake.wildcards.n
 y, fs = sa.profile_arrays(pd.read_csv(snakemake.input.profiles))
 family = sa.TABLE_FAMILIES[f"table_6_{n}"]
