@@ -1,13 +1,111 @@
+"""Shared fixtures: the published tables and ONE reduced whole study that every workflow contract test reads.
+
+Markers (registered in pyproject.toml): ``workflow`` for every test that runs Snakemake (``-m "not workflow"`` is
+the fast suite), ``slow`` for library tests of several seconds, ``slurm`` for the real-SLURM run. A subprocess
+timeout here is a guard against a hung run (an hour), never a speed check: a slow machine must not fail a test.
+"""
+
+import subprocess
 import sys
+from dataclasses import dataclass
 from pathlib import Path
 
 import pytest
+import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
 sys.path.insert(0, str(ROOT))
 THESIS_TABLES = ROOT / "workflow" / "resources" / "thesis"
+#: the reduced whole study's overrides of config.yaml (another car, fewer points; see the file's header)
+REDUCED_STUDY = ROOT / "tests" / "reduced_study.yaml"
+#: seconds after which a Snakemake subprocess is taken to hang (a guard, not a speed check)
+HANG_GUARD_S = 3600
+
+
+def snakemake(configs, *args, cwd=ROOT, cores=2, lock=False):
+    """Run Snakemake on the workflow with ``configs`` merged over config.yaml, in order.
+
+    Parameters
+    ----------
+    configs : path or sequence of paths
+        Config files given to ``--configfile`` (each merged over the previous).
+    *args : str
+        Targets and options (they go before ``--configfile``, which takes several values).
+    cwd : path
+        Working directory (the workflow's root, or a private copy of it).
+    cores : int
+        ``--cores``.
+    lock : bool
+        Use Snakemake's directory lock (without it, ``--nolock``, so tests may read one study side by side).
+
+    Returns
+    -------
+    subprocess.CompletedProcess
+        With text ``stdout`` and ``stderr``.
+    """
+    configs = [configs] if isinstance(configs, (str, Path)) else list(configs)
+    cmd = [sys.executable, "-m", "snakemake", "--cores", str(cores), *([] if lock else ["--nolock"]), *args,
+           "--configfile", *map(str, configs)]
+    return subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=HANG_GUARD_S)
+
+
+def merged(base, changes):
+    """``base`` with ``changes`` merged in recursively, as Snakemake merges ``--configfile`` files.
+
+    Parameters
+    ----------
+    base, changes : dict
+
+    Returns
+    -------
+    dict
+        A new dict; mappings are merged key by key, any other value of ``changes`` replaces the base's.
+    """
+    result = dict(base)
+    for key, value in changes.items():
+        result[key] = merged(result[key], value) if isinstance(value, dict) and isinstance(result.get(key), dict) \
+            else value
+    return result
+
+
+@dataclass(frozen=True)
+class Study:
+    """A finished reduced whole study.
+
+    Attributes
+    ----------
+    outdir : Path
+        Its results.
+    configs : list of Path
+        The ``--configfile`` files that made it (pass them on to rerun or dry-run against it).
+    config : dict
+        config.yaml with those files merged in (what the workflow saw).
+    """
+
+    outdir: Path
+    configs: list
+    config: dict
 
 
 @pytest.fixture(scope="session")
 def thesis_dir():
     return THESIS_TABLES
+
+
+@pytest.fixture(scope="session")
+def study(tmp_path_factory):
+    """The reduced whole study (tests/reduced_study.yaml), run once per session, to the report.
+
+    Tests read its outputs and may dry-run Snakemake against it (``-n`` with ``study.configs``); none may write
+    into ``study.outdir``.
+    """
+    tmp_path = tmp_path_factory.mktemp("study")
+    outdir = tmp_path / "results"
+    (tmp_path / "outdir.yaml").write_text(yaml.safe_dump({"outdir": str(outdir)}))
+    configs = [REDUCED_STUDY, tmp_path / "outdir.yaml"]
+    result = snakemake(configs)
+    assert result.returncode == 0, result.stderr[-4000:]
+    config = yaml.safe_load((ROOT / "config.yaml").read_text())
+    for path in configs:
+        config = merged(config, yaml.safe_load(path.read_text()))
+    return Study(outdir, configs, config)

@@ -1,3 +1,6 @@
+import pytest
+from conftest import HANG_GUARD_S
+
 from qsusp.bench_pipeline import benchmark_pipeline, planned_jobs
 
 LOG = """Job stats:
@@ -15,6 +18,7 @@ def test_planned_jobs_reads_the_job_stats():
     assert planned_jobs("Nothing to be done (all requested files are present and up to date).") == {}
 
 
+@pytest.mark.workflow
 def test_restyling_a_plot_reruns_only_that_plot(tmp_path):
     from pathlib import Path
 
@@ -32,7 +36,7 @@ def test_restyling_a_plot_reruns_only_that_plot(tmp_path):
     import zipfile
 
     done = subprocess.run([sys.executable, "-m", "snakemake", "--nolock", "--report", "sm.zip", "road"],
-                          cwd=tmp_path / "wf", capture_output=True, text=True, timeout=300)
+                          cwd=tmp_path / "wf", capture_output=True, text=True, timeout=HANG_GUARD_S)
     assert done.returncode == 0, done.stderr[-2000:]
     names = zipfile.ZipFile(tmp_path / "wf/sm.zip").namelist()
     assert all(any(n.endswith(f"fig_3_{k}.png") for n in names) for k in (1, 2, 3, 4))

@@ -8,7 +8,9 @@ from pathlib import Path
 import pandas as pd
 import pytest
 import yaml
+from conftest import HANG_GUARD_S
 
+pytestmark = pytest.mark.workflow
 ROOT = Path(__file__).resolve().parents[1]
 ENVELOPE_COLUMNS = ["system", "road", "speed_ms", "tuning", "rcp", "aw_wk_ms2", "comfort", "dtl_n", "dtl_ratio",
                     "sws_cm", "p_travel"]
@@ -27,7 +29,7 @@ def envelope_run(tmp_path_factory):
     path = tmp_path / "config.yaml"
     path.write_text(yaml.safe_dump(config))
     cmd = [sys.executable, "-m", "snakemake", "--cores", "2", "--nolock", "envelope", "--configfile", str(path)]
-    result = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=600)
+    result = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=HANG_GUARD_S)
     assert result.returncode == 0, result.stderr[-3000:]
     return Path(config["outdir"]), section
 

@@ -11,21 +11,23 @@ from pathlib import Path
 import pandas as pd
 import pytest
 import yaml
+from conftest import HANG_GUARD_S
 
+pytestmark = pytest.mark.workflow
 ROOT = Path(__file__).resolve().parents[1]
 
 
 def snakemake(config, *args, cwd=ROOT):
     # targets go before --configfile, which takes several values
     cmd = [sys.executable, "-m", "snakemake", "--cores", "2", "--nolock", *args, "--configfile", str(config)]
-    return subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=600)
+    return subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=HANG_GUARD_S)
 
 
 def snakemake_files(configs, *args, cwd=ROOT, lock=False):
     """snakemake with several --configfile files merged in order; ``lock``: without --nolock."""
     cmd = [sys.executable, "-m", "snakemake", "--cores", "2", *([] if lock else ["--nolock"]), *args,
            "--configfile", *map(str, configs)]
-    return subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=600)
+    return subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=HANG_GUARD_S)
 
 
 def tree_sha256(folder, files=None):
@@ -186,19 +188,19 @@ def test_interrupted_run_recovers_byte_identical_with_locks(chapter_run, tmp_pat
     run = subprocess.Popen(cmd, cwd=workdir, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                            start_new_session=True)
     incomplete, profiles = workdir / ".snakemake/incomplete", workdir / "results/road/profiles.csv"
-    deadline = time.monotonic() + 120
+    deadline = time.monotonic() + HANG_GUARD_S
     # kill while road_figures runs, after road_profiles has finished
     while not (profiles.exists() and incomplete.is_dir() and any(incomplete.iterdir())):
         assert run.poll() is None and time.monotonic() < deadline, "the run ended before it could be interrupted"
         time.sleep(0.05)
     os.killpg(run.pid, signal.SIGKILL)
     run.wait()
-    again = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=600)
+    again = subprocess.run(cmd, cwd=workdir, capture_output=True, text=True, timeout=HANG_GUARD_S)
     # refused: the killed job's output is marked incomplete (and the dead run's lock may remain)
     assert again.returncode != 0 and "--rerun-incomplete" in again.stdout + again.stderr
-    assert subprocess.run(cmd + ["--unlock"], cwd=workdir, capture_output=True, timeout=300).returncode == 0
+    assert subprocess.run(cmd + ["--unlock"], cwd=workdir, capture_output=True, timeout=HANG_GUARD_S).returncode == 0
     recovered = subprocess.run(cmd + ["--rerun-incomplete"], cwd=workdir, capture_output=True, text=True,
-                               timeout=600)
+                               timeout=HANG_GUARD_S)
     assert recovered.returncode == 0, recovered.stderr[-3000:]
     parts = ["road/profiles.csv", "figures/fig_3_1.png", "figures/fig_3_2.png"]
     assert tree_sha256(workdir / "results", parts) == tree_sha256(reference, parts)

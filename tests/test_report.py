@@ -6,6 +6,7 @@ from pathlib import Path
 
 import yaml
 
+from conftest import HANG_GUARD_S
 from qsusp.report import compare_table, format_number, format_scientific, load_section
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -105,6 +106,7 @@ def test_pdf_is_rendered_with_the_figure(tmp_path):
     assert b"/Subtype /Image" in data or b"/Subtype/Image" in data
 
 
+@pytest.mark.workflow
 def test_slurm_profile_plans_every_job(tmp_path):
     """A dry run with the SLURM profile plans the report jobs with the profile's resources."""
     import subprocess
@@ -119,7 +121,7 @@ def test_slurm_profile_plans_every_job(tmp_path):
     (tmp_path / "c.yaml").write_text(yaml.safe_dump(config))
     result = subprocess.run([sys.executable, "-m", "snakemake", "--profile", "workflow/profiles/slurm", "-n",
                              "--nolock", "report", "semiactive", "--configfile", str(tmp_path / "c.yaml")],
-                            cwd=root, capture_output=True, text=True, timeout=300)
+                            cwd=root, capture_output=True, text=True, timeout=HANG_GUARD_S)
     text = result.stdout + result.stderr
     assert result.returncode == 0, text[-3000:]
     for rule in ("road_profiles", "passive_map", "report_html", "report_pdf"):

@@ -15,6 +15,7 @@ from collections import Counter
 from pathlib import Path
 
 import pytest
+from conftest import HANG_GUARD_S
 import yaml
 
 from qsusp.bench_pipeline import copy_workflow, planned_jobs
@@ -29,7 +30,7 @@ CHAPTERS = ("road", "passive")
 SLURM_OPTIONS = ("--slurm-status-command", "squeue", "--slurm-init-seconds-before-status-checks", "3",
                  "--slurm-keep-successful-logs")
 
-pytestmark = pytest.mark.slurm
+pytestmark = [pytest.mark.slurm, pytest.mark.workflow]
 
 
 def _skip_reason():
@@ -69,12 +70,12 @@ def cluster(tmp_path_factory):
         pytest.skip(reason)
     directory = tmp_path_factory.mktemp("slurm")
     env = {**os.environ, "QSUSP_SLURM_DIR": str(directory), "QSUSP_SLURM_PORT": str(_free_port_pair())}
-    started = subprocess.run([str(SCRIPT), "start"], env=env, capture_output=True, text=True, timeout=120)
+    started = subprocess.run([str(SCRIPT), "start"], env=env, capture_output=True, text=True, timeout=HANG_GUARD_S)
     try:
         assert started.returncode == 0, started.stdout + started.stderr
         yield directory, {**os.environ, "SLURM_CONF": str(directory / "slurm.conf")}
     finally:
-        stopped = subprocess.run([str(SCRIPT), "stop"], env=env, capture_output=True, text=True, timeout=120)
+        stopped = subprocess.run([str(SCRIPT), "stop"], env=env, capture_output=True, text=True, timeout=HANG_GUARD_S)
         assert stopped.returncode == 0, stopped.stdout + stopped.stderr
         left = subprocess.run(["ps", "-eo", "pid,args"], capture_output=True, text=True).stdout
         assert str(directory) not in left, left
@@ -92,7 +93,7 @@ def _run_chapters(tmp_path, name, args, env):
     for chapter in CHAPTERS:
         cmd = [sys.executable, "-m", "snakemake", *args, chapter, "--configfile", str(config)]
         start = time.perf_counter()
-        result = subprocess.run(cmd, cwd=workdir, env=env, capture_output=True, text=True, timeout=600)
+        result = subprocess.run(cmd, cwd=workdir, env=env, capture_output=True, text=True, timeout=HANG_GUARD_S)
         seconds[chapter] = time.perf_counter() - start
         assert result.returncode == 0, result.stderr[-4000:]
         log += result.stdout + result.stderr
