@@ -14,7 +14,14 @@ def test_bench_json_keys(capsys):
     result = json.loads(lines[0])
     assert KEYS <= set(result)
     assert result["batch_sims"] == 20 and result["semiactive_sims_per_s"] > 0 and result["baseline_sims_per_s"] > 0
-    assert result["semiactive_speedup_vs_solve_ivp"] == result["semiactive_sims_per_s"] / result["baseline_sims_per_s"]
-    # the batch scheme is close to the fine-step reference; solve_ivp is run until it is at least as close
+    # the batch scheme is close to the fine-step reference; among the default tolerances (down to 1e-8) RK45
+    # reaches that accuracy, so the baseline is timed at equal accuracy
     assert result["batch_max_rel_error"] < 5e-3
-    assert result["baseline_equal_accuracy"] == (result["baseline_max_rel_error"] <= result["batch_max_rel_error"])
+    assert result["baseline_equal_accuracy"] is True and result["baseline_rtol"] >= 1e-8
+
+
+def test_a_loose_baseline_is_reported_as_less_accurate():
+    """With RK45 allowed only a 50 % tolerance it cannot match RK4 at 512 Hz: the figures say so (answer False)."""
+    result = bench.benchmark(n_systems=2, n_baseline=1, repeats=1, rtols=(0.5,), n_numpy=0)
+    assert result["baseline_rtol"] == 0.5 and result["baseline_equal_accuracy"] is False
+    assert result["baseline_max_rel_error"] > 2 * result["batch_max_rel_error"]

@@ -156,28 +156,88 @@ def test_claim_registry_ids_are_unique_identifiers_and_thresholds_are_configured
         assert set(check.thresholds) <= set(THRESHOLDS), check.id
 
 
+@pytest.fixture(scope="module")
+def all_claims():
+    """Every claim decided together on the thesis's and the small tables, by id."""
+    results = {**_thesis_results(), **_other_results()}
+    results["table_6_1"] = results["table_6_1"].assign(off_fraction=0.1)
+    return {c.id: c for c in evaluate_claims(results, THRESHOLDS, QuarterCar())}
+
+
 @pytest.mark.parametrize("claim_id", list(CLAIMS))
-def test_each_claim_is_decided_alone_and_skipped_without_its_tables(claim_id):
+def test_each_claim_is_decided_alone_and_skipped_without_its_tables(claim_id, all_claims):
     results = {**_thesis_results(), **_other_results()}
     results["table_6_1"] = results["table_6_1"].assign(off_fraction=0.1)  # simulated only, not printed
     claims = evaluate_claims(results, THRESHOLDS, QuarterCar(), ids=[claim_id])
     assert [c.id for c in claims] == [claim_id]  # reads only the thresholds it declares (else KeyError)
     claim = claims[0]
-    assert claim.chapter in ("8", "9", "8, 9") and claim.evidence and isinstance(claim.holds, bool)
+    assert claim.chapter in ("8", "9", "8, 9") and claim.evidence
+    # decided alone, it is the same claim as among all of them (no claim reads another's state)
+    assert claim == all_claims[claim_id]
     for name in CLAIMS[claim_id].tables:
         assert evaluate_claims({k: v for k, v in results.items() if k != name}, THRESHOLDS, QuarterCar(),
                                ids=[claim_id]) == []
 
 
-@pytest.mark.parametrize("claim_id, holds", [
-    ("sws_ratio", True), ("roughness_scaling", True), ("absorber_gains", True), ("absorber_small", True),
-    ("bandwidth_nearly_all", True), ("bandwidth_no_further_gain", True), ("slowactive_typical_improvements", True),
-    ("adjustable_damping_range", True), ("switched_stiffness_normal_roads", True),
-    ("switched_stiffness_rough_roads", True), ("rough_road_damping", True), ("wide_stiffness_range_small", True),
-])
-def test_claims_on_small_tables_decide_as_worked_by_hand(claim_id, holds):
-    claim, = evaluate_claims(_other_results(), THRESHOLDS, ids=[claim_id])
-    assert claim.holds is holds
+def _other_results_against():
+    """The tables of ``_other_results`` changed so that each of the claims below fails (see the answers)."""
+    results = _other_results()
+    results["ch8_ratios"] = results["ch8_ratios"].assign(ratio=[1.50, 1.19, 0.895])
+    results["ch8_scaling"] = results["ch8_scaling"].assign(sws_cm_ratio=[2.1])
+    results["absorber_gain"] = results["absorber_gain"].assign(rcp_gain_pct=[0.0, -1.0], dtl_gain_pct=[0.0, 12.0])
+    results["slowactive_bandwidth"] = results["slowactive_bandwidth"].assign(
+        rcp=[1.0, 0.95, 0.9, 0.85, 0.8], dtl_n=[1000.0, 950.0, 900.0, 850.0, 800.0])
+    comparison = results["slowactive_comparison"].copy()
+    comparison.loc[1, "rcp_reduction_pct"] = 20.0
+    results["slowactive_comparison"] = comparison
+    strategies = results["adjustable_strategy"].set_index(["strategy", "condition"]).copy()
+    strategies.loc[("adjustable damping", "a"), "cs_over_standard"] = 1.0  # no longer "a little less"
+    strategies.loc[("adjustable damping", "c"), "dtl_n"] = 3200.0  # above the standard's 3000 N
+    strategies.loc[("switched stiffness", "a"), ["rcp_ratio", "rcp"]] = [0.9, 0.9]
+    strategies.loc[("switched stiffness", "c"), ["rcp_ratio", "rcp"]] = [0.75, 4.5]
+    strategies.loc[("switched stiffness (wide range)", "a"), "rcp"] = 0.6
+    strategies.loc[("switched stiffness (wide range)", "c"), "rcp"] = 4.5
+    results["adjustable_strategy"] = strategies.reset_index()
+    return results
+
+
+# (claim, its value and answer on _other_results, on _other_results_against), each worked by hand from the
+# tables above and the thresholds of config.yaml (ratio_tol 0.005, scaling_tol 1e-6, small 0.1, about 0.3,
+# bandwidth_hz 4, nearly_all 0.8, damping_low [0.8, 1), damping_high [2, 3], switched_points 0.07)
+HAND_WORKED = [
+    # largest |ratio - printed|: 0.003 (1.193 - 1.19); then 0.01 (1.50 - 1.49) > 0.005
+    ("sws_ratio", (0.003, True), (0.01, False)),
+    # 4 B1: every ratio 2 = sqrt(4); then the SWS ratio 2.1 deviates 5 % from 2
+    ("roughness_scaling", (0.0, True), (0.05, False)),
+    # the absorber row's smaller gain: RCP 2 % > 0; then RCP -1 %
+    ("absorber_gains", (2.0, True), (-1.0, False)),
+    # its larger gain: DTL 8 % < 10 %; then 12 %
+    ("absorber_small", (8.0, True), (12.0, False)),
+    # (1 - 0.82) / (1 - 0.8) = 0.9 >= 0.8; then (1 - 0.9) / (1 - 0.8) = 0.5
+    ("bandwidth_nearly_all", (0.9, True), (0.5, False)),
+    # beyond 4 Hz both RCP and DTL 5 % lower? 0.81 > 0.95 x 0.82: no; then 0.85 < 0.855 and 850 < 855 N: yes (1 family)
+    ("bandwidth_no_further_gain", (0.0, True), (1.0, False)),
+    # largest |reduction / printed - 1|: |13.5 / 13 - 1| = 0.0385; then |20 / 13 - 1| = 0.538 > 0.3
+    ("slowactive_typical_improvements", (0.5 / 13, True), (7.0 / 13, False)),
+    # adjustable damping from 0.9 (in [0.8, 1)) to 2.5 (in [2, 3]); then from 1.0, not "a little less"
+    ("adjustable_damping_range", (2.5, True), (2.5, False)),
+    # switched-stiffness RCP reductions (a) 28 %, (b) 30 %, within 25-30 % +- 7 points; then (a) 10 %
+    ("switched_stiffness_normal_roads", (0.28, True), (0.1, False)),
+    # reduction under (c) 50 % > (b) 30 %; then 25 % < 30 %
+    ("switched_stiffness_rough_roads", (0.5, True), (0.25, False)),
+    # (c) adjustable damping against the standard: RCP 4.8 / 6, DTL 2500 < 3000 N; then DTL 3200 N > 3000 N
+    ("rough_road_damping", (0.8, True), (0.8, False)),
+    # switched over wide-range RCP - 1, largest: (b) 1.4 / 1.36 - 1 = 2.9 % < 10 %; then (a) 0.9 / 0.6 - 1 = 50 %
+    ("wide_stiffness_range_small", (1.4 / 1.36 - 1, True), (0.5, False)),
+]
+
+
+@pytest.mark.parametrize("claim_id, supported, against", HAND_WORKED, ids=[c[0] for c in HAND_WORKED])
+def test_claims_on_small_tables_decide_as_worked_by_hand(claim_id, supported, against):
+    for results, (value, holds) in ((_other_results(), supported), (_other_results_against(), against)):
+        claim, = evaluate_claims(results, THRESHOLDS, ids=[claim_id])
+        assert claim.holds is holds
+        assert claim.value == pytest.approx(value, abs=1e-12)
 
 
 def test_a_threshold_moved_to_the_config_changes_the_decision():

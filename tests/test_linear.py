@@ -96,7 +96,44 @@ def test_band_lines():
         Band(1.0, 1.0, 0.25)
 
 
-def test_to_statespace_dc_gain():
-    ss = two_mass(CAR, KS, CS).to_statespace()
-    assert ss.ninputs == 2 and ss.noutputs == 3
-    assert isinstance(two_mass(CAR, KS, CS), LinearModel)
+def _two_mass_by_hand(mw, mb, kt, ct, ks, cs):
+    """python-control model of eq 4.1 written out here: states (x1, x2, x1', x2'), inputs (x0, x0'),
+    outputs (body acceleration x2'', tyre load Kt (x0 - x1) + Ct (x0' - x1'), working space x1 - x2)."""
+    import control
+
+    wheel_row = [-(kt + ks) / mw, ks / mw, -(ct + cs) / mw, cs / mw]
+    body_row = [ks / mb, -ks / mb, cs / mb, -cs / mb]
+    A = [[0, 0, 1, 0], [0, 0, 0, 1], wheel_row, body_row]
+    B = [[0, 0], [0, 0], [kt / mw, ct / mw], [0, 0]]
+    C = [body_row, [-kt, 0, -ct, 0], [1, -1, 0, 0]]
+    D = [[0, 0], [kt, ct], [0, 0]]
+    return control.ss(A, B, C, D)
+
+
+def _per_unit_road_displacement(system, f):
+    """(nf, 3) response to x0 = 1 (so x0' = j w) from python-control's frequency response of ``system``."""
+    import control
+
+    omega = 2 * np.pi * np.asarray(f)
+    h = control.frequency_response(system, omega).complex  # (outputs, inputs, nf)
+    return (h[:, 0, :] + 1j * omega * h[:, 1, :]).T
+
+
+@pytest.mark.parametrize("tyre_damping", [0.0, 150.0])
+def test_frequency_response_and_dc_gain_against_python_control(tyre_damping):
+    import control
+
+    car = QuarterCar(250.0, 50.0, 120000.0, tyre_damping)
+    f = Band(0.25, 15.0, 0.25).frequencies
+    by_hand = _two_mass_by_hand(50.0, 250.0, 120000.0, tyre_damping, KS, CS)
+    model = two_mass(car, KS, CS)
+    np.testing.assert_allclose(frequency_response(model, f), _per_unit_road_displacement(by_hand, f),
+                               rtol=1e-9, atol=1e-12)
+    # the exported StateSpace is the same system (inputs x0, x0'; outputs acceleration, tyre load, SWS)
+    exported = model.to_statespace()
+    assert (exported.ninputs, exported.noutputs) == (2, 3) and isinstance(model, LinearModel)
+    np.testing.assert_allclose(_per_unit_road_displacement(exported, f), _per_unit_road_displacement(by_hand, f),
+                               rtol=1e-9, atol=1e-12)
+    # statically the car follows the road: no acceleration, tyre load or working space per metre of road
+    # displacement; a constant road velocity x0' = 1 m/s ramps both masses and leaves Ct (x0' - x1') = 0
+    np.testing.assert_allclose(control.dcgain(exported), np.zeros((3, 2)), atol=1e-9)
