@@ -95,8 +95,25 @@ class DampingSetting:
         return 100.0 * self.sws
 
 
-def setting(vehicle, ks, cs, road, band, limited=False):
-    """Evaluate one (Ks, Cs) setting of the two-mass passive suspension on a road."""
+def setting(vehicle: "QuarterCar", ks: float, cs: float, road: Road, band: Band, limited: bool = False) -> "DampingSetting":
+    """Evaluate one (Ks, Cs) setting of the two-mass passive suspension on a road.
+
+    Parameters
+    ----------
+    vehicle : QuarterCar
+    ks : float
+        Suspension stiffness, N/m.
+    cs : float
+        Suspension damping, N s/m.
+    road : Road
+    band : Band
+    limited : bool, optional
+        Recorded with the setting: whether the working-space limit chose it.
+
+    Returns
+    -------
+    DampingSetting
+    """
     m = evaluate(two_mass(vehicle, ks, cs, name=f"{vehicle.name} Ks={ks:g} Cs={cs:g}"), road, band)
     return DampingSetting(float(ks), float(cs), float(m.rcp), float(m.dtl), float(m.sws), limited)
 

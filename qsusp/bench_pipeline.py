@@ -30,7 +30,15 @@ REPORT_RULES = {"report_html", "report_pdf", "all", "report"}
 
 
 def copy_workflow(root, destination):
-    """Copy the workflow files of ``root`` (not its results) into ``destination``."""
+    """Copy the workflow files of ``root`` (not its results) into ``destination``.
+
+    Parameters
+    ----------
+    root : path
+        The workflow's folder (with the Snakefile).
+    destination : path
+        Created if missing.
+    """
     root, destination = Path(root), Path(destination)
     destination.mkdir(parents=True, exist_ok=True)
     for name in WORKFLOW_PATHS:
@@ -42,7 +50,18 @@ def copy_workflow(root, destination):
 
 
 def planned_jobs(text):
-    """Rule -> job count from the "Job stats" table of a Snakemake (dry-)run log ({} when nothing to do)."""
+    """Rule -> job count from the "Job stats" table of a Snakemake (dry-)run log ({} when nothing to do).
+
+    Parameters
+    ----------
+    text : str
+        The run's output (stdout and stderr).
+
+    Returns
+    -------
+    dict
+        Rule name -> number of jobs.
+    """
     match = re.search(r"Job stats:\n.*?\n-+\s+-+\n(.*?)\n\s*total\s+\d+", text, re.S)
     if not match:
         return {}
@@ -116,7 +135,18 @@ def benchmark_pipeline(root, cores=2, plot_script="workflow/scripts/passive_figu
 
 
 def main(argv=None):
-    """Command line: ``python -m qsusp.bench_pipeline [--json] [--cores N] [--root DIR] [targets...]``."""
+    """Command line: ``python -m qsusp.bench_pipeline [--json] [--cores N] [--root DIR] [targets...]``.
+
+    Parameters
+    ----------
+    argv : list of str, optional
+        The arguments (default: ``sys.argv[1:]``).
+
+    Returns
+    -------
+    dict
+        The benchmark's figures (also printed).
+    """
     parser = argparse.ArgumentParser(description=__doc__.splitlines()[0])
     parser.add_argument("--json", action="store_true", help="print one JSON line")
     parser.add_argument("--cores", type=int, default=2)

@@ -14,7 +14,9 @@ The flowcharts are lists of steps (:func:`draw_flowchart`); :func:`layered_layou
 """
 
 import re
+from collections.abc import Sequence
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import matplotlib
 
@@ -24,6 +26,11 @@ import numpy as np  # noqa: E402
 from matplotlib.patches import FancyArrowPatch, FancyBboxPatch, Rectangle  # noqa: E402
 
 from .plotting import apply_style  # noqa: E402
+
+if TYPE_CHECKING:
+    from .linear import Band
+    from .road import Road
+    from .vehicle import QuarterCar
 
 __all__ = [
     "Mass", "Element", "FilterBlock", "ModelDiagram", "draw_model", "diagram_labels",
@@ -58,7 +65,11 @@ class Mass:
     level : int
         1 for a mass on the tyre, 2 above it, ...
     column : float
-        Left edge, in mass widths; ``width`` is its width in the same units.
+        Left edge, in mass widths.
+    width : float
+        Its width in the same units.
+    name : str
+        A word printed after its label (``"body"``), or empty.
     """
 
     key: str
@@ -78,6 +89,21 @@ class Element:
     ``kind`` is one of :data:`ELEMENT_KINDS`; ``spring+actuator`` is a spring from the lower mass to an
     intermediate point (its displacement ``node``) and an actuator from there to the upper mass (Fig 7.1).
     For that kind ``symbol``/``value`` name the spring and ``actuator_symbol``/``actuator_value`` the actuator.
+
+    Parameters
+    ----------
+    kind : str
+        One of :data:`ELEMENT_KINDS`.
+    lower, upper : str
+        Keys of the masses it joins (``lower`` may be ``"road"``).
+    symbol : str
+        Its symbol (mathtext without dollars).
+    value : str
+        The value printed beside it, or empty.
+    node : str
+        Symbol of the intermediate point of a ``spring+actuator``.
+    actuator_symbol, actuator_value : str
+        The actuator of a ``spring+actuator``.
     """
 
     kind: str
@@ -96,7 +122,19 @@ class Element:
 
 @dataclass(frozen=True)
 class FilterBlock:
-    """The band-limiting filter feeding an actuator (Fig 7.1): its transfer function and values."""
+    """The band-limiting filter feeding an actuator (Fig 7.1): its transfer function and values.
+
+    Parameters
+    ----------
+    actuator : str
+        Symbol of the element it drives.
+    text : str
+        Transfer function (mathtext).
+    value : str
+        Its values, printed with the labels.
+    signal_in, signal_out : str
+        Symbols of the demand and of the filtered demand.
+    """
 
     actuator: str          # symbol of the element it drives
     text: str              # transfer function (mathtext)
@@ -107,7 +145,23 @@ class FilterBlock:
 
 @dataclass(frozen=True)
 class ModelDiagram:
-    """A quarter-car model to draw: masses, elements, an optional filter, and notes under it."""
+    """A quarter-car model to draw: masses, elements, an optional filter, and notes under it.
+
+    Parameters
+    ----------
+    title : str
+    masses : tuple of Mass
+    elements : tuple of Element
+        Each joins two of ``masses`` (or the road).
+    road : str
+        Symbol of the road displacement.
+    road_value : str
+        The road printed under it, or empty.
+    filter : FilterBlock, optional
+        Drives one of the actuators.
+    notes : tuple of str
+        Lines printed under the diagram.
+    """
 
     title: str
     masses: tuple
@@ -136,8 +190,17 @@ def _label(symbol, value):
     return f"{_m(symbol)} = {value}" if value else _m(symbol)
 
 
-def diagram_labels(diagram):
-    """The 'symbol = value' lines listed beside a diagram (what :func:`draw_model` writes), in order."""
+def diagram_labels(diagram: ModelDiagram) -> list[str]:
+    """The 'symbol = value' lines listed beside a diagram (what :func:`draw_model` writes), in order.
+
+    Parameters
+    ----------
+    diagram : ModelDiagram
+
+    Returns
+    -------
+    list of str
+    """
     lines = [_label(m.symbol, m.value) + (f"  ({m.name})" if m.name else "") for m in diagram.masses]
     for e in diagram.elements:
         lines.append(_label(e.symbol, e.value))
@@ -200,8 +263,12 @@ def _coordinate(ax, x, y, symbol):
     ax.text(x + 0.52, y + 0.18, _m(symbol), color="#a33", fontsize=10, va="center", ha="left")
 
 
-def draw_model(diagram):
+def draw_model(diagram: ModelDiagram) -> "matplotlib.figure.Figure":
     """Draw a :class:`ModelDiagram`: masses as boxes on a road, the elements between them, every label.
+
+    Parameters
+    ----------
+    diagram : ModelDiagram
 
     Returns
     -------
@@ -321,8 +388,20 @@ def _tyre(vehicle, stiffness_value=None, damping_value=None):
     return elements
 
 
-def active_diagram(vehicle, road=None):
-    """Fig 2.1: the quarter car with an ideal actuator force u between wheel and body (eq 2.23)."""
+def active_diagram(vehicle: "QuarterCar", road: "Road | None" = None) -> ModelDiagram:
+    """Fig 2.1: the quarter car with an ideal actuator force u between wheel and body (eq 2.23).
+
+    Parameters
+    ----------
+    vehicle : QuarterCar
+        Its masses and tyre are printed.
+    road : Road, optional
+        Printed under the road when given.
+
+    Returns
+    -------
+    ModelDiagram
+    """
     return ModelDiagram(
         "Quarter car active suspension system (eq 2.23)", _wheel_body(vehicle),
         (*_tyre(vehicle), Element("actuator", "wheel", "body", "u", "-K x (optimal state feedback), N")),
@@ -331,8 +410,22 @@ def active_diagram(vehicle, road=None):
                f"$K_t/m_w$ = {_num(vehicle.tyre_stiffness / vehicle.wheel_mass)} s$^{{-2}}$"))
 
 
-def passive_diagram(vehicle, mass_ratios=(), road=None):
-    """Fig 4.1: the two-mass passive system (eq 4.1), Ks and Cs varied over the chapter's maps."""
+def passive_diagram(vehicle: "QuarterCar", mass_ratios: "Sequence[float]" = (), road: "Road | None" = None) -> ModelDiagram:
+    """Fig 4.1: the two-mass passive system (eq 4.1), Ks and Cs varied over the chapter's maps.
+
+    Parameters
+    ----------
+    vehicle : QuarterCar
+        Its masses and tyre are printed.
+    mass_ratios : sequence of float, optional
+        Wheel-to-body mass ratios studied, listed in a note.
+    road : Road, optional
+        Printed under the road when given.
+
+    Returns
+    -------
+    ModelDiagram
+    """
     ratios = ", ".join(f"{_num(r * vehicle.body_mass)} kg ($m_w/m_b$ = {_num(r, 3)})" for r in mass_ratios)
     return ModelDiagram(
         "Quarter car passive suspension system (eq 4.1)", _wheel_body(vehicle, wheel_value=None),
@@ -342,14 +435,25 @@ def passive_diagram(vehicle, mass_ratios=(), road=None):
         notes=(f"mass ratios studied: $m_w$ = {ratios}",) if ratios else ())
 
 
-def absorber_diagram(vehicle, absorber_ratios=(), design=None, road=None):
+def absorber_diagram(vehicle: "QuarterCar", absorber_ratios: "Sequence[float]" = (), design: dict | None = None,
+                     road: "Road | None" = None) -> ModelDiagram:
     """Fig 4.12: the three-mass system, a damped absorber ma on the wheel (eq 4.5).
 
     Parameters
     ----------
+    vehicle : QuarterCar
+        Its masses and tyre are printed.
+    absorber_ratios : sequence of float, optional
+        Absorber-to-wheel mass ratios studied, listed in a note.
     design : dict, optional
         ``absorber_ratio``, ``ks``, ``cs``, ``ka``, ``ca`` of one least-DTL design to print (the run's
         comparison system); without it the elements are labelled as searched.
+    road : Road, optional
+        Printed under the road when given.
+
+    Returns
+    -------
+    ModelDiagram
     """
     if design is not None:
         ma = f"{_num(design['absorber_ratio'] * vehicle.wheel_mass)} kg ($m_a/m_w$ = {_num(design['absorber_ratio'], 3)})"
@@ -373,8 +477,27 @@ def absorber_diagram(vehicle, absorber_ratios=(), design=None, road=None):
         road_value=_road_value(road), notes=tuple(notes))
 
 
-def slow_active_diagram(vehicle, cutoff_hz, filter_damping, ks=None, cs=None, road=None):
-    """Fig 7.1: the slow-active system, actuator in series with Ks, damper Cs, band-limiting filter (eq 7.1, 7.2)."""
+def slow_active_diagram(vehicle: "QuarterCar", cutoff_hz: float, filter_damping: float, ks: float | None = None,
+                        cs: float | None = None, road: "Road | None" = None) -> ModelDiagram:
+    """Fig 7.1: the slow-active system, actuator in series with Ks, damper Cs, band-limiting filter (eq 7.1, 7.2).
+
+    Parameters
+    ----------
+    vehicle : QuarterCar
+        Its masses and tyre are printed.
+    cutoff_hz : float
+        The filter's cut-off fc, Hz.
+    filter_damping : float
+        The filter's damping ratio.
+    ks, cs : float, optional
+        The conventional spring and damper printed (else "varied").
+    road : Road, optional
+        Printed under the road when given.
+
+    Returns
+    -------
+    ModelDiagram
+    """
     spring = f"{_num(ks)} N/m" if ks is not None else "varied"
     damper = f"{_num(cs)} N s/m" if cs is not None else "varied"
     return ModelDiagram(
@@ -428,7 +551,15 @@ def appendix_diagram(values, std_errors, configured=None, band=None, ks_range=No
 
 @dataclass(frozen=True)
 class FlowStep:
-    """One box of a flowchart: what is done, and where in qsusp (module, function or rule)."""
+    """One box of a flowchart: what is done, and where in qsusp (module, function or rule).
+
+    Parameters
+    ----------
+    text : str
+        What is done.
+    where : str
+        Where in qsusp, or empty.
+    """
 
     text: str
     where: str = ""
@@ -595,8 +726,18 @@ _CHAPTER_COLOURS = {"road": "#8e44ad", "passive": "#2e8b57", "active": "#1f4e79"
                     "slowactive": "#d35400", "adjustable": "#b8860b", "compare": "#17becf", "report": "#555555"}
 
 
-def draw_graph(graph, highlight=(), ax=None, title=""):
+def draw_graph(graph: "RuleGraph", highlight: "Sequence[str]" = (), ax: "matplotlib.axes.Axes | None" = None,
+               title: str = "") -> "matplotlib.figure.Figure":
     """Draw a :class:`RuleGraph` left to right in layers; rules in ``highlight`` in their chapter's colour.
+
+    Parameters
+    ----------
+    graph : RuleGraph
+    highlight : sequence of str, optional
+        Rule names drawn in colour.
+    ax : matplotlib.axes.Axes, optional
+        Where to draw (a new figure without it).
+    title : str, optional
 
     Returns
     -------
@@ -648,8 +789,19 @@ def draw_graph(graph, highlight=(), ax=None, title=""):
     return fig
 
 
-def linear_analysis_steps(road, band):
-    """The steps of the linear analysis (Fig 3.3) as qsusp does them, with the run's road and band."""
+def linear_analysis_steps(road: "Road", band: "Band") -> tuple[FlowStep, ...]:
+    """The steps of the linear analysis (Fig 3.3) as qsusp does them, with the run's road and band.
+
+    Parameters
+    ----------
+    road : Road
+    band : Band
+        Their values are printed in the steps.
+
+    Returns
+    -------
+    tuple of FlowStep
+    """
     lines = int(round((band.f_max - band.f_min) / band.df)) + 1
     return (
         FlowStep("vehicle, road and band from the configuration", "config.yaml -> qsusp.config"),
@@ -694,8 +846,25 @@ def nonlinear_analysis_steps(road, profiles, transient_s):
     )
 
 
-def analysis_figure(steps, title, graph, highlight, graph_title):
-    """A flowchart (left) beside the workflow's rule graph with the rules doing that analysis highlighted (right)."""
+def analysis_figure(steps: "Sequence[FlowStep]", title: str, graph: "RuleGraph", highlight: "Sequence[str]",
+                    graph_title: str) -> "matplotlib.figure.Figure":
+    """A flowchart (left) beside the workflow's rule graph with the rules doing that analysis highlighted (right).
+
+    Parameters
+    ----------
+    steps : sequence of FlowStep
+        The flowchart's boxes, top to bottom.
+    title : str
+        The flowchart's title.
+    graph : RuleGraph
+    highlight : sequence of str
+        Rules drawn in colour.
+    graph_title : str
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
     apply_style()
     fig, (left, right) = plt.subplots(1, 2, figsize=(11.5, 6.6), gridspec_kw={"width_ratios": [0.9, 2.1]})
     draw_flowchart(steps, title, ax=left)

@@ -17,9 +17,10 @@ results and of published fn/gamma hints.
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 from scipy import optimize
 
-from .linear import evaluate
+from .linear import Band, evaluate
 from .models import two_mass
 from .vehicle import QuarterCar, damping_ratio, natural_frequency
 
@@ -188,8 +189,19 @@ def rounding_sigma(value, decimals, floor=0.0):
     return np.sqrt((half_unit / value) ** 2 + floor**2)
 
 
-def quarter_car(values, name="identified vehicle"):
-    """The QuarterCar of (mb, mw, Kt, Ct) in the order of :data:`VEHICLE_PARAMETERS`."""
+def quarter_car(values: ArrayLike, name: str = "identified vehicle") -> QuarterCar:
+    """The QuarterCar of (mb, mw, Kt, Ct) in the order of :data:`VEHICLE_PARAMETERS`.
+
+    Parameters
+    ----------
+    values : array_like, shape (4,)
+        mb (kg), mw (kg), Kt (N/m), Ct (N s/m).
+    name : str, optional
+
+    Returns
+    -------
+    QuarterCar
+    """
     mb, mw, kt, ct = (float(v) for v in values)
     return QuarterCar(body_mass=mb, wheel_mass=mw, tyre_stiffness=kt, tyre_damping=ct, name=name)
 
@@ -223,10 +235,21 @@ class PassiveObservations:
             raise ValueError("PassiveObservations: ks, cs, roads, observed and sigma disagree in size")
 
 
-def passive_metrics(vehicle, observations, band):
+def passive_metrics(vehicle: QuarterCar, observations: "PassiveObservations", band: Band) -> NDArray[np.float64]:
     """RCP, DTL and SWS of the observed designs for a vehicle, shape (n, 3).
 
     Designs on the same road are evaluated in one batch.
+
+    Parameters
+    ----------
+    vehicle : QuarterCar
+    observations : PassiveObservations
+        The designs and the roads they were published on.
+    band : Band
+
+    Returns
+    -------
+    ndarray, shape (n, 3)
     """
     ks, cs = np.asarray(observations.ks, dtype=float), np.asarray(observations.cs, dtype=float)
     out = np.empty((ks.size, 3))

@@ -7,10 +7,13 @@ import contextlib
 import json
 import logging
 import os
+from collections.abc import Iterator, Sequence
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pandas as pd
+from numpy.typing import ArrayLike, NDArray
 
 # table columns of a four-gain control law (k1..k4 as the thesis prints them)
 GAIN_COLUMNS = ["k1", "k2", "k3", "k4"]
@@ -19,12 +22,23 @@ __all__ = ["GAIN_COLUMNS", "read_thesis_table", "attach_thesis", "atomic_path", 
            "write_text", "deviation", "response_frame", "response_arrays", "script_logger", "best_design_table"]
 
 
-def read_thesis_table(path):
-    """A published table transcribed to CSV (``workflow/resources/thesis/*.csv``)."""
+def read_thesis_table(path: "str | os.PathLike") -> pd.DataFrame:
+    """A published table transcribed to CSV (``workflow/resources/thesis/*.csv``).
+
+    Parameters
+    ----------
+    path : path-like
+        The CSV file (lines starting with ``#`` are comments).
+
+    Returns
+    -------
+    DataFrame
+    """
     return pd.read_csv(path, comment="#")
 
 
-def attach_thesis(reproduced, thesis, key, columns):
+def attach_thesis(reproduced: pd.DataFrame, thesis: pd.DataFrame, key: Sequence[str],
+                  columns: Sequence[str]) -> pd.DataFrame:
     """Put each published column ``c`` beside the reproduced one as ``c_thesis``.
 
     Parameters
@@ -55,20 +69,35 @@ def attach_thesis(reproduced, thesis, key, columns):
     return merged[order + [c for c in merged.columns if c not in order]]
 
 
-def deviation(reproduced, published):
-    """Relative deviation (reproduced - published) / |published|."""
+def deviation(reproduced: ArrayLike, published: ArrayLike) -> NDArray[np.float64]:
+    """Relative deviation (reproduced - published) / |published|.
+
+    Parameters
+    ----------
+    reproduced, published : array_like
+        Broadcast together.
+
+    Returns
+    -------
+    ndarray
+    """
     reproduced, published = np.asarray(reproduced, dtype=float), np.asarray(published, dtype=float)
     return (reproduced - published) / np.abs(published)
 
 
 @contextlib.contextmanager
-def atomic_path(path):
+def atomic_path(path: "str | os.PathLike") -> Iterator[Path]:
     """A temporary file beside ``path`` to write to; renamed onto ``path`` only when the block succeeds.
 
     No reader ever sees a half-written file: ``path`` is either absent, the old file or the
     complete new one (``os.replace`` is atomic on one file system). On an error the
     temporary file is removed and ``path`` is left as it was. The temporary name keeps the
     suffix, so writers that choose the format by extension (``savefig``) still work.
+
+    Parameters
+    ----------
+    path : path-like
+        The file to write (its folder is created).
 
     Yields
     ------
@@ -84,20 +113,44 @@ def atomic_path(path):
         temporary.unlink(missing_ok=True)
 
 
-def write_text(text, path):
-    """Write a text file through :func:`atomic_path`."""
+def write_text(text: str, path: "str | os.PathLike") -> None:
+    """Write a text file through :func:`atomic_path`.
+
+    Parameters
+    ----------
+    text : str
+    path : path-like
+    """
     with atomic_path(path) as temporary:
         temporary.write_text(text)
 
 
-def write_csv(frame, path, digits=6):
-    """Write a table with fixed significant digits so that reruns are byte-identical (atomically)."""
+def write_csv(frame: pd.DataFrame, path: "str | os.PathLike", digits: int = 6) -> None:
+    """Write a table with fixed significant digits so that reruns are byte-identical (atomically).
+
+    Parameters
+    ----------
+    frame : DataFrame
+        Written without its index.
+    path : path-like
+    digits : int, optional
+        Significant digits of every float.
+    """
     with atomic_path(path) as temporary:
         frame.to_csv(temporary, index=False, float_format=f"%.{digits}g", lineterminator="\n")
 
 
-def write_json(data, path, digits=8):
-    """Write JSON with floats rounded to fixed significant digits and sorted keys (atomically)."""
+def write_json(data: Any, path: "str | os.PathLike", digits: int = 8) -> None:
+    """Write JSON with floats rounded to fixed significant digits and sorted keys (atomically).
+
+    Parameters
+    ----------
+    data : dict, list or scalar
+        numpy scalars and arrays are written as numbers and lists.
+    path : path-like
+    digits : int, optional
+        Significant digits of every float.
+    """
     def clean(value):
         if isinstance(value, dict):
             return {str(k): clean(v) for k, v in value.items()}
@@ -114,7 +167,7 @@ def write_json(data, path, digits=8):
     write_text(json.dumps(clean(data), indent=2, sort_keys=True) + "\n", path)
 
 
-def response_frame(f, response, psd, systems):
+def response_frame(f: ArrayLike, response: ArrayLike, psd: ArrayLike, systems: pd.DataFrame) -> pd.DataFrame:
     """Long table of frequency responses and PSDs, for plotting rules to read.
 
     Parameters
@@ -142,10 +195,22 @@ def response_frame(f, response, psd, systems):
     return frame
 
 
-def response_arrays(frame, by):
+def response_arrays(frame: pd.DataFrame, by: "str | Sequence[str]") -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], list]:
     """Inverse of :func:`response_frame`: (f, |H| (nsys, nf, 3), psd (nsys, nf, 3), system keys).
 
     Keys are tuples for several ``by`` columns and plain values for one.
+
+    Parameters
+    ----------
+    frame : DataFrame
+        As :func:`response_frame` writes it.
+    by : str or sequence of str
+        The columns that name a system.
+
+    Returns
+    -------
+    tuple
+        (f, gain, psd, keys), in the order of the systems in ``frame``.
     """
     names = ("acc", "dtl", "sws")
     groups = list(frame.groupby(by, sort=False))
@@ -156,8 +221,20 @@ def response_arrays(frame, by):
     return f, gain, psd, keys
 
 
-def script_logger(log_file, name="qsusp"):
-    """A logger writing progress lines to a rule's log file (and nothing to stdout)."""
+def script_logger(log_file: "str | os.PathLike", name: str = "qsusp") -> logging.Logger:
+    """A logger writing progress lines to a rule's log file (and nothing to stdout).
+
+    Parameters
+    ----------
+    log_file : path-like
+        The rule's ``log:`` file.
+    name : str, optional
+        Logger name.
+
+    Returns
+    -------
+    logging.Logger
+    """
     logger = logging.getLogger(name)
     logger.setLevel(logging.INFO)
     handler = logging.FileHandler(log_file, mode="w")

@@ -11,12 +11,20 @@ load (N) and the suspension working space x1 - x2 (m). Leading array dimensions 
 design batches; :func:`frequency_response` evaluates them all in one call.
 """
 
+from collections.abc import Callable, Sequence
 from dataclasses import dataclass, field
+from typing import TYPE_CHECKING
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 from .errors import UnstableSystemError
 from .weighting import comfort_weighting
+
+if TYPE_CHECKING:
+    import control
+
+    from .road import Road
 
 __all__ = [
     "OUTPUTS",
@@ -37,8 +45,20 @@ __all__ = [
 OUTPUTS = ("body_acceleration", "tyre_load", "sws")
 
 
-def line_count(f_min, f_max, df):
-    """Number of lines f_min, f_min + df, ..., f_max of a band (computed without building them)."""
+def line_count(f_min: float, f_max: float, df: float) -> int:
+    """Number of lines f_min, f_min + df, ..., f_max of a band (computed without building them).
+
+    Parameters
+    ----------
+    f_min, f_max : float
+        First and last line, Hz.
+    df : float
+        Line spacing, Hz.
+
+    Returns
+    -------
+    int
+    """
     return int(round((f_max - f_min) / df)) + 1
 
 
@@ -48,6 +68,13 @@ class Band:
 
     The thesis integrates its spectra by the trapezoidal rule over 0.25..15 Hz in
     0.25 Hz steps, the same 60 lines as its road profiles.
+
+    Parameters
+    ----------
+    f_min, f_max : float
+        First and last line, Hz (0 < f_min < f_max).
+    df : float
+        Line spacing, Hz.
     """
 
     f_min: float
@@ -59,7 +86,7 @@ class Band:
             raise ValueError(f"Band: need 0 < f_min < f_max and df > 0, got {self}")
 
     @property
-    def frequencies(self):
+    def frequencies(self) -> NDArray[np.float64]:
         """The band's lines, Hz."""
         return self.f_min + self.df * np.arange(line_count(self.f_min, self.f_max, self.df))
 
@@ -90,25 +117,25 @@ class LinearModel:
     states: tuple = field(default=())
 
     @property
-    def batch_shape(self):
+    def batch_shape(self) -> tuple[int, ...]:
         """Broadcast shape of the design batch."""
         return np.broadcast_shapes(self.A.shape[:-2], self.B.shape[:-2], self.C.shape[:-2], self.D.shape[:-2])
 
     @property
-    def n_states(self):
+    def n_states(self) -> int:
         return self.A.shape[-1]
 
-    def eigenvalues(self):
+    def eigenvalues(self) -> NDArray[np.complex128]:
         """Eigenvalues of A, shape (..., n)."""
         return np.linalg.eigvals(self.A)
 
-    def design(self, index):
+    def design(self, index: "int | tuple[int, ...]") -> "LinearModel":
         """The single system at batch ``index`` as a (non-batched) LinearModel."""
         shape = self.batch_shape
         pick = lambda m: np.broadcast_to(m, shape + m.shape[-2:])[index]
         return LinearModel(pick(self.A), pick(self.B), pick(self.C), pick(self.D), f"{self.name}[{index}]", self.states)
 
-    def to_statespace(self):
+    def to_statespace(self) -> "control.StateSpace":
         """The (single) system as a python-control StateSpace with inputs [x0, x0']."""
         import control
 
@@ -140,11 +167,11 @@ class Metrics:
     aw: np.ndarray = None
 
     @property
-    def sws_cm(self):
+    def sws_cm(self) -> NDArray[np.float64]:
         return 100.0 * self.sws
 
 
-def frequency_response(model, f):
+def frequency_response(model: LinearModel, f: ArrayLike) -> NDArray[np.complex128]:
     """Complex response of the three outputs to unit road displacement.
 
     Parameters
@@ -171,7 +198,7 @@ def frequency_response(model, f):
     return np.einsum("...ij,...kj->...ki", model.C, x) + np.einsum("...ij,kj->...ki", model.D, road)
 
 
-def output_psd(model, road, f):
+def output_psd(model: LinearModel, road: "Road", f: ArrayLike) -> NDArray[np.float64]:
     """One-sided PSDs of the outputs, with the comfort weighting applied to the acceleration.
 
     Parameters
@@ -196,7 +223,7 @@ def output_psd(model, road, f):
     return h2 * (road_psd[..., None] * output_weights(f))
 
 
-def output_weights(f):
+def output_weights(f: ArrayLike) -> NDArray[np.float64]:
     """Weights applied to the output PSDs: W2 on the body acceleration, 1 on tyre load and SWS.
 
     Parameters
@@ -212,7 +239,7 @@ def output_weights(f):
     return np.stack([comfort_weighting(f), np.ones_like(f), np.ones_like(f)], axis=-1)
 
 
-def metrics_from_psd(psd, f):
+def metrics_from_psd(psd: ArrayLike, f: ArrayLike) -> Metrics:
     """R.m.s. metrics from (weighted) output PSDs by the trapezoidal rule over ``f``.
 
     The one integration convention shared by the frequency-domain analysis
@@ -234,13 +261,35 @@ def metrics_from_psd(psd, f):
     return Metrics(rcp=rms[..., 0], dtl=rms[..., 1], sws=rms[..., 2])
 
 
-def is_stable(model):
-    """True where every eigenvalue of A has a negative real part (batch shape)."""
+def is_stable(model: LinearModel) -> NDArray[np.bool_]:
+    """True where every eigenvalue of A has a negative real part (batch shape).
+
+    Parameters
+    ----------
+    model : LinearModel
+        A design or a batch.
+
+    Returns
+    -------
+    ndarray of bool
+        Shape ``model.batch_shape``.
+    """
     return np.all(np.linalg.eigvals(model.A).real < 0, axis=-1)
 
 
-def check_stable(model):
-    """Raise :class:`UnstableSystemError` naming the first unstable design of a batch."""
+def check_stable(model: LinearModel) -> None:
+    """Raise :class:`UnstableSystemError` naming the first unstable design of a batch.
+
+    Parameters
+    ----------
+    model : LinearModel
+        A design or a batch.
+
+    Raises
+    ------
+    UnstableSystemError
+        With the design's index and its least stable eigenvalue.
+    """
     stable = is_stable(model)
     if not np.all(stable):
         bad = tuple(int(i) for i in np.argwhere(~np.asarray(stable))[0])
@@ -252,7 +301,8 @@ def check_stable(model):
         )
 
 
-def evaluate(model, road, band, require_stable=True, aw_weighting=None):
+def evaluate(model: LinearModel, road: "Road", band: "Band | ArrayLike", require_stable: bool = True,
+             aw_weighting: Callable[[NDArray[np.float64]], ArrayLike] | None = None) -> Metrics:
     """R.m.s. RCP, DTL and SWS by trapezoidal integration of the output PSDs over a band.
 
     Parameters
@@ -307,7 +357,7 @@ def _trapezoid_weights(f):
     return w
 
 
-def stack_models(models, name="stacked models"):
+def stack_models(models: Sequence[LinearModel], name: str = "stacked models") -> LinearModel:
     """One batch of linear models of different sizes, for one call of the evaluator.
 
     Each model's batch is flattened and its state space padded to the largest state

@@ -4,11 +4,15 @@ Plotting is kept apart from the numerics: functions take arrays and return
 matplotlib figures; workflow scripts save them.
 """
 
+import os
+from collections.abc import Sequence
+
 import matplotlib
 
 matplotlib.use("Agg")
 import matplotlib.pyplot as plt  # noqa: E402
 import numpy as np  # noqa: E402
+from numpy.typing import ArrayLike  # noqa: E402
 
 from .weighting import comfort_weighting  # noqa: E402
 
@@ -21,7 +25,7 @@ OUTPUT_LABELS = (
 )
 
 
-def apply_style():
+def apply_style() -> None:
     """The report's one figure style (sizes legible in the HTML and the A4 PDF)."""
     plt.rcParams.update({
         "figure.dpi": 100,
@@ -39,7 +43,8 @@ def apply_style():
     })
 
 
-def response_figure(f, response, psd, labels, title=None):
+def response_figure(f: ArrayLike, response: ArrayLike, psd: ArrayLike, labels: Sequence[str],
+                    title: str | None = None) -> "matplotlib.figure.Figure":
     """Frequency responses (top) and output PSDs (bottom) of several systems.
 
     Parameters
@@ -79,7 +84,7 @@ def response_figure(f, response, psd, labels, title=None):
     return fig
 
 
-def tradeoff_figure(groups, title=None):
+def tradeoff_figure(groups: dict, title: str | None = None) -> "matplotlib.figure.Figure":
     """RCP against DTL, one curve per working-space group (Figs 4.10, 5.9, ...).
 
     Parameters
@@ -109,8 +114,15 @@ def tradeoff_figure(groups, title=None):
     return fig
 
 
-def save_figure(fig, path):
-    """Save a figure as PNG without time-stamped metadata (reruns are byte-identical) atomically, and close it."""
+def save_figure(fig: "matplotlib.figure.Figure", path: "str | os.PathLike") -> None:
+    """Save a figure as PNG without time-stamped metadata (reruns are byte-identical) atomically, and close it.
+
+    Parameters
+    ----------
+    fig : matplotlib.figure.Figure
+    path : path-like
+        Where to write it (``.png``).
+    """
     from .io import atomic_path
 
     try:

@@ -11,6 +11,7 @@ import json
 import platform
 import re
 import subprocess
+from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from importlib import metadata
 from pathlib import Path
@@ -25,7 +26,7 @@ PACKAGES = ("qsusp", "numpy", "scipy", "control", "pandas", "matplotlib", "numba
             "weasyprint")
 
 
-def git_commit(root):
+def git_commit(root: "str | Path") -> str:
     """The git commit of ``root`` (with ``-dirty`` if the tree has uncommitted changes), or ``"unknown"``.
 
     Parameters
@@ -49,7 +50,7 @@ def git_commit(root):
     return commit + ("-dirty" if dirty else "")
 
 
-def config_hash(config):
+def config_hash(config: Mapping) -> str:
     """SHA-256 (first 16 hex digits) of a configuration, independent of key order.
 
     Parameters
@@ -65,8 +66,13 @@ def config_hash(config):
     return hashlib.sha256(text.encode()).hexdigest()[:16]
 
 
-def package_versions(names=PACKAGES):
+def package_versions(names: Sequence[str] = PACKAGES) -> dict[str, str]:
     """Python's version and the installed version of each named distribution (``"not installed"`` when absent).
+
+    Parameters
+    ----------
+    names : sequence of str, optional
+        Distribution names (default: qsusp's dependencies).
 
     Returns
     -------
@@ -95,7 +101,7 @@ def _read_tsv(path):
     return tuple(float(last.get(column, float("nan"))) for column in ("s", "max_rss", "cpu_time"))
 
 
-def read_benchmarks(directory, rules=None):
+def read_benchmarks(directory: "str | Path", rules: Iterable[str] | None = None) -> "pandas.DataFrame":
     """Wall-clock time and peak memory of each rule from Snakemake benchmark files.
 
     Parameters
@@ -162,7 +168,8 @@ class Provenance:
         return float(self.timings["seconds"].fillna(0).sum())
 
 
-def collect(root, config, benchmark_dir, rules=None, generated=None):
+def collect(root: "str | Path", config: Mapping, benchmark_dir: "str | Path", rules: Iterable[str] | None = None,
+            generated: str | None = None) -> "Provenance":
     """Gather the provenance of a run.
 
     Parameters
@@ -219,7 +226,7 @@ def _imported(tree, package, current=None):
     return found
 
 
-def library_modules(script, package_dir, cache=None):
+def library_modules(script: "str | Path", package_dir: "str | Path", cache: dict | None = None) -> list[Path]:
     """The modules of a package that a script uses, directly or through the modules it imports.
 
     Parameters
@@ -255,8 +262,18 @@ def library_modules(script, package_dir, cache=None):
     return sorted(package_dir / f"{name}.py" for name in seen)
 
 
-def code_hash(paths):
-    """SHA-256 (first 16 hex digits) of the contents of source files, in the order given."""
+def code_hash(paths: "Iterable[str | Path]") -> str:
+    """SHA-256 (first 16 hex digits) of the contents of source files, in the order given.
+
+    Parameters
+    ----------
+    paths : iterable of path-like
+        Each file's name and bytes enter the hash.
+
+    Returns
+    -------
+    str
+    """
     digest = hashlib.sha256()
     for path in paths:
         digest.update(Path(path).name.encode() + b"\0" + Path(path).read_bytes() + b"\0")

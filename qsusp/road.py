@@ -9,9 +9,15 @@ road with B1 = Gd(n0) n0**w and n1 = w (:func:`iso_road`), and the thesis's road
 (B1 = 3.14e-6, n1 = 2.5) has Gd(n0) = B1 n0**-2.5 (:func:`gd_n0`).
 """
 
+from collections.abc import Callable, Sequence
+from typing import TYPE_CHECKING
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
+
+if TYPE_CHECKING:
+    from .linear import Band
 
 __all__ = [
     "Road",
@@ -44,13 +50,28 @@ ISO_WAVINESS = 2.0
 ISO_CLASSES = ("A", "B", "C", "D", "E", "F", "G", "H")
 
 
-def wavenumber_psd(nu, roughness, exponent):
-    """Single-slope displacement PSD D(nu) = B1 nu**-n1 (eq 3.1), m^2/(cycle/m)."""
+def wavenumber_psd(nu: ArrayLike, roughness: ArrayLike, exponent: ArrayLike) -> NDArray[np.float64]:
+    """Single-slope displacement PSD D(nu) = B1 nu**-n1 (eq 3.1), m^2/(cycle/m).
+
+    Parameters
+    ----------
+    nu : array_like
+        Wavenumber, cycles/m.
+    roughness : array_like
+        B1, m^2/(cycle/m)^(1-n1).
+    exponent : array_like
+        n1.
+
+    Returns
+    -------
+    ndarray
+    """
     nu = np.asarray(nu, dtype=float)
     return roughness * nu ** (-exponent)
 
 
-def two_slope_wavenumber_psd(nu, roughness, exponent_low, exponent_high, nu_break=1.0 / (2.0 * np.pi)):
+def two_slope_wavenumber_psd(nu: ArrayLike, roughness: float, exponent_low: float, exponent_high: float,
+                             nu_break: float = 1.0 / (2.0 * np.pi)) -> NDArray[np.float64]:
     """Dodds and Robson two-slope displacement PSD (eq 1.1).
 
     ``roughness`` is B1 of the low-wavenumber branch; B2 is chosen so that the
@@ -76,8 +97,22 @@ def two_slope_wavenumber_psd(nu, roughness, exponent_low, exponent_high, nu_brea
     return np.where(nu < nu_break, roughness * nu ** (-exponent_low), b2 * nu ** (-exponent_high))
 
 
-def hac_wavenumber_psd(nu, roughness, alpha):
-    """Hac's displacement PSD D(nu) = B / (alpha**2 + nu**2), finite at nu = 0 (section 2.3.2)."""
+def hac_wavenumber_psd(nu: ArrayLike, roughness: ArrayLike, alpha: ArrayLike) -> NDArray[np.float64]:
+    """Hac's displacement PSD D(nu) = B / (alpha**2 + nu**2), finite at nu = 0 (section 2.3.2).
+
+    Parameters
+    ----------
+    nu : array_like
+        Wavenumber, cycles/m.
+    roughness : array_like
+        B, m^2 cycle/m.
+    alpha : array_like
+        Hac's road constant, cycles/m.
+
+    Returns
+    -------
+    ndarray
+    """
     nu = np.asarray(nu, dtype=float)
     return roughness / (alpha**2 + nu**2)
 
@@ -110,18 +145,18 @@ class Road:
             raise ValueError(f"Road: roughness and speed must be positive, got {self}")
 
     @property
-    def batch_shape(self):
+    def batch_shape(self) -> tuple[int, ...]:
         """Broadcast shape of a batch of roads (() for one road)."""
         return np.broadcast_shapes(*(np.shape(v) for v in (self.roughness, self.exponent, self.speed)))
 
-    def psd(self, f):
+    def psd(self, f: ArrayLike) -> NDArray[np.float64]:
         """Displacement PSD D(f) = B1 U**(n1-1) / f**n1, m^2/Hz (eq 3.2), shape batch + f.shape."""
         f = np.asarray(f, dtype=float)
         expand = (lambda v: np.asarray(v, dtype=float)[(...,) + (None,) * f.ndim]) if self.batch_shape else np.asarray
         return frequency_psd(f, expand(self.roughness), expand(self.exponent), expand(self.speed))
 
 
-def frequency_psd(f, roughness, exponent, speed):
+def frequency_psd(f: ArrayLike, roughness: ArrayLike, exponent: ArrayLike, speed: ArrayLike) -> NDArray[np.float64]:
     """Displacement PSD in frequency, D(f) = B1 U**(n1-1) / f**n1 (eq 3.2).
 
     Parameters
@@ -140,7 +175,7 @@ def frequency_psd(f, roughness, exponent, speed):
     return roughness * speed ** (exponent - 1.0) / f**exponent
 
 
-def random_phases(n_profiles, n_lines, seed):
+def random_phases(n_profiles: int, n_lines: int, seed: int) -> NDArray[np.float64]:
     """Independent uniform phase angles in [0, 2 pi) for each profile and spectral line.
 
     Parameters
@@ -157,7 +192,7 @@ def random_phases(n_profiles, n_lines, seed):
     return rng.uniform(0.0, 2.0 * np.pi, size=(n_profiles, n_lines))
 
 
-def sine_sum_profiles(t, f, psd, df, phases):
+def sine_sum_profiles(t: ArrayLike, f: ArrayLike, psd: ArrayLike, df: float, phases: ArrayLike) -> NDArray[np.float64]:
     """Road profiles as sums of sine waves (eq 3.3).
 
     Y(t) = sum_j sqrt(2 D(f_j) df) sin(2 pi f_j t + psi_j), so the variance of
@@ -189,7 +224,8 @@ def sine_sum_profiles(t, f, psd, df, phases):
     return (amplitude * np.cos(phases)) @ np.sin(angles) + (amplitude * np.sin(phases)) @ np.cos(angles)
 
 
-def inverse_fft_profiles(n_samples, sample_rate, psd_function, f_min, f_max, phases_seed, n_profiles=1):
+def inverse_fft_profiles(n_samples: int, sample_rate: float, psd_function: Callable[[NDArray[np.float64]], ArrayLike], f_min: float,
+                         f_max: float, phases_seed: int, n_profiles: int = 1) -> NDArray[np.float64]:
     """Road profiles by inverse FFT of amplitudes with random phases (Cebon and Newland).
 
     Spectral lines are the FFT bins k * sample_rate / n_samples inside
@@ -226,7 +262,7 @@ def inverse_fft_profiles(n_samples, sample_rate, psd_function, f_min, f_max, pha
     return np.arange(n_samples) / sample_rate, profiles
 
 
-def iso_gd_n0(road_class):
+def iso_gd_n0(road_class: str) -> float:
     """Geometric-mean Gd(n0) of an ISO 8608 class, m^3 (16e-6 for A, times 4 per class).
 
     Parameters
@@ -246,13 +282,23 @@ def iso_gd_n0(road_class):
     return float(values[0]) if np.ndim(road_class) == 0 else values
 
 
-def iso_class_bounds(road_class):
-    """Lower and upper Gd(n0) of an ISO 8608 class (a factor 2 either side of its mean), m^3."""
+def iso_class_bounds(road_class: str) -> tuple[float, float]:
+    """Lower and upper Gd(n0) of an ISO 8608 class (a factor 2 either side of its mean), m^3.
+
+    Parameters
+    ----------
+    road_class : str
+        "A" to "H".
+
+    Returns
+    -------
+    tuple of float
+    """
     mean = iso_gd_n0(road_class)
     return mean / 2.0, mean * 2.0
 
 
-def iso_class_of(gd):
+def iso_class_of(gd: float) -> str:
     """The ISO 8608 class whose bounds hold Gd(n0) (lower bound inclusive).
 
     Parameters
@@ -276,18 +322,46 @@ def iso_class_of(gd):
     return ISO_CLASSES[index]
 
 
-def iso_roughness(gd, waviness=ISO_WAVINESS, n0=ISO_N0):
-    """The thesis's B1 of an ISO spectrum: Gd(n0) (n / n0)**-w = B1 n**-w gives B1 = Gd(n0) n0**w."""
+def iso_roughness(gd: ArrayLike, waviness: float = ISO_WAVINESS, n0: float = ISO_N0) -> float | NDArray[np.float64]:
+    """The thesis's B1 of an ISO spectrum: Gd(n0) (n / n0)**-w = B1 n**-w gives B1 = Gd(n0) n0**w.
+
+    Parameters
+    ----------
+    gd : array_like
+        Gd(n0), m^3.
+    waviness : float, optional
+        w (ISO 8608's classes: 2).
+    n0 : float, optional
+        Reference wavenumber, cycles/m (ISO 8608: 0.1).
+
+    Returns
+    -------
+    float or ndarray
+        B1 (a float for a scalar ``gd``).
+    """
     return np.asarray(gd, dtype=float) * n0**waviness if np.ndim(gd) else float(gd) * n0**waviness
 
 
-def gd_n0(road, n0=ISO_N0):
-    """ISO form of a single-slope road: Gd(n0) = B1 n0**-n1, m^3 (the thesis's road: 9.93e-4)."""
+def gd_n0(road: Road, n0: float = ISO_N0) -> float | NDArray[np.float64]:
+    """ISO form of a single-slope road: Gd(n0) = B1 n0**-n1, m^3 (the thesis's road: 9.93e-4).
+
+    Parameters
+    ----------
+    road : Road
+        One road or a batch.
+    n0 : float, optional
+        Reference wavenumber, cycles/m (ISO 8608: 0.1).
+
+    Returns
+    -------
+    float or ndarray
+        Gd(n0) (a float for one road).
+    """
     value = np.asarray(road.roughness, dtype=float) * n0 ** (-np.asarray(road.exponent, dtype=float))
     return value if road.batch_shape else float(value)
 
 
-def iso_road(road_class, speed, waviness=ISO_WAVINESS, gd=None):
+def iso_road(road_class: "str | Sequence[str] | None", speed: ArrayLike, waviness: float = ISO_WAVINESS, gd: ArrayLike | None = None) -> Road:
     """An ISO 8608 road at a speed, as a :class:`Road` the evaluator takes like the thesis's.
 
     Parameters
@@ -316,7 +390,7 @@ def iso_road(road_class, speed, waviness=ISO_WAVINESS, gd=None):
     return Road(roughness, waviness, speed)
 
 
-def road_profiles(road, band, t, n_profiles, seed):
+def road_profiles(road: Road, band: "Band", t: ArrayLike, n_profiles: int, seed: int) -> NDArray[np.float64]:
     """Seeded road profiles of a road on a band's lines by the sine sum of eq 3.3.
 
     Parameters

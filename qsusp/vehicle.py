@@ -3,6 +3,7 @@
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 __all__ = [
     "QuarterCar",
@@ -46,12 +47,12 @@ class QuarterCar:
             raise ValueError(f"{self.name}: tyre_damping must be >= 0, got {self.tyre_damping!r}")
 
     @property
-    def mass_ratio(self):
+    def mass_ratio(self) -> float:
         """Wheel-to-body mass ratio mw/mb."""
         return self.wheel_mass / self.body_mass
 
 
-def spring_stiffness(fn_hz, body_mass):
+def spring_stiffness(fn_hz: ArrayLike, body_mass: float) -> NDArray[np.float64]:
     """Suspension stiffness Ks giving the uncoupled body natural frequency fn.
 
     Parameters
@@ -69,7 +70,7 @@ def spring_stiffness(fn_hz, body_mass):
     return body_mass * (2.0 * np.pi * np.asarray(fn_hz, dtype=float)) ** 2
 
 
-def damping_coefficient(gamma, ks, body_mass):
+def damping_coefficient(gamma: ArrayLike, ks: ArrayLike, body_mass: float) -> NDArray[np.float64]:
     """Damping coefficient Cs for a damping ratio gamma = Cs / (2 sqrt(Ks mb)).
 
     Parameters
@@ -89,11 +90,39 @@ def damping_coefficient(gamma, ks, body_mass):
     return 2.0 * np.asarray(gamma, dtype=float) * np.sqrt(np.asarray(ks, dtype=float) * body_mass)
 
 
-def natural_frequency(ks, body_mass):
-    """Uncoupled body natural frequency fn = sqrt(Ks/mb)/(2 pi), Hz."""
+def natural_frequency(ks: ArrayLike, body_mass: float) -> NDArray[np.float64]:
+    """Uncoupled body natural frequency fn = sqrt(Ks/mb)/(2 pi), Hz.
+
+    Parameters
+    ----------
+    ks : array_like
+        Suspension stiffness Ks, N/m.
+    body_mass : float
+        mb, kg.
+
+    Returns
+    -------
+    ndarray
+        fn, Hz.
+    """
     return np.sqrt(np.asarray(ks, dtype=float) / body_mass) / (2.0 * np.pi)
 
 
-def damping_ratio(cs, ks, body_mass):
-    """Damping ratio gamma = Cs / (2 sqrt(Ks mb)) of the uncoupled body."""
+def damping_ratio(cs: ArrayLike, ks: ArrayLike, body_mass: float) -> NDArray[np.float64]:
+    """Damping ratio gamma = Cs / (2 sqrt(Ks mb)) of the uncoupled body.
+
+    Parameters
+    ----------
+    cs : array_like
+        Suspension damping Cs, N s/m.
+    ks : array_like
+        Suspension stiffness Ks, N/m.
+    body_mass : float
+        mb, kg.
+
+    Returns
+    -------
+    ndarray
+        gamma (1 is critical damping).
+    """
     return np.asarray(cs, dtype=float) / (2.0 * np.sqrt(np.asarray(ks, dtype=float) * body_mass))

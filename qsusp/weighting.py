@@ -14,9 +14,11 @@ f6 3.35 Hz, Q6 0.91, K 1. Wb (BS 6841, vertical): f3 = f4 16 Hz, Q4 0.55, f5 2.5
 f6 4 Hz, Q6 0.95, K 1.024.
 """
 
+from collections.abc import Callable
 from dataclasses import dataclass
 
 import numpy as np
+from numpy.typing import ArrayLike, NDArray
 
 __all__ = [
     "comfort_weighting",
@@ -32,7 +34,7 @@ __all__ = [
 ]
 
 
-def comfort_weighting(f):
+def comfort_weighting(f: ArrayLike) -> NDArray[np.float64]:
     """Weighting W2(f) applied to the body-acceleration PSD (thesis Fig. 3.2).
 
     The thesis weights *squared* acceleration: f/8 below 4 Hz, 0.5 from 4 to
@@ -54,8 +56,19 @@ def comfort_weighting(f):
     return np.where(f < 4.0, f / 8.0, np.where(f <= 8.0, 0.5, 32.0 / np.maximum(f, 8.0) ** 2))
 
 
-def w2_amplitude(f):
-    """The thesis's W2 as an amplitude factor: sqrt of its weight on squared acceleration."""
+def w2_amplitude(f: ArrayLike) -> NDArray[np.float64]:
+    """The thesis's W2 as an amplitude factor: sqrt of its weight on squared acceleration.
+
+    Parameters
+    ----------
+    f : array_like
+        Frequency, Hz (positive).
+
+    Returns
+    -------
+    ndarray
+        Amplitude factor.
+    """
     return np.sqrt(comfort_weighting(f))
 
 
@@ -64,6 +77,23 @@ class FilterWeighting:
     """An ISO 8041 whole-body weighting: band limit, a-v transition and upward step (Hz, Q, gain).
 
     Calling it gives the amplitude factor |W(f)|.
+
+    Parameters
+    ----------
+    name : str
+        Label used in error messages.
+    f1, f2 : float
+        Band limits (high-pass and low-pass corners), Hz.
+    f3, f4 : float
+        Acceleration-velocity transition corners, Hz.
+    q4 : float
+        Quality factor at f4.
+    f5, f6 : float
+        Upward step corners, Hz.
+    q5, q6 : float
+        Quality factors at f5 and f6.
+    gain : float, optional
+        Overall gain (1 for Wk; ISO 8041 gives 1.024 for Wb).
     """
 
     name: str
@@ -78,7 +108,7 @@ class FilterWeighting:
     q6: float
     gain: float = 1.0
 
-    def response(self, f):
+    def response(self, f: ArrayLike) -> NDArray[np.complex128]:
         """Complex filter response at f (Hz)."""
         f = np.asarray(f, dtype=float)
         if np.any(f <= 0):
@@ -91,7 +121,7 @@ class FilterWeighting:
         step = (w5 / w6) ** 2 * (1.0 + s / (self.q5 * w5) + (s / w5) ** 2) / (1.0 + s / (self.q6 * w6) + (s / w6) ** 2)
         return self.gain * high * low * transition * step
 
-    def __call__(self, f):
+    def __call__(self, f: ArrayLike) -> NDArray[np.float64]:
         return np.abs(self.response(f))
 
 
@@ -102,17 +132,39 @@ WK = FilterWeighting("ISO 2631-1 Wk", 0.4, 100.0, 12.5, 12.5, 0.63, 2.37, 0.91, 
 WB = FilterWeighting("BS 6841 Wb", 0.4, 100.0, 16.0, 16.0, 0.55, 2.5, 0.9, 4.0, 0.95, 1.024)
 
 
-def wk(f):
-    """ISO 2631-1 Wk amplitude factor at f (Hz)."""
+def wk(f: ArrayLike) -> NDArray[np.float64]:
+    """ISO 2631-1 Wk amplitude factor at f (Hz).
+
+    Parameters
+    ----------
+    f : array_like
+        Frequency, Hz (positive).
+
+    Returns
+    -------
+    ndarray
+        Amplitude factor.
+    """
     return WK(f)
 
 
-def wb(f):
-    """BS 6841 Wb amplitude factor at f (Hz)."""
+def wb(f: ArrayLike) -> NDArray[np.float64]:
+    """BS 6841 Wb amplitude factor at f (Hz).
+
+    Parameters
+    ----------
+    f : array_like
+        Frequency, Hz (positive).
+
+    Returns
+    -------
+    ndarray
+        Amplitude factor.
+    """
     return WB(f)
 
 
-def weighted_rms(f, acceleration_psd, weighting):
+def weighted_rms(f: ArrayLike, acceleration_psd: ArrayLike, weighting: Callable[[NDArray[np.float64]], ArrayLike]) -> NDArray[np.float64]:
     """a_w = sqrt(integral |W(f)|^2 S_acc(f) df), trapezoidal over f like every r.m.s. value here.
 
     Parameters
@@ -145,7 +197,7 @@ COMFORT_REACTIONS = (
 )
 
 
-def comfort_reaction(aw):
+def comfort_reaction(aw: ArrayLike) -> "str | NDArray[np.str_]":
     """ISO 2631-1 Annex C words for a_w (m/s^2): 'not uncomfortable' below 0.315 ... 'extremely uncomfortable' above 2.
 
     Parameters
