@@ -1,11 +1,14 @@
 import json
 
+import pytest
+
 from qsusp import bench
 
 KEYS = {"semiactive_sims_per_s", "baseline_sims_per_s", "semiactive_speedup_vs_solve_ivp", "batch_max_rel_error",
         "baseline_rtol", "baseline_max_rel_error", "baseline_equal_accuracy", "numpy_sims_per_s"}
 
 
+@pytest.mark.slow
 def test_bench_json_keys(capsys):
     """Smoke test of the command line with tiny sizes (figures are not checked: it is not a timed test)."""
     bench.main(["--json", "--systems", "4", "--baseline", "1", "--repeats", "1"])

@@ -91,6 +91,7 @@ def test_report_has_summary_claims_errata_and_provenance(tmp_path):
     assert "numpy" in html and "T0" in html and "U = 27.5 m/s" in html
 
 
+@pytest.mark.slow
 def test_pdf_is_rendered_with_the_figure(tmp_path):
     from pathlib import Path
 

@@ -93,6 +93,7 @@ def test_iso_road_is_the_single_slope_road_in_the_thesis_form():
 CAR = QuarterCar()
 
 
+@pytest.mark.slow
 def test_iso_road_through_the_evaluator_matches_the_white_velocity_closed_form():
     # w = 2: white road velocity of one-sided PSD 4 pi^2 B1 U (intensity V = 2 pi^2 B1 U); Lyapunov closed forms of
     # the two-mass passive system (the same as tests/test_linear.py):

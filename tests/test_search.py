@@ -45,6 +45,7 @@ def test_equality_constrained_optimum(method):
     assert o.evaluations > 0 and o.seconds >= 0 and o.on_bound == ()
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("method", sorted(METHODS))
 def test_active_inequality(method):
     # DTL = exp(x1 - x2) <= exp(-0.4) binds: x1 - x2 = -0.4 with x1 + x2 = 2, so x = (0.8, 1.2), RCP 3.08
@@ -64,6 +65,7 @@ def test_bounds_are_respected_and_reported(method):
     assert o.on_bound == ("x2",)
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("method", sorted(METHODS))
 def test_unreachable_target_is_reported_not_nan(method):
     # x1 + x2 <= 2 inside the box [-1, 1]^2: an SWS of 3 cannot be met

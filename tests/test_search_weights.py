@@ -67,6 +67,7 @@ def test_sweep_matches_single_laws_and_marks_weights_without_minimiser():
     assert np.isnan(s["rcp"][0, 1])
 
 
+@pytest.mark.slow
 def test_closest_design_is_flagged_when_targets_are_unreachable():
     # 2.5 cm at 785 N (Table 5.2 row c1) lies beyond every converged limited-state optimum
     design = active_design_for_targets(CAR, Road(3.14e-6, 2.5, 20.0), Band(0.25, 15.0, 0.25), 0.025, 785.0,

@@ -116,6 +116,7 @@ def test_step_convergence(thesis_dir, profiles, lag):
         assert rel(a, b) < 2e-3  # far below the 4 % target and the ~2 % ensemble scatter
 
 
+@pytest.mark.slow
 @pytest.mark.parametrize("lag", sa.LAGS)
 def test_numpy_lanes_equal_numba_lanes(thesis_dir, profiles, lag):
     _, law = thesis(thesis_dir, 3)
@@ -126,6 +127,7 @@ def test_numpy_lanes_equal_numba_lanes(thesis_dir, profiles, lag):
     np.testing.assert_allclose(a.off_fraction, b.off_fraction)
 
 
+@pytest.mark.slow
 def test_batch_shape_and_history(thesis_dir, profiles):
     table, law = thesis(thesis_dir, 2)
     gains = table[GAINS_COLUMNS].to_numpy().reshape(3, 3, 4)
@@ -162,6 +164,7 @@ def test_lag_on_the_force_does_not_fit_table_6_1(thesis_dir, profiles):
     assert rel(gate.rcp, table.rcp) < 0.03 < np.min(force.rcp / table.rcp - 1.0)
 
 
+@pytest.mark.slow
 def test_design_recovers_the_weights_of_a_simulated_law(profiles):
     """A full-state law's semi-active (SWS, DTL) as targets: the search from a perturbed start finds its weights."""
     from qsusp.optimal import quarter_car_full_state

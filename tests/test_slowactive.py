@@ -123,6 +123,7 @@ def test_problem_matrices_match_the_model():
     assert problem.M.shape == (4, n + 1) and problem.B[PLANT_STATES.index("x5_dot"), 0] == 1.0
 
 
+@pytest.mark.slow
 def test_problem_covariance_equals_frequency_domain_integral():
     # The Lyapunov covariance of z = Cz x under eq 7.4's road equals the integral of the model's output spectra
     # under the same road, one-sided in Hz: S(f) = 2 V / ((2 pi f)^2 + a^2).
@@ -201,6 +202,7 @@ def test_warm_started_cutoff_sweep_matches_cold_starts():
         optimal_laws_over_cutoff(VEHICLE, 16000.0, 800.0, [4.0, 2.0], weights, RATE)
 
 
+@pytest.mark.slow
 def test_design_for_row_b1_meets_both_targets_and_the_published_rcp(table):
     row = table[(table["group"] == "b") & (table["no"] == 1)].iloc[0]
     grid = np.arange(10.0, 31.0, 4.0)
