@@ -8,14 +8,22 @@ so a passive, three-mass or actively controlled quarter car differs only in its
 matrices. Parameters broadcast: arrays of Ks, Cs, gains give a batch of designs.
 """
 
+from typing import TYPE_CHECKING
+
 import numpy as np
+from numpy.typing import ArrayLike
 
 from .linear import LinearModel
+
+if TYPE_CHECKING:
+    from .vehicle import QuarterCar
 
 __all__ = ["from_second_order", "two_mass", "three_mass"]
 
 
-def from_second_order(M, Cd, K, Fk, Fc, body, wheel, tyre_stiffness, tyre_damping=0.0, name="model", dofs=()):
+def from_second_order(M: ArrayLike, Cd: ArrayLike, K: ArrayLike, Fk: ArrayLike, Fc: ArrayLike, body: int, wheel: int,
+                      tyre_stiffness: float, tyre_damping: float = 0.0, name: str = "model",
+                      dofs: tuple[str, ...] = ()) -> LinearModel:
     """State space (states: displacements then velocities) of a second-order model.
 
     Parameters
@@ -67,7 +75,8 @@ def _coupling(k):
     return k * np.array([[1.0, -1.0], [-1.0, 1.0]])
 
 
-def two_mass(vehicle, ks=0.0, cs=0.0, gains=None, road_relative=False, name="two-mass quarter car"):
+def two_mass(vehicle: "QuarterCar", ks: ArrayLike = 0.0, cs: ArrayLike = 0.0, gains: ArrayLike | None = None,
+             road_relative: bool = False, name: str = "two-mass quarter car") -> LinearModel:
     """The quarter car of Fig 4.1 (eq 4.1), optionally with an actuator force u.
 
     Degrees of freedom are the wheel x1 and the body x2. The actuator acts between
@@ -111,7 +120,8 @@ def two_mass(vehicle, ks=0.0, cs=0.0, gains=None, road_relative=False, name="two
                              name=name, dofs=("x1", "x2"))
 
 
-def three_mass(vehicle, ks, cs, absorber_mass, ka, ca, name="three-mass quarter car"):
+def three_mass(vehicle: "QuarterCar", ks: ArrayLike, cs: ArrayLike, absorber_mass: ArrayLike, ka: ArrayLike,
+               ca: ArrayLike, name: str = "three-mass quarter car") -> LinearModel:
     """The quarter car with a dynamic absorber on the wheel (Fig 4.12, eq 4.5).
 
     Parameters
