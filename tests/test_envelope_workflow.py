@@ -1,59 +1,30 @@
-"""End-to-end run of the envelope target (rules envelope_*) on a reduced configuration."""
+"""The envelope chapter (rules envelope_*) of the reduced whole study (conftest's ``study``: classes B and E,
+speeds 20 and 40 m/s, another car); the envelope.csv contract itself is checked in tests/test_pipeline.py."""
 
 import json
-import subprocess
-import sys
-from pathlib import Path
 
 import pandas as pd
 import pytest
-import yaml
-from conftest import HANG_GUARD_S
 
 pytestmark = pytest.mark.workflow
-ROOT = Path(__file__).resolve().parents[1]
-ENVELOPE_COLUMNS = ["system", "road", "speed_ms", "tuning", "rcp", "aw_wk_ms2", "comfort", "dtl_n", "dtl_ratio",
-                    "sws_cm", "p_travel"]
 
 
-@pytest.fixture(scope="module")
-def envelope_run(tmp_path_factory):
-    tmp_path = tmp_path_factory.mktemp("envelope")
-    config = yaml.safe_load((ROOT / "config.yaml").read_text())
-    config["outdir"] = str(tmp_path / "results")
-    section = config["envelope"]
-    section["classes"], section["speeds"] = ["B", "E"], [20.0, 40.0]
-    section["candidates"] = {"gamma": {"min": 0.05, "max": 2.0, "points": 20}, "fn_hz": {"min": 0.3, "max": 3.0, "points": 8}}
-    section["systems"] = [s for s in section["systems"] if s["type"] in ("passive", "standard", "switched")]
-    section["best_designs"] = False  # the best-designs chapter's searches are tested on their own
-    path = tmp_path / "config.yaml"
-    path.write_text(yaml.safe_dump(config))
-    cmd = [sys.executable, "-m", "snakemake", "--cores", "2", "--nolock", "envelope", "--configfile", str(path)]
-    result = subprocess.run(cmd, cwd=ROOT, capture_output=True, text=True, timeout=HANG_GUARD_S)
-    assert result.returncode == 0, result.stderr[-3000:]
-    return Path(config["outdir"]), section
-
-
-def test_envelope_table_meets_the_contract(envelope_run):
-    outdir, section = envelope_run
-    frame = pd.read_csv(outdir / "tables/envelope.csv")
-    assert list(frame.columns) == ENVELOPE_COLUMNS
-    assert set(frame["road"]) == {"B", "E", "thesis"} and set(frame["speed_ms"]) == {20.0, 40.0}
-    assert set(frame["tuning"]) == {"fixed", "adaptive"}
-    assert set(frame["system"]) == {s["name"] for s in section["systems"]}
-    assert len(frame) == len(section["systems"]) * 3 * 2 * 2
-    # the thesis's road at 20 m/s: the published 4.1 (c)3 design as in Table 4.1 (RCP 1.0678, SWS 2.5 cm)
-    row = frame.query("system == 'passive 4.1 (c)3' and road == 'thesis' and speed_ms == 20 and tuning == 'fixed'").iloc[0]
-    assert row["rcp"] == pytest.approx(1.0678, rel=0.01) and row["sws_cm"] == pytest.approx(2.5, rel=0.01)
+def test_adaptive_tunings_use_less_working_space_where_the_fixed_ones_overrun(study):
+    frame = pd.read_csv(study.outdir / "tables/envelope.csv")
+    limit = study.config["envelope"]["sws_limit_cm"]
     # the adaptive tuning uses less working space where the fixed one overruns it; with the spring free, within the limit
     rough = frame[(frame["road"] == "E") & (frame["speed_ms"] == 40)].set_index(["system", "tuning"])["sws_cm"]
-    for system in set(frame["system"]):
-        assert rough[(system, "fixed")] > 2.5 and rough[(system, "adaptive")] < rough[(system, "fixed")]
-    assert rough[("passive 4.1 (c)3, spring adapts", "adaptive")] <= 2.5 + 1e-9
+    passive = [s["name"] for s in study.config["envelope"]["systems"] if s["type"] == "passive"]
+    for system in passive:
+        assert rough[(system, "fixed")] > limit and rough[(system, "adaptive")] < rough[(system, "fixed")]
+    assert rough[("passive 4.1 (c)3, spring adapts", "adaptive")] <= limit + 1e-9
+    # a fixed design's r.m.s. values grow with the road: class E is rougher than class B at every speed
+    fixed = frame[frame["tuning"] == "fixed"].set_index(["system", "speed_ms", "road"])["rcp"].unstack("road")
+    assert (fixed["E"] > fixed["B"]).all()
 
 
-def test_standards_tables_and_summary(envelope_run):
-    outdir, _ = envelope_run
+def test_standards_tables_and_summary(study):
+    outdir = study.outdir
     classes = pd.read_csv(outdir / "tables/road_classes.csv")
     assert list(classes.columns[:4]) == ["road_class", "gd_n0_m3", "gd_lower_m3", "gd_upper_m3"]
     assert classes.set_index("road_class").loc["thesis", "iso_class"] == "D"

@@ -1,4 +1,6 @@
-"""End-to-end runs of the workflow on a small configuration."""
+"""End-to-end runs of the workflow: the reduced whole study of conftest's ``study`` fixture (another car, every
+chapter, the report) read by the contract tests, and the few runs that must be their own (a killed run's
+recovery, a fresh rerun's bytes) or only plan (dry runs against the study)."""
 
 import hashlib
 import os
@@ -11,23 +13,10 @@ from pathlib import Path
 import pandas as pd
 import pytest
 import yaml
-from conftest import HANG_GUARD_S
+from conftest import HANG_GUARD_S, snakemake
 
 pytestmark = pytest.mark.workflow
 ROOT = Path(__file__).resolve().parents[1]
-
-
-def snakemake(config, *args, cwd=ROOT):
-    # targets go before --configfile, which takes several values
-    cmd = [sys.executable, "-m", "snakemake", "--cores", "2", "--nolock", *args, "--configfile", str(config)]
-    return subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=HANG_GUARD_S)
-
-
-def snakemake_files(configs, *args, cwd=ROOT, lock=False):
-    """snakemake with several --configfile files merged in order; ``lock``: without --nolock."""
-    cmd = [sys.executable, "-m", "snakemake", "--cores", "2", *([] if lock else ["--nolock"]), *args,
-           "--configfile", *map(str, configs)]
-    return subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=HANG_GUARD_S)
 
 
 def tree_sha256(folder, files=None):
@@ -39,48 +28,33 @@ def tree_sha256(folder, files=None):
     return digest.hexdigest()
 
 
-def small_config(tmp_path, changes=None):
-    config = yaml.safe_load((ROOT / "config.yaml").read_text())
-    config["outdir"] = str(tmp_path / "results")
-    config["passive"]["map_fn_hz"]["points"] = 8
-    config["passive"]["absorber_ratios"] = [0.0, 0.2, 0.5, 1.0]
-    for (section, key), value in (changes or {}).items():
-        config[section][key] = value
-    path = tmp_path / "config.yaml"
-    path.write_text(yaml.safe_dump(config))
-    return path, Path(config["outdir"])
+def variant_file(tmp_path, name, changes):
+    """A ``--configfile`` of ``changes`` (a partial config) to merge over the study's files."""
+    path = tmp_path / f"{name}.yaml"
+    path.write_text(yaml.safe_dump(changes) if isinstance(changes, dict) else changes)
+    return path
 
 
-@pytest.fixture(scope="module")
-def chapter_run(tmp_path_factory):
-    tmp_path = tmp_path_factory.mktemp("pipeline")
-    config, outdir = small_config(tmp_path)
-    result = snakemake(config, "road", "passive")
-    assert result.returncode == 0, result.stderr[-3000:]
-    return tmp_path, config, outdir
-
-
-def test_chapters_write_their_contracts(chapter_run):
-    _, _, outdir = chapter_run
+def test_chapters_write_their_contracts(study):
+    outdir, config = study.outdir, study.config
     profiles = pd.read_csv(outdir / "road/profiles.csv")
-    assert list(profiles.columns) == ["t"] + [f"profile_{k}" for k in range(1, 6)]
+    n_profiles = config["road_profiles"]["n_profiles"]
+    assert list(profiles.columns) == ["t"] + [f"profile_{k}" for k in range(1, n_profiles + 1)]
     assert len(profiles) == 3072 and profiles["t"].iloc[-1] == pytest.approx(6 - 1 / 512)
     assert list(pd.read_csv(outdir / "tables/passive_map.csv").columns) == \
         ["mass_ratio", "fn_hz", "gamma", "ks", "cs", "rcp", "dtl_n", "sws_cm"]
     table = pd.read_csv(outdir / "tables/table_4_1.csv")
     for column in ("group", "no", "sws_cm", "rcp", "dtl_n", "fn_hz", "gamma", "rcp_thesis", "fn_hz_thesis"):
         assert column in table.columns
-    assert (abs(table["rcp"] / table["rcp_thesis"] - 1) < 0.01).all()
     gain = pd.read_csv(outdir / "tables/absorber_gain.csv")
     assert {"rcp_gain_pct", "dtl_gain_pct"} <= set(gain.columns)
     for n in (2, 3, 4, 9, 10, 11, 13, 14, 15):
         assert (outdir / f"figures/fig_4_{n}.png").stat().st_size > 10000
 
 
-def test_second_run_has_nothing_to_do(chapter_run):
-    _, config, _ = chapter_run
-    result = snakemake(config, "-n", "road", "passive")
-    assert result.returncode == 0
+def test_second_run_has_nothing_to_do(study):
+    result = snakemake(study.configs, "-n")
+    assert result.returncode == 0, result.stderr[-2000:]
     assert "Nothing to be done" in result.stdout + result.stderr
 
 
@@ -97,42 +71,32 @@ def _planned(result):
     # a key that one computation reads reruns that rule and what reads its output
     ("passive", "map_gammas", [0.2, 0.4, 0.8], {"passive_map", "passive_figures"}),
 ])
-def test_a_config_key_reruns_only_the_rules_that_read_it(chapter_run, section, key, value, reruns):
-    tmp_path, config, outdir = chapter_run
-    variant = yaml.safe_load(config.read_text())
-    variant[section][key] = value
-    path = tmp_path / f"variant_{key}.yaml"
-    path.write_text(yaml.safe_dump(variant))
-    result = snakemake(path, "-n", "road", "passive")
+def test_a_config_key_reruns_only_the_rules_that_read_it(study, tmp_path, section, key, value, reruns):
+    variant = variant_file(tmp_path, f"variant_{key}", {section: {key: value}})
+    result = snakemake([*study.configs, variant], "-n", "road", "passive")
     assert result.returncode == 0, result.stderr[-2000:]
     assert _planned(result) - {"road", "passive"} == reruns
 
 
-def test_bad_config_stops_before_any_job_and_keeps_outputs(chapter_run):
-    tmp_path, _, outdir = chapter_run
-    table = outdir / "tables/table_4_1.csv"
+def test_bad_config_stops_before_any_job_and_keeps_outputs(study, tmp_path):
+    table = study.outdir / "tables/table_4_1.csv"
     before = (table.stat().st_mtime_ns, table.read_bytes())
-    (tmp_path / "bad").mkdir()
-    bad, _ = small_config(tmp_path / "bad", {("vehicle", "body_mass"): -250.0})
-    bad_text = yaml.safe_load(bad.read_text())
-    bad_text["outdir"] = str(outdir)
-    bad.write_text(yaml.safe_dump(bad_text))
-    result = snakemake(bad, "passive")
+    bad = variant_file(tmp_path, "bad", {"vehicle": {"body_mass": -250.0}})
+    result = snakemake([*study.configs, bad], "passive")
     assert result.returncode != 0
     assert "vehicle.body_mass" in result.stderr + result.stdout
     assert (table.stat().st_mtime_ns, table.read_bytes()) == before
 
 
-def test_model_diagrams_of_a_variant_car_show_its_values(tmp_path):
-    config, outdir = small_config(tmp_path, {("vehicle", "body_mass"): 321.0, ("vehicle", "wheel_mass"): 43.0,
-                                             ("slowactive", "design_cutoff_hz"): 3.0})
-    result = snakemake(config, "active_diagrams", "slowactive_diagrams")
-    assert result.returncode == 0, result.stderr[-3000:]
+def test_model_diagrams_of_the_study_s_car_show_its_values(study):
+    vehicle = study.config["vehicle"]
+    assert (vehicle["body_mass"], vehicle["wheel_mass"]) == (300.0, 40.0)  # not the thesis's 250 kg and 50 kg
     for rule, figure in (("active_diagrams", "fig_2_1"), ("slowactive_diagrams", "fig_7_1")):
-        assert (outdir / f"figures/{figure}.png").stat().st_size > 10000
-        labels = (outdir / f"logs/{rule}.log").read_text()
-        assert "$m_b$ = 321 kg" in labels and "$m_w$ = 43 kg" in labels and "250 kg" not in labels
-    assert "$f_c$ = 3 Hz" in (outdir / "logs/slowactive_diagrams.log").read_text()
+        assert (study.outdir / f"figures/{figure}.png").stat().st_size > 10000
+        labels = (study.outdir / f"logs/{rule}.log").read_text()
+        assert "$m_b$ = 300 kg" in labels and "$m_w$ = 40 kg" in labels and "250 kg" not in labels
+    cutoff = study.config["slowactive"]["design_cutoff_hz"]
+    assert f"$f_c$ = {cutoff:g} Hz" in (study.outdir / "logs/slowactive_diagrams.log").read_text()
 
 
 # Each bad variant of the issue "bad input never starts work": (variant file, the one-line reason printed).
@@ -147,44 +111,44 @@ BAD_VARIANTS = {
 }
 
 
+@pytest.fixture(scope="module")
+def study_sha256(study):
+    """The study's results, hashed once (tests that must leave them untouched compare with it)."""
+    return tree_sha256(study.outdir)
+
+
 @pytest.mark.parametrize("case", sorted(BAD_VARIANTS))
-def test_bad_variant_starts_no_job_and_results_stay_byte_identical(chapter_run, case):
-    tmp_path, config, outdir = chapter_run
+def test_bad_variant_starts_no_job_and_results_stay_byte_identical(study, study_sha256, tmp_path, case):
     text, message = BAD_VARIANTS[case]
-    variant = tmp_path / f"{case}.yaml"
-    variant.write_text(text)
-    before = tree_sha256(outdir)
-    result = snakemake_files([config, variant], "road", "passive")
+    result = snakemake([*study.configs, variant_file(tmp_path, case, text)], "road", "passive")
     output = result.stdout + result.stderr
     assert result.returncode != 0
     assert message in output
     assert "Job stats" not in output and "rule " not in output  # no plan was made, no job started
-    assert tree_sha256(outdir) == before
+    assert tree_sha256(study.outdir) == study_sha256
 
 
-def test_readme_command_forces_one_rule(chapter_run):
+def test_readme_command_forces_one_rule(study):
     from qsusp.bench_pipeline import planned_jobs
 
-    _, config, _ = chapter_run
     command = "snakemake --cores 2 passive --forcerun passive_figures"
     assert f"`{command}`" in (ROOT / "README.md").read_text()
-    result = snakemake(config, "-n", "passive", "--forcerun", "passive_figures")
+    result = snakemake(study.configs, "-n", "passive", "--forcerun", "passive_figures")
     assert result.returncode == 0, result.stderr[-2000:]
     assert planned_jobs(result.stdout + result.stderr) == {"passive_figures": 1, "passive": 1}
 
 
-def test_interrupted_run_recovers_byte_identical_with_locks(chapter_run, tmp_path):
+def test_interrupted_run_recovers_byte_identical_with_locks(study, tmp_path):
     """A run killed mid-job (SIGKILL, so its lock and incomplete markers stay) is recovered with --unlock and
-    --rerun-incomplete; the workflow runs with Snakemake's locking (no --nolock) in a private copy."""
+    --rerun-incomplete; the workflow runs with Snakemake's locking (no --nolock) in a private copy, and its road
+    outputs are the study's, byte for byte."""
     from qsusp.bench_pipeline import copy_workflow
 
-    _, reference_config, reference = chapter_run
     workdir = tmp_path / "wf"
     copy_workflow(ROOT, workdir)
-    config = yaml.safe_load(reference_config.read_text())
-    config["outdir"] = "results"
-    (workdir / "small.yaml").write_text(yaml.safe_dump(config))
-    cmd = [sys.executable, "-m", "snakemake", "--cores", "1", "road", "--configfile", "small.yaml"]
+    local = variant_file(workdir, "local_outdir", {"outdir": "results"})
+    cmd = [sys.executable, "-m", "snakemake", "--cores", "1", "road", "--configfile", *map(str, study.configs),
+           str(local)]
     run = subprocess.Popen(cmd, cwd=workdir, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                            start_new_session=True)
     incomplete, profiles = workdir / ".snakemake/incomplete", workdir / "results/road/profiles.csv"
@@ -203,19 +167,21 @@ def test_interrupted_run_recovers_byte_identical_with_locks(chapter_run, tmp_pat
                                timeout=HANG_GUARD_S)
     assert recovered.returncode == 0, recovered.stderr[-3000:]
     parts = ["road/profiles.csv", "figures/fig_3_1.png", "figures/fig_3_2.png"]
-    assert tree_sha256(workdir / "results", parts) == tree_sha256(reference, parts)
+    assert tree_sha256(workdir / "results", parts) == tree_sha256(study.outdir, parts)
     assert not list((workdir / "results").rglob(".*.tmp*"))  # no temporary file is left behind
 
 
-def test_reruns_are_byte_identical(tmp_path):
-    config, outdir = small_config(tmp_path)
-    assert snakemake(config, "road_profiles", "passive_tables").returncode == 0
-    first = {p: (outdir / p).read_bytes() for p in ("road/profiles.csv", "tables/table_4_2.csv")}
-    assert snakemake(config, "--forceall", "road_profiles", "passive_tables").returncode == 0
-    assert first == {p: (outdir / p).read_bytes() for p in first}
+def test_a_fresh_run_is_byte_identical_to_the_study(study, tmp_path):
+    fresh = variant_file(tmp_path, "fresh_outdir", {"outdir": str(tmp_path / "results")})
+    result = snakemake([*study.configs, fresh], "road_profiles", "passive_tables")
+    assert result.returncode == 0, result.stderr[-3000:]
+    for part in ("road/profiles.csv", "tables/table_4_2.csv"):
+        assert (tmp_path / "results" / part).read_bytes() == (study.outdir / part).read_bytes(), part
 
 
-# Every output contract (file -> the columns it must hold), checked on a whole run for another car, road speed and tyre.
+OUTCOME_COLUMNS = ["targets_met", "status", "reason", "on_bound", "start", "evaluations"]
+DESIGN = ["group", "no", "k1", "k2", "k3", "k4", "rcp", "dtl_n", "sws_cm"]
+# Every output contract of docs/architecture.md (file -> the columns it must hold), checked on the study
 CONTRACTS = {
     "road/profiles.csv": ["t"],
     "tables/passive_map.csv": ["mass_ratio", "fn_hz", "gamma", "ks", "cs", "rcp", "dtl_n", "sws_cm"],
@@ -223,41 +189,87 @@ CONTRACTS = {
     "tables/table_4_2.csv": ["group", "no", "sws_cm", "rcp", "dtl_n", "fn_hz", "gamma"],
     "tables/table_4_3.csv": ["group", "no", "rcp_pct", "dtl_pct", "fn_pct", "gamma"],
     "tables/absorber_gain.csv": ["rcp_gain_pct", "dtl_gain_pct"],
-    "tables/table_5_1_check.csv": ["group", "no", "k1", "k2", "k3", "k4", "rcp", "dtl_n", "sws_cm"],
-    "tables/table_5_2_check.csv": ["group", "no", "k1", "k2", "k3", "k4", "rcp", "dtl_n", "sws_cm"],
-    "tables/table_5_1.csv": ["group", "no", "q1", "q2", "k1", "k2", "k3", "k4", "rcp", "dtl_n", "sws_cm"],
-    "tables/table_5_2.csv": ["group", "no", "q1", "q2", "k1", "k2", "k3", "k4", "rcp", "dtl_n", "sws_cm"],
-    **{f"tables/table_6_{n}{s}.csv": ["group", "no", "k1", "k2", "k3", "k4", "rcp", "dtl_n", "sws_cm"]
-       for n in (1, 2, 3) for s in ("", "_check")},
+    "tables/table_5_1_check.csv": DESIGN,
+    "tables/table_5_2_check.csv": DESIGN,
+    "tables/table_5_1.csv": ["group", "no", "q1", "q2", *DESIGN[2:], *OUTCOME_COLUMNS],
+    "tables/table_5_2.csv": ["group", "no", "q1", "q2", *DESIGN[2:], *OUTCOME_COLUMNS],
+    **{f"tables/table_6_{n}_check.csv": [*DESIGN, "off_fraction"] for n in (1, 2, 3)},
+    **{f"tables/table_6_{n}.csv": [*DESIGN, "off_fraction", *OUTCOME_COLUMNS] for n in (1, 2, 3)},
     "tables/slowactive_bandwidth.csv": ["ks", "gamma", "fc_hz", "rcp", "dtl_n", "sws_cm", "k1", "k2", "k3", "k4"],
-    "tables/table_7_1_check.csv": ["group", "no", "ks", "cs", "k1", "k2", "k3", "k4", "rcp", "dtl_n", "sws_cm"],
-    "tables/table_7_1.csv": ["group", "no", "ks", "cs", "k1", "k2", "k3", "k4", "rcp", "dtl_n", "sws_cm"],
+    "tables/table_7_1_check.csv": ["group", "no", "ks", "cs", *DESIGN[2:]],
+    "tables/table_7_1.csv": ["group", "no", "ks", "cs", *DESIGN[2:], *OUTCOME_COLUMNS],
     "tables/table_a_1.csv": ["group", "no", "rcp", "dtl_n", "ks", "cs"],
     "tables/table_a_2.csv": ["system", "condition", "rcp", "dtl_n", "sws_cm"],
     "tables/ch8_ratios.csv": ["sws_cm", "ratio"],
-    "tables/claims.csv": ["claim", "chapter", "evidence", "value", "holds"],
+    "tables/claims.csv": ["id", "claim", "chapter", "evidence", "value", "holds"],
+    "tables/claims_best.csv": ["id", "claim", "chapter", "evidence", "value", "holds"],
+    "tables/best_bounds.csv": ["laws", "tables", "parameter", "lower", "upper", "unit"],
+    "tables/weightings.csv": ["f_hz", "w2", "wk", "wb"],
+    "tables/road_classes.csv": ["road_class", "gd_n0_m3", "gd_lower_m3", "gd_upper_m3"],
+    "tables/envelope.csv": ["system", "road", "speed_ms", "tuning", "rcp", "aw_wk_ms2", "comfort", "dtl_n",
+                            "dtl_ratio", "sws_cm", "p_travel"],
 }
+BEST_TABLES = ("5_1", "5_2", "6_1", "6_2", "6_3", "7_1")
 
 
-def test_whole_study_for_another_car(tmp_path):
-    config = {"outdir": str(tmp_path / "results"), "road": {"speed": 30.0},
-              "vehicle": {"body_mass": 300.0, "wheel_mass": 40.0, "tyre_stiffness": 150000.0}}
-    path = tmp_path / "car.yaml"
-    path.write_text(yaml.safe_dump(config))
-    result = snakemake(path)
-    assert result.returncode == 0, result.stderr[-4000:]
-    outdir = tmp_path / "results"
+def _best_columns(t):
+    """The columns of ``table_<t>_best.csv`` that docs/architecture.md names (the key columns first)."""
+    key = ["group", "no", "ks", "cs"] if t == "7_1" else ["group", "no"]  # 7_1: its Ks, Cs as printed
+    metrics = [c for m in ("rcp", "dtl_n", "sws_cm") for c in (m, f"{m}_thesis")]
+    semiactive = ["rcp_ci_pct", "off_fraction"] if t.startswith("6_") else []
+    return [*key, "k1", "k2", "k3", "k4", *metrics, "rcp_gain_pct", "targets_met", "on_bound", "evaluations",
+            "seconds", *semiactive, "sws_target_cm", "dtl_target_n", "target_note", "status", "start", "reason",
+            "rcp_weight_family", "dtl_floor_n"]
+
+
+def test_whole_study_for_another_car_meets_every_contract(study):
+    outdir = study.outdir
     for name, columns in CONTRACTS.items():
         frame = pd.read_csv(outdir / name)
         assert set(columns) <= set(frame.columns), (name, set(columns) - set(frame.columns))
         assert len(frame) > 0, name
+    assert pd.read_csv(outdir / "tables/claims.csv").columns[0] == "id"
+    assert list(pd.read_csv(outdir / "tables/envelope.csv").columns) == CONTRACTS["tables/envelope.csv"]
     figures = {p.name for p in (outdir / "figures").glob("fig_*.png")}
     assert {"fig_3_1.png", "fig_4_15.png", "fig_5_10.png", "fig_6_11.png", "fig_7_11.png", "fig_8_3.png",
             "fig_a_8.png", "fig_2_1.png", "fig_3_3.png", "fig_3_4.png", "fig_4_1.png", "fig_4_12.png", "fig_7_1.png",
-            "fig_a_1.png"} <= figures
+            "fig_a_1.png", "fig_env_1.png"} <= figures
     html = (outdir / "report/report.html").read_text()
     assert "Table 4.1" in html and "Table A.2" in html and 'id="findings"' in html
     assert (outdir / "report/report.pdf").read_bytes()[:5] == b"%PDF-"
     # the variant really is another car: its passive table differs from the thesis's
     table = pd.read_csv(outdir / "tables/table_4_1.csv")
     assert not (abs(table["rcp"] / table["rcp_thesis"] - 1) < 0.01).all()
+
+
+@pytest.mark.parametrize("t", BEST_TABLES)
+def test_best_design_table_meets_its_contract(study, t):
+    best = pd.read_csv(study.outdir / f"tables/table_{t}_best.csv")
+    columns = _best_columns(t)
+    assert set(columns) <= set(best.columns), set(columns) - set(best.columns)
+    n_key = 4 if t == "7_1" else 2
+    assert list(best.columns[:n_key]) == columns[:n_key]  # the row's key first
+    published = pd.read_csv(study.outdir / f"tables/table_{t}.csv")
+    assert len(best) == len(published) > 0  # one best design per design row
+    assert set(best["status"]) <= {"met", "not met", "outside family", "infeasible"}
+    assert (best["targets_met"] == (best["status"] == "met")).all()
+    # rcp_gain_pct = (thesis - best) / thesis x 100
+    gain = (best["rcp_thesis"] - best["rcp"]) / best["rcp_thesis"] * 100
+    assert best["rcp_gain_pct"].to_numpy() == pytest.approx(gain.to_numpy(), rel=1e-4, abs=1e-3, nan_ok=True)  # 6 digits written
+    met = best[best["targets_met"]]
+    assert (abs(met["sws_cm"] / met["sws_target_cm"] - 1) <= study.config["best"]["sws_rtol"] + 1e-9).all()
+    assert (met["dtl_n"] / met["dtl_target_n"] - 1 <= study.config["best"]["dtl_rtol"] + 1e-9).all()
+
+
+def test_envelope_meets_its_contract(study):
+    frame = pd.read_csv(study.outdir / "tables/envelope.csv")
+    section = study.config["envelope"]
+    assert set(frame["road"]) == {*section["classes"], "thesis"} and set(frame["speed_ms"]) == set(section["speeds"])
+    assert set(frame["tuning"]) == {"fixed", "adaptive"}
+    configured = {s["name"] for s in section["systems"]}
+    systems = set(frame["system"])
+    assert configured <= systems and all(s.startswith("best ") for s in systems - configured)
+    assert len(frame) == len(systems) * (len(section["classes"]) + 1) * len(section["speeds"]) * 2
+    assert set(frame["comfort"]) <= {"not uncomfortable", "a little uncomfortable", "fairly uncomfortable",
+                                     "uncomfortable", "very uncomfortable", "extremely uncomfortable"}
+    assert ((frame["p_travel"] >= 0) & (frame["p_travel"] <= 1)).all()

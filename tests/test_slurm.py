@@ -15,11 +15,10 @@ from collections import Counter
 from pathlib import Path
 
 import pytest
-from conftest import HANG_GUARD_S
+from conftest import HANG_GUARD_S, REDUCED_STUDY
 import yaml
 
 from qsusp.bench_pipeline import copy_workflow, planned_jobs
-from test_pipeline import small_config
 
 ROOT = Path(__file__).resolve().parents[1]
 SCRIPT = ROOT / "workflow/profiles/slurm/local-cluster.sh"
@@ -86,12 +85,14 @@ def _run_chapters(tmp_path, name, args, env):
     """Run each chapter in a fresh copy of the workflow; the seconds each took, the jobs and the combined log."""
     workdir = tmp_path / name
     copy_workflow(ROOT, workdir)
-    config, outdir = small_config(workdir)
-    # the same relative outdir in both copies, so that tables listing output paths compare equal
-    config.write_text(yaml.safe_dump({**yaml.safe_load(config.read_text()), "outdir": "results"}))
+    # the reduced study's config, with the same relative outdir in both copies, so that tables listing output
+    # paths compare equal
+    config = workdir / "outdir.yaml"
+    config.write_text(yaml.safe_dump({"outdir": "results"}))
+    outdir = workdir / "results"
     seconds, jobs, log = {}, Counter(), ""
     for chapter in CHAPTERS:
-        cmd = [sys.executable, "-m", "snakemake", *args, chapter, "--configfile", str(config)]
+        cmd = [sys.executable, "-m", "snakemake", *args, chapter, "--configfile", str(REDUCED_STUDY), str(config)]
         start = time.perf_counter()
         result = subprocess.run(cmd, cwd=workdir, env=env, capture_output=True, text=True, timeout=HANG_GUARD_S)
         seconds[chapter] = time.perf_counter() - start
