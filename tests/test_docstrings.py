@@ -18,7 +18,7 @@ import qsusp
 #: failures (xfail, not strict) until that work lands. Shrink this as they are fixed: a module removed here is
 #: checked like every other.
 BEING_REWRITTEN = {
-    "qsusp.search": "being split into the qsusp.search package",
+    "qsusp.search": "being split into the qsusp.search package (its submodules included)",
     "qsusp.semiactive": "numeric defaults moving into the config",
     "qsusp.envelope": "envelope study and summary moving into the library",
     "qsusp.config": "config loader and validation being reworked",
@@ -77,7 +77,7 @@ def signature_parameters(obj):
 def public_objects():
     """(module name, name, object) of every function and class in a qsusp module's ``__all__``."""
     found = []
-    for info in pkgutil.iter_modules(qsusp.__path__, "qsusp."):
+    for info in pkgutil.walk_packages(qsusp.__path__, "qsusp."):  # subpackages' modules too
         module = importlib.import_module(info.name)
         for name in getattr(module, "__all__", []):
             obj = getattr(module, name)
@@ -86,8 +86,17 @@ def public_objects():
     return found
 
 
+def _being_rewritten(module):
+    """Why ``module`` (or the package it belongs to) is in :data:`BEING_REWRITTEN`, or None."""
+    for name, reason in BEING_REWRITTEN.items():
+        if module == name or module.startswith(name + "."):
+            return reason
+    return None
+
+
 def _case(module, name, obj):
-    marks = [pytest.mark.xfail(reason=BEING_REWRITTEN[module], strict=False)] if module in BEING_REWRITTEN else []
+    reason = _being_rewritten(module)
+    marks = [pytest.mark.xfail(reason=reason, strict=False)] if reason else []
     return pytest.param(obj, id=f"{module}.{name}", marks=marks)
 
 
