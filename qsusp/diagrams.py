@@ -14,7 +14,7 @@ The flowcharts are lists of steps (:func:`draw_flowchart`); :func:`layered_layou
 """
 
 import re
-from collections.abc import Sequence
+from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
 from typing import TYPE_CHECKING
 
@@ -512,7 +512,8 @@ def slow_active_diagram(vehicle: "QuarterCar", cutoff_hz: float, filter_damping:
         notes=("$K_s$, $C_s$ printed: the conventional system the actuator is added to",))
 
 
-def appendix_diagram(values, std_errors, configured=None, band=None, ks_range=None):
+def appendix_diagram(values: dict, std_errors: dict, configured: dict | None = None, band: dict | None = None,
+                     ks_range: tuple[float, float] | None = None) -> ModelDiagram:
     """Fig A.1: the appendix quarter car (eq A.1, tyre damping Ct) with its identified values and standard errors.
 
     Parameters
@@ -565,7 +566,8 @@ class FlowStep:
     where: str = ""
 
 
-def draw_flowchart(steps, title, ax=None):
+def draw_flowchart(steps: Sequence[FlowStep], title: str,
+                   ax: "matplotlib.axes.Axes | None" = None) -> "matplotlib.figure.Figure":
     """A vertical flowchart of :class:`FlowStep` boxes joined by arrows.
 
     Parameters
@@ -619,7 +621,7 @@ class RuleGraph:
     outputs: dict
     edges: tuple
 
-    def subgraph(self, keep):
+    def subgraph(self, keep: "Iterable[str]") -> "RuleGraph":
         """The graph of the rules in ``keep`` only (aggregate targets such as ``all`` left out)."""
         keep = [r for r in self.rules if r in set(keep)]
         return RuleGraph(tuple(keep), {r: self.outputs[r] for r in keep},
@@ -643,7 +645,7 @@ def _pattern(path):
     return re.compile("".join(parts + [re.escape(path[last:])]) + "$")
 
 
-def parse_rulegraph(rulegraph, filegraph=None):
+def parse_rulegraph(rulegraph: str, filegraph: str | None = None) -> RuleGraph:
     """The :class:`RuleGraph` of ``snakemake --rulegraph`` output (Graphviz text; Graphviz itself not needed).
 
     Parameters
@@ -673,7 +675,8 @@ def parse_rulegraph(rulegraph, filegraph=None):
     return RuleGraph(order, {n: tuple(sorted(outputs.get(n, ()))) for n in order}, tuple(edges))
 
 
-def layered_layout(nodes, edges, sweeps=8):
+def layered_layout(nodes: Sequence[str], edges: Sequence[tuple[str, str]],
+                   sweeps: int = 8) -> dict[str, tuple[int, int]]:
     """Layers and positions of a directed acyclic graph (longest-path layering, barycentre ordering).
 
     Parameters
@@ -817,7 +820,7 @@ def linear_analysis_steps(road: "Road", band: "Band") -> tuple[FlowStep, ...]:
     )
 
 
-def nonlinear_analysis_steps(road, profiles, transient_s):
+def nonlinear_analysis_steps(road: "Road", profiles: dict, transient_s: float) -> tuple[FlowStep, ...]:
     """The steps of the non-linear (semi-active) analysis (Fig 3.4) as qsusp does them, with the run's values.
 
     Parameters

@@ -1,12 +1,12 @@
 # The test suite's reduced whole study (tests/conftest.py, fixture `study`), merged over config.yaml:
 #   snakemake --cores 2 --configfile tests/reduced_study.yaml my_outdir.yaml
 # Another car, tyre and road speed, so that no result can be the thesis's by accident, and fewer grid points,
-# profiles, candidates and iterations, so that every chapter (best designs and the envelope included) and the
+# candidates and iterations, so that every chapter (best designs and the envelope included) and the
 # report run in a few minutes. Only counts are reduced: every rule, table, figure and contract of the full study
-# is produced. Keep the overrides few, so that config.yaml can change under them.
+# is produced. Keep the overrides few, so that config.yaml can change under them. The road profiles stay the
+# configured five: the report's road section lists five profile columns (report/sections/road.yaml).
 vehicle: {body_mass: 300.0, wheel_mass: 40.0, tyre_stiffness: 150000.0}
 road: {speed: 30.0}
-road_profiles: {n_profiles: 2}
 passive:
   map_fn_hz: {min: 0.3, max: 2.0, points: 8}
   absorber_ratios: [0.0, 0.2, 0.5, 1.0]
