@@ -8,10 +8,13 @@ import json
 import logging
 import os
 import re
+from collections.abc import Iterator, Sequence
 from pathlib import Path
+from typing import Any
 
 import numpy as np
 import pandas as pd
+from numpy.typing import ArrayLike, NDArray
 
 from .errors import QsuspError
 
@@ -82,12 +85,23 @@ def read_results_table(path, columns=(), finite=(), design_rows=False):
     return frame
 
 
-def read_thesis_table(path):
-    """A published table transcribed to CSV (``workflow/resources/thesis/*.csv``)."""
+def read_thesis_table(path: "str | os.PathLike") -> pd.DataFrame:
+    """A published table transcribed to CSV (``workflow/resources/thesis/*.csv``).
+
+    Parameters
+    ----------
+    path : path-like
+        The CSV file (lines starting with ``#`` are comments).
+
+    Returns
+    -------
+    DataFrame
+    """
     return pd.read_csv(path, comment="#")
 
 
-def attach_thesis(reproduced, thesis, key, columns):
+def attach_thesis(reproduced: pd.DataFrame, thesis: pd.DataFrame, key: Sequence[str],
+                  columns: Sequence[str]) -> pd.DataFrame:
     """Put each published column ``c`` beside the reproduced one as ``c_thesis``.
 
     Parameters
@@ -118,14 +132,24 @@ def attach_thesis(reproduced, thesis, key, columns):
     return merged[order + [c for c in merged.columns if c not in order]]
 
 
-def deviation(reproduced, published):
-    """Relative deviation (reproduced - published) / |published|."""
+def deviation(reproduced: ArrayLike, published: ArrayLike) -> NDArray[np.float64]:
+    """Relative deviation (reproduced - published) / |published|.
+
+    Parameters
+    ----------
+    reproduced, published : array_like
+        Broadcast together.
+
+    Returns
+    -------
+    ndarray
+    """
     reproduced, published = np.asarray(reproduced, dtype=float), np.asarray(published, dtype=float)
     return (reproduced - published) / np.abs(published)
 
 
 @contextlib.contextmanager
-def atomic_path(path):
+def atomic_path(path: "str | os.PathLike") -> Iterator[Path]:
     """A temporary file beside ``path`` to write to; renamed onto ``path`` only when the block succeeds.
 
     No reader ever sees a half-written file: ``path`` is either absent, the old file or the
@@ -136,6 +160,11 @@ def atomic_path(path):
     A writer killed before its rename (``kill -9``, a node lost) cannot remove its
     temporary file; the next writer of the same target does (:func:`remove_stale_temporaries`),
     so a rerun leaves none behind.
+
+    Parameters
+    ----------
+    path : path-like
+        The file to write (its folder is created).
 
     Yields
     ------
@@ -181,20 +210,44 @@ def remove_stale_temporaries(path):
     return removed
 
 
-def write_text(text, path):
-    """Write a text file through :func:`atomic_path`."""
+def write_text(text: str, path: "str | os.PathLike") -> None:
+    """Write a text file through :func:`atomic_path`.
+
+    Parameters
+    ----------
+    text : str
+    path : path-like
+    """
     with atomic_path(path) as temporary:
         temporary.write_text(text)
 
 
-def write_csv(frame, path, digits=6):
-    """Write a table with fixed significant digits so that reruns are byte-identical (atomically)."""
+def write_csv(frame: pd.DataFrame, path: "str | os.PathLike", digits: int = 6) -> None:
+    """Write a table with fixed significant digits so that reruns are byte-identical (atomically).
+
+    Parameters
+    ----------
+    frame : DataFrame
+        Written without its index.
+    path : path-like
+    digits : int, optional
+        Significant digits of every float.
+    """
     with atomic_path(path) as temporary:
         frame.to_csv(temporary, index=False, float_format=f"%.{digits}g", lineterminator="\n")
 
 
-def write_json(data, path, digits=8):
-    """Write JSON with floats rounded to fixed significant digits and sorted keys (atomically)."""
+def write_json(data: Any, path: "str | os.PathLike", digits: int = 8) -> None:
+    """Write JSON with floats rounded to fixed significant digits and sorted keys (atomically).
+
+    Parameters
+    ----------
+    data : dict, list or scalar
+        numpy scalars and arrays are written as numbers and lists.
+    path : path-like
+    digits : int, optional
+        Significant digits of every float.
+    """
     def clean(value):
         if isinstance(value, dict):
             return {str(k): clean(v) for k, v in value.items()}
@@ -211,7 +264,7 @@ def write_json(data, path, digits=8):
     write_text(json.dumps(clean(data), indent=2, sort_keys=True) + "\n", path)
 
 
-def response_frame(f, response, psd, systems):
+def response_frame(f: ArrayLike, response: ArrayLike, psd: ArrayLike, systems: pd.DataFrame) -> pd.DataFrame:
     """Long table of frequency responses and PSDs, for plotting rules to read.
 
     Parameters
@@ -239,10 +292,22 @@ def response_frame(f, response, psd, systems):
     return frame
 
 
-def response_arrays(frame, by):
+def response_arrays(frame: pd.DataFrame, by: "str | Sequence[str]") -> tuple[NDArray[np.float64], NDArray[np.float64], NDArray[np.float64], list]:
     """Inverse of :func:`response_frame`: (f, |H| (nsys, nf, 3), psd (nsys, nf, 3), system keys).
 
     Keys are tuples for several ``by`` columns and plain values for one.
+
+    Parameters
+    ----------
+    frame : DataFrame
+        As :func:`response_frame` writes it.
+    by : str or sequence of str
+        The columns that name a system.
+
+    Returns
+    -------
+    tuple
+        (f, gain, psd, keys), in the order of the systems in ``frame``.
     """
     names = ("acc", "dtl", "sws")
     groups = list(frame.groupby(by, sort=False))
@@ -253,8 +318,20 @@ def response_arrays(frame, by):
     return f, gain, psd, keys
 
 
-def script_logger(log_file, name="qsusp"):
-    """A logger writing progress lines to a rule's log file (and nothing to stdout)."""
+def script_logger(log_file: "str | os.PathLike", name: str = "qsusp") -> logging.Logger:
+    """A logger writing progress lines to a rule's log file (and nothing to stdout).
+
+    Parameters
+    ----------
+    log_file : path-like
+        The rule's ``log:`` file.
+    name : str, optional
+        Logger name.
+
+    Returns
+    -------
+    logging.Logger
+    """
     logger = logging.getLogger(name)
     logger.setLevel(logging.INFO)
     handler = logging.FileHandler(log_file, mode="w")

@@ -15,10 +15,10 @@ from collections import Counter
 from pathlib import Path
 
 import pytest
+from conftest import HANG_GUARD_S, REDUCED_STUDY
 import yaml
 
 from qsusp.bench_pipeline import copy_workflow, planned_jobs
-from test_pipeline import small_config
 
 ROOT = Path(__file__).resolve().parents[1]
 SCRIPT = ROOT / "workflow/profiles/slurm/local-cluster.sh"
@@ -29,7 +29,7 @@ CHAPTERS = ("road", "passive")
 SLURM_OPTIONS = ("--slurm-status-command", "squeue", "--slurm-init-seconds-before-status-checks", "3",
                  "--slurm-keep-successful-logs")
 
-pytestmark = pytest.mark.slurm
+pytestmark = [pytest.mark.slurm, pytest.mark.workflow]
 
 
 def _skip_reason():
@@ -69,12 +69,12 @@ def cluster(tmp_path_factory):
         pytest.skip(reason)
     directory = tmp_path_factory.mktemp("slurm")
     env = {**os.environ, "QSUSP_SLURM_DIR": str(directory), "QSUSP_SLURM_PORT": str(_free_port_pair())}
-    started = subprocess.run([str(SCRIPT), "start"], env=env, capture_output=True, text=True, timeout=120)
+    started = subprocess.run([str(SCRIPT), "start"], env=env, capture_output=True, text=True, timeout=HANG_GUARD_S)
     try:
         assert started.returncode == 0, started.stdout + started.stderr
         yield directory, {**os.environ, "SLURM_CONF": str(directory / "slurm.conf")}
     finally:
-        stopped = subprocess.run([str(SCRIPT), "stop"], env=env, capture_output=True, text=True, timeout=120)
+        stopped = subprocess.run([str(SCRIPT), "stop"], env=env, capture_output=True, text=True, timeout=HANG_GUARD_S)
         assert stopped.returncode == 0, stopped.stdout + stopped.stderr
         left = subprocess.run(["ps", "-eo", "pid,args"], capture_output=True, text=True).stdout
         assert str(directory) not in left, left
@@ -85,14 +85,16 @@ def _run_chapters(tmp_path, name, args, env):
     """Run each chapter in a fresh copy of the workflow; the seconds each took, the jobs and the combined log."""
     workdir = tmp_path / name
     copy_workflow(ROOT, workdir)
-    config, outdir = small_config(workdir)
-    # the same relative outdir in both copies, so that tables listing output paths compare equal
-    config.write_text(yaml.safe_dump({**yaml.safe_load(config.read_text()), "outdir": "results"}))
+    # the reduced study's config, with the same relative outdir in both copies, so that tables listing output
+    # paths compare equal
+    config = workdir / "outdir.yaml"
+    config.write_text(yaml.safe_dump({"outdir": "results"}))
+    outdir = workdir / "results"
     seconds, jobs, log = {}, Counter(), ""
     for chapter in CHAPTERS:
-        cmd = [sys.executable, "-m", "snakemake", *args, chapter, "--configfile", str(config)]
+        cmd = [sys.executable, "-m", "snakemake", *args, chapter, "--configfile", str(REDUCED_STUDY), str(config)]
         start = time.perf_counter()
-        result = subprocess.run(cmd, cwd=workdir, env=env, capture_output=True, text=True, timeout=600)
+        result = subprocess.run(cmd, cwd=workdir, env=env, capture_output=True, text=True, timeout=HANG_GUARD_S)
         seconds[chapter] = time.perf_counter() - start
         assert result.returncode == 0, result.stderr[-4000:]
         log += result.stdout + result.stderr
