@@ -24,9 +24,8 @@ import numba
 import numpy as np
 from numba.extending import register_jitable
 
-from .errors import InfeasibleDesignError, SimulationDivergedError
+from .errors import SimulationDivergedError
 from .linear import LinearModel, Metrics, metrics_from_psd, output_weights
-from .optimal import quarter_car_full_state, quarter_car_limited_state
 
 __all__ = [
     "FAMILIES",

@@ -36,8 +36,7 @@ from dataclasses import dataclass, field
 
 import numpy as np
 
-from .errors import InfeasibleDesignError, UnstableSystemError
-from .linear import evaluate
+from .errors import UnstableSystemError
 from .models import from_second_order
 from .optimal import LimitedStateProblem, optimise_limited_state
 
