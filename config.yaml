@@ -185,13 +185,20 @@ compare:             # chapter 8 (comparison of all systems) and the claims of c
 
 envelope:            # beyond the thesis: every system over ISO 8608 road classes and speeds, fixed against adaptive
   classes: [A, B, C, D, E]   # ISO 8608 classes, each at its geometric-mean Gd(n0) (n0 = 0.1 cycles/m)
-  speeds: [10.0, 15.0, 20.0, 25.0, 30.0, 40.0]   # m/s
+  speeds: [10.0, 15.0, 20.0, 25.0, 30.0, 35.0]   # m/s (no two a factor 4 apart: class k at 4U is class k+1 at U)
   waviness: 2.0          # w of the ISO roads (2: white road velocity)
   thesis_road: true      # also the configured road (section road) at every speed
   sws_limit_cm: 2.5      # r.m.s. working space the adaptive tunings are held to (the designs' 2.5 cm)
   travel_limit_cm: 7.5   # suspension travel available (3 x 2.5 cm): p_travel = P(|x1 - x2| > limit)
   hold_dtl: true         # adaptive tunings may not raise the DTL above the fixed design's in the same condition
+  adapt_comfort: aw      # the comfort measure the adaptive tuning minimises: aw (ISO 2631-1 a_w) or rcp (the thesis's)
   best_designs: true     # add the (c)2 rows of the best-designs chapter (table_<t>_best.csv) as systems of their own
+  contact_max_p_lift: 0.0013499   # the tyre keeps contact while P(dynamic load < -static load) is at most this
+                         # (the Gaussian 3-sigma tail: r.m.s. dynamic load a third of the static load)
+  statistics:            # the semi-active travel and lift-off probabilities: Gaussian (random-amplitude and phase)
+    n_profiles: 16       # profiles, independent batches of the 95 % interval
+    duration: 32.0       # s analysed per profile (after the simulator's transient); lines every 1/duration Hz
+    seed: 20260601
   candidates:            # grids of the adaptive passive tunings (damping ratio; body frequency when the spring adapts)
     gamma: {min: 0.05, max: 2.0, points: 80}
     fn_hz: {min: 0.3, max: 3.0, points: 46}

@@ -18,14 +18,16 @@ profiles at every speed.
 from dataclasses import dataclass
 
 import numpy as np
-from scipy import special
+from scipy import special, stats
 
+from .errors import ConfigError
+from .io import GAIN_COLUMNS
 from .linear import LinearModel, evaluate, stack_models
 from .models import three_mass, two_mass
 from .slowactive import slow_active
-from .vehicle import damping_coefficient, spring_stiffness
-from .road import ISO_WAVINESS, Road, iso_road, road_profiles
-from .semiactive import SemiActiveLaw, semiactive_law, simulate, simulate_history
+from .vehicle import QuarterCar, damping_coefficient, spring_stiffness
+from .road import ISO_WAVINESS, Road, gaussian_profiles, iso_road, road_profiles
+from .semiactive import TABLE_FAMILIES, SemiActiveLaw, semiactive_law, simulate, simulate_history
 from .weighting import wk
 
 __all__ = [
@@ -52,6 +54,10 @@ __all__ = [
 
 #: Standard gravity, m/s^2 (static wheel load of the DTL ratio).
 GRAVITY = 9.80665
+
+#: History elements (law x profile x channel x sample) held at once when counting probabilities
+#: (about 0.5 GB of float64): a memory bound, not a numerical setting.
+_HISTORY_ELEMENTS = 60_000_000
 
 #: The best-design tables of the other chapters: table id -> (system kind, law family or None).
 BEST_KINDS = {
@@ -81,6 +87,8 @@ class LinearSystem:
         Static wheel load, N (the DTL ratio's denominator).
     adapts : str
         What the adaptive system retunes (for the report).
+    wheel_mass : float
+        Unsprung mass, kg (verdicts compare like with like: systems of one wheel mass).
     """
 
     name: str
@@ -89,6 +97,7 @@ class LinearSystem:
     labels: tuple
     static_load: float
     adapts: str
+    wheel_mass: float
 
 
 @dataclass(frozen=True)
@@ -102,6 +111,7 @@ class SemiActiveSystem:
     labels: tuple
     static_load: float
     adapts: str
+    wheel_mass: float
 
 
 def envelope_roads(classes, speeds, thesis_road=None, waviness=ISO_WAVINESS):
@@ -138,6 +148,43 @@ def envelope_roads(classes, speeds, thesis_road=None, waviness=ISO_WAVINESS):
 def travel_probability(sws, limit):
     """P(|x1 - x2| > limit) of a zero-mean Gaussian working space of r.m.s. ``sws`` (same units)."""
     return special.erfc(np.asarray(limit) / (np.sqrt(2.0) * np.asarray(sws)))
+
+
+def lift_probability(dtl, static_load):
+    """P(dynamic tyre load < -static load) of a zero-mean Gaussian tyre load of r.m.s. ``dtl`` (N): lift-off."""
+    return 0.5 * special.erfc(np.asarray(static_load) / (np.sqrt(2.0) * np.asarray(dtl)))
+
+
+def strike_rate(sws, sws_rate, limit, speed):
+    """Expected bump-stop strikes per km: Rice's rate of crossings of |x1 - x2| = limit.
+
+    For a zero-mean Gaussian working space of r.m.s. ``sws`` whose rate has r.m.s.
+    ``sws_rate``, the up-crossings of +limit and the down-crossings of -limit each occur
+    (sws_rate / (2 pi sws)) exp(-limit^2 / (2 sws^2)) times a second; divided by the speed,
+    per km of road.
+
+    Parameters
+    ----------
+    sws, sws_rate : array_like
+        m and m/s.
+    limit : float
+        m.
+    speed : array_like
+        m/s.
+
+    Returns
+    -------
+    ndarray
+        Strikes per km.
+    """
+    sws, sws_rate = np.asarray(sws, dtype=float), np.asarray(sws_rate, dtype=float)
+    per_second = sws_rate / (np.pi * sws) * np.exp(-0.5 * (limit / sws) ** 2)
+    return 1000.0 * per_second / np.asarray(speed, dtype=float)
+
+
+def static_wheel_load(vehicle, extra_mass=0.0):
+    """Static load on the tyre, N: body, wheel and any further sprung or unsprung mass, times g."""
+    return (vehicle.body_mass + vehicle.wheel_mass + extra_mass) * GRAVITY
 
 
 def choose_adaptive(rcp, sws, sws_limit, dtl=None, dtl_limit=None):
@@ -180,7 +227,7 @@ def linear_fixed(systems, roads, band):
         Shape (n_systems,) + roads.batch_shape, with ``aw`` (ISO 2631-1 Wk).
     """
     stacked = stack_models([s.fixed for s in systems], name="envelope fixed designs")
-    return evaluate(stacked, roads, band, aw_weighting=wk)
+    return evaluate(stacked, roads, band, aw_weighting=wk, sws_rate=True)
 
 
 def candidate_metrics(system, roads, band):
@@ -191,10 +238,10 @@ def candidate_metrics(system, roads, band):
     Metrics
         Shape (n_candidates,) + roads.batch_shape, with ``aw``; unstable candidates are NaN.
     """
-    return evaluate(system.candidates, roads, band, require_stable=False, aw_weighting=wk)
+    return evaluate(system.candidates, roads, band, require_stable=False, aw_weighting=wk, sws_rate=True)
 
 
-def adaptive_choice(metrics, sws_limit, hold_dtl=True):
+def adaptive_choice(metrics, sws_limit, hold_dtl=True, comfort="aw"):
     """The adaptive tuning in every condition from the candidates' metrics (candidate 0: the fixed design).
 
     Parameters
@@ -205,6 +252,8 @@ def adaptive_choice(metrics, sws_limit, hold_dtl=True):
         m.
     hold_dtl : bool, optional
         True: the DTL may not exceed the fixed design's in the same condition (see :func:`choose_adaptive`).
+    comfort : {"aw", "rcp"}, optional
+        The comfort measure the choice minimises: ISO 2631-1 a_w (the envelope's) or the thesis's RCP.
 
     Returns
     -------
@@ -216,10 +265,12 @@ def adaptive_choice(metrics, sws_limit, hold_dtl=True):
     """
     get = (lambda k: metrics[k]) if isinstance(metrics, dict) else (lambda k: getattr(metrics, k))
     dtl = get("dtl")
-    index, tier = choose_adaptive(get("rcp"), get("sws"), sws_limit, dtl if hold_dtl else None,
+    index, tier = choose_adaptive(get(comfort), get("sws"), sws_limit, dtl if hold_dtl else None,
                                   dtl[0] if hold_dtl else None)
     pick = lambda a: np.take_along_axis(a, index[None], axis=0)[0]
-    return {k: pick(get(k)) for k in ("rcp", "dtl", "sws", "aw")}, index, tier
+    keys = [k for k in ("rcp", "dtl", "sws", "aw", "sws_rate") if (k in metrics if isinstance(metrics, dict)
+                                                                    else getattr(metrics, k, None) is not None)]
+    return {k: pick(get(k)) for k in keys}, index, tier
 
 
 def concat_laws(laws, name="semi-active laws"):
@@ -230,32 +281,182 @@ def concat_laws(laws, name="semi-active laws"):
                          np.concatenate([flat(law.saf, (5,)) for law in laws]), name=name)
 
 
-def semiactive_envelope(systems, road_rows, band, profile_settings, simulation, sws_limit, travel_limit,
-                        hold_dtl=True):
-    """Semi-active systems over the envelope: one simulation batch per road (every law x every speed).
+def spectrum_shapes(roads):
+    """The conditions grouped by the shape of their temporal road spectrum.
+
+    D(f) = B1 U^(n1 - 1) f^-n1: conditions of one slope n1 differ by the factor
+    B1 U^(n1 - 1) only, so a positively homogeneous system (linear, or the semi-active
+    laws of eq 6.2-6.4) simulated on one of them gives every other by scaling its
+    responses by the square root of that factor.
+
+    Parameters
+    ----------
+    roads : Road
+        A batch of roads (any shape).
+
+    Returns
+    -------
+    list of (float, ndarray of int, ndarray, float)
+        Per distinct slope: n1, the flat indices of its conditions, each condition's
+        amplitude factor relative to the group's reference, and the reference level
+        B1 U^(n1 - 1) (the geometric mean of the group's; ``Road(level, n1, 1.0)``).
+    """
+    exponent = np.broadcast_to(roads.exponent, roads.batch_shape).ravel()
+    level = np.ravel(np.broadcast_to(roads.roughness * roads.speed ** (roads.exponent - 1.0), roads.batch_shape))
+    groups = []
+    for n1 in np.unique(exponent):
+        index = np.flatnonzero(exponent == n1)
+        reference = np.exp(np.mean(np.log(level[index])))
+        groups.append((float(n1), index, np.sqrt(level[index] / reference), float(reference)))
+    return groups
+
+
+def repeated_conditions(roads, names, speeds, rtol=1e-9):
+    """Pairs of conditions whose temporal spectra are equal (ISO class k at 4U is class k+1 at U).
+
+    Returns
+    -------
+    list of ((str, float), (str, float))
+        (road name, speed) of each repeated condition and of the first condition it repeats.
+    """
+    exponent = np.broadcast_to(roads.exponent, roads.batch_shape)
+    level = np.broadcast_to(roads.roughness * roads.speed ** (roads.exponent - 1.0), roads.batch_shape)
+    cells = [(r, j) for r in range(len(names)) for j in range(len(speeds))]
+    out = []
+    for a, (r, j) in enumerate(cells):
+        for (q, k) in cells[:a]:
+            if exponent[r, j] == exponent[q, k] and np.isclose(level[r, j], level[q, k], rtol=rtol, atol=0.0):
+                out.append(((names[r], float(speeds[j])), (names[q], float(speeds[k]))))
+                break
+    return out
+
+
+def batch_mean_interval(per_batch, floor):
+    """Mean over independent batches and the half-width of its 95 % interval (Student t).
+
+    Batches are whole profiles, independent by construction, so the interval accounts for
+    the autocorrelation of the samples within a profile.
+
+    Parameters
+    ----------
+    per_batch : ndarray, shape (n_batches, ...)
+    floor : float
+        Smallest half-width reported (where every batch counts the same, e.g. zero: the
+        rule-of-three bound of the sample count).
+
+    Returns
+    -------
+    mean, half_width : ndarray, shape (...)
+    """
+    n = per_batch.shape[0]
+    half = stats.t.ppf(0.975, n - 1) * np.std(per_batch, axis=0, ddof=1) / np.sqrt(n)
+    return per_batch.mean(axis=0), np.maximum(half, floor)
+
+
+def history_statistics(vehicle, laws, profiles, sample_rate, simulation, factors, travel_limit, static_load, speeds,
+                       max_elements=_HISTORY_ELEMENTS):
+    """Travel and lift-off probabilities, and bump-stop strikes, counted from simulated histories.
+
+    The laws are simulated once on the reference profiles; a condition whose road is the
+    reference times ``factor`` scales every response by the factor (positive homogeneity),
+    so its thresholds are the limits divided by the factor.
+
+    Parameters
+    ----------
+    vehicle : QuarterCar
+    laws : SemiActiveLaw
+        Batch (n,).
+    profiles : ndarray, shape (n_profiles, nt)
+    sample_rate : float
+    simulation : dict
+        ``lag``, ``time_constant``, ``substeps``, ``transient``.
+    factors : ndarray, shape (m,)
+        Amplitude factor of each condition over the reference profiles.
+    travel_limit : float
+        m.
+    static_load : float
+        N.
+    speeds : ndarray, shape (m,)
+        m/s (strikes per km).
+    max_elements : int, optional
+        Bound on the history elements held at once (the laws are simulated in chunks).
+
+    Returns
+    -------
+    dict
+        ``p_travel``, ``p_travel_ci``, ``p_lift``, ``p_lift_ci``, ``strikes_per_km`` of shape (n, m).
+    """
+    first = int(round(simulation["transient"] * sample_rate))
+    n_p, nt = profiles.shape
+    n_rec = nt - first
+    floor = 3.0 / (n_p * n_rec)
+    travel = np.asarray(travel_limit / factors, dtype=float)
+    lift = np.asarray(static_load / factors, dtype=float)
+    n = laws.spring.size
+    keys = ("p_travel", "p_travel_ci", "p_lift", "p_lift_ci", "strikes_per_km")
+    out = {k: np.empty((n, factors.size)) for k in keys}
+    per_chunk = max(1, int(max_elements // (7 * n_p * nt)))
+    for start in range(0, n, per_chunk):
+        rows = slice(start, min(n, start + per_chunk))
+        part = SemiActiveLaw(laws.spring[rows], laws.damper[rows], laws.saf[rows])
+        history = simulate_history(vehicle, part, profiles, sample_rate, **simulation)
+        sws = np.abs(history.sws[..., first:])  # (laws, profiles, samples)
+        tyre = history.tyre_load[..., first:]
+        for i in range(sws.shape[0]):
+            over = np.sort(sws[i], axis=-1)
+            # fraction of samples beyond each condition's threshold, per profile (the batches)
+            beyond = np.stack([1.0 - np.searchsorted(row, travel, side="right") / n_rec for row in over])
+            low = np.sort(tyre[i], axis=-1)
+            lifted = np.stack([np.searchsorted(row, -lift, side="left") / n_rec for row in low])
+            k = start + i
+            out["p_travel"][k], out["p_travel_ci"][k] = batch_mean_interval(beyond, floor)
+            out["p_lift"][k], out["p_lift_ci"][k] = batch_mean_interval(lifted, floor)
+            # up-crossings of |x1 - x2| through each threshold, per second of the analysed window
+            inside = sws[i][..., :, None] > travel  # (profiles, samples, conditions)
+            crossings = np.sum(inside[:, 1:] & ~inside[:, :-1], axis=(0, 1)) / (n_p * (n_rec - 1) / sample_rate)
+            out["strikes_per_km"][k] = 1000.0 * crossings / speeds
+    return out
+
+
+def semiactive_envelope(systems, roads, band, profile_settings, statistics, simulation, sws_limit, travel_limit,
+                        hold_dtl=True, comfort="aw"):
+    """Semi-active systems over the envelope: one simulation batch per spectrum shape, every law as a lane.
+
+    Every candidate law of every system is simulated on the seeded eq 3.3 profiles of one
+    reference road per spectrum shape (:func:`spectrum_shapes`); every condition of that
+    shape follows by scaling (the laws are positively homogeneous), so no simulation runs
+    per condition. The fixed and chosen laws are then simulated on long Gaussian profiles
+    (:func:`qsusp.road.gaussian_profiles`) for the travel and lift-off probabilities with
+    their 95 % intervals (:func:`history_statistics`).
 
     Parameters
     ----------
     systems : sequence of SemiActiveSystem
         All on the same vehicle.
-    road_rows : sequence of Road
-        Per road, a batch of shape (n_speeds,) (one row of :func:`envelope_roads`).
+    roads : Road
+        Batch (n_roads, n_speeds) (:func:`envelope_roads`).
     band : Band
     profile_settings : dict
-        ``n_profiles``, ``duration``, ``sample_rate``, ``seed`` (the seeded eq 3.3 profiles).
+        ``n_profiles``, ``duration``, ``sample_rate``, ``seed`` of the eq 3.3 profiles (the r.m.s. values).
+    statistics : dict
+        ``n_profiles``, ``duration``, ``seed`` of the Gaussian profiles (the probabilities).
     simulation : dict
         ``lag``, ``time_constant``, ``substeps``, ``transient`` of the simulator.
     sws_limit, travel_limit : float
         R.m.s. working-space limit of the adaptive choice and the travel limit, m.
-    hold_dtl : bool, optional
+    hold_dtl, comfort : optional
         As for :func:`adaptive_choice`.
 
     Returns
     -------
     list of dict
         Per system: ``fixed`` and ``adaptive`` metrics (``rcp``, ``dtl``, ``sws``, ``aw``,
-        ``p_travel``; arrays (n_roads, n_speeds)), ``index`` and ``tier`` of the adaptive choice,
-        and ``candidates`` (``rcp``, ``dtl``, ``sws``, ``aw`` of every candidate, (n, n_roads, n_speeds)).
+        ``p_travel``, ``p_travel_ci``, ``p_lift``, ``p_lift_ci``, ``strikes_per_km``; arrays
+        (n_roads, n_speeds)), ``index`` and ``tier`` of the adaptive choice, and ``candidates``
+        (``rcp``, ``dtl``, ``sws``, ``aw`` of every candidate, (n, n_roads, n_speeds)).
+    dict
+        ``simulated_lanes`` and ``statistics_lanes`` (law x profile lanes simulated) and the
+        number of spectrum shapes.
     """
     vehicle = systems[0].vehicle
     sizes = [s.candidates.spring.size for s in systems]
@@ -265,43 +466,49 @@ def semiactive_envelope(systems, road_rows, band, profile_settings, simulation, 
     t = np.arange(int(round(profile_settings["duration"] * fs))) / fs
     n_p = profile_settings["n_profiles"]
     first = int(round(simulation["transient"] * fs))
-    n_roads, n_speeds = len(road_rows), road_rows[0].batch_shape[0]
-    keys = ("rcp", "dtl", "sws", "aw", "p_travel")
-    results = [{"fixed": {k: np.empty((n_roads, n_speeds)) for k in keys},
-                "adaptive": {k: np.empty((n_roads, n_speeds)) for k in keys},
-                "index": np.empty((n_roads, n_speeds), dtype=int), "tier": np.empty((n_roads, n_speeds), dtype=int),
-               "candidates": {k: np.empty((n, n_roads, n_speeds)) for k in ("rcp", "dtl", "sws", "aw")}}
-               for n in sizes]
-    options = dict(lag=simulation["lag"], time_constant=simulation["time_constant"],
-                   substeps=simulation["substeps"], transient=simulation["transient"])
-    for r, row in enumerate(road_rows):
-        roads = [Road(float(row.roughness[j]), float(row.exponent[j]), float(row.speed[j])) for j in range(n_speeds)]
-        profiles = np.concatenate([road_profiles(road, band, t, n_p, profile_settings["seed"]) for road in roads])
-        res = simulate(vehicle, batch, profiles, fs, band=band, aw_weighting=wk, **options)
-        per_speed = {k: np.mean(np.reshape(getattr(res.ensemble, k), (-1, n_speeds, n_p)), axis=-1)
-                     for k in ("rcp", "dtl", "sws", "aw")}
-        chosen = []
-        for i, out in enumerate(results):
-            part = {k: v[offsets[i]:offsets[i + 1]] for k, v in per_speed.items()}
-            chosen_metrics, index, tier = adaptive_choice(part, sws_limit, hold_dtl)
-            out["index"][r], out["tier"][r] = index, tier
-            for k in ("rcp", "dtl", "sws", "aw"):
-                out["candidates"][k][:, r] = part[k]
-                out["fixed"][k][r] = part[k][0]
-                out["adaptive"][k][r] = chosen_metrics[k]
-            chosen.append(np.concatenate([[offsets[i]], offsets[i] + index]))
-        # travel counted from the time histories of the fixed and chosen laws (analysed window, every profile)
-        rows = np.concatenate(chosen)
-        pick = SemiActiveLaw(batch.spring[rows], batch.damper[rows], batch.saf[rows])
-        history = simulate_history(vehicle, pick, profiles, fs, **options)
-        exceed = np.mean(np.abs(history.sws[..., first:]) > travel_limit, axis=-1).reshape(rows.size, n_speeds, n_p)
-        exceed = exceed.mean(axis=-1)
-        k = 0
-        for i, out in enumerate(results):
-            out["fixed"]["p_travel"][r] = exceed[k]
-            out["adaptive"]["p_travel"][r] = exceed[k + 1 + np.arange(n_speeds), np.arange(n_speeds)]
-            k += 1 + n_speeds
-    return results
+    shape = roads.batch_shape
+    n_c = int(np.prod(shape))
+    speeds = np.broadcast_to(roads.speed, shape).ravel()
+    metric_keys = ("rcp", "dtl", "sws", "aw")
+    candidates = {k: np.empty((batch.spring.size, n_c)) for k in metric_keys}
+    groups = spectrum_shapes(roads)
+    for n1, index, factor, level in groups:
+        profiles = road_profiles(Road(level, n1, 1.0), band, t, n_p, profile_settings["seed"])
+        res = simulate(vehicle, batch, profiles, fs, band=band, aw_weighting=wk, **simulation)
+        for k in metric_keys:  # ensemble means on the reference road, times each condition's factor
+            candidates[k][:, index] = np.mean(getattr(res.ensemble, k), axis=-1)[:, None] * factor[None, :]
+    keys = metric_keys + ("p_travel", "p_travel_ci", "p_lift", "p_lift_ci", "strikes_per_km")
+    results = []
+    for i, system in enumerate(systems):
+        part = {k: v[offsets[i]:offsets[i + 1]] for k, v in candidates.items()}
+        chosen, index, tier = adaptive_choice(part, sws_limit, hold_dtl, comfort)
+        results.append({"fixed": {k: part[k][0].copy() for k in metric_keys} | {k: np.empty(n_c) for k in keys[4:]},
+                        "adaptive": chosen | {k: np.empty(n_c) for k in keys[4:]},
+                        "index": index, "tier": tier, "candidates": part})
+    # the probabilities: the fixed and the chosen laws on long Gaussian profiles, once per spectrum shape
+    period = int(round(statistics["duration"] * fs))
+    lanes = 0
+    for n1, cells, factor, level in groups:
+        profiles = gaussian_profiles(Road(level, n1, 1.0), band, fs, period, first + period, statistics["n_profiles"],
+                                     statistics["seed"])
+        for i, (system, out) in enumerate(zip(systems, results)):
+            needed = np.unique(np.concatenate([[0], out["index"][cells]]))
+            picked = offsets[i] + needed
+            laws = SemiActiveLaw(batch.spring[picked], batch.damper[picked], batch.saf[picked])
+            counted = history_statistics(vehicle, laws, profiles, fs, simulation, factor, travel_limit,
+                                         system.static_load, speeds[cells])
+            lanes += needed.size * statistics["n_profiles"]
+            where = np.searchsorted(needed, out["index"][cells])
+            for k in keys[4:]:
+                out["fixed"][k][cells] = counted[k][0]
+                out["adaptive"][k][cells] = counted[k][where, np.arange(cells.size)]
+    for out in results:
+        for part in ("fixed", "adaptive"):
+            out[part] = {k: np.reshape(v, shape) for k, v in out[part].items()}
+        out["index"], out["tier"] = out["index"].reshape(shape), out["tier"].reshape(shape)
+        out["candidates"] = {k: v.reshape((-1,) + shape) for k, v in out["candidates"].items()}
+    return results, {"simulated_lanes": int(batch.spring.size * n_p * len(groups)), "statistics_lanes": int(lanes),
+                     "spectrum_shapes": len(groups)}
 
 
 def best_rows(tables):
@@ -342,13 +549,9 @@ def semiactive_system(name, vehicle, gains, family, candidate_gains):
     batch = np.vstack([np.asarray(gains, dtype=float), np.asarray(candidate_gains, dtype=float).reshape(-1, 4)])
     labels = tuple(_label(k1=a, k2=b, k3=c, k4=d) for a, b, c, d in batch)
     return SemiActiveSystem(name, vehicle, semiactive_law(np.asarray(gains, dtype=float), family, name=name),
-                            semiactive_law(batch, family), labels, _static_load(vehicle),
-                            f"law ({family} parent active laws of other weights)")
+                            semiactive_law(batch, family), labels, static_wheel_load(vehicle),
+                            f"law ({family} parent active laws of other weights)", vehicle.wheel_mass)
 
-
-
-def _static_load(vehicle, extra_mass=0.0):
-    return (vehicle.body_mass + vehicle.wheel_mass + extra_mass) * GRAVITY
 
 
 def _label(**values):
@@ -388,7 +591,7 @@ def passive_system(name, vehicle, ks, cs, gammas, fn_hz=None):
     c = np.concatenate([[cs], damping_coefficient(g, k[1:], mb)])
     labels = tuple(_label(ks=a, cs=b) for a, b in zip(k, c))
     return LinearSystem(name, two_mass(vehicle, ks, cs, name=name), two_mass(vehicle, k, c, name=name), labels,
-                        _static_load(vehicle), adapts)
+                        static_wheel_load(vehicle), adapts, vehicle.wheel_mass)
 
 
 def absorber_system(name, vehicle, ks, cs, absorber_mass, ka, ca, gammas):
@@ -398,7 +601,7 @@ def absorber_system(name, vehicle, ks, cs, absorber_mass, ka, ca, gammas):
     labels = tuple(_label(ks=ks, cs=b) for b in c)
     return LinearSystem(name, three_mass(vehicle, ks, cs, absorber_mass, ka, ca, name=name),
                         three_mass(vehicle, ks, c, absorber_mass, ka, ca, name=name), labels,
-                        _static_load(vehicle, absorber_mass), "suspension damping (spring and absorber fixed)")
+                        static_wheel_load(vehicle, absorber_mass), "suspension damping (spring and absorber fixed)", vehicle.wheel_mass)
 
 
 def active_system(name, vehicle, gains, candidate_gains, road_relative):
@@ -408,7 +611,7 @@ def active_system(name, vehicle, gains, candidate_gains, road_relative):
     labels = tuple(_label(k1=a, k2=b, k3=c, k4=d) for a, b, c, d in batch)
     return LinearSystem(name, two_mass(vehicle, gains=gains, road_relative=road_relative, name=name),
                         two_mass(vehicle, gains=batch, road_relative=road_relative, name=name), labels,
-                        _static_load(vehicle), "weights of the optimal law")
+                        static_wheel_load(vehicle), "weights of the optimal law", vehicle.wheel_mass)
 
 
 def slowactive_system(name, vehicle, ks, cs, gains, candidate_gains, fc, filter_damping):
@@ -418,7 +621,8 @@ def slowactive_system(name, vehicle, ks, cs, gains, candidate_gains, fc, filter_
     labels = tuple(_label(k1=a, k2=b, k3=c, k4=d) for a, b, c, d in batch)
     return LinearSystem(name, slow_active(vehicle, ks, cs, gains, fc, filter_damping, name=name),
                         slow_active(vehicle, ks, cs, batch, fc, filter_damping, name=name), labels,
-                        _static_load(vehicle), "weights of the optimal law (Ks, Cs and bandwidth fixed)")
+                        static_wheel_load(vehicle), "weights of the optimal law (Ks, Cs and bandwidth fixed)",
+                        vehicle.wheel_mass)
 
 
 def switched_system(name, vehicle, ks, cs, stiffnesses, gammas):
@@ -429,5 +633,357 @@ def switched_system(name, vehicle, ks, cs, stiffnesses, gammas):
     c = np.concatenate([[cs], damping_coefficient(g, k[1:], vehicle.body_mass)])
     labels = tuple(_label(ks=a, cs=b) for a, b in zip(k, c))
     return LinearSystem(name, two_mass(vehicle, ks, cs, name=name), two_mass(vehicle, k, c, name=name), labels,
-                        _static_load(vehicle), "stiffness switched among " + ", ".join(f"{x:g}" for x in stiffnesses)
-                        + " N/m, damping adjusted")
+                        static_wheel_load(vehicle), "stiffness switched among " + ", ".join(f"{x:g}" for x in stiffnesses)
+                        + " N/m, damping adjusted", vehicle.wheel_mass)
+
+
+@dataclass(frozen=True)
+class EnvelopeSources:
+    """The other chapters' results the envelope's systems are built from (read by the caller).
+
+    Attributes
+    ----------
+    tables : dict
+        Thesis table name (``"table_4_1"`` ...) -> DataFrame of the published rows.
+    sweeps : dict
+        ``"sweep_full"``, ``"sweep_limited"``, ``"semiactive_sweep"``, ``"slowactive_sweep"`` -> DataFrame
+        (those the configured types need).
+    absorber : DataFrame or None
+        The passive chapter's absorber comparison (``tables/absorber_gain.csv``).
+    appendix : dict or None
+        ``car`` (QuarterCar), ``ks``, ``cs`` (the standard car) and ``switch_stiffnesses`` (N/m).
+    """
+
+    tables: dict
+    sweeps: dict
+    absorber: object = None
+    appendix: dict = None
+
+
+def _published_row(sources, spec):
+    table = sources.tables[spec["table"]]
+    group, no = spec["row"]
+    row = table[(table["group"] == group) & (table["no"] == no)]
+    if row.empty:
+        raise ConfigError(f"envelope.systems[{spec['name']}]", f"{spec['table']} has no row ({group}){no}")
+    return row.iloc[0]
+
+
+def _sweep(sources, name, family=None):
+    sweep = sources.sweeps[name]
+    if "ok" in sweep:
+        sweep = sweep[sweep["ok"].astype(bool)]
+    if family is not None:
+        sweep = sweep[sweep["family"] == family]
+    return sweep
+
+
+def _slowactive_candidates(sources, ks, cs):
+    sweep = _sweep(sources, "slowactive_sweep")
+    same = sweep[np.isclose(sweep["ks"], ks) & np.isclose(sweep["cs"], cs) & sweep["converged"].astype(bool)]
+    return same[GAIN_COLUMNS].to_numpy(float)
+
+
+def build_systems(specs, vehicle, sources, candidates, slowactive, absorber_mass_ratio, best=()):
+    """Every system of the envelope, from the configured specs and the best designs: the one place a type is added.
+
+    Parameters
+    ----------
+    specs : sequence of dict
+        ``envelope.systems`` of the config: ``name``, ``type`` (passive, absorber, active_full,
+        active_limited, slowactive, semiactive, standard, switched) and, per type, ``table``,
+        ``row``, ``mass_ratio``, ``adapt``.
+    vehicle : QuarterCar
+        The chapters 4-7 car.
+    sources : EnvelopeSources
+    candidates : dict
+        ``gamma`` and ``fn_hz``: the candidate grids of the passive tunings (arrays).
+    slowactive : dict
+        ``design_cutoff_hz`` and ``filter_damping`` of the slow-active chapter.
+    absorber_mass_ratio : float
+        Wheel-to-body mass ratio of the absorber comparison's car.
+    best : sequence of dict, optional
+        Entries of :func:`best_rows` (the best designs joining as systems).
+
+    Returns
+    -------
+    linear : list of LinearSystem
+    semi : list of SemiActiveSystem
+    """
+    gammas, fns = candidates["gamma"], candidates["fn_hz"]
+    linear, semi = [], []
+    for spec in specs:
+        name, kind = spec["name"], spec["type"]
+        if kind == "passive":
+            row = _published_row(sources, spec)
+            car = QuarterCar(vehicle.body_mass, spec.get("mass_ratio", vehicle.mass_ratio) * vehicle.body_mass,
+                             vehicle.tyre_stiffness, vehicle.tyre_damping, name=name)
+            ks = spring_stiffness(row["fn_hz"], car.body_mass)
+            cs = damping_coefficient(row["gamma"], ks, car.body_mass)
+            linear.append(passive_system(name, car, ks, cs, gammas,
+                                         fns if spec.get("adapt", "damping") == "spring_damping" else None))
+        elif kind == "absorber":
+            gain = sources.absorber
+            row = gain[gain["system"].str.contains("at SWS")].iloc[0]
+            car = QuarterCar(vehicle.body_mass, absorber_mass_ratio * vehicle.body_mass, vehicle.tyre_stiffness,
+                             vehicle.tyre_damping, name=name)
+            linear.append(absorber_system(name, car, row["ks"], row["cs"], row["absorber_ratio"] * car.wheel_mass,
+                                          row["ka"], row["ca"], gammas))
+        elif kind in ("active_full", "active_limited"):
+            row = _published_row(sources, spec)
+            sweep = _sweep(sources, "sweep_full" if kind == "active_full" else "sweep_limited")
+            linear.append(active_system(name, vehicle, row[GAIN_COLUMNS].to_numpy(float),
+                                        sweep[GAIN_COLUMNS].to_numpy(float), road_relative=kind == "active_full"))
+        elif kind == "slowactive":
+            row = _published_row(sources, spec)
+            linear.append(slowactive_system(name, vehicle, row["ks"], row["cs"], row[GAIN_COLUMNS].to_numpy(float),
+                                            _slowactive_candidates(sources, row["ks"], row["cs"]),
+                                            slowactive["design_cutoff_hz"], slowactive["filter_damping"]))
+        elif kind == "semiactive":
+            row = _published_row(sources, spec)
+            family = TABLE_FAMILIES[spec["table"]]
+            semi.append(semiactive_system(name, vehicle, row[GAIN_COLUMNS].to_numpy(float), family,
+                                          _sweep(sources, "semiactive_sweep", family)[GAIN_COLUMNS].to_numpy(float)))
+        elif kind == "standard":
+            app = sources.appendix
+            linear.append(passive_system(name, app["car"], app["ks"], app["cs"], gammas))
+        elif kind == "switched":
+            app = sources.appendix
+            linear.append(switched_system(name, app["car"], app["ks"], app["cs"], app["switch_stiffnesses"], gammas))
+        else:
+            raise ConfigError(f"envelope.systems[{name}].type", f"unknown system type {kind!r}")
+    for entry in best:
+        kind = entry["kind"]
+        if kind in ("active_full", "active_limited"):
+            sweep = _sweep(sources, "sweep_full" if kind == "active_full" else "sweep_limited")
+            linear.append(active_system(entry["name"], vehicle, entry["gains"], sweep[GAIN_COLUMNS].to_numpy(float),
+                                        road_relative=kind == "active_full"))
+        elif kind == "slowactive":
+            linear.append(slowactive_system(entry["name"], vehicle, entry["ks"], entry["cs"], entry["gains"],
+                                            _slowactive_candidates(sources, entry["ks"], entry["cs"]),
+                                            slowactive["design_cutoff_hz"], slowactive["filter_damping"]))
+        else:
+            semi.append(semiactive_system(entry["name"], vehicle, entry["gains"], entry["family"],
+                                          _sweep(sources, "semiactive_sweep", entry["family"])[GAIN_COLUMNS]
+                                          .to_numpy(float)))
+    return linear, semi
+
+
+#: The adaptive choice's rules (tier of :func:`choose_adaptive`), as the tables name them.
+RULES = {0: "SWS and DTL limits", 1: "SWS limit only", 2: "least SWS (limit unreachable)"}
+
+#: The envelope table's columns, in order (the first eleven as the study has always written them).
+ENVELOPE_COLUMNS = ["system", "road", "speed_ms", "tuning", "rcp", "aw_wk_ms2", "comfort", "dtl_n", "dtl_ratio",
+                    "sws_cm", "p_travel", "p_travel_ci", "strikes_per_km", "p_lift", "p_lift_ci", "contact_ok"]
+
+
+def linear_probabilities(metrics, static_load, travel_limit, speed):
+    """The exact Gaussian travel and lift-off probabilities and Rice's strike rate of a linear system.
+
+    Parameters
+    ----------
+    metrics : dict
+        ``sws``, ``sws_rate``, ``dtl`` (arrays of one shape).
+    static_load : float
+        N.
+    travel_limit : float
+        m.
+    speed : array_like
+        m/s, broadcasting against the metrics.
+
+    Returns
+    -------
+    dict
+        ``p_travel``, ``p_lift``, ``strikes_per_km``, and intervals ``p_travel_ci``, ``p_lift_ci`` of 0 (exact).
+    """
+    zero = np.zeros_like(np.asarray(metrics["sws"], dtype=float))
+    return {"p_travel": travel_probability(metrics["sws"], travel_limit), "p_travel_ci": zero,
+            "p_lift": lift_probability(metrics["dtl"], static_load), "p_lift_ci": zero,
+            "strikes_per_km": strike_rate(metrics["sws"], metrics["sws_rate"], travel_limit, speed)}
+
+
+def envelope_records(system, tuning, metrics, road_names, speeds, max_p_lift, comfort_reaction):
+    """Rows of the envelope table for one system and tuning (every road x speed).
+
+    Parameters
+    ----------
+    system : LinearSystem or SemiActiveSystem
+    tuning : str
+        ``"fixed"`` or ``"adaptive"``.
+    metrics : dict
+        ``rcp``, ``aw``, ``dtl``, ``sws``, ``p_travel``, ``p_travel_ci``, ``strikes_per_km``,
+        ``p_lift``, ``p_lift_ci``: arrays (n_roads, n_speeds).
+    road_names, speeds : sequence
+    max_p_lift : float
+        Largest lift-off probability at which the tyre is taken to stay in contact.
+    comfort_reaction : callable
+        a_w -> ISO 2631-1 words.
+
+    Returns
+    -------
+    list of dict
+        Keys :data:`ENVELOPE_COLUMNS`.
+    """
+    rows = []
+    for r, road in enumerate(road_names):
+        for j, u in enumerate(speeds):
+            value = lambda k: float(metrics[k][r, j])
+            rows.append({"system": system.name, "road": road, "speed_ms": float(u), "tuning": tuning,
+                         "rcp": value("rcp"), "aw_wk_ms2": value("aw"), "comfort": comfort_reaction(value("aw")),
+                         "dtl_n": value("dtl"), "dtl_ratio": value("dtl") / system.static_load,
+                         "sws_cm": 100 * value("sws"), "p_travel": value("p_travel"),
+                         "p_travel_ci": value("p_travel_ci"), "strikes_per_km": value("strikes_per_km"),
+                         "p_lift": value("p_lift"), "p_lift_ci": value("p_lift_ci"),
+                         "contact_ok": bool(value("p_lift") <= max_p_lift)})
+    return rows
+
+
+def choice_records(system, index, tier, road_names, speeds):
+    """Rows of the adaptive choices table: the candidate chosen in every condition and the rule that decided."""
+    return [{"system": system.name, "road": road, "speed_ms": float(u), "adapts": system.adapts,
+             "candidate": int(index[r, j]), "setting": system.labels[index[r, j]], "rule": RULES[int(tier[r, j])]}
+            for r, road in enumerate(road_names) for j, u in enumerate(speeds)]
+
+
+def _mean_or_none(values):
+    values = np.asarray(values, dtype=float)
+    return float(np.mean(values)) if values.size else None
+
+
+def _max_or_none(values):
+    values = np.asarray(values, dtype=float)
+    return float(np.max(values)) if values.size else None
+
+
+def _best_where(table, key, sws_limit_cm, contact):
+    """Least a_w per condition among rows within the working space (and, with ``contact``, keeping tyre contact)."""
+    ok = table[(table["sws_cm"] <= sws_limit_cm * (1 + 1e-9)) & (table["contact_ok"] | (not contact))]
+    if ok.empty:
+        return ok.assign(system=[]).set_index(key)["system"]
+    return ok.loc[ok.groupby(key)["aw_wk_ms2"].idxmin()].set_index(key)["system"]
+
+
+def summarise(frame, systems, alternative, tiers, sws_limit_cm, design_condition, n_conditions):
+    """The envelope's verdicts: per system, and who is best where, over the conditions where the tyre keeps contact.
+
+    A condition is valid for a system where both its fixed and its adaptive rows keep the tyre on the road
+    (``contact_ok``); every per-system figure is computed over the valid conditions and the invalid ones are
+    counted. "Best where" is the least a_w among the systems within the working space and in contact, across
+    all systems and among systems of the same wheel mass; ``changed_by_contact`` counts the conditions whose
+    winner the contact check changes.
+
+    Parameters
+    ----------
+    frame : DataFrame
+        The envelope table (:data:`ENVELOPE_COLUMNS`).
+    systems : sequence of LinearSystem or SemiActiveSystem
+    alternative : dict
+        System name -> the other rule's adaptive metrics (``rcp``, ``aw``, arrays (n_roads, n_speeds), in the table's order).
+    tiers : dict
+        System name -> array of the rule tiers (n_roads, n_speeds).
+    sws_limit_cm : float
+    design_condition : (str, float)
+        Road name and speed of the published designs' condition.
+    n_conditions : int
+
+    Returns
+    -------
+    per_system : list of dict
+    best : dict
+    """
+    key = ["road", "speed_ms"]
+    fx = frame[frame["tuning"] == "fixed"].set_index(["system"] + key)
+    ad = frame[frame["tuning"] == "adaptive"].set_index(["system"] + key)
+    limit = sws_limit_cm * (1 + 1e-9)
+    per_system = []
+    for s in systems:
+        f_, a_ = fx.loc[s.name], ad.loc[s.name]
+        valid = (f_["contact_ok"] & a_["contact_ok"]).to_numpy(bool)
+        over = (f_["sws_cm"] > limit).to_numpy() & valid
+        within = ~over & valid
+        gain = 100 * (1 - a_["rcp"] / f_["rcp"]).to_numpy()
+        gain_aw = 100 * (1 - a_["aw_wk_ms2"] / f_["aw_wk_ms2"]).to_numpy()
+        dtl_change = 100 * (a_["dtl_n"] / f_["dtl_n"] - 1).to_numpy()
+        other = 100 * (1 - alternative[s.name]["rcp"].ravel() / f_["rcp"].to_numpy())
+        other_aw = 100 * (1 - alternative[s.name]["aw"].ravel() / f_["aw_wk_ms2"].to_numpy())
+        design = next((n for n, cell in enumerate(f_.index) if cell == tuple(design_condition)), None)
+        counts = dict(zip(*np.unique(tiers[s.name], return_counts=True)))
+        per_system.append({
+            "system": s.name, "adapts": s.adapts, "wheel_mass_kg": float(s.wheel_mass),
+            "fixed_over_limit": int(over.sum()), "conditions": n_conditions,
+            "invalid_conditions": int((~valid).sum()),
+            "fixed_contact_lost": int((~f_["contact_ok"]).sum()), "adaptive_contact_lost": int((~a_["contact_ok"]).sum()),
+            "fixed_max_p_lift": float(f_["p_lift"].max()),
+            "fixed_max_p_travel": _max_or_none(f_["p_travel"][valid]),
+            "adaptive_max_p_travel": _max_or_none(a_["p_travel"][valid]),
+            "adaptive_over_limit": int(((a_["sws_cm"] > limit).to_numpy() & valid).sum()),
+            "adaptive_max_sws_cm": _max_or_none(a_["sws_cm"][valid]),
+            "rcp_gain_pct_mean_within": _mean_or_none(gain[within]),
+            "rcp_gain_pct_max_within": _max_or_none(gain[within]),
+            "aw_gain_pct_mean_within": _mean_or_none(gain_aw[within]),
+            "aw_gain_pct_max_within": _max_or_none(gain_aw[within]),
+            "dtl_change_pct_mean_within": _mean_or_none(dtl_change[within]),
+            "dtl_change_pct_max": _max_or_none(dtl_change[valid]),
+            "rcp_change_pct_mean_over": _mean_or_none(gain[over]),
+            "aw_change_pct_mean_over": _mean_or_none(gain_aw[over]),
+            "dtl_change_pct_mean_over": _mean_or_none(dtl_change[over]),
+            "gain_over_5pct": int((gain[within] > 5.0).sum()),
+            "fixed_p_travel_mean_over": _mean_or_none(f_["p_travel"][over]),
+            "adaptive_p_travel_mean_over": _mean_or_none(a_["p_travel"][over]),
+            "other_rule_rcp_gain_pct_mean_within": _mean_or_none(other[within]),
+            "other_rule_rcp_gain_pct_max_within": _max_or_none(other[within]),
+            "other_rule_design_gain_pct": float(other[design]) if design is not None else None,
+            "other_rule_aw_gain_pct_mean_within": _mean_or_none(other_aw[within]),
+            "other_rule_aw_gain_pct_max_within": _max_or_none(other_aw[within]),
+            "other_rule_aw_design_gain_pct": float(other_aw[design]) if design is not None else None,
+            "design_gain_pct": float(gain[design]) if design is not None else None,
+            "rules": {RULES[int(k)]: int(v) for k, v in counts.items()},
+        })
+    wheel = {s.name: float(s.wheel_mass) for s in systems}
+    best = {}
+    for tuning, table in (("fixed", fx), ("adaptive", ad)):
+        t = table.reset_index()
+        winners = _best_where(t, key, sws_limit_cm, contact=True)
+        unchecked = _best_where(t, key, sws_limit_cm, contact=False)
+        both = winners.index.intersection(unchecked.index)
+        changed = int((winners.loc[both] != unchecked.loc[both]).sum()) + int(len(winners.index.symmetric_difference(
+            unchecked.index)))
+        by_mass = {}
+        for mass in sorted(set(wheel.values())):
+            part = _best_where(t[t["system"].map(wheel) == mass], key, sws_limit_cm, contact=True)
+            by_mass[f"{mass:g}"] = {"counts": part.value_counts().to_dict(),
+                                    "conditions_without": int(n_conditions - len(part))}
+        best[tuning] = {"counts": winners.value_counts().to_dict(),
+                        "cells": [{"road": r, "speed_ms": float(u), "system": sy} for (r, u), sy in winners.items()],
+                        "conditions_without": int(n_conditions - len(winners)),
+                        "changed_by_contact": changed, "by_wheel_mass": by_mass}
+    return per_system, best
+
+
+def thesis_contact(tables, static_loads, max_p_lift):
+    """The published rows (Tables 4.1-7.1) whose printed DTL means the tyre leaves the road.
+
+    Parameters
+    ----------
+    tables : dict
+        Table name -> DataFrame with ``group``, ``no``, ``dtl_n``.
+    static_loads : dict
+        Table name -> static wheel load of its car, N.
+    max_p_lift : float
+        The contact limit on P(lift-off) (Gaussian, as the tables' linear or near-linear systems).
+
+    Returns
+    -------
+    list of dict
+        ``table``, ``row`` ("(b)3"), ``dtl_n``, ``dtl_ratio``, ``p_lift`` of each row beyond the limit.
+    """
+    out = []
+    for name, table in tables.items():
+        if "dtl_n" not in table or name not in static_loads:
+            continue
+        p = lift_probability(table["dtl_n"].to_numpy(float), static_loads[name])
+        for (_, row), value in zip(table.iterrows(), p):
+            if value > max_p_lift:
+                out.append({"table": name, "row": f"({row['group']}){int(row['no'])}", "dtl_n": float(row["dtl_n"]),
+                            "dtl_ratio": float(row["dtl_n"]) / static_loads[name], "p_lift": float(value)})
+    return out

@@ -132,12 +132,16 @@ class Metrics:
     aw : ndarray or None
         Body acceleration weighted by a second weighting (ISO 2631-1 Wk for a_w), m/s^2,
         when :func:`evaluate` was given one.
+    sws_rate : ndarray or None
+        R.m.s. rate of the working space d(x1 - x2)/dt, m/s, when :func:`evaluate` was asked
+        for it (``sws_rate=True``; Rice's level-crossing rate needs it).
     """
 
     rcp: np.ndarray
     dtl: np.ndarray
     sws: np.ndarray
     aw: np.ndarray = None
+    sws_rate: np.ndarray = None
 
     @property
     def sws_cm(self):
@@ -252,7 +256,7 @@ def check_stable(model):
         )
 
 
-def evaluate(model, road, band, require_stable=True, aw_weighting=None):
+def evaluate(model, road, band, require_stable=True, aw_weighting=None, sws_rate=False):
     """R.m.s. RCP, DTL and SWS by trapezoidal integration of the output PSDs over a band.
 
     Parameters
@@ -269,6 +273,9 @@ def evaluate(model, road, band, require_stable=True, aw_weighting=None):
     aw_weighting : callable, optional
         f -> amplitude factor of a second acceleration weighting (``qsusp.weighting.wk``
         for the ISO 2631-1 a_w); its weighted r.m.s. is returned as ``Metrics.aw``.
+    sws_rate : bool, optional
+        True: also the r.m.s. of d(x1 - x2)/dt (the SWS response times 2 pi f), as
+        ``Metrics.sws_rate``.
 
     Returns
     -------
@@ -282,6 +289,9 @@ def evaluate(model, road, band, require_stable=True, aw_weighting=None):
     if aw_weighting is not None:  # a fourth output: the acceleration under the second weighting
         h2 = np.concatenate([h2, h2[..., :1]], axis=-1)
         weights = np.concatenate([weights, (aw_weighting(f) ** 2)[:, None]], axis=-1)
+    if sws_rate:  # a further output: the SWS differentiated, |j 2 pi f|^2 on its PSD
+        h2 = np.concatenate([h2, h2[..., 2:3]], axis=-1)
+        weights = np.concatenate([weights, ((2.0 * np.pi * f) ** 2)[:, None]], axis=-1)
     road_psd = np.asarray(road.psd(f), dtype=float)
     if road_psd.ndim == 1:
         mean_square = np.trapezoid(h2 * (road_psd[:, None] * weights), f, axis=-2)
@@ -295,7 +305,8 @@ def evaluate(model, road, band, require_stable=True, aw_weighting=None):
         stable = is_stable(model)
         stable = stable.reshape(stable.shape + (1,) * (values[0].ndim - stable.ndim))
         values = [np.where(stable, m, np.nan) for m in values]
-    return Metrics(*values)
+    aw = values[3] if aw_weighting is not None else None
+    return Metrics(*values[:3], aw=aw, sws_rate=values[-1] if sws_rate else None)
 
 
 def _trapezoid_weights(f):

@@ -340,3 +340,46 @@ def road_profiles(road, band, t, n_profiles, seed):
         raise ValueError(f"road_profiles: one road at a time, got a batch of shape {road.batch_shape}")
     f = band.frequencies
     return sine_sum_profiles(t, f, road.psd(f), band.df, random_phases(n_profiles, f.size, seed))
+
+
+def gaussian_profiles(road, band, sample_rate, period, n_samples, n_profiles, seed):
+    """Gaussian road profiles: random-amplitude, random-phase lines on a 1/period grid over a band.
+
+    Each line f_k = k / T (T = period / sample_rate) inside [band.f_min, band.f_max] carries
+    a_k cos(2 pi f_k t) + b_k sin(2 pi f_k t) with a_k, b_k independent N(0, D(f_k) / T),
+    so every sample is Gaussian with the band's variance (unlike the fixed-amplitude sine
+    sum of eq 3.3, whose tails are lighter), and profiles of different seeds are independent
+    realisations. The profile repeats with ``period`` samples (the simulator then
+    interpolates it exactly, :func:`qsusp.semiactive.refine_road`).
+
+    Parameters
+    ----------
+    road : Road
+        One road (no batch).
+    band : Band
+        Only its limits are used; the lines are on the 1/T grid.
+    sample_rate : float
+        Hz.
+    period : int
+        Samples per period (even).
+    n_samples : int
+        Samples returned per profile (the period repeated as needed).
+    n_profiles : int
+    seed : int
+
+    Returns
+    -------
+    ndarray, shape (n_profiles, n_samples)
+    """
+    if road.batch_shape:
+        raise ValueError(f"gaussian_profiles: one road at a time, got a batch of shape {road.batch_shape}")
+    duration = period / sample_rate
+    k = np.arange(int(np.ceil(band.f_min * duration - 1e-9)), int(np.floor(band.f_max * duration + 1e-9)) + 1)
+    k = k[(k > 0) & (k < period // 2)]
+    f = k / duration
+    rng = np.random.default_rng(seed)
+    a, b = rng.standard_normal((2, n_profiles, k.size)) * np.sqrt(road.psd(f) / duration)
+    spectrum = np.zeros((n_profiles, period // 2 + 1), dtype=complex)
+    spectrum[:, k] = 0.5 * period * (a - 1j * b)  # irfft of (N/2)(a - i b) at bin k is a cos + b sin
+    one_period = np.fft.irfft(spectrum, n=period, axis=-1)
+    return one_period[:, np.arange(n_samples) % period]

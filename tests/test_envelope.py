@@ -102,10 +102,10 @@ def test_semiactive_envelope_picks_per_speed_and_counts_travel():
     sys_ = env.semiactive_system("s", CAR, [10555, -9111, 911, -2178], "limited_state",
                                  [[12000, -10000, 1189, -2000], [9333, -9333, 689, -2567]])
     roads, names = env.envelope_roads(["C", "E"], [10.0, 30.0])
-    rows = [Road(roads.roughness[r], roads.exponent[r], roads.speed[r]) for r in range(2)]
     settings = {"n_profiles": 2, "duration": 6.0, "sample_rate": 512.0, "seed": 1}
+    statistics = {"n_profiles": 2, "duration": 4.0, "seed": 2}
     simulation = {"lag": "gate", "time_constant": 9.764e-3, "substeps": 1, "transient": 2.0}
-    out = env.semiactive_envelope([sys_], rows, band, settings, simulation, 0.025, 0.075)[0]
+    out = env.semiactive_envelope([sys_], roads, band, settings, statistics, simulation, 0.025, 0.075)[0][0]
     assert out["fixed"]["rcp"].shape == (2, 2) and out["candidates"]["rcp"].shape == (3, 2, 2)
     # the fixed law is candidate 0; the choice is never worse in RCP where the fixed law is within both limits
     ok = out["tier"] == 0

@@ -23,6 +23,7 @@ rule envelope_standards:
     params:
         road=config["road"],
         band=config["band"],
+        waviness=config["envelope"]["waviness"],
         qsusp_code=library_code("envelope_standards.py"),
     script:
         f"{SCRIPTS}/envelope_standards.py"

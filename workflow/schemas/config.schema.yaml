@@ -390,6 +390,16 @@ properties:
       travel_limit_cm: {$ref: "#/definitions/positive"}
       hold_dtl: {type: boolean}
       best_designs: {type: boolean}
+      contact_max_p_lift: {type: number, exclusiveMinimum: 0, maximum: 1}
+      adapt_comfort: {enum: [aw, rcp]}
+      statistics:
+        type: object
+        properties:
+          n_profiles: {type: integer, minimum: 2}
+          duration: {$ref: "#/definitions/positive"}
+          seed: {type: integer, minimum: 0}
+        required: [n_profiles, duration, seed]
+        additionalProperties: false
       candidates:
         type: object
         properties:
@@ -416,6 +426,6 @@ properties:
           required: [name, type]
           additionalProperties: false
     required: [classes, speeds, waviness, thesis_road, sws_limit_cm, travel_limit_cm, hold_dtl, best_designs, candidates,
-               systems]
+               systems, contact_max_p_lift, statistics, adapt_comfort]
     additionalProperties: false
 required: [outdir, limits, vehicle, road, band, road_profiles, passive]

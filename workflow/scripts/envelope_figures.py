@@ -21,8 +21,8 @@ nu = np.geomspace(0.01, 10.0, 200)
 fig, ax = plt.subplots(figsize=(6.5, 4.2))
 iso = classes[classes["road_class"] != "thesis"]
 for k, row in enumerate(iso.itertuples()):
-    lower = wavenumber_psd(nu, row.gd_lower_m3 * ISO_N0**2, 2.0)
-    upper = wavenumber_psd(nu, row.gd_upper_m3 * ISO_N0**2, 2.0)
+    lower = wavenumber_psd(nu, row.gd_lower_m3 * ISO_N0**row.waviness, row.waviness)
+    upper = wavenumber_psd(nu, row.gd_upper_m3 * ISO_N0**row.waviness, row.waviness)
     ax.fill_between(nu, lower, upper, color=plt.cm.Greys(0.15 + 0.08 * (k % 2)), lw=0)
     ax.text(0.012, np.sqrt(lower[0] * upper[0]), row.road_class, va="center", fontsize=8)
 ax.loglog(nu, wavenumber_psd(nu, road.roughness, road.exponent), color="#c0392b",
@@ -59,7 +59,9 @@ def grid(tuning, column):
     return {s: table.loc[s].reindex(roads)[speeds].to_numpy() for s in systems}
 
 
-def heat_maps(values, title, label, path, cmap, vmin=None, vmax=None, fmt="{:.2f}", log=False, centre=None):
+def heat_maps(values, title, label, path, cmap, vmin=None, vmax=None, fmt="{:.2f}", log=False, centre=None, lost=None):
+    """One heat map per system; ``lost`` (system -> bool grid): cells where the tyre loses contact, greyed and
+    hatched (the linear, always-in-contact model does not hold there)."""
     n = len(systems)
     cols = 4
     rows = int(np.ceil(n / cols))
@@ -80,22 +82,30 @@ def heat_maps(values, title, label, path, cmap, vmin=None, vmax=None, fmt="{:.2f
         ax.set_title(s, fontsize=7)
         for (i, j), v in np.ndenumerate(values[s]):
             ax.text(j, i, fmt.format(v), ha="center", va="center", fontsize=5)
+        if lost is not None:
+            for i, j in zip(*np.nonzero(lost[s])):
+                ax.add_patch(plt.Rectangle((j - 0.5, i - 0.5), 1, 1, facecolor=(0.6, 0.6, 0.6, 0.75),
+                                           edgecolor="0.25", hatch="////", lw=0))
         ax.grid(False)
     for ax in axes.ravel()[n:]:
         ax.axis("off")
     fig.subplots_adjust(left=0.05, right=0.88, top=0.88, bottom=0.05, wspace=0.35, hspace=0.45)
     fig.colorbar(image, cax=fig.add_axes([0.90, 0.15, 0.015, 0.65]), label=label)
-    fig.suptitle(title + "\nrows: road (ISO class or the thesis's), columns: speed (m/s)")
+    note = "; hatched: the tyre leaves the road (P(lift-off) above the contact limit)" if lost is not None else ""
+    fig.suptitle(title + "\nrows: road (ISO class or the thesis's), columns: speed (m/s)" + note)
     save_figure(fig, path)
 
 
+lost_fixed = {s: v < 0.5 for s, v in grid("fixed", "contact_ok").items()}
+lost_adaptive = {s: v < 0.5 for s, v in grid("adaptive", "contact_ok").items()}
 heat_maps(grid("fixed", "aw_wk_ms2"), "ISO 2631-1 a_w of the fixed designs", "a_w (m/s$^2$)",
-          snakemake.output.fig_env_3, "viridis", log=True)
+          snakemake.output.fig_env_3, "viridis", log=True, lost=lost_fixed)
 p = grid("fixed", "p_travel")
 heat_maps({s: 100 * v for s, v in p.items()},
           f"Probability that the fixed designs' working space exceeds {cfg['travel_limit_cm']:g} cm",
-          "p_travel (%)", snakemake.output.fig_env_4, "magma_r", vmin=0.0, fmt="{:.1f}")
+          "p_travel (%)", snakemake.output.fig_env_4, "magma_r", vmin=0.0, fmt="{:.1f}", lost=lost_fixed)
 fixed_rcp, adaptive_rcp = grid("fixed", "rcp"), grid("adaptive", "rcp")
 heat_maps({s: 100 * (1 - adaptive_rcp[s] / fixed_rcp[s]) for s in systems},
           "RCP gain of adapting over the fixed 20 m/s design (negative: the fixed design overruns the working space)",
-          "RCP gain (%)", snakemake.output.fig_env_5, "RdBu", fmt="{:.0f}", centre=0.0)
+          "RCP gain (%)", snakemake.output.fig_env_5, "RdBu", fmt="{:.0f}", centre=0.0,
+          lost={s: lost_fixed[s] | lost_adaptive[s] for s in systems})

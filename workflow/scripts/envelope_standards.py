@@ -17,8 +17,9 @@ check = table.assign(w_thesis=table["w"], w=[float(filters[n](x)) for n, x in zi
                      in_band=(table["f_hz"] >= f.min()) & (table["f_hz"] <= f.max()))
 write_csv(check[["weighting", "f_hz", "in_band", "w", "w_thesis"]], snakemake.output.check)
 
+# the classes at the envelope's waviness (ISO 8608's w = 2 by default), the thesis's road at its own slope
 rows = [{"road_class": c, "gd_n0_m3": iso_gd_n0(c), "gd_lower_m3": iso_class_bounds(c)[0],
-         "gd_upper_m3": iso_class_bounds(c)[1], "iso_class": c, "waviness": 2.0} for c in ISO_CLASSES]
+         "gd_upper_m3": iso_class_bounds(c)[1], "iso_class": c, "waviness": snakemake.params.waviness} for c in ISO_CLASSES]
 road = Road(**snakemake.params.road)
 gd = gd_n0(road)
 thesis_class = iso_class_of(gd)
