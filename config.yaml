@@ -188,6 +188,11 @@ envelope:            # beyond the thesis: every system over ISO 8608 road classe
   speeds: [10.0, 15.0, 20.0, 25.0, 30.0, 35.0]   # m/s (no two a factor 4 apart: class k at 4U is class k+1 at U)
   waviness: 2.0          # w of the ISO roads (2: white road velocity)
   thesis_road: true      # also the configured road (section road) at every speed
+  band: {f_min: 0.05, f_max: 80.0, df: 0.05}   # the envelope's analysis lines (the chapters keep section band): up to
+                         # ISO 2631-1's 80 Hz for a_w (Wk's own band-limiting filters take out what is below 0.5 Hz),
+                         # down to where DTL and SWS converge (see the band-convergence table); the semi-active
+                         # profiles then run 1 / df = 20 s after the transient
+  linear_points: 300     # the linear systems' lines: log-spaced over the same band (within 0.06 % of a fine grid)
   sws_limit_cm: 2.5      # r.m.s. working space the adaptive tunings are held to (the designs' 2.5 cm)
   travel_limit_cm: 7.5   # suspension travel available (3 x 2.5 cm): p_travel = P(|x1 - x2| > limit)
   hold_dtl: true         # adaptive tunings may not raise the DTL above the fixed design's in the same condition
@@ -200,8 +205,9 @@ envelope:            # beyond the thesis: every system over ISO 8608 road classe
     duration: 32.0       # s analysed per profile (after the simulator's transient); lines every 1/duration Hz
     seed: 20260601
   candidates:            # grids of the adaptive passive tunings (damping ratio; body frequency when the spring adapts)
-    gamma: {min: 0.05, max: 2.0, points: 80}
+    gamma: {min: 0.05, max: 10.0, points: 106}   # to 10: wide enough that the working-space limit is reachable (not the grid's edge)
     fn_hz: {min: 0.3, max: 3.0, points: 46}
+    static_deflection_max_m: 0.35   # a retuned spring's static sag g / (2 pi fn)^2 at most this (fn >= 0.84 Hz)
   systems:               # the published 2.5 cm designs (row [group, no] of a thesis table) and the appendix cars
     - {name: "passive 4.1 (c)3", type: passive, table: table_4_1, row: [c, 3], mass_ratio: 0.2, adapt: damping}
     - {name: "passive 4.1 (c)3, spring adapts", type: passive, table: table_4_1, row: [c, 3], mass_ratio: 0.2, adapt: spring_damping}

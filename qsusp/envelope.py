@@ -18,6 +18,7 @@ profiles at every speed.
 from dataclasses import dataclass
 
 import numpy as np
+import pandas as pd
 from scipy import special, stats
 
 from .errors import ConfigError
@@ -56,8 +57,8 @@ __all__ = [
 GRAVITY = 9.80665
 
 #: History elements (law x profile x channel x sample) held at once when counting probabilities
-#: (about 0.5 GB of float64): a memory bound, not a numerical setting.
-_HISTORY_ELEMENTS = 60_000_000
+#: (about 160 MB of float64): a memory bound, not a numerical setting.
+_HISTORY_ELEMENTS = 20_000_000
 
 #: The best-design tables of the other chapters: table id -> (system kind, law family or None).
 BEST_KINDS = {
@@ -230,15 +231,49 @@ def linear_fixed(systems, roads, band):
     return evaluate(stacked, roads, band, aw_weighting=wk, sws_rate=True)
 
 
+def linear_frequencies(band, points):
+    """The linear evaluator's lines over a band: ``points`` log-spaced from f_min to f_max, Hz.
+
+    Log spacing resolves a lightly damped resonance at 1 Hz as finely as the wheel hop at 10 Hz,
+    with far fewer lines than a uniform grid down to a low lower edge (the envelope's
+    0.05-80 Hz: 300 points integrate within 0.06 % of a 0.002 Hz grid, where 0.05 Hz lines
+    are 0.8 % off for gamma = 0.05).
+    """
+    return np.geomspace(band.f_min, band.f_max, int(points))
+
+
 def candidate_metrics(system, roads, band):
-    """Every candidate tuning of a linear system over the road batch, in one evaluator call.
+    """Every candidate tuning of a linear system over the road batch: one evaluator call per spectrum shape.
+
+    The linear systems are homogeneous, so each candidate is evaluated on one reference road per
+    spectrum shape (:func:`spectrum_shapes`) and every condition of that shape follows by its
+    amplitude factor (the frequency response, the costly part, is computed once per candidate).
+
+    Parameters
+    ----------
+    system : LinearSystem
+    roads : Road
+        Batch of any shape.
+    band : Band or array_like
+        As for :func:`qsusp.linear.evaluate`.
 
     Returns
     -------
-    Metrics
-        Shape (n_candidates,) + roads.batch_shape, with ``aw``; unstable candidates are NaN.
+    dict
+        ``rcp``, ``dtl``, ``sws``, ``aw``, ``sws_rate`` of shape (n_candidates,) + roads.batch_shape;
+        unstable candidates are NaN.
     """
-    return evaluate(system.candidates, roads, band, require_stable=False, aw_weighting=wk, sws_rate=True)
+    groups = spectrum_shapes(roads)
+    references = Road(np.array([g[3] for g in groups]), np.array([g[0] for g in groups]), 1.0)
+    m = evaluate(system.candidates, references, band, require_stable=False, aw_weighting=wk, sws_rate=True)
+    n = system.candidates.batch_shape[0]
+    out = {}
+    for key in ("rcp", "dtl", "sws", "aw", "sws_rate"):
+        value = np.empty((n, int(np.prod(roads.batch_shape))))
+        for g, (_, index, factor, _) in enumerate(groups):
+            value[:, index] = getattr(m, key)[:, g, None] * factor[None, :]
+        out[key] = value.reshape((n,) + roads.batch_shape)
+    return out
 
 
 def adaptive_choice(metrics, sws_limit, hold_dtl=True, comfort="aw"):
@@ -697,7 +732,8 @@ def build_systems(specs, vehicle, sources, candidates, slowactive, absorber_mass
         The chapters 4-7 car.
     sources : EnvelopeSources
     candidates : dict
-        ``gamma`` and ``fn_hz``: the candidate grids of the passive tunings (arrays).
+        ``gamma`` and ``fn_hz``: the candidate grids of the passive tunings (arrays), and
+        ``static_deflection_max_m``: the largest static deflection g / (2 pi fn)^2 of a retuned spring.
     slowactive : dict
         ``design_cutoff_hz`` and ``filter_damping`` of the slow-active chapter.
     absorber_mass_ratio : float
@@ -710,7 +746,10 @@ def build_systems(specs, vehicle, sources, candidates, slowactive, absorber_mass
     linear : list of LinearSystem
     semi : list of SemiActiveSystem
     """
-    gammas, fns = candidates["gamma"], candidates["fn_hz"]
+    gammas = candidates["gamma"]
+    # a retuned spring may not sag more than the static-deflection bound: fn >= sqrt(g / d_max) / (2 pi)
+    fns = candidates["fn_hz"][candidates["fn_hz"] >= np.sqrt(GRAVITY / candidates["static_deflection_max_m"])
+                              / (2.0 * np.pi) * (1 - 1e-12)]
     linear, semi = [], []
     for spec in specs:
         name, kind = spec["name"], spec["type"]
@@ -770,7 +809,7 @@ def build_systems(specs, vehicle, sources, candidates, slowactive, absorber_mass
 
 
 #: The adaptive choice's rules (tier of :func:`choose_adaptive`), as the tables name them.
-RULES = {0: "SWS and DTL limits", 1: "SWS limit only", 2: "least SWS (limit unreachable)"}
+RULES = {0: "SWS and DTL limits", 1: "SWS limit only", 2: "least SWS (no candidate within the limit)"}
 
 #: The envelope table's columns, in order (the first eleven as the study has always written them).
 ENVELOPE_COLUMNS = ["system", "road", "speed_ms", "tuning", "rcp", "aw_wk_ms2", "comfort", "dtl_n", "dtl_ratio",
@@ -845,14 +884,19 @@ def choice_records(system, index, tier, road_names, speeds):
             for r, road in enumerate(road_names) for j, u in enumerate(speeds)]
 
 
+def _clean(value):
+    """A summary number rounded to 1e-9 (a gain of -6.5e-15 is 0, not "-0.0" in the report)."""
+    return float(np.round(value, 9) + 0.0)
+
+
 def _mean_or_none(values):
     values = np.asarray(values, dtype=float)
-    return float(np.mean(values)) if values.size else None
+    return _clean(np.mean(values)) if values.size else None
 
 
 def _max_or_none(values):
     values = np.asarray(values, dtype=float)
-    return float(np.max(values)) if values.size else None
+    return _clean(np.max(values)) if values.size else None
 
 
 def _best_where(table, key, sws_limit_cm, contact):
@@ -910,6 +954,7 @@ def summarise(frame, systems, alternative, tiers, sws_limit_cm, design_condition
         counts = dict(zip(*np.unique(tiers[s.name], return_counts=True)))
         per_system.append({
             "system": s.name, "adapts": s.adapts, "wheel_mass_kg": float(s.wheel_mass),
+            "design_sws_cm": float(f_["sws_cm"].iloc[design]) if design is not None else None,
             "fixed_over_limit": int(over.sum()), "conditions": n_conditions,
             "invalid_conditions": int((~valid).sum()),
             "fixed_contact_lost": int((~f_["contact_ok"]).sum()), "adaptive_contact_lost": int((~a_["contact_ok"]).sum()),
@@ -987,3 +1032,38 @@ def thesis_contact(tables, static_loads, max_p_lift):
                 out.append({"table": name, "row": f"({row['group']}){int(row['no'])}", "dtl_n": float(row["dtl_n"]),
                             "dtl_ratio": float(row["dtl_n"]) / static_loads[name], "p_lift": float(value)})
     return out
+
+
+def band_convergence(frame, thesis_band_values, condition, thesis_band, band):
+    """Each system's fixed design at one condition on the thesis's band against the envelope's band.
+
+    Parameters
+    ----------
+    frame : DataFrame
+        The envelope table (computed on ``band``).
+    thesis_band_values : dict
+        System name -> ``aw`` (m/s^2), ``dtl`` (N), ``sws`` (m) of its fixed design on the thesis's band.
+    condition : (str, float)
+        Road name and speed.
+    thesis_band, band : Band
+
+    Returns
+    -------
+    DataFrame
+        ``system``, the two bands' limits, and per measure (a_w, DTL, SWS) its value on each band and the change, %.
+    """
+    road, speed = condition
+    fixed = frame[(frame["tuning"] == "fixed") & (frame["road"] == road) & (frame["speed_ms"] == speed)]
+    rows = []
+    for _, row in fixed.iterrows():
+        ref = thesis_band_values[row["system"]]
+        wide = {"aw": row["aw_wk_ms2"], "dtl": row["dtl_n"], "sws": row["sws_cm"] / 100.0}
+        entry = {"system": row["system"], "thesis_band_hz": f"{thesis_band.f_min:g}-{thesis_band.f_max:g}",
+                 "envelope_band_hz": f"{band.f_min:g}-{band.f_max:g}"}
+        for key, unit in (("aw", 1.0), ("dtl", 1.0), ("sws", 100.0)):
+            name = {"aw": "aw_wk_ms2", "dtl": "dtl_n", "sws": "sws_cm"}[key]
+            entry[f"{name}_thesis_band"] = float(ref[key]) * unit
+            entry[f"{name}_envelope_band"] = float(wide[key]) * unit
+            entry[f"{key}_change_pct"] = _clean(100.0 * (wide[key] / ref[key] - 1.0))
+        rows.append(entry)
+    return pd.DataFrame(rows)

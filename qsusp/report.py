@@ -309,6 +309,9 @@ def _envelope_findings(frame, match, path):
             worst = frame.loc[frame[column].idxmax()]
             text += (f"; {what} {fmt.format(worst[column])} ({worst['system']}, {worst['road']}, "
                      f"{format_number(worst['speed_ms'])} m/s)")
+    if "contact_ok" in frame.columns:  # rows where the tyre leaves the road: the linear models do not hold there
+        lost = int((~_holds(frame["contact_ok"])).sum())
+        text += f"; the tyre loses contact in {lost} of {len(frame)} cases"
     return [Finding("Envelope", text + ".", path)]
 
 

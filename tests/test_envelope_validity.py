@@ -119,3 +119,13 @@ def test_envelope_records_flag_contact():
     rows = env.envelope_records(system, "fixed", metrics, names, [20.0], 0.0013499, lambda a: "x")
     assert [r["contact_ok"] for r in rows] == [True, False]
     assert list(rows[0]) == env.ENVELOPE_COLUMNS and rows[0]["p_travel_ci"] == 0.0
+
+
+def test_linear_candidates_by_homogeneity_equal_a_direct_evaluation():
+    system = env.passive_system("p", CAR, 16000.0, 1200.0, [0.1, 0.4, 3.0], fn_hz=[0.9, 1.4])
+    roads, _ = env.envelope_roads(["A", "D"], [10.0, 35.0], Road(3.14e-6, 2.5, 20.0))
+    lines = env.linear_frequencies(Band(0.05, 80.0, 0.05), 300)
+    fast = env.candidate_metrics(system, roads, lines)
+    direct = evaluate(system.candidates, roads, lines, aw_weighting=wk, sws_rate=True)
+    for key in ("rcp", "dtl", "sws", "aw", "sws_rate"):
+        assert fast[key] == pytest.approx(getattr(direct, key), rel=1e-12)

@@ -56,6 +56,7 @@ rule envelope_study:
         summary=out("tables/envelope_summary.json"),
         systems=out("tables/envelope_systems.csv"),
         gains=out("tables/envelope_gains.csv"),
+        bands=out("tables/envelope_bands.csv"),
     benchmark:
         bench("envelope_study"),
     log:
@@ -105,6 +106,7 @@ REPORT_INPUTS["envelope"] = [
     out("tables/envelope_gains.csv"),
     out("tables/envelope_summary.json"),
     out("tables/envelope_systems.csv"),
+    out("tables/envelope_bands.csv"),
     *[out(f"figures/{name}.png") for name in ENVELOPE_FIGURES],
 ]
 

@@ -214,6 +214,7 @@ properties:
         required: [body_mass, wheel_mass, tyre_stiffness, tyre_damping]
         additionalProperties: false
       band: {$ref: "#/definitions/band"}
+      linear_points: {type: integer, minimum: 10}
       exponent: {type: number, exclusiveMinimum: 0}
       conditions:
         type: object
@@ -392,6 +393,8 @@ properties:
       best_designs: {type: boolean}
       contact_max_p_lift: {type: number, exclusiveMinimum: 0, maximum: 1}
       adapt_comfort: {enum: [aw, rcp]}
+      band: {$ref: "#/definitions/band"}
+      linear_points: {type: integer, minimum: 10}
       statistics:
         type: object
         properties:
@@ -405,7 +408,8 @@ properties:
         properties:
           gamma: {$ref: "#/definitions/log_range"}
           fn_hz: {$ref: "#/definitions/log_range"}
-        required: [gamma, fn_hz]
+          static_deflection_max_m: {$ref: "#/definitions/positive"}
+        required: [gamma, fn_hz, static_deflection_max_m]
         additionalProperties: false
       systems:
         type: array
@@ -426,6 +430,6 @@ properties:
           required: [name, type]
           additionalProperties: false
     required: [classes, speeds, waviness, thesis_road, sws_limit_cm, travel_limit_cm, hold_dtl, best_designs, candidates,
-               systems, contact_max_p_lift, statistics, adapt_comfort]
+               systems, contact_max_p_lift, statistics, adapt_comfort, band, linear_points]
     additionalProperties: false
 required: [outdir, limits, vehicle, road, band, road_profiles, passive]

@@ -21,7 +21,8 @@ from qsusp.weighting import comfort_reaction, wk
 log = script_logger(snakemake.log[0])
 cfg = snakemake.params.envelope
 vehicle = QuarterCar(**snakemake.params.vehicle, name="quarter car")
-band = Band(**snakemake.params.band)
+thesis_band = Band(**snakemake.params.band)  # the thesis's chapters' band (the convergence table's reference)
+band = Band(**cfg["band"])  # the envelope's: wide enough for a_w (Wk's own band limits) and a converged DTL and SWS
 thesis_road = Road(**snakemake.params.road)
 roads, road_names = env.envelope_roads(cfg["classes"], cfg["speeds"], thesis_road if cfg["thesis_road"] else None,
                                        cfg["waviness"])
@@ -50,20 +51,23 @@ sources = env.EnvelopeSources(
     absorber=pd.read_csv(inputs["absorber"]) if "absorber" in inputs else None, appendix=appendix_source)
 best_tables = {k[len("best_"):]: pd.read_csv(v) for k, v in inputs.items() if k.startswith("best_")}
 linear, semi = env.build_systems(cfg["systems"], vehicle, sources,
-                                 {"gamma": grid(cfg["candidates"]["gamma"]), "fn_hz": grid(cfg["candidates"]["fn_hz"])},
+                                 {"gamma": grid(cfg["candidates"]["gamma"]), "fn_hz": grid(cfg["candidates"]["fn_hz"]),
+                                  "static_deflection_max_m": cfg["candidates"]["static_deflection_max_m"]},
                                  snakemake.params.slowactive, snakemake.params.passive["absorber_comparison"]["mass_ratio"],
                                  env.best_rows(best_tables))
 
-# Fixed linear designs: one vectorised evaluation of every design x road x speed (timed: best of three).
-fixed = env.linear_fixed(linear, roads, band)
+# Fixed linear designs: one vectorised evaluation of every design x road x speed (timed: best of three), on
+# log-spaced lines over the envelope's band.
+lines = env.linear_frequencies(band, cfg["linear_points"])
+fixed = env.linear_fixed(linear, roads, lines)
 times = []
 for _ in range(3):
     start = time.perf_counter()
-    env.linear_fixed(linear, roads, band)
+    env.linear_fixed(linear, roads, lines)
     times.append(time.perf_counter() - start)
 log.info("linear fixed envelope: %d designs x %d conditions in %.3f s", len(linear), roads.roughness.size, min(times))
 # Scaling: Gd(n0) x 4 must double every linear r.m.s. value.
-scaled = env.linear_fixed(linear, Road(4.0 * roads.roughness, roads.exponent, roads.speed), band)
+scaled = env.linear_fixed(linear, Road(4.0 * roads.roughness, roads.exponent, roads.speed), lines)
 linear_ratios = np.concatenate([(getattr(scaled, k) / getattr(fixed, k)).ravel() for k in ("rcp", "dtl", "sws", "aw")])
 
 speed_grid = np.broadcast_to(roads.speed, roads.batch_shape)
@@ -75,7 +79,7 @@ for i, system in enumerate(linear):
     metrics = {k: getattr(fixed, k)[i] for k in ("rcp", "dtl", "sws", "aw", "sws_rate")}
     records += row(system, "fixed", metrics | env.linear_probabilities(metrics, system.static_load, travel_limit,
                                                                         speed_grid))
-    candidates = env.candidate_metrics(system, roads, band)
+    candidates = env.candidate_metrics(system, roads, lines)
     chosen, index, tier = env.adaptive_choice(candidates, sws_limit, cfg["hold_dtl"], cfg["adapt_comfort"])
     alternative[system.name] = env.adaptive_choice(candidates, sws_limit, not cfg["hold_dtl"], cfg["adapt_comfort"])[0]
     records += row(system, "adaptive", chosen | env.linear_probabilities(chosen, system.static_load, travel_limit,
@@ -89,8 +93,13 @@ semi_ratios, semi_time, lanes = [], 0.0, {}
 if semi:
     sim = snakemake.params.semiactive
     simulation = {k: sim[k] for k in ("lag", "time_constant", "substeps", "transient")}
+    # the eq 3.3 profiles on the envelope band: an analysed window of 1 / df, so its lines are the band's
+    envelope_profiles = dict(snakemake.params.profiles, duration=sim["transient"] + 1.0 / band.df)
+    if envelope_profiles["sample_rate"] <= 2.0 * band.f_max:
+        raise ConfigError("envelope.band.f_max", f"{band.f_max} Hz needs road profiles sampled above twice that "
+                          f"(road_profiles.sample_rate is {envelope_profiles['sample_rate']})")
     start = time.perf_counter()
-    results, lanes = env.semiactive_envelope(semi, roads, band, snakemake.params.profiles, cfg["statistics"],
+    results, lanes = env.semiactive_envelope(semi, roads, band, envelope_profiles, cfg["statistics"],
                                              simulation, sws_limit, travel_limit, cfg["hold_dtl"], cfg["adapt_comfort"])
     semi_time = time.perf_counter() - start
     log.info("semi-active: %d systems, %d laws, %d spectrum shapes in %.2f s (%s)", len(semi),
@@ -104,14 +113,24 @@ if semi:
     # The homogeneity the study relies on, checked: the same seeded profiles of the thesis's road at 20 m/s, times 2.
     p = snakemake.params.profiles
     fs = p["sample_rate"]
-    base = road_profiles(thesis_road, band, np.arange(int(round(p["duration"] * fs))) / fs, p["n_profiles"], p["seed"])
+    base = road_profiles(thesis_road, thesis_band, np.arange(int(round(p["duration"] * fs))) / fs, p["n_profiles"],
+                         p["seed"])
     laws = env.concat_laws([s.fixed for s in semi])
-    one = simulate(vehicle, laws, base, fs, band=band, aw_weighting=wk, **simulation)
-    two = simulate(vehicle, laws, 2.0 * base, fs, band=band, aw_weighting=wk, **simulation)
+    one = simulate(vehicle, laws, base, fs, band=thesis_band, aw_weighting=wk, **simulation)
+    two = simulate(vehicle, laws, 2.0 * base, fs, band=thesis_band, aw_weighting=wk, **simulation)
     semi_ratios = np.concatenate([(getattr(two.metrics, k) / getattr(one.metrics, k)).ravel()
                                   for k in ("rcp", "dtl", "sws", "aw")])
 
 frame = pd.DataFrame(records, columns=env.ENVELOPE_COLUMNS)
+# Band convergence: every fixed design at the thesis's road and speed on the thesis's band against the envelope's.
+on_thesis_band = env.linear_fixed(linear, thesis_road, thesis_band)
+thesis_band_values = {s.name: {"aw": on_thesis_band.aw[i], "dtl": on_thesis_band.dtl[i], "sws": on_thesis_band.sws[i]}
+                      for i, s in enumerate(linear)}
+if semi:
+    thesis_band_values |= {s.name: {"aw": one.metrics.aw[i], "dtl": one.metrics.dtl[i], "sws": one.metrics.sws[i]}
+                           for i, s in enumerate(semi)}
+bands = env.band_convergence(frame, thesis_band_values, ("thesis", thesis_road.speed), thesis_band, band)
+write_csv(bands, snakemake.output.bands)
 write_csv(frame, snakemake.output.envelope)
 write_csv(pd.DataFrame(choices), snakemake.output.choices)
 systems = linear + semi
@@ -148,7 +167,10 @@ write_json({
     "rows": len(frame), "rows_contact_lost": int((~frame["contact_ok"]).sum()),
     "semiactive_max_p_travel_ci": float(semi_rows["p_travel_ci"].max()) if len(semi_rows) else None,
     "semiactive_max_p_lift_ci": float(semi_rows["p_lift_ci"].max()) if len(semi_rows) else None,
-    "thesis_rows_contact_lost": thesis_lost, "systems": per_system, "best": best,
+    "thesis_rows_contact_lost": thesis_lost, "band": cfg["band"], "thesis_band": snakemake.params.band,
+    "band_aw_change_pct_max": float(bands["aw_change_pct"].abs().max()),
+    "band_dtl_change_pct_max": float(bands["dtl_change_pct"].abs().max()),
+    "band_sws_change_pct_max": float(bands["sws_change_pct"].abs().max()), "systems": per_system, "best": best,
     "mean_gain_within_pct": float(np.mean(within_all)) if within_all else None,
 }, snakemake.output.summary)
 log.info("envelope written: %d rows, %d without tyre contact", len(frame), int((~frame["contact_ok"]).sum()))
