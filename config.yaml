@@ -136,6 +136,7 @@ best:                # best designs: for every design row of Tables 5.1-7.1, the
                      # with the row's SWS (equality) and at most its DTL, by constrained optimisation within bounds
   sws_rtol: 0.005        # accepted |SWS / target - 1|
   dtl_rtol: 0.005        # accepted DTL / target - 1
+  dominance_rtol: 0.005  # a best design dominates the published law (as simulated) with DTL and RCP at most this above
   corrected_targets:     # printed targets the errata show to be wrong
     - {table: table_5_1, row: a3, dtl_n: 862.0}   # its printed gains give 862 N; 826 is a transposition
   bounds:                # |gain| limits; every published law lies well inside them (at most a quarter of each)

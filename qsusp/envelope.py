@@ -265,7 +265,8 @@ def candidate_metrics(system, roads, band):
     """
     groups = spectrum_shapes(roads)
     references = Road(np.array([g[3] for g in groups]), np.array([g[0] for g in groups]), 1.0)
-    m = evaluate(system.candidates, references, band, require_stable=False, aw_weighting=wk, sws_rate=True)
+    m = evaluate(system.candidates, references, band, require_stable=False, aw_weighting=wk, sws_rate=True,
+                 method="modal")  # thousands of candidates on hundreds of lines: the modal response
     n = system.candidates.batch_shape[0]
     out = {}
     for key in ("rcp", "dtl", "sws", "aw", "sws_rate"):

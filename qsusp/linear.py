@@ -148,7 +148,12 @@ class Metrics:
         return 100.0 * self.sws
 
 
-def frequency_response(model, f):
+#: Largest condition number of a design's eigenvector matrix the modal response is used for (beyond it, a
+#: nearly defective A, the design's response is solved directly).
+MODAL_CONDITION_LIMIT = 1e8
+
+
+def frequency_response(model, f, method="solve"):
     """Complex response of the three outputs to unit road displacement.
 
     Parameters
@@ -156,12 +161,21 @@ def frequency_response(model, f):
     model : LinearModel
     f : array_like, shape (nf,)
         Frequencies, Hz.
+    method : {"solve", "modal"}, optional
+        "solve": (j w I - A) x = B u at every line (the reference). "modal": A = V diag(lambda) V^-1
+        once per design, then H = C V diag(1 / (j w - lambda)) V^-1 B + D at every line, a few times
+        faster for large batches on many lines and equal to about 1e-10 (designs whose eigenvector
+        matrix is ill-conditioned, above :data:`MODAL_CONDITION_LIMIT`, are solved directly).
 
     Returns
     -------
     ndarray, shape (..., nf, 3)
         H[..., k, i] is output i per metre of road displacement at f[k].
     """
+    if method == "modal":
+        return _modal_response(model, f)
+    if method != "solve":
+        raise ValueError(f"frequency_response: method must be 'solve' or 'modal', got {method!r}")
     f = np.asarray(f, dtype=float)
     jw = 2j * np.pi * f
     n = model.n_states
@@ -173,6 +187,28 @@ def frequency_response(model, f):
     resolvent = jw[:, None, None] * np.eye(n) - A
     x = np.linalg.solve(resolvent, rhs[..., None])[..., 0]
     return np.einsum("...ij,...kj->...ki", model.C, x) + np.einsum("...ij,kj->...ki", model.D, road)
+
+
+def _modal_response(model, f):
+    """:func:`frequency_response` by the eigendecomposition of each design's A (see its ``method``)."""
+    f = np.asarray(f, dtype=float)
+    jw = 2j * np.pi * f
+    shape, n = model.batch_shape, model.n_states
+    A = np.broadcast_to(model.A, shape + (n, n))
+    lam, V = np.linalg.eig(A)
+    ill = np.linalg.cond(V) > MODAL_CONDITION_LIMIT
+    V = np.where(ill[..., None, None], np.eye(n), V)  # replaced below; keeps the inverse finite
+    road = np.stack([np.ones_like(jw), jw], axis=0)  # (2, nf)
+    modal_input = np.linalg.inv(V) @ (model.B @ road)  # (..., n, nf)
+    x = modal_input / (jw - lam[..., :, None])
+    h = np.swapaxes((model.C @ V) @ x + model.D @ road, -1, -2)
+    if np.any(ill):
+        index = np.nonzero(ill)
+        direct = LinearModel(A[index], np.broadcast_to(model.B, shape + model.B.shape[-2:])[index],
+                             np.broadcast_to(model.C, shape + model.C.shape[-2:])[index],
+                             np.broadcast_to(model.D, shape + model.D.shape[-2:])[index], name=model.name)
+        h[index] = frequency_response(direct, f)
+    return h
 
 
 def output_psd(model, road, f):
@@ -256,7 +292,7 @@ def check_stable(model):
         )
 
 
-def evaluate(model, road, band, require_stable=True, aw_weighting=None, sws_rate=False):
+def evaluate(model, road, band, require_stable=True, aw_weighting=None, sws_rate=False, method="solve"):
     """R.m.s. RCP, DTL and SWS by trapezoidal integration of the output PSDs over a band.
 
     Parameters
@@ -276,6 +312,8 @@ def evaluate(model, road, band, require_stable=True, aw_weighting=None, sws_rate
     sws_rate : bool, optional
         True: also the r.m.s. of d(x1 - x2)/dt (the SWS response times 2 pi f), as
         ``Metrics.sws_rate``.
+    method : {"solve", "modal"}, optional
+        How the frequency response is computed (:func:`frequency_response`).
 
     Returns
     -------
@@ -284,7 +322,7 @@ def evaluate(model, road, band, require_stable=True, aw_weighting=None, sws_rate
     f = band.frequencies if isinstance(band, Band) else np.asarray(band, dtype=float)
     if require_stable:
         check_stable(model)
-    h2 = np.abs(frequency_response(model, f)) ** 2
+    h2 = np.abs(frequency_response(model, f, method)) ** 2
     weights = output_weights(f)
     if aw_weighting is not None:  # a fourth output: the acceleration under the second weighting
         h2 = np.concatenate([h2, h2[..., :1]], axis=-1)

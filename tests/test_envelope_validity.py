@@ -127,5 +127,15 @@ def test_linear_candidates_by_homogeneity_equal_a_direct_evaluation():
     lines = env.linear_frequencies(Band(0.05, 80.0, 0.05), 300)
     fast = env.candidate_metrics(system, roads, lines)
     direct = evaluate(system.candidates, roads, lines, aw_weighting=wk, sws_rate=True)
-    for key in ("rcp", "dtl", "sws", "aw", "sws_rate"):
-        assert fast[key] == pytest.approx(getattr(direct, key), rel=1e-12)
+    for key in ("rcp", "dtl", "sws", "aw", "sws_rate"):  # (the candidates' response is the modal one)
+        assert fast[key] == pytest.approx(getattr(direct, key), rel=1e-8)
+
+
+def test_modal_response_equals_the_solved_one_and_falls_back_where_a_is_defective():
+    from qsusp.linear import LinearModel, frequency_response
+    models = two_mass(CAR, np.array([12000.0, 16000.0, 30000.0]), np.array([300.0, 1200.0, 8000.0]))
+    f = np.geomspace(0.05, 80.0, 200)
+    assert np.allclose(frequency_response(models, f, "modal"), frequency_response(models, f), rtol=1e-9, atol=0)
+    jordan = LinearModel(np.array([[[-1.0, 1.0], [0.0, -1.0]], [[-2.0, 0.0], [0.0, -3.0]]]),
+                         np.array([[0.0, 0.0], [1.0, 0.0]]), np.eye(3, 2), np.zeros((3, 2)), name="jordan")
+    assert np.allclose(frequency_response(jordan, f, "modal"), frequency_response(jordan, f), rtol=1e-12, atol=1e-15)

@@ -47,6 +47,8 @@ _DEFINED_IN = {
     "METHODS": "best",
     "best_designs": "best",
     "dtl_floors": "best",
+    "dtl_floor_bound": "best",
+    "dominates": "best",
     "solve_scalar": "passive",
     "fn_for_sws": "passive",
     "cs_for_sws": "passive",

@@ -10,7 +10,7 @@ from .slsqp import SLSQPSettings, slsqp_designs
 from .surrogate import SurrogateSettings, surrogate_designs
 
 
-__all__ = ["settings_from_config", "METHODS", "best_designs", "dtl_floors"]
+__all__ = ["settings_from_config", "METHODS", "best_designs", "dtl_floors", "dtl_floor_bound", "dominates"]
 
 
 def settings_from_config(section):
@@ -102,3 +102,56 @@ def dtl_floors(structure, problems, bounds, settings, method):
             k += 1
         outcomes.append(o)
     return outcomes
+
+
+def dtl_floor_bound(floors, outcomes, problems):
+    """The DTL floors made true lower bounds of the table: no design found at a row's SWS lies below its floor.
+
+    The floor search is local, so a design found for another row (or the row's own best design) at the same
+    working space can reach a lower DTL than it did; such a design is itself a member of the structure at that
+    SWS, so the floor is at most its DTL.
+
+    Parameters
+    ----------
+    floors : ndarray, shape (n,)
+        The searched floors (NaN where none was searched).
+    outcomes : sequence of DesignOutcome
+        The best design of every row.
+    problems : sequence of DesignProblem
+        Their targets (the SWS equality and its tolerance).
+
+    Returns
+    -------
+    ndarray, shape (n,)
+    """
+    floors = np.array(floors, dtype=float)
+    for k, problem in enumerate(problems):
+        if not np.isfinite(floors[k]):
+            continue
+        target = problem.targets
+        at_sws = [o.dtl for o in outcomes
+                  if np.isfinite(o.sws) and abs(o.sws / target.sws - 1.0) <= target.sws_rtol and np.isfinite(o.dtl)]
+        floors[k] = min([floors[k]] + at_sws)
+    return floors
+
+
+def dominates(outcomes, published, rtol):
+    """Whether each best design dominates its row's published law as simulated by the same evaluator.
+
+    Dominance: the design meets its targets (SWS at the row's target, DTL within the row's limit)
+    and its DTL and RCP are no higher than the published law's, within ``rtol``.
+
+    Parameters
+    ----------
+    outcomes : sequence of DesignOutcome
+    published : Metrics
+        The published laws' metrics, shape (n,).
+    rtol : float
+
+    Returns
+    -------
+    ndarray of bool, shape (n,)
+    """
+    rcp, dtl = np.asarray(published.rcp, dtype=float), np.asarray(published.dtl, dtype=float)
+    return np.array([bool(o.targets_met and o.rcp <= rcp[k] * (1 + rtol) and o.dtl <= dtl[k] * (1 + rtol))
+                     for k, o in enumerate(outcomes)])

@@ -292,6 +292,7 @@ properties:
     properties:
       sws_rtol: {$ref: "#/definitions/positive"}
       dtl_rtol: {$ref: "#/definitions/positive"}
+      dominance_rtol: {type: number, minimum: 0}
       corrected_targets:
         type: array
         items:
@@ -348,7 +349,7 @@ properties:
         required: [method, iterations, samples, radius, penalty, seed, select_tol, bound_rtol]
         additionalProperties: false
       confidence: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
-    required: [sws_rtol, dtl_rtol, corrected_targets, bounds, starts, linear, semiactive, confidence]
+    required: [sws_rtol, dtl_rtol, dominance_rtol, corrected_targets, bounds, starts, linear, semiactive, confidence]
     additionalProperties: false
   compare:
     type: object
