@@ -26,6 +26,13 @@ method: |
   the 95 % Student-t interval of the RCP over the five road ensembles, in per cent.</p>
   <p><b>Corrected target.</b> Table 5.1 row (a)3 uses DTL 862 N, the value its printed gains give (826 is a transposition;
   see the errata of chapter 5); the table's <code>target_note</code> says so.</p>
+  <p><b>Against the published laws as simulated.</b> For Tables 6.1-6.3 the fair comparison is in one simulator: where a
+  published law simulates above its printed DTL, the row's DTL target is the simulated value (target_note), and a best
+  design dominates (dominates_published) when it meets its row's SWS and DTL targets with DTL and RCP no higher than the
+  published law's as simulated (rcp_published_sim, dtl_published_sim_n; within 0.5 %):
+  {% for name in ["Table 6.1 (best)", "Table 6.2 (best)", "Table 6.3 (best)"] %}{% set t = tables[name] %}{{ name | replace(" (best)", "") }}
+  {{ t[t.dominates_published == True] | length }} of {{ t | length }}{{ ", " if not loop.last else "." }}{% endfor %}
+  Where no design meets a row, dtl_floor_n is never above a design of the table found at that working space.</p>
   <p><b>Rows not met.</b> Where no design meets a row, dtl_floor_n is the least DTL the structure reaches at the row's
   SWS (the same search minimising DTL with the SWS fixed), which shows how far the printed row lies beyond the
   structure's reach in this simulation.
@@ -59,17 +66,17 @@ tables:
     file: tables/table_6_1_best.csv
     caption: "semi-active laws from full-state laws, no passive damper: best designs (simulated, five road profiles)"
     key: [group, no]
-    show: [k1, k2, k3, k4, sws_cm, sws_target_cm, dtl_n, dtl_target_n, rcp, rcp_thesis, rcp_weight_family, rcp_gain_pct, rcp_ci_pct, off_fraction, targets_met, on_bound, start, evaluations, seconds, dtl_floor_n]
+    show: [k1, k2, k3, k4, sws_cm, sws_target_cm, dtl_n, dtl_target_n, rcp, rcp_thesis, rcp_weight_family, rcp_gain_pct, rcp_ci_pct, off_fraction, targets_met, on_bound, start, evaluations, seconds, dtl_floor_n, rcp_published_sim, dtl_published_sim_n, dominates_published, target_note]
   - name: "Table 6.2 (best)"
     file: tables/table_6_2_best.csv
     caption: "semi-active laws from limited-state laws, no passive damper: best designs"
     key: [group, no]
-    show: [k1, k2, k3, k4, sws_cm, sws_target_cm, dtl_n, dtl_target_n, rcp, rcp_thesis, rcp_weight_family, rcp_gain_pct, rcp_ci_pct, off_fraction, targets_met, on_bound, start, evaluations, seconds, dtl_floor_n]
+    show: [k1, k2, k3, k4, sws_cm, sws_target_cm, dtl_n, dtl_target_n, rcp, rcp_thesis, rcp_weight_family, rcp_gain_pct, rcp_ci_pct, off_fraction, targets_met, on_bound, start, evaluations, seconds, dtl_floor_n, rcp_published_sim, dtl_published_sim_n, dominates_published, target_note]
   - name: "Table 6.3 (best)"
     file: tables/table_6_3_best.csv
     caption: "semi-active laws from limited-state laws with the passive damper k3: best designs; dtl_floor_n = the least DTL of the family at the row's SWS where the row is not met"
     key: [group, no]
-    show: [k1, k2, k3, k4, sws_cm, sws_target_cm, dtl_n, dtl_target_n, rcp, rcp_thesis, rcp_weight_family, rcp_gain_pct, rcp_ci_pct, off_fraction, targets_met, on_bound, start, evaluations, seconds, dtl_floor_n]
+    show: [k1, k2, k3, k4, sws_cm, sws_target_cm, dtl_n, dtl_target_n, rcp, rcp_thesis, rcp_weight_family, rcp_gain_pct, rcp_ci_pct, off_fraction, targets_met, on_bound, start, evaluations, seconds, dtl_floor_n, rcp_published_sim, dtl_published_sim_n, dominates_published, target_note]
   - name: "Table 6.3 check"
     file: tables/table_6_3_check.csv
     caption: "the printed Table 6.3 laws simulated (as in chapter 6), for the rows' reach"
