@@ -27,7 +27,7 @@ method: |
   <p><b>Corrected target.</b> Table 5.1 row (a)3 uses DTL 862 N, the value its printed gains give (826 is a transposition;
   see the errata of chapter 5); the table's <code>target_note</code> says so.</p>
   <p><b>Against the published laws as simulated.</b> For Tables 6.1-6.3 the fair comparison is in one simulator: where a
-  published law simulates above its printed DTL, the row's DTL target is the simulated value (target_note), and a best
+  published law simulates at another DTL than printed, the row's DTL target is the simulated value (target_note), and a best
   design dominates (dominates_published) when it meets its row's SWS and DTL targets with DTL and RCP no higher than the
   published law's as simulated (rcp_published_sim, dtl_published_sim_n; within 0.5 %):
   {% for name in ["Table 6.1 (best)", "Table 6.2 (best)", "Table 6.3 (best)"] %}{% set t = tables[name] %}{{ name | replace(" (best)", "") }}

@@ -24,13 +24,14 @@ weight_family = pd.read_csv(snakemake.input.weight_family)
 method, settings = settings_from_config(best["semiactive"])
 bounds = gain_bounds(GAINS, **best["bounds"]["active"])
 structure = sa.law_structure(vehicle, family, y, fs, band=band, **simulation)
-# The published laws in this simulator: where one simulates above its printed DTL, that is the row's DTL target
-# (the fair comparison is in one simulator; the printed value comes from the thesis's own simulation).
+# The published laws in this simulator: where one simulates at another DTL than printed (beyond the print's 1 N),
+# that is the row's DTL target (the fair comparison is in one simulator; the printed value comes from the thesis's
+# own simulation), so that a best design meeting it dominates the published law as simulated.
 published = structure(thesis[GAINS].to_numpy(float))
 corrections, simulated_rows = corrections_for(best["corrected_targets"], table), set()
 for k, (_, row) in enumerate(thesis.iterrows()):
     key = (row["group"], int(row["no"]))
-    if published.dtl[k] > corrections.get(key, {}).get("dtl_n", row["dtl_n"]):
+    if abs(published.dtl[k] - corrections.get(key, {}).get("dtl_n", row["dtl_n"])) > 0.5:
         corrections[key] = corrections.get(key, {}) | {"dtl_n": round(float(published.dtl[k]), 1)}
         simulated_rows.add(key)
 problems, notes = table_problems(
