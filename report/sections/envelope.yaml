@@ -18,7 +18,8 @@ method: |
   <p><b>Comfort weightings.</b> <code>qsusp.weighting</code> adds ISO 2631-1 W<sub>k</sub> and BS 6841 W<sub>b</sub> (the ISO 8041
   band-limit, acceleration-velocity transition and upward-step filters) beside the thesis's W2, which is unchanged; the
   weighted r.m.s. acceleration a<sub>w</sub> = &radic;(&int;|W<sub>k</sub>(f)|<sup>2</sup> S<sub>acc</sub>(f) df) is integrated
-  on the analysis band ({{ tables["Weightings"].f_hz.min() }}-{{ tables["Weightings"].f_hz.max() }} Hz) like every other r.m.s. value.
+  on the envelope's band ({{ s.band.f_min }}-{{ s.band.f_max }} Hz, below) like every other r.m.s. value of the envelope (the
+  weightings table and Fig env.2 show the factors on the thesis's {{ tables["Weightings"].f_hz.min() }}-{{ tables["Weightings"].f_hz.max() }} Hz lines).
   Against the standard's tabulated W<sub>k</sub> at its {{ wc[wc.weighting == "wk"] | length }} one-third-octave frequencies the filter
   deviates by at most {{ "%.2f" | format(100 * ((wc[wc.weighting == "wk"].w / wc[wc.weighting == "wk"].w_thesis - 1) | abs).max()) }} %
   ({% set wb_ = wc.query("weighting == 'wk' and in_band") %}{{ "%.2f" | format(100 * ((wb_.w / wb_.w_thesis - 1) | abs).max()) }} %
@@ -100,9 +101,10 @@ method: |
   {{ over.max() }} of the {{ s.n_conditions }} conditions (table: fixed_over_limit; Fig env.4: the roughest class and the faster
   speeds on the next ones); there p<sub>travel</sub> averages {{ "%.0f" | format(100 * g.fixed_p_travel_mean_over.min()) }}-{{ "%.0f" | format(100 * g.fixed_p_travel_mean_over.max()) }} %
   against {{ "%.2f" | format(100 * g.adaptive_p_travel_mean_over.min()) }}-{{ "%.2f" | format(100 * g.adaptive_p_travel_mean_over.max()) }} % adapted,
-  at an a<sub>w</sub> cost of {{ "%.0f" | format(-g.aw_change_pct_mean_over.max()) }}-{{ "%.0f" | format(-g.aw_change_pct_mean_over.min()) }} %;
-  {{ g.adaptive_over_limit.sum() }} adapted rows are still above {{ s.sws_limit_cm }} cm (up to {{ "%.2f" | format(g.adaptive_max_sws_cm.max()) }} cm:
-  no candidate of the structure reaches the limit there).
+  with a<sub>w</sub> changed by {{ "%+.0f" | format(0 - g.aw_change_pct_mean_over.max()) }} to {{ "%+.0f" | format(0 - g.aw_change_pct_mean_over.min()) }} %;
+  {% if g.adaptive_over_limit.sum() %}{{ g.adaptive_over_limit.sum() }} adapted rows are still above {{ s.sws_limit_cm }} cm (up to
+  {{ "%.2f" | format(g.adaptive_max_sws_cm.max()) }} cm: no candidate of the structure reaches the limit there){% else %}every adapted
+  row is within {{ s.sws_limit_cm }} cm (at most {{ "%.2f" | format(g.adaptive_max_sws_cm.max()) }} cm){% endif %}.
   <i>Comfort.</i> The adaptive tuning minimises {{ "a<sub>w</sub>" if s.adapt_comfort == "aw" else "RCP" }}. Where the fixed design stays within the working space, adapting
   {% if s.hold_dtl %}with the DTL held buys on average {{ "%.1f" | format(g.aw_gain_pct_mean_within.min()) }}-{{ "%.1f" | format(g.aw_gain_pct_mean_within.max()) }} % a<sub>w</sub>
   ({% for _, r in g.sort_values("aw_gain_pct_mean_within", ascending=False).head(2).iterrows() %}{{ r.system }}: {{ "%.1f" | format(r.aw_gain_pct_mean_within) }} %, up to {{ "%.0f" | format(r.aw_gain_pct_max_within) }} %{{ "; " if not loop.last }}{% endfor %});
@@ -124,8 +126,11 @@ method: |
   adaptive, {% for name, n in s.best.adaptive.counts.items() %}{{ name }} in {{ n }}{{ ", " if not loop.last }}{% endfor %}.
   The contact check changes the winner in {{ s.best.fixed.changed_by_contact }} (fixed) and {{ s.best.adaptive.changed_by_contact }} (adaptive) conditions.</p>
   <p><b>The thesis's closing claim</b> ("fixed-parameter systems can be ideal for only one of the many different conditions";
-  adjustable systems with a suitable strategy do well across them). <i>Confirmed</i> for the working space: every fixed design runs
-  out of it in {{ over.min() }}-{{ over.max() }} of {{ s.n_conditions }} conditions, and adapting brings p<sub>travel</sub> there from
+  adjustable systems with a suitable strategy do well across them). For the working space it holds only where the tyre also
+  leaves the road: the conditions in which a fixed design would run out of working space (the roughest classes, the faster
+  speeds) are the ones where it loses tyre contact ({{ g.invalid_conditions.min() }}-{{ g.invalid_conditions.max() }} of
+  {{ s.n_conditions }} conditions per system), so over the conditions where the models hold a fixed design runs out of it in
+  {{ over.min() }}-{{ over.max() }} of them, and adapting brings p<sub>travel</sub> there from
   {{ "%.0f" | format(100 * g.fixed_p_travel_mean_over.min()) }}-{{ "%.0f" | format(100 * g.fixed_p_travel_mean_over.max()) }} % down to
   {{ "%.2f" | format(100 * g.adaptive_p_travel_mean_over.min()) }}-{{ "%.2f" | format(100 * g.adaptive_p_travel_mean_over.max()) }} %
   (0.27 % is the Gaussian 3-sigma level of the 2.5 cm design). For comfort it holds only if road holding may be spent: with the DTL held at the fixed design's, adapting the
