@@ -101,7 +101,7 @@ method: |
   {{ over.max() }} of the {{ s.n_conditions }} conditions (table: fixed_over_limit; Fig env.4: the roughest class and the faster
   speeds on the next ones); there p<sub>travel</sub> averages {{ "%.0f" | format(100 * g.fixed_p_travel_mean_over.min()) }}-{{ "%.0f" | format(100 * g.fixed_p_travel_mean_over.max()) }} %
   against {{ "%.2f" | format(100 * g.adaptive_p_travel_mean_over.min()) }}-{{ "%.2f" | format(100 * g.adaptive_p_travel_mean_over.max()) }} % adapted,
-  with a<sub>w</sub> changed by {{ "%+.0f" | format(0 - g.aw_change_pct_mean_over.max()) }} to {{ "%+.0f" | format(0 - g.aw_change_pct_mean_over.min()) }} %;
+  with a<sub>w</sub> changed by {{ "%+.1f" | format(0 - g.aw_change_pct_mean_over.max()) }} to {{ "%+.1f" | format(0 - g.aw_change_pct_mean_over.min()) }} %;
   {% if g.adaptive_over_limit.sum() %}{{ g.adaptive_over_limit.sum() }} adapted rows are still above {{ s.sws_limit_cm }} cm (up to
   {{ "%.2f" | format(g.adaptive_max_sws_cm.max()) }} cm: no candidate of the structure reaches the limit there){% else %}every adapted
   row is within {{ s.sws_limit_cm }} cm (at most {{ "%.2f" | format(g.adaptive_max_sws_cm.max()) }} cm){% endif %}.
