@@ -368,12 +368,20 @@ def build_findings(sections, files=(), outdir=None):
     findings = []
     tables = [(s["title"], t) for s in sections for t in s["tables"] if t.compared]
     if tables:
-        exact = sum(t.within == t.cells for _, t in tables)
-        within, cells = sum(t.within for _, t in tables), sum(t.cells for _, t in tables)
+        forward = [t for _, t in tables if not is_method_rerun(t)]
+        exact = sum(t.within == t.cells for t in forward)
+        within, cells = sum(t.within for t in forward), sum(t.cells for t in forward)
         findings.append(Finding("Tables reproduced", (
-            f"{len(tables)} tables compared with the thesis: {exact} entirely within tolerance; {within} of {cells} "
+            f"{len(forward)} tables compared with the thesis: {exact} entirely within tolerance; {within} of {cells} "
             f"compared cells ({100 * within / cells:.1f} %) within tolerance." if cells else
-            f"{len(tables)} tables compared."), "summary"))
+            f"{len(forward)} tables compared."), "summary"))
+        reruns = [t for _, t in tables if is_method_rerun(t)]
+        rerun_cells = sum(t.cells for t in reruns)
+        if rerun_cells:  # the thesis's method run again, reported apart from the published designs' reproduction
+            rerun_within = sum(t.within for t in reruns)
+            findings.append(Finding("Tables reproduced", (
+                f"Thesis-method reruns (own designs), apart: {len(reruns)} tables, {rerun_within} of {rerun_cells} "
+                f"compared cells ({100 * rerun_within / rerun_cells:.1f} %) within tolerance."), "summary"))
         off = sorted((t for _, t in tables if t.within < t.cells), key=lambda t: (t.within - t.cells, -t.worst))
         for t in off:
             findings.append(Finding("Tables reproduced", (
@@ -458,6 +466,12 @@ def best_design_lines(frames):
     return lines
 
 
+def is_method_rerun(table):
+    """True for a compared table of the thesis's method rerun ("own designs": designs found again by the thesis's
+    search), as against the forward reproduction of the published designs."""
+    return "(own designs)" in table.name
+
+
 def build_report(sections, template_path, stylesheet_path, extra=None, findings=None):
     """Render the report HTML.
 
@@ -481,7 +495,10 @@ def build_report(sections, template_path, stylesheet_path, extra=None, findings=
     sections = sorted(sections, key=lambda s: s.get("order", 0))
     # result paths are relative to outdir and the report sits in <outdir>/report
     prefix = Path("..")
-    summary = [(s["title"], t) for s in sections for t in s["tables"] if t.compared]
+    compared = [(s["title"], t) for s in sections for t in s["tables"] if t.compared]
+    # the forward reproduction (published designs recomputed) apart from the thesis-method reruns (own designs)
+    summary = [(c, t) for c, t in compared if not is_method_rerun(t)]
+    reruns = [(c, t) for c, t in compared if is_method_rerun(t)]
     errata = [(s["title"], e) for s in sections for e in s.get("errata", []) or []]
     claims = [(s["title"], name, int(_holds(frame["holds"]).sum()), len(frame))
               for s in sections for name, frame in s.get("frames", {}).items() if "holds" in frame.columns]
@@ -493,7 +510,7 @@ def build_report(sections, template_path, stylesheet_path, extra=None, findings=
     env = jinja2.Environment(loader=jinja2.FileSystemLoader(str(Path(template_path).parent)),
                              autoescape=False, undefined=jinja2.StrictUndefined)
     template = env.get_template(Path(template_path).name)
-    return template.render(sections=sections, summary=summary, errata=errata, claims=claims, best=best,
+    return template.render(sections=sections, summary=summary, reruns=reruns, errata=errata, claims=claims, best=best,
                            findings=list(grouped.items()),
                            figure_prefix=str(prefix), fmt=format_number,
                            stylesheet=Path(stylesheet_path).read_text(), **(extra or {}))

@@ -83,8 +83,9 @@ def test_report_has_summary_claims_errata_and_provenance(tmp_path):
                                "config": {"vehicle": {"body_mass": 250.0, "wheel_mass": 50.0, "tyre_stiffness": 1.2e5},
                                           "road": {"roughness": 3.14e-6, "exponent": 2.5, "speed": 27.5},
                                           "band": {"f_min": 0.25, "f_max": 15.0, "df": 0.25}}})
-    # one of two Table 8.1 cells within tolerance (its row and the total row), one of two claims holds
-    assert html.count("1 / 2") == 3 and "1 tables" in html
+    # one of two Table 8.1 cells within tolerance (the headline, its row and the total row), one of two claims holds
+    assert html.count("1 / 2") == 4 and "1 tables" in html
+    assert "<b>Forward reproduction</b> (the published designs recomputed): 1 / 2 cells" in html
     assert "an erratum" in html and "Fig. 9.9" in html and "../figures/fig_9_9.png" in html
     assert provenance.config_hash in html and "outdir: &lt;x&gt;" in html
     assert "numpy" in html and "T0" in html and "U = 27.5 m/s" in html
