@@ -468,7 +468,7 @@ def semiactive_envelope(systems, roads, band, profile_settings, statistics, simu
     Parameters
     ----------
     systems : sequence of SemiActiveSystem
-        All on the same vehicle.
+        All on the same vehicle (one static wheel load).
     roads : Road
         Batch (n_roads, n_speeds) (:func:`envelope_roads`).
     band : Band
@@ -524,19 +524,22 @@ def semiactive_envelope(systems, roads, band, profile_settings, statistics, simu
     # the probabilities: the fixed and the chosen laws on long Gaussian profiles, once per spectrum shape
     period = int(round(statistics["duration"] * fs))
     lanes = 0
+    static_load = systems[0].static_load  # one vehicle: one static wheel load
     for n1, cells, factor, level in groups:
         profiles = gaussian_profiles(Road(level, n1, 1.0), band, fs, period, first + period, statistics["n_profiles"],
                                      statistics["seed"])
-        for i, (system, out) in enumerate(zip(systems, results)):
-            needed = np.unique(np.concatenate([[0], out["index"][cells]]))
-            picked = offsets[i] + needed
-            laws = SemiActiveLaw(batch.spring[picked], batch.damper[picked], batch.saf[picked])
-            counted = history_statistics(vehicle, laws, profiles, fs, simulation, factor, travel_limit,
-                                         system.static_load, speeds[cells])
-            lanes += needed.size * statistics["n_profiles"]
-            where = np.searchsorted(needed, out["index"][cells])
+        # every system's fixed law and the laws it chooses on this shape's conditions: one history batch
+        needed = [np.unique(np.concatenate([[0], out["index"][cells]])) for out in results]
+        picked = np.concatenate([offsets[i] + n for i, n in enumerate(needed)])
+        laws = SemiActiveLaw(batch.spring[picked], batch.damper[picked], batch.saf[picked])
+        counted = history_statistics(vehicle, laws, profiles, fs, simulation, factor, travel_limit, static_load,
+                                     speeds[cells])
+        lanes += picked.size * statistics["n_profiles"]
+        start = np.concatenate([[0], np.cumsum([n.size for n in needed])])
+        for i, out in enumerate(results):
+            where = start[i] + np.searchsorted(needed[i], out["index"][cells])
             for k in keys[4:]:
-                out["fixed"][k][cells] = counted[k][0]
+                out["fixed"][k][cells] = counted[k][start[i]]
                 out["adaptive"][k][cells] = counted[k][where, np.arange(cells.size)]
     for out in results:
         for part in ("fixed", "adaptive"):

@@ -139,3 +139,17 @@ def test_modal_response_equals_the_solved_one_and_falls_back_where_a_is_defectiv
     jordan = LinearModel(np.array([[[-1.0, 1.0], [0.0, -1.0]], [[-2.0, 0.0], [0.0, -3.0]]]),
                          np.array([[0.0, 0.0], [1.0, 0.0]]), np.eye(3, 2), np.zeros((3, 2)), name="jordan")
     assert np.allclose(frequency_response(jordan, f, "modal"), frequency_response(jordan, f), rtol=1e-12, atol=1e-15)
+
+
+def test_semiactive_systems_batched_together_give_what_each_gives_alone():
+    a = env.semiactive_system("a", CAR, [10555, -9111, 911, -2178], "limited_state", [[12000, -10000, 1189, -2000]])
+    b = env.semiactive_system("b", CAR, [9333, -9333, 689, -2567], "limited_state",
+                              [[12000, -10000, 1189, -2000], [10555, -9111, 911, -2178]])
+    roads, _ = env.envelope_roads(["C", "E"], [10.0, 30.0], Road(3.14e-6, 2.5, 20.0))
+    settings = {"n_profiles": 2, "duration": 6.0, "sample_rate": 512.0, "seed": 1}
+    statistics = {"n_profiles": 3, "duration": 4.0, "seed": 2}
+    both, _ = env.semiactive_envelope([a, b], roads, BAND, settings, statistics, SIMULATION, 0.025, 0.075)
+    alone, _ = env.semiactive_envelope([b], roads, BAND, settings, statistics, SIMULATION, 0.025, 0.075)
+    for part in ("fixed", "adaptive"):
+        for key in ("rcp", "aw", "p_travel", "p_travel_ci", "p_lift", "p_lift_ci", "strikes_per_km"):
+            assert both[1][part][key] == pytest.approx(alone[0][part][key], rel=1e-12)
