@@ -3,16 +3,22 @@
 A system is a fixed design (its published 20 m/s, thesis-road tuning) and a batch of
 candidate tunings of the same structure (passive: damping, or spring and damping;
 active and slow-active: laws of other weights; semi-active: laws of its parent family;
-the switched-stiffness car: its switchable springs with any damping). The adaptive
-system, in each condition (road, speed), takes the candidate of least RCP among those
-whose r.m.s. working space is within the limit and whose DTL is no larger than the fixed
-design's in that condition (the best comfort the working space allows without spending
-road holding); failing that, within the working space alone; failing that, the candidate
-of least working space (:func:`choose_adaptive`).
-Linear systems go through :func:`qsusp.linear.evaluate` (every design x road x speed in
-one call, the road batch broadcast against the design batch); semi-active ones through
-:func:`qsusp.semiactive.simulate`, one batch per road whose ensembles are the seeded
-profiles at every speed.
+the switched-stiffness car: its switchable springs with any damping), built in one
+place, :func:`build_systems`. The adaptive system, in each condition (road, speed), takes
+the most comfortable candidate (a_w or RCP) among those whose r.m.s. working space is
+within the limit and whose DTL is no larger than the fixed design's in that condition;
+failing that, within the working space alone; failing that, the candidate of least
+working space (:func:`choose_adaptive`).
+
+Every system here is positively homogeneous (linear, or the semi-active laws of eq 6.2-6.4),
+and conditions of one spectrum slope differ by a factor only (:func:`spectrum_shapes`), so
+the candidates are evaluated (:func:`qsusp.linear.evaluate`) or simulated
+(:func:`qsusp.semiactive.simulate`, every law of every system as a lane) once per spectrum
+shape and scaled to each condition. Each row carries the tyre contact (static wheel load,
+lift-off probability :func:`lift_probability`), the travel probability and Rice's bump-stop
+strike rate (:func:`strike_rate`); the semi-active ones are counted on long Gaussian profiles
+with 95 % intervals (:func:`history_statistics`). :func:`summarise` draws the verdicts over the
+conditions where the tyre keeps contact.
 """
 
 from dataclasses import dataclass
