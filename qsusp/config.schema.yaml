@@ -228,6 +228,7 @@ properties:
         required: [body_mass, wheel_mass, tyre_stiffness, tyre_damping]
         additionalProperties: false
       band: {$ref: "#/definitions/band"}
+      linear_points: {type: integer, minimum: 10}
       exponent: {type: number, exclusiveMinimum: 0}
       conditions:
         type: object
@@ -312,6 +313,7 @@ properties:
     properties:
       sws_rtol: {$ref: "#/definitions/positive"}
       dtl_rtol: {$ref: "#/definitions/positive"}
+      dominance_rtol: {type: number, minimum: 0}
       corrected_targets:
         type: array
         items:
@@ -368,7 +370,7 @@ properties:
         required: [method, iterations, samples, radius, penalty, seed, select_tol, bound_rtol]
         additionalProperties: false
       confidence: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
-    required: [sws_rtol, dtl_rtol, corrected_targets, bounds, starts, linear, semiactive, confidence]
+    required: [sws_rtol, dtl_rtol, dominance_rtol, corrected_targets, bounds, starts, linear, semiactive, confidence]
     additionalProperties: false
   compare:
     type: object
@@ -411,12 +413,25 @@ properties:
       travel_limit_cm: {$ref: "#/definitions/positive"}
       hold_dtl: {type: boolean}
       best_designs: {type: boolean}
+      contact_max_p_lift: {type: number, exclusiveMinimum: 0, maximum: 1}
+      adapt_comfort: {enum: [aw, rcp]}
+      band: {$ref: "#/definitions/band"}
+      linear_points: {type: integer, minimum: 10}
+      statistics:
+        type: object
+        properties:
+          n_profiles: {type: integer, minimum: 2}
+          duration: {$ref: "#/definitions/positive"}
+          seed: {type: integer, minimum: 0}
+        required: [n_profiles, duration, seed]
+        additionalProperties: false
       candidates:
         type: object
         properties:
           gamma: {$ref: "#/definitions/log_range"}
           fn_hz: {$ref: "#/definitions/log_range"}
-        required: [gamma, fn_hz]
+          static_deflection_max_m: {$ref: "#/definitions/positive"}
+        required: [gamma, fn_hz, static_deflection_max_m]
         additionalProperties: false
       systems:
         type: array
@@ -437,6 +452,6 @@ properties:
           required: [name, type]
           additionalProperties: false
     required: [classes, speeds, waviness, thesis_road, sws_limit_cm, travel_limit_cm, hold_dtl, best_designs, candidates,
-               systems]
+               systems, contact_max_p_lift, statistics, adapt_comfort, band, linear_points]
     additionalProperties: false
 required: [outdir, limits, vehicle, road, band, road_profiles, passive]

@@ -159,19 +159,28 @@ class Metrics:
     aw : ndarray or None
         Body acceleration weighted by a second weighting (ISO 2631-1 Wk for a_w), m/s^2,
         when :func:`evaluate` was given one.
+    sws_rate : ndarray or None
+        R.m.s. rate of the working space d(x1 - x2)/dt, m/s, when :func:`evaluate` was asked
+        for it (``sws_rate=True``; Rice's level-crossing rate needs it).
     """
 
     rcp: np.ndarray
     dtl: np.ndarray
     sws: np.ndarray
     aw: np.ndarray = None
+    sws_rate: np.ndarray = None
 
     @property
     def sws_cm(self) -> NDArray[np.float64]:
         return 100.0 * self.sws
 
 
-def frequency_response(model: LinearModel, f: ArrayLike) -> NDArray[np.complex128]:
+#: Largest condition number of a design's eigenvector matrix the modal response is used for (beyond it, a
+#: nearly defective A, the design's response is solved directly).
+MODAL_CONDITION_LIMIT = 1e8
+
+
+def frequency_response(model: LinearModel, f: ArrayLike, method: str = "solve") -> NDArray[np.complex128]:
     """Complex response of the three outputs to unit road displacement.
 
     Parameters
@@ -179,12 +188,21 @@ def frequency_response(model: LinearModel, f: ArrayLike) -> NDArray[np.complex12
     model : LinearModel
     f : array_like, shape (nf,)
         Frequencies, Hz.
+    method : {"solve", "modal"}, optional
+        "solve": (j w I - A) x = B u at every line (the reference). "modal": A = V diag(lambda) V^-1
+        once per design, then H = C V diag(1 / (j w - lambda)) V^-1 B + D at every line, a few times
+        faster for large batches on many lines and equal to about 1e-10 (designs whose eigenvector
+        matrix is ill-conditioned, above :data:`MODAL_CONDITION_LIMIT`, are solved directly).
 
     Returns
     -------
     ndarray, shape (..., nf, 3)
         H[..., k, i] is output i per metre of road displacement at f[k].
     """
+    if method == "modal":
+        return _modal_response(model, f)
+    if method != "solve":
+        raise ValueError(f"frequency_response: method must be 'solve' or 'modal', got {method!r}")
     f = np.asarray(f, dtype=float)
     jw = 2j * np.pi * f
     n = model.n_states
@@ -196,6 +214,28 @@ def frequency_response(model: LinearModel, f: ArrayLike) -> NDArray[np.complex12
     resolvent = jw[:, None, None] * np.eye(n) - A
     x = np.linalg.solve(resolvent, rhs[..., None])[..., 0]
     return np.einsum("...ij,...kj->...ki", model.C, x) + np.einsum("...ij,kj->...ki", model.D, road)
+
+
+def _modal_response(model, f):
+    """:func:`frequency_response` by the eigendecomposition of each design's A (see its ``method``)."""
+    f = np.asarray(f, dtype=float)
+    jw = 2j * np.pi * f
+    shape, n = model.batch_shape, model.n_states
+    A = np.broadcast_to(model.A, shape + (n, n))
+    lam, V = np.linalg.eig(A)
+    ill = np.linalg.cond(V) > MODAL_CONDITION_LIMIT
+    V = np.where(ill[..., None, None], np.eye(n), V)  # replaced below; keeps the inverse finite
+    road = np.stack([np.ones_like(jw), jw], axis=0)  # (2, nf)
+    modal_input = np.linalg.inv(V) @ (model.B @ road)  # (..., n, nf)
+    x = modal_input / (jw - lam[..., :, None])
+    h = np.swapaxes((model.C @ V) @ x + model.D @ road, -1, -2)
+    if np.any(ill):
+        index = np.nonzero(ill)
+        direct = LinearModel(A[index], np.broadcast_to(model.B, shape + model.B.shape[-2:])[index],
+                             np.broadcast_to(model.C, shape + model.C.shape[-2:])[index],
+                             np.broadcast_to(model.D, shape + model.D.shape[-2:])[index], name=model.name)
+        h[index] = frequency_response(direct, f)
+    return h
 
 
 def output_psd(model: LinearModel, road: "Road", f: ArrayLike) -> NDArray[np.float64]:
@@ -309,7 +349,8 @@ def check_stable(model: LinearModel) -> None:
 
 
 def evaluate(model: LinearModel, road: "Road", band: "Band | ArrayLike", require_stable: bool = True,
-             aw_weighting: Callable[[NDArray[np.float64]], ArrayLike] | None = None) -> Metrics:
+             aw_weighting: Callable[[NDArray[np.float64]], ArrayLike] | None = None, sws_rate: bool = False,
+             method: str = "solve") -> Metrics:
     """R.m.s. RCP, DTL and SWS by trapezoidal integration of the output PSDs over a band.
 
     Parameters
@@ -326,6 +367,11 @@ def evaluate(model: LinearModel, road: "Road", band: "Band | ArrayLike", require
     aw_weighting : callable, optional
         f -> amplitude factor of a second acceleration weighting (``qsusp.weighting.wk``
         for the ISO 2631-1 a_w); its weighted r.m.s. is returned as ``Metrics.aw``.
+    sws_rate : bool, optional
+        True: also the r.m.s. of d(x1 - x2)/dt (the SWS response times 2 pi f), as
+        ``Metrics.sws_rate``.
+    method : {"solve", "modal"}, optional
+        How the frequency response is computed (:func:`frequency_response`).
 
     Returns
     -------
@@ -334,11 +380,14 @@ def evaluate(model: LinearModel, road: "Road", band: "Band | ArrayLike", require
     f = band.frequencies if isinstance(band, Band) else np.asarray(band, dtype=float)
     if require_stable:
         check_stable(model)
-    h2 = np.abs(frequency_response(model, f)) ** 2
+    h2 = np.abs(frequency_response(model, f, method)) ** 2
     weights = output_weights(f)
     if aw_weighting is not None:  # a fourth output: the acceleration under the second weighting
         h2 = np.concatenate([h2, h2[..., :1]], axis=-1)
         weights = np.concatenate([weights, (aw_weighting(f) ** 2)[:, None]], axis=-1)
+    if sws_rate:  # a further output: the SWS differentiated, |j 2 pi f|^2 on its PSD
+        h2 = np.concatenate([h2, h2[..., 2:3]], axis=-1)
+        weights = np.concatenate([weights, ((2.0 * np.pi * f) ** 2)[:, None]], axis=-1)
     road_psd = np.asarray(road.psd(f), dtype=float)
     if road_psd.ndim == 1:
         mean_square = np.trapezoid(h2 * (road_psd[:, None] * weights), f, axis=-2)
@@ -352,7 +401,8 @@ def evaluate(model: LinearModel, road: "Road", band: "Band | ArrayLike", require
         stable = is_stable(model)
         stable = stable.reshape(stable.shape + (1,) * (values[0].ndim - stable.ndim))
         values = [np.where(stable, m, np.nan) for m in values]
-    return Metrics(*values)
+    aw = values[3] if aw_weighting is not None else None
+    return Metrics(*values[:3], aw=aw, sws_rate=values[-1] if sws_rate else None)
 
 
 def _trapezoid_weights(f):

@@ -207,7 +207,8 @@ CONTRACTS = {
     "tables/weightings.csv": ["f_hz", "w2", "wk", "wb"],
     "tables/road_classes.csv": ["road_class", "gd_n0_m3", "gd_lower_m3", "gd_upper_m3"],
     "tables/envelope.csv": ["system", "road", "speed_ms", "tuning", "rcp", "aw_wk_ms2", "comfort", "dtl_n",
-                            "dtl_ratio", "sws_cm", "p_travel"],
+                            "dtl_ratio", "sws_cm", "p_travel", "p_travel_ci", "strikes_per_km", "p_lift", "p_lift_ci",
+                            "contact_ok"],
 }
 BEST_TABLES = ("5_1", "5_2", "6_1", "6_2", "6_3", "7_1")
 

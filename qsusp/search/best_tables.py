@@ -71,11 +71,17 @@ def best_table(thesis, problems, notes, structures, bounds, settings, method, pa
     return frame, outcomes
 
 
-def semiactive_best_table(vehicle, family, profiles, sample_rate, thesis, problems, notes, bounds, settings, method,
-                          parameters, weight_family, confidence, simulation):
+def semiactive_best_table(vehicle, family, profiles, sample_rate, thesis, weight_family, best, table, bounds,
+                          settings, method, parameters, simulation):
     """A semi-active best-designs table (Tables 6.1-6.3): :func:`best_table` on the batch simulation of the
-    table's law family (every row and start in one simulation per iteration), with the chosen laws' ensemble
-    confidence intervals and off fractions.
+    table's law family (every row and start in one simulation per iteration), judged against the published laws as
+    this simulator runs them.
+
+    Where a published law simulates at another DTL than printed (by more than the print's rounding, 0.5 N), that
+    DTL is the row's target: the fair comparison is in one simulator (the printed value comes from the thesis's
+    own), so that a best design meeting its row dominates the published law as simulated (``target_note`` says
+    so). Rows not met get the least DTL the family reaches at their SWS, never above a design of the table found at
+    that working space (:func:`qsusp.search.dtl_floor_bound`).
 
     Parameters
     ----------
@@ -84,10 +90,17 @@ def semiactive_best_table(vehicle, family, profiles, sample_rate, thesis, proble
         The table's law family (:data:`qsusp.semiactive.TABLE_FAMILIES`).
     profiles, sample_rate
         The road profiles (:func:`qsusp.semiactive.profile_arrays`).
-    thesis, problems, notes, bounds, settings, method, parameters, weight_family
+    thesis : DataFrame
+        The published table.
+    weight_family : DataFrame
+        The thesis-method designs of the same table (a met one is a start).
+    best : mapping
+        The config's ``best`` section: ``sws_rtol``, ``dtl_rtol``, ``corrected_targets``, ``starts``,
+        ``confidence`` (level of the RCP interval over the road ensembles) and ``dominance_rtol``.
+    table : str
+        ``"table_6_1"`` ...
+    bounds, settings, method, parameters
         As for :func:`best_table`.
-    confidence : float
-        Level of the RCP interval over the road ensembles (config ``best.confidence``).
     simulation : mapping
         Keywords of :func:`qsusp.semiactive.simulate` (lag, time_constant, substeps, transient, band).
 
@@ -95,24 +108,43 @@ def semiactive_best_table(vehicle, family, profiles, sample_rate, thesis, proble
     -------
     DataFrame
         The table, with ``rcp_ci_pct`` (half-width of the interval, % of the RCP) and ``off_fraction`` after
-        ``seconds``.
+        ``seconds``, then ``dtl_floor_n``, the published law as simulated (``rcp_published_sim``,
+        ``dtl_published_sim_n``, ``sws_published_sim_cm``) and ``dominates_published``.
     """
     from .. import semiactive as sa  # the compiled simulator, loaded only where a semi-active table is searched
-    from .problems import ensemble_ci_pct
+    from .best import dominates, dtl_floor_bound
+    from .problems import Targets, corrections_for, ensemble_ci_pct, table_problems
 
     structure = sa.law_structure(vehicle, family, profiles, sample_rate, **simulation)
+    published = structure(thesis[list(parameters)].to_numpy(float))
+    corrections, simulated_rows = corrections_for(best["corrected_targets"], table), set()
+    for k, (_, row) in enumerate(thesis.iterrows()):
+        key = (row["group"], int(row["no"]))
+        if abs(published.dtl[k] - corrections.get(key, {}).get("dtl_n", row["dtl_n"])) > 0.5:
+            corrections[key] = corrections.get(key, {}) | {"dtl_n": round(float(published.dtl[k]), 1)}
+            simulated_rows.add(key)
+    starts = best["starts"]
+    problems, notes = table_problems(
+        thesis, parameters, lambda sws, dtl: Targets(sws, dtl, best["sws_rtol"], best["dtl_rtol"]), corrections,
+        weight_family, starts["spread"], starts["sigma"], starts["seed"], table=table)
+    notes = [note.replace("(errata)", "(the published law as simulated here)")
+             if (row["group"], int(row["no"])) in simulated_rows else note for note, (_, row) in zip(notes, thesis.iterrows())]
     frame, outcomes = best_table(thesis, problems, notes, structure, bounds, settings, method, parameters,
                                  weight_family=weight_family)
+    frame["dtl_floor_n"] = dtl_floor_bound(frame["dtl_floor_n"].to_numpy(float), outcomes, problems)
     # the chosen laws once more, for their ensemble confidence intervals and off fractions
     gains = np.array([[o.parameters[g] for g in parameters] for o in outcomes])
     found = np.all(np.isfinite(gains), axis=1)
     ci, off = np.full(len(outcomes), np.nan), np.full(len(outcomes), np.nan)
     if found.any():
         result = sa.simulate(vehicle, sa.semiactive_law(gains[found], family), profiles, sample_rate, **simulation)
-        ci[found] = ensemble_ci_pct(result.ensemble.rcp, confidence)
+        ci[found] = ensemble_ci_pct(result.ensemble.rcp, best["confidence"])
         off[found] = result.off_fraction
     frame.insert(frame.columns.get_loc("seconds") + 1, "rcp_ci_pct", ci)
     frame.insert(frame.columns.get_loc("rcp_ci_pct") + 1, "off_fraction", off)
+    frame["rcp_published_sim"], frame["dtl_published_sim_n"] = published.rcp, published.dtl
+    frame["sws_published_sim_cm"] = 100 * published.sws
+    frame["dominates_published"] = dominates(outcomes, published, best["dominance_rtol"])
     return frame
 
 

@@ -49,7 +49,7 @@ rule best_semiactive:
         vehicle=config["vehicle"],
         band=config["band"],
         best=pick("best", "semiactive", "bounds.active", "sws_rtol", "dtl_rtol", "corrected_targets", "starts",
-                  "confidence"),
+                  "confidence", "dominance_rtol"),
         simulation=pick("semiactive", "lag", "time_constant", "substeps", "transient"),
         qsusp_code=library_code("best_semiactive.py"),
     threads: NUMBA_THREADS

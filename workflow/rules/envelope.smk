@@ -23,6 +23,7 @@ rule envelope_standards:
     params:
         road=config["road"],
         band=config["band"],
+        waviness=config["envelope"]["waviness"],
         qsusp_code=library_code("envelope_standards.py"),
     script:
         f"{SCRIPTS}/envelope_standards.py"
@@ -55,6 +56,7 @@ rule envelope_study:
         summary=out("tables/envelope_summary.json"),
         systems=out("tables/envelope_systems.csv"),
         gains=out("tables/envelope_gains.csv"),
+        bands=out("tables/envelope_bands.csv"),
     benchmark:
         bench("envelope_study"),
     log:
@@ -66,11 +68,12 @@ rule envelope_study:
         profiles=pick("road_profiles", "n_profiles", "duration", "sample_rate", "seed"),
         semiactive=pick("semiactive", "lag", "time_constant", "substeps", "transient"),
         slowactive=pick("slowactive", "design_cutoff_hz", "filter_damping"),
-        passive=pick("passive", "absorber_comparison"),
+        passive=pick("passive", "absorber_comparison", "mass_ratios"),
         adjustable=pick("adjustable", "switch_stiffnesses", "vehicle"),
         # best_designs chooses inputs (the best tables), not a value the script reads
-        envelope=pick("envelope", "candidates", "classes", "hold_dtl", "speeds", "sws_limit_cm", "systems",
-                      "thesis_road", "travel_limit_cm", "waviness"),
+        envelope=pick("envelope", "adapt_comfort", "band", "candidates", "classes", "contact_max_p_lift", "hold_dtl",
+                      "linear_points", "speeds", "statistics", "sws_limit_cm", "systems", "thesis_road",
+                      "travel_limit_cm", "waviness"),
         qsusp_code=library_code("envelope_study.py"),
     threads: NUMBA_THREADS
     script:
@@ -107,6 +110,7 @@ REPORT_INPUTS["envelope"] = [
     out("tables/envelope_gains.csv"),
     out("tables/envelope_summary.json"),
     out("tables/envelope_systems.csv"),
+    out("tables/envelope_bands.csv"),
     *[out(f"figures/{name}.png") for name in ENVELOPE_FIGURES],
 ]
 
