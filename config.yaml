@@ -183,6 +183,29 @@ compare:             # chapter 8 (comparison of all systems) and the claims of c
     damping_high: [2.0, 3.0]   # "perhaps two and a half times conventional": largest in [2, 3]
     switched_points: 0.07  # "25 to 30 % (roughly 30 %)": switched-stiffness gains within 7 points of 25-30 %
 
+inerter:             # beyond the thesis: passive struts with an inerter (force b x relative acceleration) between body and wheel
+  layouts: [parallel, series, damper_series_k2b, spring_series_cb]   # besides the conventional strut (qsusp.inerter.LAYOUTS)
+  bounds:                # buildable struts
+    ks: {min: 5000.0, max: 100000.0}    # N/m: body frequencies 0.71-3.2 Hz on the 250 kg body (static sag at most 0.5 m)
+    cs: {min: 100.0, max: 10000.0}      # N s/m: damping ratios about 0.03-5 at 1 Hz
+    b_kg: {min: 0.01, max: 300.0}       # kg (0.01: no inerter beside the 50 kg wheel); rack-and-pinion and ball-screw inerters of about 1 kg own mass give a few
+                                        # hundred kg (Smith 2002); Smith and Wang's quarter-car optima stay below ~ 500 kg
+    k2: {min: 1000.0, max: 500000.0}    # N/m: from a soft centring spring to about four times the tyre's stiffness
+  starts: {fn_hz: [1.0, 1.5], gamma: [0.4], b_kg: [50.0, 200.0], k2: [1.0e+5]}   # grid of starts (and the row's
+                                                                                # conventional design)
+  unconstrained_dtl_n: 1.0e+4   # the DTL limit standing for "none" in the least-RCP row of each working space
+
+preview:             # beyond the thesis: the optimal active law with road preview (a sensor d = U tau ahead of the wheel)
+  previews_s: [0.0, 0.025, 0.05, 0.075, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.5, 0.6]   # tau of the sweep, s
+  best_previews_s: [0.05, 0.1, 0.2]   # the least-RCP preview law at each Table 5.1 row's targets
+  kernel_points: 801     # samples of each feed-forward kernel over [0, tau] (trapezoid within 0.1 % of the exact RCP)
+  log_weight_bounds:     # log10 of the weights q1, q2 searched for the best preview laws (Table 5.1: 10^8.5-10^10)
+    q1: {min: 6.0, max: 13.0}
+    q2: {min: 4.0, max: 12.0}
+  claim_preview_s: 0.1   # "a preview of 0.1 s buys Y % RCP over the full-state law"
+  claim_step_s: 0.1      # the preview beyond which a further claim_step_s buys less than claim_gain_pct
+  claim_gain_pct: 1.0
+
 envelope:            # beyond the thesis: every system over ISO 8608 road classes and speeds, fixed against adaptive
   classes: [A, B, C, D, E]   # ISO 8608 classes, each at its geometric-mean Gd(n0) (n0 = 0.1 cycles/m)
   speeds: [10.0, 15.0, 20.0, 25.0, 30.0, 40.0]   # m/s

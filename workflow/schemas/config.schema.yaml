@@ -14,6 +14,13 @@ definitions:
     required: [displacement, velocity]
     additionalProperties: false
   nonnegative: {type: number, minimum: 0}
+  range:             # a parameter's bounds (qsusp.search.Bounds checks min < max)
+    type: object
+    properties:
+      min: {type: number}
+      max: {type: number}
+    required: [min, max]
+    additionalProperties: false
   count: {type: integer, minimum: 1}
   frequency: {type: number, exclusiveMinimum: 0, maximum: 10000}   # Hz
   band:
@@ -417,5 +424,54 @@ properties:
           additionalProperties: false
     required: [classes, speeds, waviness, thesis_road, sws_limit_cm, travel_limit_cm, hold_dtl, best_designs, candidates,
                systems]
+    additionalProperties: false
+  # -- after the thesis (chapter `after`): inerter struts and road-preview control --------------------------------
+  inerter:
+    type: object
+    properties:
+      layouts:
+        type: array
+        items: {enum: [conventional, parallel, series, damper_series_k2b, spring_series_cb]}
+        minItems: 1
+        uniqueItems: true
+      bounds:
+        type: object
+        properties:
+          ks: {$ref: "#/definitions/range"}
+          cs: {$ref: "#/definitions/range"}
+          b_kg: {$ref: "#/definitions/range"}
+          k2: {$ref: "#/definitions/range"}
+        required: [ks, cs, b_kg, k2]
+        additionalProperties: false
+      starts:
+        type: object
+        properties:
+          fn_hz: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1}
+          gamma: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1}
+          b_kg: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1}
+          k2: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1}
+        required: [fn_hz, gamma, b_kg, k2]
+        additionalProperties: false
+      unconstrained_dtl_n: {$ref: "#/definitions/positive"}
+    required: [layouts, bounds, starts, unconstrained_dtl_n]
+    additionalProperties: false
+  preview:
+    type: object
+    properties:
+      previews_s: {type: array, items: {$ref: "#/definitions/nonnegative"}, minItems: 1, uniqueItems: true}
+      best_previews_s: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1, uniqueItems: true}
+      kernel_points: {type: integer, minimum: 3}
+      log_weight_bounds:
+        type: object
+        properties:
+          q1: {$ref: "#/definitions/range"}
+          q2: {$ref: "#/definitions/range"}
+        required: [q1, q2]
+        additionalProperties: false
+      claim_preview_s: {$ref: "#/definitions/positive"}
+      claim_step_s: {$ref: "#/definitions/positive"}
+      claim_gain_pct: {$ref: "#/definitions/positive"}
+    required: [previews_s, best_previews_s, kernel_points, log_weight_bounds, claim_preview_s, claim_step_s,
+               claim_gain_pct]
     additionalProperties: false
 required: [outdir, limits, vehicle, road, band, road_profiles, passive]
