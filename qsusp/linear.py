@@ -23,6 +23,7 @@ __all__ = [
     "Band",
     "line_count",
     "LinearModel",
+    "RoadFeedForward",
     "Metrics",
     "frequency_response",
     "output_psd",
@@ -65,6 +66,30 @@ class Band:
 
 
 @dataclass(frozen=True)
+class RoadFeedForward:
+    """A force computed from the road (ahead of the wheel), added to a LinearModel's inputs.
+
+    In the frequency domain the force is u(jw) = T(jw) x0(jw), x0 the road displacement at the
+    wheel; T may hold a preview's advance exp(+j w tau) (a road seen tau seconds before the wheel
+    meets it), which no finite state space can, so the evaluator adds it to the state equations
+    line by line: x' = A x + B [x0, x0'] + b_u u, y = C x + D [x0, x0'] + d_u u.
+
+    Attributes
+    ----------
+    input : ndarray, shape (..., n)
+        b_u, where u enters the state equations.
+    output : ndarray, shape (..., 3)
+        d_u, its direct part of the outputs.
+    transfer : callable
+        f (nf,) Hz -> T, complex, shape (..., nf) (the design batch's leading dimensions).
+    """
+
+    input: np.ndarray
+    output: np.ndarray
+    transfer: object
+
+
+@dataclass(frozen=True)
 class LinearModel:
     """A batch of linear systems with road displacement and velocity as inputs.
 
@@ -80,6 +105,8 @@ class LinearModel:
         Used in error messages.
     states : tuple of str, optional
         State names, for display.
+    feedforward : RoadFeedForward, optional
+        A force from the road ahead (road preview), evaluated in the frequency domain.
     """
 
     A: np.ndarray
@@ -88,6 +115,7 @@ class LinearModel:
     D: np.ndarray
     name: str = "linear model"
     states: tuple = field(default=())
+    feedforward: RoadFeedForward = None
 
     @property
     def batch_shape(self):
@@ -167,8 +195,14 @@ def frequency_response(model, f):
     rhs = np.einsum("...ij,kj->...ki", model.B, road)  # (..., nf, n)
     rhs = np.broadcast_to(rhs, shape + (f.size, n))
     resolvent = jw[:, None, None] * np.eye(n) - A
+    direct = np.einsum("...ij,kj->...ki", model.D, road)
+    if model.feedforward is not None:  # the road-ahead force: u = T(jw) per unit road displacement
+        ff = model.feedforward
+        u = np.asarray(ff.transfer(f))[..., None]
+        rhs = rhs + np.asarray(ff.input)[..., None, :] * u
+        direct = direct + np.asarray(ff.output)[..., None, :] * u
     x = np.linalg.solve(resolvent, rhs[..., None])[..., 0]
-    return np.einsum("...ij,...kj->...ki", model.C, x) + np.einsum("...ij,kj->...ki", model.D, road)
+    return np.einsum("...ij,...kj->...ki", model.C, x) + direct
 
 
 def output_psd(model, road, f):
@@ -324,6 +358,8 @@ def stack_models(models, name="stacked models"):
     LinearModel
         Batch shape (N,), N the total number of designs, in the order given.
     """
+    if any(m.feedforward is not None for m in models):
+        raise ValueError(f"{name}: a model with a road feed-forward cannot be stacked (its transfer is per batch)")
     n = max(m.n_states for m in models)
     parts = {key: [] for key in "ABCD"}
     for m in models:

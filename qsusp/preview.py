@@ -1,0 +1,352 @@
+"""Optimal active control with road preview (a road sensor d = U tau ahead of the wheel).
+
+The plant and index are chapter 5's full-state problem on Thompson's coordinates
+(:func:`qsusp.optimal.thompson_subsystem`),
+
+    x' = A x + B u + G w,     x = (x1 - x0, x2 - x0, x1', x2'),   w = x0' (white road velocity),
+    J = E[q1 (x1 - x0)^2 + q2 (x2 - x1)^2 + u^2],
+
+with the road velocity known over the preview interval [t, t + tau]. The optimal law
+(the continuous-time finite-preview solution of the LQ problem with a white disturbance,
+Tomizuka 1976; Hac 1992 for the quarter car) is the full-state feedback of Table 5.1 plus a
+feed-forward over the previewed road velocity,
+
+    u(t) = -F x(t) + int_0^tau k(sigma) w(t + sigma) d sigma,
+    k(sigma) = -R^-1 B^T exp(A_c^T sigma) P G,      A_c = A - B F,
+
+P the Riccati solution of the problem without preview (white noise beyond the preview
+horizon is unknown, so the feedback is unchanged). The kernel is used in this closed form,
+not as a discrete delay chain: a chain of N delays approximates exp(-j w tau) only below
+about N / (2 tau) rad/s and adds N states per design, whereas the closed form is exact at
+every line of the band. In the frequency domain, per unit road displacement at the wheel,
+the feed-forward force is
+
+    T(jw) = jw int_0^tau k(sigma) e^{jw sigma} d sigma
+          = -jw B^T (A_c^T + jw I)^-1 (e^{jw tau} exp(A_c^T tau) - I) P G,
+
+the factor e^{jw tau} being the preview's advance (equivalently, the delay exp(-j w tau) of
+the wheel's road behind the sensor's). The white-noise intensity of the road scales J only,
+never F or k; the laws are evaluated on the thesis's spectrum by the one evaluator
+(:func:`qsusp.linear.evaluate`, through :class:`qsusp.linear.RoadFeedForward`).
+"""
+
+from dataclasses import dataclass, replace
+
+import numpy as np
+from scipy import linalg
+
+from .linear import RoadFeedForward, evaluate
+from .models import two_mass
+from .optimal import full_state_law, printed_gains, quarter_car_system, thompson_subsystem
+
+__all__ = ["PreviewLaw", "optimal_preview", "preview_law", "kernel", "feedforward_transfer", "sampled_transfer", "preview_model",
+           "preview_structure", "preview_sweep", "preview_kernels", "preview_best", "PREVIEW_COLUMNS",
+           "KERNEL_COLUMNS"]
+
+#: Columns of ``preview.csv`` and ``preview_kernels.csv``.
+PREVIEW_COLUMNS = ["preview_s", "preview_m", "group", "no", "q1", "q2", "rcp", "dtl_n", "sws_cm", "rcp_gain_pct"]
+KERNEL_COLUMNS = ["preview_s", "group", "no", "sigma_s", "kernel_n_per_m"]
+
+
+@dataclass(frozen=True)
+class PreviewLaw:
+    """An optimal preview law u = -F x + int_0^tau k(sigma) w(t + sigma) d sigma.
+
+    Attributes
+    ----------
+    preview_s : float
+        tau, s.
+    F, P, A_c, B, G, R : ndarray
+        Feedback u = -F x, Riccati solution, closed-loop matrix A - B F, the input and
+        disturbance columns and the control weight.
+    J_feedback : float
+        trace(P G G^T): the index without preview per unit disturbance intensity.
+    q1, q2 : float
+        The quarter car's weights (NaN for a general plant).
+    gains : ndarray, shape (4,) or None
+        The quarter car's feedback in the printed convention (``two_mass(..., road_relative=True)``).
+    """
+
+    preview_s: float
+    F: np.ndarray
+    P: np.ndarray
+    A_c: np.ndarray
+    B: np.ndarray
+    G: np.ndarray
+    R: np.ndarray
+    J_feedback: float
+    q1: float = np.nan
+    q2: float = np.nan
+    gains: np.ndarray = None
+
+
+def optimal_preview(A, B, G, Q, R, preview_s, name="system"):
+    """The optimal LQ law with a white disturbance w previewed over [t, t + tau] (any plant).
+
+    Parameters
+    ----------
+    A, B, G : ndarray, shape (n, n), (n, 1), (n, 1)
+        x' = A x + B u + G w.
+    Q : ndarray, shape (n, n)
+    R : float or ndarray, shape (1, 1)
+        J = E[x^T Q x + u^T R u].
+    preview_s : float
+        tau >= 0, s.
+    name : str, optional
+
+    Returns
+    -------
+    PreviewLaw
+    """
+    if not preview_s >= 0:
+        raise ValueError(f"{name}: the preview must be >= 0 s, got {preview_s!r}")
+    A, B, G = (np.atleast_2d(np.asarray(m, dtype=float)) for m in (A, B, G))
+    R = np.asarray(R, dtype=float).reshape(1, 1)
+    law = full_state_law(A, B, Q, R, V=G @ G.T, name=name)
+    return PreviewLaw(preview_s=float(preview_s), F=law.F, P=law.P, A_c=A - B @ law.F, B=B, G=G, R=R,
+                      J_feedback=law.J)
+
+
+def preview_law(vehicle, q1, q2, preview_s):
+    """The optimal quarter-car law with preview ``preview_s`` for chapter 5's index with weights q1, q2 (R = 1).
+
+    Parameters
+    ----------
+    vehicle : QuarterCar
+    q1, q2 : float
+    preview_s : float
+        tau >= 0, s.
+
+    Returns
+    -------
+    PreviewLaw
+        With ``gains``; at tau = 0 the full-state law of :func:`qsusp.optimal.quarter_car_full_state`.
+    """
+    A, B, G, C = thompson_subsystem(quarter_car_system(vehicle))
+    law = optimal_preview(A, B, G, C.T @ np.diag([q1, q2]) @ C, 1.0, preview_s,
+                          name=f"{vehicle.name} preview law q1={q1:.4g}, q2={q2:.4g}")
+    return replace(law, q1=float(q1), q2=float(q2), gains=printed_gains(-law.F[0], "thompson"))
+
+
+def kernel(law, sigma):
+    """The feed-forward kernel k(sigma) = -R^-1 B^T exp(A_c^T sigma) P G (N/m for the quarter car: force per road
+    velocity per second of preview).
+
+    Parameters
+    ----------
+    law : PreviewLaw
+    sigma : array_like
+        Preview times in [0, tau], s.
+
+    Returns
+    -------
+    ndarray
+        k at each sigma.
+    """
+    sigma = np.atleast_1d(np.asarray(sigma, dtype=float))
+    w, V = np.linalg.eig(law.A_c.T)  # A_c is stable with distinct eigenvalues: exp by its eigenvectors
+    left = -(np.linalg.solve(law.R, law.B.T) @ V)[0]
+    right = np.linalg.solve(V, law.P @ law.G)[:, 0]
+    return np.real(np.exp(np.outer(sigma, w)) @ (left * right))
+
+
+def feedforward_transfer(law, f):
+    """T(jw): the feed-forward force per unit road displacement at the wheel (closed form), N/m.
+
+    Parameters
+    ----------
+    law : PreviewLaw
+    f : array_like
+        Hz.
+
+    Returns
+    -------
+    ndarray, complex, shape (nf,)
+    """
+    jw = 2j * np.pi * np.asarray(f, dtype=float)
+    n = law.A_c.shape[0]
+    if law.preview_s == 0.0:
+        return np.zeros(jw.shape, dtype=complex)
+    E = linalg.expm(law.A_c.T * law.preview_s)
+    PG = (law.P @ law.G)[:, 0]
+    rhs = (np.exp(jw * law.preview_s)[:, None] * (E @ PG)[None, :] - PG[None, :])  # (nf, n)
+    x = np.linalg.solve(law.A_c.T[None] + jw[:, None, None] * np.eye(n), rhs[..., None])[..., 0]
+    return -jw * (x @ np.linalg.solve(law.R, law.B.T)[0])
+
+
+def sampled_transfer(sigma, values, f):
+    """T(jw) from a sampled kernel by the trapezoidal rule: jw sum_trapz k(sigma) e^{jw sigma}.
+
+    Parameters
+    ----------
+    sigma, values : array_like, shape (m,)
+        Samples of the kernel (``preview_kernels.csv``).
+    f : array_like
+        Hz.
+
+    Returns
+    -------
+    ndarray, complex, shape (nf,)
+    """
+    sigma, values = np.asarray(sigma, dtype=float), np.asarray(values, dtype=float)
+    jw = 2j * np.pi * np.asarray(f, dtype=float)
+    if sigma.size < 2:
+        return np.zeros(jw.shape, dtype=complex)
+    return jw * np.trapezoid(values[None, :] * np.exp(np.outer(jw, sigma)), sigma, axis=-1)
+
+
+def preview_model(vehicle, laws, transfer=None, name="preview law"):
+    """The quarter car under preview laws as a LinearModel batch for the one evaluator.
+
+    Parameters
+    ----------
+    vehicle : QuarterCar
+    laws : sequence of PreviewLaw
+    transfer : callable, optional
+        f -> T of shape (len(laws), nf); the laws' closed forms by default (a sampled kernel's
+        :func:`sampled_transfer` to check a table).
+    name : str, optional
+
+    Returns
+    -------
+    LinearModel
+        Batch shape (len(laws),).
+    """
+    laws = list(laws)
+    model = two_mass(vehicle, gains=np.array([law.gains for law in laws]), road_relative=True, name=name)
+    # the force acts +u on the body and -u on the wheel (two_mass's convention); states (x1, x2, x1', x2')
+    b_u = np.array([0.0, 0.0, -1.0 / vehicle.wheel_mass, 1.0 / vehicle.body_mass])
+    d_u = np.array([1.0 / vehicle.body_mass, 0.0, 0.0])
+    if transfer is None:
+        transfer = lambda f: np.array([feedforward_transfer(law, f) for law in laws])
+    return model.__class__(model.A, model.B, model.C, model.D, name=name, states=model.states,
+                           feedforward=RoadFeedForward(b_u, d_u, transfer))
+
+
+def _metrics(vehicle, road, band, laws, **kwargs):
+    m = evaluate(preview_model(vehicle, laws, **kwargs), road, band)
+    return m.rcp, m.dtl, m.sws
+
+
+def preview_sweep(vehicle, road, band, designs, previews_s):
+    """Each design's weights with every preview: RCP, DTL, SWS and the RCP gain over no preview.
+
+    Parameters
+    ----------
+    vehicle, road, band
+    designs : DataFrame
+        ``group``, ``no``, ``q1``, ``q2`` (Table 5.1's weight-family designs).
+    previews_s : sequence of float
+        tau values, s.
+
+    Returns
+    -------
+    list of dict
+        :data:`PREVIEW_COLUMNS` per (design, preview).
+    """
+    rows = []
+    for _, d in designs.iterrows():
+        laws = [preview_law(vehicle, d["q1"], d["q2"], tau) for tau in [0.0] + list(previews_s)]
+        rcp, dtl, sws = _metrics(vehicle, road, band, laws)
+        for law, r, t, s in zip(laws[1:], rcp[1:], dtl[1:], sws[1:]):
+            rows.append({"preview_s": law.preview_s, "preview_m": law.preview_s * road.speed, "group": d["group"],
+                         "no": int(d["no"]), "q1": law.q1, "q2": law.q2, "rcp": r, "dtl_n": t, "sws_cm": 100 * s,
+                         "rcp_gain_pct": 100.0 * (rcp[0] - r) / rcp[0]})
+    return rows
+
+
+def preview_kernels(vehicle, road, band, designs, previews_s, points):
+    """Sampled kernels of each design and preview, with the RCP their trapezoidal integral gives.
+
+    Parameters
+    ----------
+    vehicle, road, band
+    designs : DataFrame
+        ``group``, ``no``, ``q1``, ``q2``.
+    previews_s : sequence of float
+        tau > 0 values (tau = 0 has no kernel).
+    points : int
+        Samples over [0, tau].
+
+    Returns
+    -------
+    rows : list of dict
+        :data:`KERNEL_COLUMNS`.
+    checks : list of (group, no, tau, exact RCP, RCP of the sampled kernel)
+    """
+    rows, checks = [], []
+    for _, d in designs.iterrows():
+        laws = [preview_law(vehicle, d["q1"], d["q2"], tau) for tau in previews_s if tau > 0]
+        samples = [np.linspace(0.0, law.preview_s, points) for law in laws]
+        values = [kernel(law, sigma) for law, sigma in zip(laws, samples)]
+        exact = _metrics(vehicle, road, band, laws)[0]
+        sampled = _metrics(vehicle, road, band, laws, transfer=lambda f: np.array(
+            [sampled_transfer(s, v, f) for s, v in zip(samples, values)]))[0]
+        for law, sigma, value, e, s in zip(laws, samples, values, exact, sampled):
+            rows += [{"preview_s": law.preview_s, "group": d["group"], "no": int(d["no"]), "sigma_s": x,
+                      "kernel_n_per_m": k} for x, k in zip(sigma, value)]
+            checks.append((d["group"], int(d["no"]), law.preview_s, float(e), float(s)))
+    return rows, checks
+
+
+def preview_structure(vehicle, road, band, preview_s):
+    """X (n, 2) of log10 (q1, q2) -> Metrics of the preview laws (NaN where a law has no solution).
+
+    A structure for :func:`qsusp.search.best_designs`: the best preview law at a row's targets.
+    """
+    from .errors import QsuspError
+    from .linear import Metrics
+
+    def structure(X):
+        X = np.atleast_2d(np.asarray(X, dtype=float))
+        laws, ok = [], np.ones(len(X), bool)
+        for i, (l1, l2) in enumerate(X):
+            try:
+                laws.append(preview_law(vehicle, 10.0 ** l1, 10.0 ** l2, preview_s))
+            except QsuspError:
+                ok[i] = False
+        out = np.full((3, len(X)), np.nan)
+        if laws:
+            out[:, ok] = np.array(_metrics(vehicle, road, band, laws))
+        return Metrics(rcp=out[0], dtl=out[1], sws=out[2])
+
+    return structure
+
+
+def preview_best(vehicle, road, band, designs, targets, previews_s, log_bounds, settings, method):
+    """The least-RCP preview law at each row's targets, for each preview.
+
+    Parameters
+    ----------
+    vehicle, road, band
+    designs : DataFrame
+        ``group``, ``no``, ``q1``, ``q2``: each row's weights (the start; the other rows of its group too).
+    targets : dict
+        (group, no) -> Targets.
+    previews_s : sequence of float
+    log_bounds : dict
+        ``q1``, ``q2`` -> {min, max} of log10 of the weights.
+    settings, method
+        Of :func:`qsusp.search.best_designs`.
+
+    Returns
+    -------
+    list of (preview_s, group, no, DesignOutcome)
+        The outcome's parameters are log10 q1 and log10 q2 (``log_q1``, ``log_q2``).
+    """
+    from .search import Bounds, DesignProblem, best_designs
+
+    bounds = Bounds(("log_q1", "log_q2"), [log_bounds["q1"]["min"], log_bounds["q2"]["min"]],
+                    [log_bounds["q1"]["max"], log_bounds["q2"]["max"]])
+    results = []
+    for tau in previews_s:
+        structure = preview_structure(vehicle, road, band, tau)
+        for _, d in designs.iterrows():
+            group = designs[designs["group"] == d["group"]]
+            starts = np.log10(group[["q1", "q2"]].to_numpy(dtype=float))
+            labels = tuple(f"weights {d['group']}{n}" for n in group["no"])
+            problem = DesignProblem(f"preview {tau:g} s at table_5_1 row {d['group']}{d['no']}",
+                                    targets[(d["group"], int(d["no"]))], starts, labels)
+            results.append((tau, d["group"], int(d["no"]), best_designs(structure, [problem], bounds, settings,
+                                                                        method)[0]))
+    return results
