@@ -22,6 +22,7 @@ import numpy as np
 import pandas as pd
 
 from .models import two_mass
+from .systems import THESIS_TYPES, table_labels
 
 __all__ = [
     "GROUP_SWS_CM",
@@ -45,17 +46,9 @@ __all__ = [
 #: Working space of each group, cm.
 GROUP_SWS_CM = {"a": 1.5, "b": 2.0, "c": 2.5}
 
-#: The chapters' own-design tables of systems at the three working spaces, with their type labels.
-SYSTEM_TABLES = {
-    "table_4_1": "passive, mw/mb = 0.2",
-    "table_4_2": "passive, mw/mb = 0.125",
-    "table_5_1": "active, full state",
-    "table_5_2": "active, limited state",
-    "table_6_1": "semi-active, full state",
-    "table_6_2": "semi-active, limited state",
-    "table_6_3": "semi-active, limited state + damper",
-    "table_7_1": "slow-active (4 Hz)",
-}
+#: The chapters' own-design tables of systems at the three working spaces, with their type labels (from the
+#: system-type registry, :mod:`qsusp.systems`).
+SYSTEM_TABLES = table_labels(THESIS_TYPES)
 
 
 def on_target(frame, tolerance):

@@ -29,6 +29,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 
 from .linear import LinearModel
+from .models import two_mass
 from .vehicle import damping_coefficient, spring_stiffness
 
 __all__ = ["Layout", "LAYOUTS", "strut_model", "admittance", "evaluate_admittance", "layout_bounds",
@@ -133,6 +134,8 @@ def strut_model(vehicle, layout, ks, cs, b_kg=0.0, k2=np.inf, name=None):
         Outputs body acceleration, tyre load, SWS as every model of the evaluator.
     """
     spec = _layout(layout)
+    if layout == "conventional":  # the thesis's own two-mass model (the same matrices, bit for bit)
+        return two_mass(vehicle, ks, cs, name=name or "conventional strut (ks || cs)")
     ks, cs, b, k2 = np.broadcast_arrays(*(np.asarray(v, dtype=float) for v in (ks, cs, b_kg, k2)))
     shape, nb = ks.shape, spec.branch_states
     mw, mb, kt, ct = vehicle.wheel_mass, vehicle.body_mass, vehicle.tyre_stiffness, vehicle.tyre_damping

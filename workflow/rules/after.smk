@@ -4,6 +4,9 @@
 AFTER_TABLES = {
     "inerter": out("tables/inerter_best.csv"),
     "inerter_active": out("tables/inerter_active.csv"),
+    "preview": out("tables/preview.csv"),
+    "preview_kernels": out("tables/preview_kernels.csv"),
+    "preview_best": out("tables/preview_best.csv"),
 }
 
 
@@ -26,6 +29,29 @@ rule after_inerter:
         qsusp_code=library_code("after_inerter.py"),
     script:
         f"{SCRIPTS}/after_inerter.py"
+
+
+rule after_preview:
+    input:
+        thesis=f"{THESIS}/table_5_1.csv",
+        table_5_1=out("tables/table_5_1.csv"),
+    output:
+        sweep=AFTER_TABLES["preview"],
+        kernels=AFTER_TABLES["preview_kernels"],
+        best=AFTER_TABLES["preview_best"],
+    benchmark:
+        bench("after_preview"),
+    log:
+        log_path("after_preview"),
+    params:
+        vehicle=config["vehicle"],
+        road=config["road"],
+        band=config["band"],
+        best=pick("best", "linear", "sws_rtol", "dtl_rtol", "corrected_targets"),
+        preview=config["preview"],
+        qsusp_code=library_code("after_preview.py"),
+    script:
+        f"{SCRIPTS}/after_preview.py"
 
 
 REPORT_INPUTS["after"] = list(AFTER_TABLES.values())
