@@ -196,12 +196,23 @@ inerter:             # beyond the thesis: passive struts with an inerter (force 
   unconstrained_dtl_n: 1.0e+4   # the DTL limit standing for "none" in the least-RCP row of each working space
 
 preview:             # beyond the thesis: the optimal active law with road preview (a sensor d = U tau ahead of the wheel)
-  previews_s: [0.0, 0.025, 0.05, 0.075, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.5, 0.6]   # tau of the sweep, s
+  previews_s: [0.0, 0.025, 0.05, 0.075, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.6, 0.7]   # tau of the sweep, s
   best_previews_s: [0.05, 0.1, 0.2]   # the least-RCP preview law at each Table 5.1 row's targets
   kernel_points: 801     # samples of each feed-forward kernel over [0, tau] (trapezoid within 0.1 % of the exact RCP)
   log_weight_bounds:     # log10 of the weights q1, q2 searched for the best preview laws (Table 5.1: 10^8.5-10^10)
     q1: {min: 6.0, max: 13.0}
     q2: {min: 4.0, max: 12.0}
+  search:                # the best preview laws: SLSQP over log10 (q1, q2) (settings as best.linear; each trial
+    method: slsqp          # law is a Riccati solution, so a smaller screen than the gain searches)
+    population: 12
+    spread: 0.3
+    polish: 2
+    fd_step: 1.0e-4
+    maxiter: 60
+    ftol: 1.0e-10
+    seed: 20261216
+    select_tol: 1.0e-4
+    bound_rtol: 1.0e-3
   claim_preview_s: 0.1   # "a preview of 0.1 s buys Y % RCP over the full-state law"
   claim_step_s: 0.1      # the preview beyond which a further claim_step_s buys less than claim_gain_pct
   claim_gain_pct: 1.0

@@ -29,7 +29,7 @@ __all__ = [
     "Mass", "Element", "FilterBlock", "ModelDiagram", "draw_model", "diagram_labels",
     "active_diagram", "passive_diagram", "absorber_diagram", "slow_active_diagram", "appendix_diagram",
     "FlowStep", "draw_flowchart", "RuleGraph", "parse_rulegraph", "layered_layout", "draw_graph",
-    "linear_analysis_steps", "nonlinear_analysis_steps", "analysis_figure", "ELEMENT_KINDS",
+    "linear_analysis_steps", "nonlinear_analysis_steps", "analysis_figure", "ELEMENT_KINDS", "strut_diagrams",
 ]
 
 ELEMENT_KINDS = ("spring", "damper", "actuator", "spring+actuator")
@@ -700,5 +700,96 @@ def analysis_figure(steps, title, graph, highlight, graph_title):
     fig, (left, right) = plt.subplots(1, 2, figsize=(11.5, 6.6), gridspec_kw={"width_ratios": [0.9, 2.1]})
     draw_flowchart(steps, title, ax=left)
     draw_graph(graph, highlight, ax=right, title=graph_title)
+    fig.tight_layout()
+    return fig
+
+
+# ---------------------------------------------------------------------------------------------------- inerter struts
+
+
+def _inerter(ax, x, y0, y1, width=0.16):
+    """The inerter's symbol: a rod into a flywheel housing (two plates and a disc between them)."""
+    mid = 0.5 * (y0 + y1)
+    half = 0.2 * (y1 - y0)
+    ax.plot([x, x], [y0, mid - half], color=_INK, lw=1.2)
+    ax.plot([x, x], [mid + half, y1], color=_INK, lw=1.2)
+    for y in (mid - half, mid + half):
+        ax.plot([x - width, x + width], [y, y], color=_INK, lw=1.6)
+    ax.add_patch(Rectangle((x - 0.7 * width, mid - 0.35 * half), 1.4 * width, 0.7 * half, facecolor="#cfd8e3",
+                           edgecolor=_INK, lw=1.0))
+
+
+_STRUT_ELEMENTS = {"ks": ("spring", "k_s"), "k2": ("spring", "k_2"), "cs": ("damper", "c_s"), "b": ("inerter", "b")}
+
+
+def _network_size(node):
+    if isinstance(node, str):
+        return 1.0, 1.0
+    kind, children = node
+    sizes = [_network_size(c) for c in children]
+    if kind == "par":
+        return sum(w for w, _ in sizes), max(h for _, h in sizes)
+    return max(w for w, _ in sizes), sum(h for _, h in sizes)
+
+
+def _draw_network(ax, node, x0, y0, y1):
+    """Draw a network in the column [x0, x0 + width] between heights y0 (wheel side) and y1 (body side)."""
+    width, _ = _network_size(node)
+    if isinstance(node, str):
+        kind, symbol = _STRUT_ELEMENTS[node]
+        x = x0 + 0.5 * width
+        {"spring": _spring, "damper": _damper, "inerter": _inerter}[kind](ax, x, y0, y1)
+        ax.text(x + 0.22, 0.5 * (y0 + y1), _m(symbol), fontsize=10, va="center", ha="left")
+        return x
+    kind, children = node
+    if kind == "par":  # side by side, joined by bars at both ends over the children's terminals
+        xs, x = [], x0
+        for child in children:
+            xs.append(_draw_network(ax, child, x, y0, y1))
+            x += _network_size(child)[0]
+        for y in (y0, y1):
+            ax.plot([min(xs), max(xs)], [y, y], color=_INK, lw=1.2)
+        return 0.5 * (min(xs) + max(xs))
+    heights = [_network_size(c)[1] for c in children]  # in series, stacked, heights in proportion
+    total, y, x = sum(heights), y0, x0 + 0.5 * width
+    for child, h in zip(children, heights):
+        top = y + (y1 - y0) * h / total
+        cx = _draw_network(ax, child, x0 + 0.5 * (width - _network_size(child)[0]), y, top)
+        if abs(cx - x) > 1e-9:
+            for yy in (y, top):
+                ax.plot([cx, x], [yy, yy], color=_INK, lw=1.2)
+        y = top
+    return x
+
+
+def strut_diagrams(networks, titles):
+    """One figure of strut networks between wheel (below) and body (above), side by side.
+
+    Parameters
+    ----------
+    networks : sequence
+        Network trees (``qsusp.inerter.NETWORKS`` values).
+    titles : sequence of str
+
+    Returns
+    -------
+    matplotlib.figure.Figure
+    """
+    fig, axes = plt.subplots(1, len(networks), figsize=(2.2 * len(networks), 3.4))
+    for ax, network, title in zip(np.atleast_1d(axes), networks, titles):
+        width, height = _network_size(network)
+        y0, y1 = 0.0, 1.2 * height
+        ax.add_patch(Rectangle((-0.2, y1), width + 0.4, 0.3, facecolor="#e8e8e8", edgecolor=_INK, lw=1.2))
+        ax.add_patch(Rectangle((-0.2, y0 - 0.3), width + 0.4, 0.3, facecolor="#e8e8e8", edgecolor=_INK, lw=1.2))
+        ax.text(0.5 * width, y1 + 0.15, "body", ha="center", va="center", fontsize=9)
+        ax.text(0.5 * width, y0 - 0.15, "wheel", ha="center", va="center", fontsize=9)
+        x = _draw_network(ax, network, 0.0, y0 + 0.1, y1 - 0.1)
+        for y, yy in ((y0, y0 + 0.1), (y1 - 0.1, y1)):
+            ax.plot([x, x], [y, yy], color=_INK, lw=1.2)
+        ax.set_title(title, fontsize=9)
+        ax.set_xlim(-0.4, width + 0.6)
+        ax.set_ylim(y0 - 0.5, y1 + 0.5)
+        ax.set_aspect("equal")
+        ax.axis("off")
     fig.tight_layout()
     return fig

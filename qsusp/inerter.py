@@ -32,8 +32,8 @@ from .linear import LinearModel
 from .models import two_mass
 from .vehicle import damping_coefficient, spring_stiffness
 
-__all__ = ["Layout", "LAYOUTS", "strut_model", "admittance", "evaluate_admittance", "layout_bounds",
-           "layout_starts", "inerter_problems", "full_state_reference", "inerter_best", "INERTER_COLUMNS"]
+__all__ = ["Layout", "LAYOUTS", "NETWORKS", "strut_model", "admittance", "evaluate_admittance", "layout_bounds",
+           "layout_starts", "inerter_problems", "full_state_reference", "inerter_best", "layout_summary", "gap_recovered", "INERTER_COLUMNS"]
 
 
 @dataclass(frozen=True)
@@ -71,6 +71,15 @@ LAYOUTS = {layout.name: layout for layout in (
     Layout("spring_series_cb", "ks || (k2 - (cs || b))", ("ks", "cs", "b_kg", "k2"),
            "ks/s + 1/(s/k2 + 1/(cs + b_kg*s))", 2),
 )}
+
+#: Each layout's network as a tree for the diagrams: ("par" | "ser", [children]), leaves "ks", "cs", "b", "k2".
+NETWORKS = {
+    "conventional": ("par", ["ks", "cs"]),
+    "parallel": ("par", ["ks", "cs", "b"]),
+    "series": ("par", ["ks", ("ser", ["cs", "b"])]),
+    "damper_series_k2b": ("par", ["ks", ("ser", ["cs", ("par", ["k2", "b"])])]),
+    "spring_series_cb": ("par", ["ks", ("ser", ["k2", ("par", ["cs", "b"])])]),
+}
 
 #: The columns of ``inerter_best.csv``, in order.
 INERTER_COLUMNS = ["layout", "group", "no", "sws_target_cm", "dtl_target_n", "ks", "cs", "b_kg", "k2", "admittance",
@@ -385,3 +394,86 @@ def inerter_best(vehicle, road, band, targets, layouts, bounds, starts, settings
                          "sws_cm": 100.0 * o.sws, "rcp_gain_pct": gain, "targets_met": o.targets_met,
                          "status": o.status, "reason": o.reason, "on_bound": " ".join(o.on_bound)})
     return rows
+
+
+def layout_summary(frame):
+    """Per inerter layout: its largest RCP gain over the best conventional strut at equal targets, and where.
+
+    Also the largest DTL cut where the conventional strut cannot meet a row: the conventional strut's least DTL at
+    the row's SWS minus the layout's DTL there.
+
+    Parameters
+    ----------
+    frame : DataFrame
+        ``inerter_best.csv``.
+
+    Returns
+    -------
+    DataFrame
+        ``layout, network, largest_gain_pct, at_group, at_no, at_ks, at_b_kg, at_k2, rows_met, conventional_met,
+        rows_met_where_conventional_not, largest_floor_cut_n``.
+    """
+    import pandas as pd
+
+    rows = []
+    conv = frame[frame["layout"] == "conventional"].set_index(["group", "no"])
+    for layout in [lay for lay in LAYOUTS if lay != "conventional" and lay in set(frame["layout"])]:
+        part = frame[frame["layout"] == layout].set_index(["group", "no"])
+        gains = part["rcp_gain_pct"].dropna()
+        best = gains.idxmax() if len(gains) else None
+        conv_met = conv["targets_met"].astype(bool).reindex(part.index)
+        met = part["targets_met"].astype(bool)
+        # where the conventional strut is at its DTL floor: by how much less tyre load the layout has at that SWS
+        # (its own floor, or, where it meets the row, its DTL at the row's limit: a lower bound of the cut)
+        floors = conv[conv["status"] == "dtl floor"]["dtl_n"]
+        own = part.loc[floors.index.intersection(part.index), "dtl_n"]
+        cut = (floors.reindex(own.index) - own).max() if len(own) else np.nan
+        rows.append({"layout": layout, "network": LAYOUTS[layout].network,
+                     "largest_gain_pct": float(gains.max()) if best is not None else np.nan,
+                     "at_group": best[0] if best is not None else "", "at_no": best[1] if best is not None else -1,
+                     **{f"at_{p}": float(part.loc[best, p]) if best is not None else np.nan
+                        for p in ("ks", "b_kg", "k2")},
+                     "rows_met": int(met.sum()), "conventional_met": int(conv_met.sum()),
+                     "rows_met_where_conventional_not": int((met & ~conv_met).sum()),
+                     "largest_floor_cut_n": float(cut)})
+    return pd.DataFrame(rows)
+
+
+def gap_recovered(frame, active):
+    """Share of the RCP gap between the best conventional strut and the full-state law an inerter strut recovers.
+
+    At each working space's conventional optimum (rows ``no`` 0: equal SWS and DTL for all), the best layout's
+    (RCP_conventional - RCP_layout) / (RCP_conventional - RCP_active).
+
+    Parameters
+    ----------
+    frame : DataFrame
+        ``inerter_best.csv``.
+    active : DataFrame
+        ``inerter_active.csv`` (``group``, ``rcp``, ``targets_met``): the full-state law at the same targets.
+
+    Returns
+    -------
+    DataFrame
+        ``group, sws_target_cm, dtl_target_n, rcp_conventional, best_layout, rcp_layout, rcp_active,
+        recovered_pct``.
+    """
+    import pandas as pd
+
+    rows = []
+    matched = frame[frame["no"] == 0]
+    for group, part in matched.groupby("group", sort=True):
+        conv = part[part["layout"] == "conventional"].iloc[0]
+        ref = active[(active["group"] == group) & active["targets_met"].astype(bool)]
+        others = part[(part["layout"] != "conventional") & part["targets_met"].astype(bool)]
+        if not bool(conv["targets_met"]) or ref.empty:
+            continue
+        best = others.loc[others["rcp"].idxmin()] if len(others) else None
+        rcp_layout = min(float(best["rcp"]), float(conv["rcp"])) if best is not None else float(conv["rcp"])
+        layout = best["layout"] if best is not None and float(best["rcp"]) < float(conv["rcp"]) else "conventional"
+        rcp_active = float(ref["rcp"].iloc[0])
+        rows.append({"group": group, "sws_target_cm": conv["sws_target_cm"], "dtl_target_n": conv["dtl_target_n"],
+                     "rcp_conventional": float(conv["rcp"]), "best_layout": layout, "rcp_layout": rcp_layout,
+                     "rcp_active": rcp_active,
+                     "recovered_pct": 100.0 * (float(conv["rcp"]) - rcp_layout) / (float(conv["rcp"]) - rcp_active)})
+    return pd.DataFrame(rows)

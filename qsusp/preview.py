@@ -40,7 +40,8 @@ from .models import two_mass
 from .optimal import full_state_law, printed_gains, quarter_car_system, thompson_subsystem
 
 __all__ = ["PreviewLaw", "optimal_preview", "preview_law", "kernel", "feedforward_transfer", "sampled_transfer", "preview_model",
-           "preview_structure", "preview_sweep", "preview_kernels", "preview_best", "PREVIEW_COLUMNS",
+           "preview_structure", "preview_sweep", "preview_kernels", "preview_best", "preview_saturation",
+           "preview_claim", "PREVIEW_COLUMNS",
            "KERNEL_COLUMNS"]
 
 #: Columns of ``preview.csv`` and ``preview_kernels.csv``.
@@ -350,3 +351,62 @@ def preview_best(vehicle, road, band, designs, targets, previews_s, log_bounds, 
             results.append((tau, d["group"], int(d["no"]), best_designs(structure, [problem], bounds, settings,
                                                                         method)[0]))
     return results
+
+
+def preview_saturation(sweep, step_s, gain_pct):
+    """Per design row, the preview beyond which a further ``step_s`` buys less than ``gain_pct`` RCP.
+
+    The least tau of the sweep such that for it and every longer preview tau' of the sweep with tau' + step_s
+    also in the sweep, (RCP(tau') - RCP(tau' + step_s)) / RCP(tau') < gain_pct / 100.
+
+    Parameters
+    ----------
+    sweep : DataFrame
+        ``preview.csv``.
+    step_s, gain_pct : float
+
+    Returns
+    -------
+    DataFrame
+        ``group, no, saturation_s, saturation_m, gain_at_saturation_pct`` (NaN where no such tau is in the sweep).
+    """
+    import pandas as pd
+
+    rows = []
+    for (group, no), part in sweep.groupby(["group", "no"], sort=True):
+        taus = part["preview_s"].to_numpy(dtype=float)
+        rcp = dict(zip(np.round(taus, 9), part["rcp"].to_numpy(dtype=float)))
+        speed = float((part["preview_m"] / part["preview_s"]).dropna().iloc[0]) if (taus > 0).any() else np.nan
+        further = {}
+        for t in taus:
+            later = rcp.get(round(t + step_s, 9))
+            if later is not None:
+                further[t] = 100.0 * (rcp[round(t, 9)] - later) / rcp[round(t, 9)]
+        found = [t for t in sorted(further) if all(g < gain_pct for u, g in further.items() if u >= t)]
+        t = found[0] if found else np.nan
+        rows.append({"group": group, "no": int(no), "saturation_s": t, "saturation_m": t * speed,
+                     "gain_at_saturation_pct": float(part.loc[np.isclose(taus, t), "rcp_gain_pct"].iloc[0])
+                     if found else np.nan})
+    return pd.DataFrame(rows)
+
+
+def preview_claim(best, preview_s):
+    """Mean and range of the RCP gains of the best preview laws at ``preview_s`` over Table 5.1's laws (rows met).
+
+    Parameters
+    ----------
+    best : DataFrame
+        ``preview_best.csv``.
+    preview_s : float
+
+    Returns
+    -------
+    dict
+        ``mean_pct, min_pct, max_pct, rows`` (rows whose targets are met).
+    """
+    part = best[np.isclose(best["preview_s"], preview_s) & best["targets_met"].astype(bool)]
+    gains = part["rcp_gain_pct"].to_numpy(dtype=float)
+    if gains.size == 0:
+        return {"mean_pct": np.nan, "min_pct": np.nan, "max_pct": np.nan, "rows": 0}
+    return {"mean_pct": float(gains.mean()), "min_pct": float(gains.min()), "max_pct": float(gains.max()),
+            "rows": int(gains.size)}

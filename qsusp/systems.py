@@ -19,7 +19,7 @@ from dataclasses import dataclass, field
 import numpy as np
 
 __all__ = ["SystemType", "SYSTEM_TYPES", "THESIS_TYPES", "register", "get_system", "table_labels", "build_model", "structure",
-           "bounds_for", "fixed_designs", "plot_style"]
+           "bounds_for", "fixed_designs", "plot_style", "comparison_systems"]
 
 
 @dataclass(frozen=True)
@@ -240,3 +240,49 @@ _register_inerters()
 register(SystemType("preview", "active, full state with preview",
                     (("q1", "-"), ("q2", "-"), ("preview_s", "s")), _preview, "preview_best", (),
                     {"color": "tab:pink", "marker": "*"}))
+
+
+def comparison_systems(tables, inerter=None, preview_best=None, tolerance=None):
+    """Every system of the registered types in one long table, for an RCP-DTL comparison as Figs 8.1-8.3.
+
+    Parameters
+    ----------
+    tables : dict
+        Result table name (a registered type's :attr:`SystemType.table`) -> DataFrame with ``group, no, rcp,
+        dtl_n, sws_cm`` (the chapters' tables).
+    inerter : DataFrame, optional
+        ``inerter_best.csv``: each layout's rows with targets met become systems of its ``inerter_<layout>`` type.
+    preview_best : DataFrame, optional
+        ``preview_best.csv``: rows with targets met become ``preview`` systems, labelled with their preview.
+    tolerance : float, optional
+        Keep only systems within this relative tolerance of their group's working space (``compare.on_target``).
+
+    Returns
+    -------
+    DataFrame
+        ``type, label, group, no, rcp, dtl_n, sws_cm`` in the registry's order.
+    """
+    import pandas as pd
+
+    from .compare import on_target
+
+    by_table = {t.table: t for t in SYSTEM_TYPES.values() if t.table}
+    frames = []
+    for table, frame in tables.items():
+        t = by_table[table]
+        frames.append(frame[["group", "no", "rcp", "dtl_n", "sws_cm"]].assign(type=t.name, label=t.label))
+    if inerter is not None:
+        met = inerter[inerter["targets_met"].astype(bool) & (inerter["layout"] != "conventional")]
+        for layout, part in met.groupby("layout", sort=False):
+            t = get_system(f"inerter_{layout}")
+            frames.append(part[["group", "no", "rcp", "dtl_n", "sws_cm"]].assign(type=t.name, label=t.label))
+    if preview_best is not None:
+        met = preview_best[preview_best["targets_met"].astype(bool)]
+        t = get_system("preview")
+        for tau, part in met.groupby("preview_s", sort=True):
+            frames.append(part[["group", "no", "rcp", "dtl_n", "sws_cm"]].assign(
+                type=t.name, label=f"{t.label} {tau:g} s"))
+    out = pd.concat(frames, ignore_index=True)[["type", "label", "group", "no", "rcp", "dtl_n", "sws_cm"]]
+    if tolerance is not None:
+        out = out[on_target(out, tolerance)].reset_index(drop=True)
+    return out

@@ -7,7 +7,12 @@ AFTER_TABLES = {
     "preview": out("tables/preview.csv"),
     "preview_kernels": out("tables/preview_kernels.csv"),
     "preview_best": out("tables/preview_best.csv"),
+    "claims": out("tables/after_claims.csv"),
+    "layouts": out("tables/inerter_layouts.csv"),
+    "gaps": out("tables/inerter_gap.csv"),
+    "saturation": out("tables/preview_saturation.csv"),
 }
+AFTER_FIGURES = figure_outputs("after", ["fig_after_1", "fig_after_2", "fig_after_3"])
 
 
 rule after_inerter:
@@ -54,7 +59,52 @@ rule after_preview:
         f"{SCRIPTS}/after_preview.py"
 
 
-REPORT_INPUTS["after"] = list(AFTER_TABLES.values())
+rule after_claims:
+    input:
+        inerter=AFTER_TABLES["inerter"],
+        inerter_active=AFTER_TABLES["inerter_active"],
+        preview=AFTER_TABLES["preview"],
+        preview_best=AFTER_TABLES["preview_best"],
+    output:
+        claims=AFTER_TABLES["claims"],
+        layouts=AFTER_TABLES["layouts"],
+        gaps=AFTER_TABLES["gaps"],
+        saturation=AFTER_TABLES["saturation"],
+    benchmark:
+        bench("after_claims"),
+    log:
+        log_path("after_claims"),
+    params:
+        preview=pick("preview", "claim_preview_s", "claim_step_s", "claim_gain_pct"),
+        qsusp_code=library_code("after_claims.py"),
+    script:
+        f"{SCRIPTS}/after_claims.py"
+
+
+rule after_figures:
+    input:
+        # the chapters' tables of chapter 8 (compare.smk is read after this file: looked up when the plan is built)
+        unpack(lambda wildcards: {name: path for name, path in COMPARE_TABLES.items() if name.startswith("table_")}),
+        inerter=AFTER_TABLES["inerter"],
+        inerter_active=AFTER_TABLES["inerter_active"],
+        preview=AFTER_TABLES["preview"],
+        preview_best=AFTER_TABLES["preview_best"],
+    output:
+        **AFTER_FIGURES,
+    benchmark:
+        bench("after_figures"),
+    log:
+        log_path("after_figures"),
+    params:
+        layouts=config["inerter"]["layouts"],
+        sws_tol=config["compare"]["claims"]["sws_tol"],
+        group="c",
+        qsusp_code=library_code("after_figures.py"),
+    script:
+        f"{SCRIPTS}/after_figures.py"
+
+
+REPORT_INPUTS["after"] = list(AFTER_TABLES.values()) + list(AFTER_FIGURES.values())
 
 
 rule after:

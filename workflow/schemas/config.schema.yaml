@@ -468,10 +468,25 @@ properties:
           q2: {$ref: "#/definitions/range"}
         required: [q1, q2]
         additionalProperties: false
+      search:
+        type: object
+        properties:
+          method: {enum: [slsqp]}
+          population: {$ref: "#/definitions/count"}
+          spread: {$ref: "#/definitions/positive"}
+          polish: {$ref: "#/definitions/count"}
+          fd_step: {$ref: "#/definitions/positive"}
+          maxiter: {$ref: "#/definitions/count"}
+          ftol: {$ref: "#/definitions/positive"}
+          seed: {type: integer, minimum: 0}
+          select_tol: {$ref: "#/definitions/positive"}
+          bound_rtol: {$ref: "#/definitions/positive"}
+        required: [method, population, spread, polish, fd_step, maxiter, ftol, seed, select_tol, bound_rtol]
+        additionalProperties: false
       claim_preview_s: {$ref: "#/definitions/positive"}
       claim_step_s: {$ref: "#/definitions/positive"}
       claim_gain_pct: {$ref: "#/definitions/positive"}
-    required: [previews_s, best_previews_s, kernel_points, log_weight_bounds, claim_preview_s, claim_step_s,
+    required: [previews_s, best_previews_s, kernel_points, log_weight_bounds, search, claim_preview_s, claim_step_s,
                claim_gain_pct]
     additionalProperties: false
 required: [outdir, limits, vehicle, road, band, road_profiles, passive]

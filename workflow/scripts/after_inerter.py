@@ -2,6 +2,12 @@
 least-RCP design of every strut layout (qsusp.inerter, SLSQP on the one linear evaluator) beside the best
 conventional strut, and the least-RCP full-state active law at each working space's equal SWS and DTL."""
 
+import os
+
+# Every trial design is a few 4 x 4 to 6 x 6 solves: BLAS threads only contend for the cores (one thread was 11 times
+# faster for the preview laws, measured side by side on the shared 2-core machine); set before numpy loads.
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
 import pandas as pd
 
 from qsusp import Band, QuarterCar, Road

@@ -1,6 +1,12 @@
 """Road preview: Table 5.1's weight-family laws with every preview of the sweep, their feed-forward kernels, and the
 least-RCP preview law at each Table 5.1 row's targets (qsusp.preview through the one linear evaluator)."""
 
+import os
+
+# Every trial design is a few 4 x 4 to 6 x 6 solves: BLAS threads only contend for the cores (one thread was 11 times
+# faster for the preview laws, measured side by side on the shared 2-core machine); set before numpy loads.
+os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
+
 import pandas as pd
 
 from qsusp import Band, QuarterCar, Road
@@ -29,7 +35,7 @@ fix = corrections_for(best["corrected_targets"], "table_5_1")
 targets = {(r["group"], int(r["no"])): Targets(fix.get((r["group"], int(r["no"])), {}).get("sws_cm", r["sws_cm"]) / 100.0,
                                                fix.get((r["group"], int(r["no"])), {}).get("dtl_n", r["dtl_n"]),
                                                best["sws_rtol"], best["dtl_rtol"]) for _, r in thesis.iterrows()}
-method, settings = settings_from_config(best["linear"])
+method, settings = settings_from_config(preview["search"])
 rows = []
 reference = {(d["group"], int(d["no"])): d["rcp"] for _, d in designs.iterrows()}
 for tau, group, no, o in preview_best(vehicle, road, band, designs, targets, preview["best_previews_s"],
