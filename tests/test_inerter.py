@@ -74,3 +74,35 @@ def test_unconstrained_rows_lead_each_group(thesis_dir):
     assert np.isnan(rows[0][3]) and rows[0][4].dtl == 1.0e4
     assert rows[3][3] == 862.0 and len(rows) == 12
     assert INERTER_COLUMNS[:2] == ["layout", "group"] and INERTER_COLUMNS[-1] == "on_bound"
+
+
+def _frame():
+    import pandas as pd
+
+    rows = []
+    for layout, rcp0, rcp1, st1 in (("conventional", 1.06, 1.061, "dtl floor"), ("parallel", 1.05, 1.07, "dtl floor"),
+                                    ("damper_series_k2b", 1.04, 1.072, "met")):
+        rows.append({"layout": layout, "group": "c", "no": 0, "sws_target_cm": 2.5, "dtl_target_n": 824.0,
+                     "ks": 5e3, "cs": 1.2e3, "b_kg": 1.0, "k2": 2e5, "rcp": rcp0, "dtl_n": 824.0, "sws_cm": 2.5,
+                     "rcp_gain_pct": 100 * (1.06 - rcp0) / 1.06, "targets_met": True, "status": "met"})
+        rows.append({"layout": layout, "group": "c", "no": 1, "sws_target_cm": 2.5, "dtl_target_n": 770.0,
+                     "ks": 6e3, "cs": 1.1e3, "b_kg": 2.0, "k2": 1e5, "rcp": rcp1,
+                     "dtl_n": {"conventional": 823.0, "parallel": 820.0, "damper_series_k2b": 770.0}[layout],
+                     "sws_cm": 2.5, "rcp_gain_pct": np.nan, "targets_met": st1 == "met", "status": st1})
+    return pd.DataFrame(rows)
+
+
+def test_layout_summary_and_recovered_gap_from_a_table():
+    import pandas as pd
+
+    from qsusp.inerter import gap_recovered, layout_summary
+
+    summary = layout_summary(_frame()).set_index("layout")
+    assert summary.loc["damper_series_k2b", "largest_gain_pct"] == pytest.approx(100 * 0.02 / 1.06)
+    assert summary.loc["damper_series_k2b", "rows_met_where_conventional_not"] == 1
+    assert summary.loc["damper_series_k2b", "largest_floor_cut_n"] == pytest.approx(53.0)
+    assert summary.loc["parallel", "largest_floor_cut_n"] == pytest.approx(3.0)
+    active = pd.DataFrame({"group": ["c"], "rcp": [0.96], "targets_met": [True]})
+    gap = gap_recovered(_frame(), active).iloc[0]
+    assert gap["best_layout"] == "damper_series_k2b"
+    assert gap["recovered_pct"] == pytest.approx(100 * (1.06 - 1.04) / (1.06 - 0.96))

@@ -83,3 +83,19 @@ def test_index_falls_by_the_kernel_energy():
         assert J == pytest.approx(expected, rel=2e-3)  # the band's truncation at 2 kHz
         assert J < previous
         previous = J
+
+
+def test_saturation_and_claim_read_the_tables():
+    import pandas as pd
+
+    from qsusp.preview import preview_claim, preview_saturation
+
+    taus = np.array([0.0, 0.1, 0.2, 0.3, 0.4])
+    rcp = np.array([1.0, 0.8, 0.75, 0.745, 0.744])  # further 0.1 s: 20, 6.25, 0.67, 0.13 %
+    sweep = pd.DataFrame({"preview_s": taus, "preview_m": 20 * taus, "group": "c", "no": 2, "q1": 1.0, "q2": 1.0,
+                          "rcp": rcp, "dtl_n": 800.0, "sws_cm": 2.5, "rcp_gain_pct": 100 * (1 - rcp)})
+    s = preview_saturation(sweep, 0.1, 1.0).iloc[0]
+    assert s["saturation_s"] == pytest.approx(0.2) and s["saturation_m"] == pytest.approx(4.0)
+    best = pd.DataFrame({"preview_s": [0.1, 0.1, 0.2], "rcp_gain_pct": [10.0, 20.0, 30.0],
+                         "targets_met": [True, True, True]})
+    assert preview_claim(best, 0.1) == {"mean_pct": 15.0, "min_pct": 10.0, "max_pct": 20.0, "rows": 2}
