@@ -114,7 +114,7 @@ def semiactive_design_for_targets(vehicle, family, profiles, sample_rate, sws_ta
     InfeasibleDesignError
         If no weights meet the targets within ``rtol``.
     """
-    from . import semiactive as sa  # the compiled simulator, imported only where a semi-active search runs
+    from .. import semiactive as sa  # the compiled simulator, imported only where a semi-active search runs
 
     if family not in sa.FAMILIES:
         raise ValueError(f"semiactive_design_for_targets: family must be one of {sa.FAMILIES}, got {family!r}")
