@@ -194,6 +194,9 @@ inerter:             # beyond the thesis: passive struts with an inerter (force 
   starts: {fn_hz: [1.0, 1.5], gamma: [0.4], b_kg: [50.0, 200.0], k2: [1.0e+5]}   # grid of starts (and the row's
                                                                                 # conventional design)
   unconstrained_dtl_n: 1.0e+4   # the DTL limit standing for "none" in the least-RCP row of each working space
+  stiffness:             # Smith and Wang's question: least RCP of each layout at a held static stiffness, no SWS/DTL limit
+    ks: [10000.0, 20000.0, 40000.0, 60000.0, 90000.0]   # N/m
+    gamma: [0.1, 0.2, 0.4, 0.8, 1.6]   # damping ratios of the starts at each ks
 
 preview:             # beyond the thesis: the optimal active law with road preview (a sensor d = U tau ahead of the wheel)
   previews_s: [0.0, 0.025, 0.05, 0.075, 0.1, 0.15, 0.2, 0.25, 0.3, 0.35, 0.4, 0.45, 0.5, 0.6, 0.7]   # tau of the sweep, s

@@ -28,12 +28,13 @@ from dataclasses import dataclass, replace
 
 import numpy as np
 
-from .linear import LinearModel
+from .linear import LinearModel, evaluate
 from .models import two_mass
 from .vehicle import damping_coefficient, spring_stiffness
 
 __all__ = ["Layout", "LAYOUTS", "NETWORKS", "strut_model", "admittance", "evaluate_admittance", "layout_bounds",
-           "layout_starts", "inerter_problems", "full_state_reference", "inerter_best", "layout_summary", "gap_recovered", "INERTER_COLUMNS"]
+           "layout_starts", "inerter_problems", "full_state_reference", "inerter_best", "layout_summary", "gap_recovered",
+           "stiffness_study", "INERTER_COLUMNS"]
 
 
 @dataclass(frozen=True)
@@ -477,3 +478,80 @@ def gap_recovered(frame, active):
                      "rcp_active": rcp_active,
                      "recovered_pct": 100.0 * (float(conv["rcp"]) - rcp_layout) / (float(conv["rcp"]) - rcp_active)})
     return pd.DataFrame(rows)
+
+
+def stiffness_study(vehicle, road, band, layouts, ks_values, gammas, bounds, starts, settings, method):
+    """The least RCP of each layout at a fixed static stiffness, with no SWS or DTL limit (Smith and Wang's question).
+
+    The constrained optimiser of the best designs (:func:`qsusp.search.best_designs`) on a structure whose SWS
+    always equals its target and whose DTL is always within its limit, so that only the RCP and the bounds act;
+    ``ks`` is held, the layout's other parameters are searched from the config's grid.
+
+    Parameters
+    ----------
+    vehicle, road, band
+    layouts : sequence of str
+        Keys of :data:`LAYOUTS` (``conventional`` is always included).
+    ks_values : sequence of float
+        Static stiffnesses, N/m.
+    gammas : sequence of float
+        Damping ratios of the conventional strut's starts at each ks (its RCP has more than one minimum in cs at
+        stiff springs).
+    bounds, starts : dict
+        The config's ``inerter.bounds`` and ``inerter.starts``.
+    settings, method
+        Of :func:`qsusp.search.best_designs`.
+
+    Returns
+    -------
+    list of dict
+        ``layout, ks, cs, b_kg, k2, rcp, dtl_n, sws_cm, rcp_gain_pct`` (gain against the conventional strut at
+        the same ks), ``on_bound``.
+    """
+    from .linear import Metrics
+    from .search import Bounds, DesignProblem, Targets, best_designs
+
+    rows = []
+    for ks in ks_values:
+        conventional_rcp = None
+        for layout in ["conventional"] + [lay for lay in layouts if lay != "conventional"]:
+            names = tuple(p for p in LAYOUTS[layout].parameters if p != "ks")
+            full = layout_bounds(layout, bounds)
+            keep = [k for k, p in enumerate(full.names) if p != "ks"]
+            free = Bounds(names, full.lower[keep], full.upper[keep])
+
+            def true(X, layout=layout, names=names, ks=ks):
+                return evaluate(strut_model(vehicle, layout, ks=ks, **{p: X[:, k] for k, p in enumerate(names)}),
+                                road, band, require_stable=False)
+
+            def rcp_only(X, true=true):
+                m = true(np.asarray(X, dtype=float))
+                ones = np.where(np.isfinite(m.rcp), 1.0, np.nan)
+                return Metrics(rcp=m.rcp, dtl=0.5 * ones, sws=ones)  # SWS on target, DTL within 1 N: RCP alone
+
+            # seeds: every design found at this ks, with the least inertance and either extreme of k2 (the layouts
+            # nearest it: a stiff k2 or a soft one turns a k2 layout into the parallel or the series strut)
+            seeds = [(f"{r['layout']} optimum, k2 {k2}", {"ks": ks, "cs": r["cs"], "k2": bounds["k2"][k2],
+                                                         "b_kg": bounds["b_kg"]["min"] if np.isnan(r["b_kg"])
+                                                         else r["b_kg"]})
+                     for r in rows if r["ks"] == ks for k2 in ("min", "max")]
+            seeds += [(f"gamma {g:g} at ks", {"ks": ks, "cs": damping_coefficient(g, ks, vehicle.body_mass),
+                                               "b_kg": bounds["b_kg"]["min"], "k2": bounds["k2"]["max"]})
+                      for g in gammas]
+            X, labels = layout_starts(layout, vehicle, starts, seeds)
+            X = X[:, [LAYOUTS[layout].parameters.index(p) for p in names]]
+            unique, index = np.unique(X, axis=0, return_index=True)
+            problem = DesignProblem(f"{layout} at ks = {ks:g} N/m", Targets(1.0, 1.0, 0.0, 0.0), unique,
+                                    tuple(labels[i] for i in index))
+            o = best_designs(rcp_only, [problem], free, settings, method)[0]
+            x = np.array([[o.parameters[p] for p in names]])
+            m = true(x)
+            rcp = float(m.rcp[0])
+            if conventional_rcp is None:
+                conventional_rcp = rcp
+            rows.append({"layout": layout, "ks": float(ks), **{p: o.parameters.get(p, np.nan) for p in
+                                                               ("cs", "b_kg", "k2")},
+                         "rcp": rcp, "dtl_n": float(m.dtl[0]), "sws_cm": 100.0 * float(m.sws[0]),
+                         "rcp_gain_pct": 100.0 * (conventional_rcp - rcp) / conventional_rcp,
+                         "on_bound": " ".join(o.on_bound)})
+    return rows

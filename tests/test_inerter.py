@@ -106,3 +106,20 @@ def test_layout_summary_and_recovered_gap_from_a_table():
     gap = gap_recovered(_frame(), active).iloc[0]
     assert gap["best_layout"] == "damper_series_k2b"
     assert gap["recovered_pct"] == pytest.approx(100 * (1.06 - 1.04) / (1.06 - 0.96))
+
+
+def test_a_parallel_inerter_helps_a_stiff_spring():
+    # Smith and Wang's pattern: at a held stiff spring and no working-space limit the parallel inerter lowers the
+    # least RCP (it is seeded with the conventional optimum at the least inertance, so it cannot end worse)
+    import yaml
+
+    from qsusp.inerter import stiffness_study
+    from qsusp.search import settings_from_config
+
+    config = yaml.safe_load(open(__import__("pathlib").Path(__file__).parents[1] / "config.yaml"))
+    method, settings = settings_from_config(config["best"]["linear"])
+    rows = stiffness_study(QuarterCar(250.0, 50.0, 120000.0), Road(roughness=3.14e-6, exponent=2.5, speed=20.0),
+                           Band(0.25, 15.0, 0.25), ["parallel"], [90000.0], [0.2, 0.4, 0.8],
+                           config["inerter"]["bounds"], config["inerter"]["starts"], settings, method)
+    assert [r["layout"] for r in rows] == ["conventional", "parallel"]
+    assert rows[1]["rcp_gain_pct"] > 5.0 and rows[1]["b_kg"] > 10.0

@@ -2,7 +2,7 @@ order: 110
 title: "After the thesis: inerter struts and road preview, at equal working space and tyre load"
 method: |
   {% set lay = tables["Inerter layouts"] %}{% set gap = tables["Inerter gap"] %}{% set cl = tables["After claims"] %}
-  {% set sat = tables["Preview saturation"] %}
+  {% set sat = tables["Preview saturation"] %}{% set st = tables["Inerter stiffness"] %}
   <p><b>Inerter struts.</b> An inerter's force is b times the relative acceleration of its terminals (admittance b s, the
   dual of a spring's k/s). Five struts between body and wheel (Fig after.1), each a network of the spring k<sub>s</sub>, the
   damper c<sub>s</sub>, one inerter b and at most one further spring k<sub>2</sub>, the class of struts with one damper and one
@@ -25,7 +25,14 @@ method: |
   weighting, and springs as soft as the bound allows, an inerter buys next to nothing. The gains the layouts with k<sub>2</sub> show come
   from k<sub>2</sub> in series with the damper (a relaxation damper that lowers the tyre load), not from b. At equal SWS and DTL the best
   strut recovers {% for r in gap.itertuples() %}{{ "%.2f" | format(r.recovered_pct) }} % ({{ r.sws_target_cm }} cm){{ ", " if not loop.last }}{% endfor %}
-  of the RCP gap between the conventional strut and the full-state active law (table "Inerter gap").</p>
+  of the RCP gap between the conventional strut and the full-state active law (table "Inerter gap").
+  <i>At a held spring</i> (table "Inerter stiffness": least RCP of each layout at fixed k<sub>s</sub>, no SWS or DTL limit, as Smith and
+  Wang asked) the pattern they report appears: the gains grow with the static stiffness,
+  {% for lay in st.layout.unique() if lay != "conventional" %}{% set p = st[st.layout == lay] %}<code>{{ lay }}</code>
+  {{ "%.1f" | format(p.rcp_gain_pct.iloc[0]) }} % at {{ "%.0f" | format(p.ks.iloc[0] / 1000) }} kN/m to
+  {{ "%.1f" | format(p.rcp_gain_pct.iloc[-1]) }} % at {{ "%.0f" | format(p.ks.iloc[-1] / 1000) }} kN/m{{ ", " if not loop.last }}{% endfor %},
+  but they are bought partly with working space (the layouts' SWS is larger than the conventional strut's at the same k<sub>s</sub>);
+  held to the same SWS and DTL, the softest spring wins and the inerter's share vanishes.</p>
   <p><b>Road preview.</b> The LQ law of chapter 5's index (weights q<sub>1</sub>, q<sub>2</sub>, R = 1) with the road velocity (white, as in
   the chapter's design) known tau = d / U ahead: u = -F x + &int;<sub>0</sub><sup>tau</sup> k(&sigma;) x&#775;<sub>0</sub>(t + &sigma;) d&sigma;,
   F the full-state law of Table 5.1 and k(&sigma;) = -R<sup>-1</sup> B<sup>T</sup> exp(A<sub>c</sub><sup>T</sup> &sigma;) P G
@@ -52,6 +59,10 @@ tables:
     file: tables/inerter_gap.csv
     caption: "share of the RCP gap between the conventional strut and the full-state law recovered by the best strut, at each working space's conventional optimum"
     show: [group, sws_target_cm, dtl_target_n, rcp_conventional, best_layout, rcp_layout, rcp_active, recovered_pct]
+  - name: "Inerter stiffness"
+    file: tables/inerter_stiffness.csv
+    caption: "least RCP of each layout at a held static stiffness, no SWS or DTL limit (rcp_gain_pct against the conventional strut at the same ks)"
+    show: [layout, ks, cs, b_kg, k2, rcp, dtl_n, sws_cm, rcp_gain_pct, on_bound]
   - name: "Inerter best"
     file: tables/inerter_best.csv
     caption: "best design of each strut layout at each row's SWS and DTL (no 0: the conventional optimum's), beside the best conventional strut"

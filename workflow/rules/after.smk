@@ -4,6 +4,7 @@
 AFTER_TABLES = {
     "inerter": out("tables/inerter_best.csv"),
     "inerter_active": out("tables/inerter_active.csv"),
+    "inerter_stiffness": out("tables/inerter_stiffness.csv"),
     "preview": out("tables/preview.csv"),
     "preview_kernels": out("tables/preview_kernels.csv"),
     "preview_best": out("tables/preview_best.csv"),
@@ -21,6 +22,7 @@ rule after_inerter:
     output:
         table=AFTER_TABLES["inerter"],
         active=AFTER_TABLES["inerter_active"],
+        stiffness=AFTER_TABLES["inerter_stiffness"],
     benchmark:
         bench("after_inerter"),
     log:

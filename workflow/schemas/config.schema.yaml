@@ -453,7 +453,14 @@ properties:
         required: [fn_hz, gamma, b_kg, k2]
         additionalProperties: false
       unconstrained_dtl_n: {$ref: "#/definitions/positive"}
-    required: [layouts, bounds, starts, unconstrained_dtl_n]
+      stiffness:
+        type: object
+        properties:
+          ks: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1}
+          gamma: {type: array, items: {$ref: "#/definitions/positive"}, minItems: 1}
+        required: [ks, gamma]
+        additionalProperties: false
+    required: [layouts, bounds, starts, unconstrained_dtl_n, stiffness]
     additionalProperties: false
   preview:
     type: object

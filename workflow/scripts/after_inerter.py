@@ -11,7 +11,7 @@ os.environ.setdefault("OPENBLAS_NUM_THREADS", "1")
 import pandas as pd
 
 from qsusp import Band, QuarterCar, Road
-from qsusp.inerter import INERTER_COLUMNS, full_state_reference, inerter_best, inerter_problems
+from qsusp.inerter import INERTER_COLUMNS, full_state_reference, inerter_best, inerter_problems, stiffness_study
 from qsusp.io import GAIN_COLUMNS as GAINS
 from qsusp.io import read_thesis_table, script_logger, write_csv
 from qsusp.search import Targets, corrections_for, gain_bounds, settings_from_config
@@ -42,3 +42,8 @@ write_csv(pd.DataFrame([{"group": g, "sws_target_cm": r["sws_target_cm"], "dtl_t
                          **o.record(timing=False)} for (g, r), o in zip(matched.set_index("group").iterrows(),
                                                                          references)]),
           snakemake.output.active)
+
+# Smith and Wang's question: each layout's least RCP at a held static stiffness, with no SWS or DTL limit
+write_csv(pd.DataFrame(stiffness_study(vehicle, road, band, inerter["layouts"], inerter["stiffness"]["ks"],
+                                       inerter["stiffness"]["gamma"], inerter["bounds"], inerter["starts"], settings,
+                                       method)), snakemake.output.stiffness)
