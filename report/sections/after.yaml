@@ -21,16 +21,18 @@ method: |
   {{ "%.2f" | format(r.largest_gain_pct) }} % (row ({{ r.at_group }}){{ r.at_no }}, k<sub>s</sub> = {{ "%.0f" | format(r.at_ks) }} N/m,
   b = {{ "%.3g" | format(r.at_b_kg) }} kg), {{ r.rows_met }} rows met against the conventional strut's {{ r.conventional_met }},
   DTL up to {{ "%.0f" | format(r.largest_floor_cut_n) }} N below the conventional strut's least at the same SWS.
-  {% endfor %} The optimiser takes the least inertance wherever k<sub>s</sub> is free: with the thesis's road and W2 comfort
-  weighting, and springs as soft as the bound allows, an inerter buys next to nothing. The gains the layouts with k<sub>2</sub> show come
-  from k<sub>2</sub> in series with the damper (a relaxation damper that lowers the tyre load), not from b. At equal SWS and DTL the best
+  {% endfor %} At these best designs b is {{ lay.at_b_kg.round(3).tolist() | join(", ") }} kg: with the thesis's road and W2
+  comfort weighting, held to the same SWS and DTL, the optimum takes the softest spring the bounds allow and there an inerter buys
+  next to nothing; what the layouts with k<sub>2</sub> gain comes from k<sub>2</sub> in series with the damper (a relaxation damper that
+  lowers the tyre load), not from b. At equal SWS and DTL the best
   strut recovers {% for r in gap.itertuples() %}{{ "%.2f" | format(r.recovered_pct) }} % ({{ r.sws_target_cm }} cm){{ ", " if not loop.last }}{% endfor %}
   of the RCP gap between the conventional strut and the full-state active law (table "Inerter gap").
   <i>At a held spring</i> (table "Inerter stiffness": least RCP of each layout at fixed k<sub>s</sub>, no SWS or DTL limit, as Smith and
-  Wang asked) the pattern they report appears: the gains grow with the static stiffness,
+  Wang asked; they report gains that grow with the static stiffness):
   {% for lay in st.layout.unique() if lay != "conventional" %}{% set p = st[st.layout == lay] %}<code>{{ lay }}</code>
   {{ "%.1f" | format(p.rcp_gain_pct.iloc[0]) }} % at {{ "%.0f" | format(p.ks.iloc[0] / 1000) }} kN/m to
-  {{ "%.1f" | format(p.rcp_gain_pct.iloc[-1]) }} % at {{ "%.0f" | format(p.ks.iloc[-1] / 1000) }} kN/m{{ ", " if not loop.last }}{% endfor %},
+  {{ "%.1f" | format(p.rcp_gain_pct.iloc[-1]) }} % at {{ "%.0f" | format(p.ks.iloc[-1] / 1000) }} kN/m
+  ({{ "grows with k<sub>s</sub>" if p.rcp_gain_pct.iloc[-1] > p.rcp_gain_pct.iloc[0] else "does not grow with k<sub>s</sub>" }}){{ ", " if not loop.last }}{% endfor %};
   but they are bought partly with working space (the layouts' SWS is larger than the conventional strut's at the same k<sub>s</sub>);
   held to the same SWS and DTL, the softest spring wins and the inerter's share vanishes.</p>
   <p><b>Road preview.</b> The LQ law of chapter 5's index (weights q<sub>1</sub>, q<sub>2</sub>, R = 1) with the road velocity (white, as in

@@ -21,7 +21,7 @@ inerter, preview_best = pd.read_csv(snakemake.input.inerter), pd.read_csv(snakem
 active = pd.read_csv(snakemake.input.inerter_active)
 systems = comparison_systems(tables, inerter, preview_best, tolerance=snakemake.params.sws_tol)
 group = snakemake.params.group
-fig, ax = plt.subplots(figsize=(7.0, 4.6))
+fig, ax = plt.subplots(figsize=(9.0, 4.6))
 for label, part in systems[systems["group"] == group].groupby("label", sort=False):
     part = part.sort_values("dtl_n")
     style = plot_style(part["type"].iloc[0])
@@ -34,7 +34,8 @@ ax.plot(ref["dtl_n"], ref["rcp"], "x", color=get_system("active_full").style["co
 ax.set_xlabel("r.m.s. dynamic tyre load (N)")
 ax.set_ylabel("RCP (m/s$^2$)")
 ax.set_title(f"All system types at SWS = {GROUP_SWS_CM[group]:g} cm, with inerter struts and preview")
-ax.legend(fontsize=6, ncol=2)
+ax.legend(fontsize=6, loc="upper left", bbox_to_anchor=(1.01, 1.0))
+fig.tight_layout()
 save_figure(fig, snakemake.output.fig_after_2)
 
 sweep = pd.read_csv(snakemake.input.preview)
