@@ -46,6 +46,7 @@ include: "workflow/rules/adjustable.smk"
 include: "workflow/rules/best.smk"
 include: "workflow/rules/compare.smk"
 include: "workflow/rules/envelope.smk"
+include: "workflow/rules/after.smk"
 include: "workflow/rules/report.smk"
 
 
