@@ -322,41 +322,49 @@ def spectral_metrics(records, sample_rate, band, aw_weighting=None):
 # Integration: one code path for scalars (numba lanes) and arrays (numpy lanes)
 
 
-@register_jitable
-def _rhs(x1, x2, v1, v2, w, x0, x0d, p, lag, switching):
-    ks, cs, a1, a2, a3, a4, a5, inv_mw, inv_mb, kt, ct, inv_tau = p
-    rel = v1 - v2
-    saf = a1 * x1 + a2 * x2 + a3 * v1 + a4 * v2 + a5 * x0
-    if lag == 2:  # command lagged, the damper's sign constraint on the lagged command
-        on = (rel * w > 0.0) if switching else (rel == rel)
-        force = w * on
-        dw = (saf - w) * inv_tau
-    else:
-        on = (rel * saf > 0.0) if switching else (rel == rel)
-        if lag == 0:  # delivered force lagged
-            force = w
-            dw = (saf * on - w) * inv_tau
-        elif lag == 1:  # on/off gate lagged
-            force = w * saf
-            dw = (1.0 * on - w) * inv_tau
-        else:  # instantaneous switching
-            force = saf * on
-            dw = 0.0 * w
+@register_jitable(inline="always")
+def _derivatives(x1, x2, v1, v2, rel, x0, x0d, p, saf, force, dw, on):
+    ks, cs, inv_mw, inv_mb, kt, ct = p[0], p[1], p[7], p[8], p[9], p[10]
     u = ks * (x1 - x2) + cs * rel + force
     return v1, v2, (kt * (x0 - x1) + ct * (x0d - v1) - u) * inv_mw, u * inv_mb, dw, saf, force, on
 
 
-@register_jitable
-def _rk4(x1, x2, v1, v2, w, r, rd, j, h, p, lag, switching):
-    """One classical Runge-Kutta step from t_j; road at t_j, t_j + h/2, t_j + h is r[2j..2j+2]."""
-    k1 = _rhs(x1, x2, v1, v2, w, r[2 * j], rd[2 * j], p, lag, switching)
+@register_jitable(inline="always")
+def _rhs(x1, x2, v1, v2, w, x0, x0d, p, lag, switching):
+    """State derivative (x1', x2', v1', v2', w'), S.A.F. demanded, force delivered and the on flag.
+
+    Written without a variable that only some branches define (each lag returns its own tuple) and with
+    the on/off condition as boolean arithmetic, so that numba inlines it cleanly and LLVM turns the lag
+    placement into selects inside the vectorised lane loop. NaN states count as off, as always.
+    """
+    a1, a2, a3, a4, a5, inv_tau = p[2], p[3], p[4], p[5], p[6], p[11]
+    rel = v1 - v2
+    saf = a1 * x1 + a2 * x2 + a3 * v1 + a4 * v2 + a5 * x0
+    finite = rel == rel
+    if lag == 2:  # command lagged, the damper's sign constraint on the lagged command
+        on = finite & ((rel * w > 0.0) | (not switching))
+        return _derivatives(x1, x2, v1, v2, rel, x0, x0d, p, saf, w * on, (saf - w) * inv_tau, on)
+    on = finite & ((rel * saf > 0.0) | (not switching))
+    if lag == 0:  # delivered force lagged
+        return _derivatives(x1, x2, v1, v2, rel, x0, x0d, p, saf, w, (saf * on - w) * inv_tau, on)
+    if lag == 1:  # on/off gate lagged
+        return _derivatives(x1, x2, v1, v2, rel, x0, x0d, p, saf, w * saf, (1.0 * on - w) * inv_tau, on)
+    return _derivatives(x1, x2, v1, v2, rel, x0, x0d, p, saf, saf * on, 0.0 * w, on)  # instantaneous
+
+
+@register_jitable(inline="always")
+def _rk4_from(k1, x1, x2, v1, v2, w, rm, dm, r1, d1, h, p, lag, switching):
+    """The rest of a classical Runge-Kutta step whose first stage ``k1`` (the derivative at its start) is
+    known; road displacement and velocity at its midpoint (rm, dm) and end (r1, d1). The expressions are
+    evaluated in the order written (no fastmath), so a lane gives the same bytes whether numba vectorises
+    it, runs it scalar or numpy runs it as an array."""
     g = 0.5 * h
     k2 = _rhs(x1 + g * k1[0], x2 + g * k1[1], v1 + g * k1[2], v2 + g * k1[3], w + g * k1[4],
-              r[2 * j + 1], rd[2 * j + 1], p, lag, switching)
+              rm, dm, p, lag, switching)
     k3 = _rhs(x1 + g * k2[0], x2 + g * k2[1], v1 + g * k2[2], v2 + g * k2[3], w + g * k2[4],
-              r[2 * j + 1], rd[2 * j + 1], p, lag, switching)
+              rm, dm, p, lag, switching)
     k4 = _rhs(x1 + h * k3[0], x2 + h * k3[1], v1 + h * k3[2], v2 + h * k3[3], w + h * k3[4],
-              r[2 * j + 2], rd[2 * j + 2], p, lag, switching)
+              r1, d1, p, lag, switching)
     s = h / 6.0
     return (x1 + s * (k1[0] + 2.0 * k2[0] + 2.0 * k3[0] + k4[0]),
             x2 + s * (k1[1] + 2.0 * k2[1] + 2.0 * k3[1] + k4[1]),
@@ -365,85 +373,121 @@ def _rk4(x1, x2, v1, v2, w, r, rd, j, h, p, lag, switching):
             w + s * (k1[4] + 2.0 * k2[4] + 2.0 * k3[4] + k4[4]))
 
 
-@register_jitable
+@register_jitable(inline="always")
 def _params(par, vehicle):
     return (par[0], par[1], par[2], par[3], par[4], par[5], par[6],
             1.0 / vehicle[0], 1.0 / vehicle[1], vehicle[2], vehicle[3], 1.0 / vehicle[4])
 
 
-@register_jitable
-def _record(out, k, x1, x2, v1, v2, w, r0, d0, p, lag, switching):
-    """Write sample k of the channels (body acceleration, tyre load, SWS[, S.A.F. demanded,
-    force delivered, on flag, road]); return 1 where the damper is off."""
-    d = _rhs(x1, x2, v1, v2, w, r0, d0, p, lag, switching)
-    out[0, k] = d[3]
-    out[1, k] = p[9] * (r0 - x1) + p[10] * (d0 - v1)
-    out[2, k] = x1 - x2
-    if out.shape[0] > 3:
-        out[3, k] = d[5]
-        out[4, k] = d[6]
-        out[5, k] = 1.0 * d[7]
-        out[6, k] = r0
-    return 1.0 - d[7]
+@register_jitable(inline="always")
+def _channels(d, x1, x2, v1, r0, d0, p):
+    """The recorded channels at a sample from the derivative ``d`` there: body acceleration, tyre load,
+    SWS, S.A.F. demanded, force delivered, on flag (1.0 / 0.0), road."""
+    return d[3], p[9] * (r0 - x1) + p[10] * (d0 - v1), x1 - x2, d[5], d[6], 1.0 * d[7], r0
 
 
-@register_jitable
 def _lane(par, vehicle, road, vel, h, sub, first, lag, switching, out, off):
-    """Integrate lanes from rest; numpy engine: the last axis of every array is the lane.
+    """numpy engine: integrate lanes from rest, the last axis of every array being the lane.
 
-    Records every ``sub`` steps from sample ``first`` (see :func:`_record`); ``off``
-    accumulates the samples in which the damper is off.
+    Records the channels of :func:`_channels` (the first ``out.shape[0]``) every ``sub`` steps from
+    sample ``first``; ``off`` accumulates the samples in which the damper is off.
     """
     p = _params(par, vehicle)
     n_steps = (road.shape[0] - 1) // 2
     x1 = 0.0 * par[0]
     x2, v1, v2, w = x1, x1, x1, x1
     for j in range(n_steps + 1):
+        d = _rhs(x1, x2, v1, v2, w, road[2 * j], vel[2 * j], p, lag, switching)
         if j % sub == 0 and j // sub >= first:
-            off += _record(out, j // sub - first, x1, x2, v1, v2, w, road[2 * j], vel[2 * j], p, lag, switching)
+            channels = _channels(d, x1, x2, v1, road[2 * j], vel[2 * j], p)
+            for c in range(out.shape[0]):
+                out[c, j // sub - first] = channels[c]
+            off += 1.0 - channels[5]
         if j < n_steps:
-            x1, x2, v1, v2, w = _rk4(x1, x2, v1, v2, w, road, vel, j, h, p, lag, switching)
+            x1, x2, v1, v2, w = _rk4_from(d, x1, x2, v1, v2, w, road[2 * j + 1], vel[2 * j + 1], road[2 * j + 2],
+                                          vel[2 * j + 2], h, p, lag, switching)
     return off
 
 
-_BLOCK = 32  # systems advanced together by one thread (same road): independent lanes LLVM can vectorise
+@register_jitable(inline="always")
+def _lane_params(pb, m):
+    return (pb[0, m], pb[1, m], pb[2, m], pb[3, m], pb[4, m], pb[5, m], pb[6, m], pb[7, m], pb[8, m], pb[9, m],
+            pb[10, m], pb[11, m])
+
+
+@register_jitable(inline="always")
+def _sample(span, q, m, d, x1, x2, v1, r0, d0, p):
+    """Put a lane's channels at a sample into column m, row q of the block's span; 1.0 if the damper is off."""
+    channels = _channels(d, x1, x2, v1, r0, d0, p)
+    for c in range(_N_CHANNELS):
+        span[c, q, m] = channels[c]
+    return 1.0 - channels[5]
+
+
+#: Systems on one road advanced together by one thread: the lane loop is innermost and has this fixed
+#: length (a block short of systems repeats its last one), so LLVM vectorises the Runge-Kutta step across it.
+_BLOCK = 64
+#: Samples a block collects (lane-contiguous, so the stores vectorise) before copying them to its records.
+_SPAN = 32
+_N_CHANNELS = 7  # of _channels
 
 
 def _kernel_body(par, vehicle, road, vel, h, sub, first, lag, switching, out, off):
-    """numba engine: blocks of systems on one road profile in parallel; in a block, time outside, lanes inside."""
+    """numba engine: blocks of systems on one road profile in parallel; in a block, time outside, lanes inside.
+
+    The work is split into blocks fixed by the batch alone (road, systems lo..lo + _BLOCK), never by the
+    thread count, and each lane's arithmetic is exact IEEE in a fixed order: the records are the same bytes
+    for any ``numba.get_num_threads()``. The lane loop has no branch LLVM cannot turn into a select (the
+    lag placement and the on/off condition become compares and blends), so it vectorises.
+    """
     n_sys, n_ens = par.shape[0], road.shape[0]
     n_steps = (road.shape[1] - 1) // 2
+    n_channels, n_record = out.shape[1], out.shape[2]
     per_road = (n_sys + _BLOCK - 1) // _BLOCK
     for b in numba.prange(per_road * n_ens):
         e, lo = b // per_road, (b % per_road) * _BLOCK
         n = min(n_sys, lo + _BLOCK) - lo
+        # structure of arrays: a row per parameter and per state, a column per lane (allocated per block)
         pb = np.empty((12, _BLOCK))
-        for m in range(n):
-            q = _params(par[lo + m], vehicle)
+        for m in range(_BLOCK):
+            q = _params(par[lo + min(m, n - 1)], vehicle)
             for c in range(12):
                 pb[c, m] = q[c]
         z = np.zeros((5, _BLOCK))
         count = np.zeros(_BLOCK)
+        span = np.empty((_N_CHANNELS, _SPAN + 1, _BLOCK))
         r, rd = road[e], vel[e]
         for j in range(n_steps + 1):
-            if j % sub == 0 and j // sub >= first:
+            k = j // sub - first
+            sample = j % sub == 0 and k >= 0
+            # one lane loop, without a branch: every step writes its channels into the span, a step that is
+            # not a sample into its scratch row _SPAN, and counts off samples times 1.0 or 0.0 (exact);
+            # the step after the last sample is taken on the last road point and never used
+            q = k % _SPAN if sample else _SPAN
+            weight = 1.0 if sample else 0.0
+            r0, d0 = r[2 * j], rd[2 * j]
+            mid, end = min(2 * j + 1, 2 * n_steps), min(2 * j + 2, 2 * n_steps)
+            rm, dm, r1, d1 = r[mid], rd[mid], r[end], rd[end]
+            for m in range(_BLOCK):
+                p = _lane_params(pb, m)
+                x1, x2, v1, v2, w = z[0, m], z[1, m], z[2, m], z[3, m], z[4, m]
+                d = _rhs(x1, x2, v1, v2, w, r0, d0, p, lag, switching)
+                count[m] += weight * _sample(span, q, m, d, x1, x2, v1, r0, d0, p)
+                z[0, m], z[1, m], z[2, m], z[3, m], z[4, m] = _rk4_from(d, x1, x2, v1, v2, w, rm, dm, r1, d1,
+                                                                        h, p, lag, switching)
+            if sample and (q == _SPAN - 1 or k == n_record - 1):  # copy the span to the lanes' records
                 for m in range(n):
-                    p = (pb[0, m], pb[1, m], pb[2, m], pb[3, m], pb[4, m], pb[5, m], pb[6, m], pb[7, m], pb[8, m],
-                         pb[9, m], pb[10, m], pb[11, m])
-                    count[m] += _record(out[(lo + m) * n_ens + e], j // sub - first, z[0, m], z[1, m], z[2, m],
-                                        z[3, m], z[4, m], r[2 * j], rd[2 * j], p, lag, switching)
-            if j == n_steps:
-                break
-            for m in range(n):
-                p = (pb[0, m], pb[1, m], pb[2, m], pb[3, m], pb[4, m], pb[5, m], pb[6, m], pb[7, m], pb[8, m],
-                     pb[9, m], pb[10, m], pb[11, m])
-                z[0, m], z[1, m], z[2, m], z[3, m], z[4, m] = _rk4(z[0, m], z[1, m], z[2, m], z[3, m], z[4, m],
-                                                                   r, rd, j, h, p, lag, switching)
+                    row = out[(lo + m) * n_ens + e]
+                    for c in range(n_channels):
+                        for i in range(q + 1):
+                            row[c, k - q + i] = span[c, i, m]
         for m in range(n):
             off[(lo + m) * n_ens + e] = count[m]
 
 
-_JIT = dict(cache=True, fastmath=True, error_model="numpy")
+# no fastmath: reassociation and fused multiply-adds would make a lane's bytes depend on the machine and on
+# whether the lane fell in the vectorised body or a scalar remainder
+_JIT = dict(cache=True, error_model="numpy")
 _kernel = numba.njit(parallel=True, **_JIT)(_kernel_body)
 # small batches run on one thread: waking a second thread on a shared core costs more than it saves
 _kernel_serial = numba.njit(**_JIT)(_kernel_body)
