@@ -8,7 +8,10 @@ eq 6.2, the configured lag, the thesis's five 6 s road profiles at 512 Hz):
 * the same simulations one at a time with ``scipy.integrate.solve_ivp`` (RK45, dense output at
   the samples, the same spectral analysis), at the loosest tolerance whose r.m.s. error against a
   fine-step reference is no larger than the batch simulator's;
-* the numpy lane-vectorised path of the same simulator code (what numba buys).
+* the numpy lane-vectorised path of the same simulator code (what numba buys);
+* the distance to the machine's limit: the floating-point operations of one simulation, counted by running
+  the simulator's own step code on counting arrays, times the batch rate, beside the peak of a vectorised
+  fused multiply-add loop measured in the same run on every numba thread.
 
 Timings are wall-clock; each batch figure is the best of ``repeats`` runs after a warm-up.
 """
@@ -29,7 +32,7 @@ from .optimal import quarter_car_full_state
 from .road import Road, random_phases, sine_sum_profiles
 from .vehicle import QuarterCar
 
-__all__ = ["benchmark", "solve_ivp_simulation", "main"]
+__all__ = ["benchmark", "solve_ivp_simulation", "flops_per_step", "measured_peak_flops", "main"]
 
 # The benchmark's fixed case: the thesis's car, road (B1 = 3.14e-6, n1 = 2.5, U = 20 m/s), band and profiles.
 SAMPLE_RATE = 512.0
@@ -106,6 +109,69 @@ def solve_ivp_simulation(vehicle, law, index, lines, sample_rate, n_samples, rto
     d = sa._rhs(x1, x2, v1, v2, w, x0, x0d, p, code, True)
     records = np.stack([d[3], vehicle.tyre_stiffness * (x0 - x1) + vehicle.tyre_damping * (x0d - v1), x1 - x2])
     return sa.spectral_metrics(records, sample_rate, band)[0]
+
+
+class _CountingArray(np.ndarray):
+    """An array that adds to ``flops`` one per element of every arithmetic ufunc it takes part in."""
+
+    flops = 0
+    _ARITHMETIC = {np.add, np.subtract, np.multiply, np.divide, np.negative}
+
+    def __array_ufunc__(self, ufunc, method, *inputs, **kwargs):
+        plain = [x.view(np.ndarray) if isinstance(x, _CountingArray) else x for x in inputs]
+        if "out" in kwargs:
+            kwargs["out"] = tuple(x.view(np.ndarray) if isinstance(x, _CountingArray) else x for x in kwargs["out"])
+        result = getattr(ufunc, method)(*plain, **kwargs)
+        if ufunc in self._ARITHMETIC and method == "__call__":
+            _CountingArray.flops += int(np.size(result))
+        return result.view(_CountingArray) if isinstance(result, np.ndarray) else result
+
+
+def flops_per_step(vehicle, law, lag, switching=True, n_steps=16):
+    """Floating-point operations of one Runge-Kutta step of one lane, sample recording included.
+
+    The simulator's numpy engine runs the same step code as the compiled kernel (``_rhs``, ``_rk4_from``,
+    ``_channels``); run on one lane of arrays that count their arithmetic, it counts the kernel's operations
+    per lane and step (lane-invariant scalars such as h / 2 are computed once, as the compiled loop hoists
+    them; comparisons and selects are not counted).
+    """
+    code, _, par, veh, _ = sa._prepare(vehicle, law, np.zeros((1, 4)), SAMPLE_RATE, lag, sa.LAG_TIME_CONSTANT, 1)
+
+    def count(steps):
+        road = np.zeros((2 * steps + 1, 1)).view(_CountingArray)
+        _CountingArray.flops = 0
+        sa._lane(par[:1].T.view(_CountingArray), veh, road, road, 1.0 / SAMPLE_RATE, 1, 0, code, switching,
+                 np.empty((3, steps + 1, 1)), np.zeros(1).view(_CountingArray))
+        return _CountingArray.flops
+
+    return (count(2 * n_steps) - count(n_steps)) / n_steps  # the difference leaves out the set-up
+
+
+@numba.njit(fastmath=True, parallel=True)
+def _fma_loop(n_repeats, a, b):
+    """x <- a x + b on 64 doubles in L1 per thread, n_repeats times: vectorised fused multiply-adds."""
+    n_threads = numba.get_num_threads()
+    total = np.zeros(n_threads)
+    for t in numba.prange(n_threads):
+        x = np.empty(64)
+        for i in range(64):
+            x[i] = 1.0 + 1e-3 * i + t
+        for _ in range(n_repeats):
+            for i in range(64):
+                x[i] = x[i] * a + b
+        total[t] = x.sum()
+    return total
+
+
+def measured_peak_flops(n_repeats=2_000_000, repeats=3):
+    """Floating-point operations per second of a vectorised FMA loop on all numba threads (best of ``repeats``).
+
+    A measured figure for this machine in this run (shared cores lower it as much as the simulator's rate),
+    not a datasheet peak.
+    """
+    _fma_loop(10, 0.999, 1e-3)
+    seconds = _best_time(lambda: _fma_loop(n_repeats, 0.999999, 1e-6), repeats)
+    return 2.0 * 64 * n_repeats * numba.get_num_threads() / seconds
 
 
 def _max_error(metrics, reference):
@@ -193,6 +259,9 @@ def benchmark(n_systems=1000, n_baseline=3, repeats=3, rtols=(1e-3, 1e-4, 1e-5, 
 
     semiactive_rate = batch_sims / batch_seconds
     baseline_rate = n_baseline / baseline["seconds"]
+    # the kernel takes (n_samples - 1) * substeps steps and one more from the last sample (discarded)
+    flops_per_simulation = flops_per_step(vehicle, _subset(law, [0]), lag) * ((n_samples - 1) * substeps + 1)
+    peak = measured_peak_flops()
     return {
         "semiactive_sims_per_s": semiactive_rate,
         "baseline_sims_per_s": baseline_rate,
@@ -212,6 +281,10 @@ def benchmark(n_systems=1000, n_baseline=3, repeats=3, rtols=(1e-3, 1e-4, 1e-5, 
         "substeps": substeps,
         "step_s": 1.0 / (SAMPLE_RATE * substeps),
         "simulated_seconds": DURATION,
+        "flops_per_simulation": flops_per_simulation,
+        "semiactive_flops_per_s": flops_per_simulation * semiactive_rate,
+        "peak_flops_per_s": peak,
+        "fraction_of_peak": flops_per_simulation * semiactive_rate / peak,
     }
 
 
@@ -235,6 +308,11 @@ def main(argv=None):
     args = parser.parse_args(argv)
     result = benchmark(n_systems=args.systems, n_baseline=args.baseline, repeats=args.repeats, lag=args.lag)
     print_result(result, args.json)
+    if not args.json:
+        print(f"simulator: {result['semiactive_sims_per_s']:.0f} sims/s = {result['semiactive_speedup_vs_solve_ivp']:.0f}x "
+              f"solve_ivp; {result['flops_per_simulation']:.3g} flops/sim -> "
+              f"{result['semiactive_flops_per_s'] / 1e9:.2f} GFLOP/s of a measured {result['peak_flops_per_s'] / 1e9:.2f} "
+              f"GFLOP/s FMA peak ({100 * result['fraction_of_peak']:.1f} %)")
     return result
 
 

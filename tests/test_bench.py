@@ -3,7 +3,8 @@ import json
 from qsusp import bench
 
 KEYS = {"semiactive_sims_per_s", "baseline_sims_per_s", "semiactive_speedup_vs_solve_ivp", "batch_max_rel_error",
-        "baseline_rtol", "baseline_max_rel_error", "baseline_equal_accuracy", "numpy_sims_per_s"}
+        "baseline_rtol", "baseline_max_rel_error", "baseline_equal_accuracy", "numpy_sims_per_s",
+        "flops_per_simulation", "semiactive_flops_per_s", "peak_flops_per_s", "fraction_of_peak"}
 
 
 def test_bench_json_keys(capsys):
@@ -18,3 +19,12 @@ def test_bench_json_keys(capsys):
     # the batch scheme is close to the fine-step reference; solve_ivp is run until it is at least as close
     assert result["batch_max_rel_error"] < 5e-3
     assert result["baseline_equal_accuracy"] == (result["baseline_max_rel_error"] <= result["batch_max_rel_error"])
+
+
+def test_flops_per_step_counts_the_step_code():
+    """The count of the gate-lag step: 4 derivative evaluations of 28 operations, 3 x 10 for the stage inputs,
+    5 x 7 for the weighted sum, 9 for the recorded channels and the off count (186); without a lag each
+    evaluation costs 2 fewer (no gate state to drive, only the switched force)."""
+    law = bench._laws(bench.VEHICLE, 1, 1)
+    assert bench.flops_per_step(bench.VEHICLE, law, "gate") == 186
+    assert bench.flops_per_step(bench.VEHICLE, law, "none") == 178
