@@ -424,8 +424,8 @@ def _sample(span, q, m, d, x1, x2, v1, r0, d0, p):
     return 1.0 - channels[5]
 
 
-#: Systems on one road advanced together by one thread: the lane loop is innermost and has this fixed
-#: length (a block short of systems repeats its last one), so LLVM vectorises the Runge-Kutta step across it.
+#: Systems on one road advanced together by one thread: the lane loop is innermost (structure of arrays),
+#: so LLVM vectorises the Runge-Kutta step across it.
 _BLOCK = 64
 #: Samples a block collects (lane-contiguous, so the stores vectorise) before copying them to its records.
 _SPAN = 32
@@ -447,6 +447,9 @@ def _kernel_body(par, vehicle, road, vel, h, sub, first, lag, switching, out, of
     for b in numba.prange(per_road * n_ens):
         e, lo = b // per_road, (b % per_road) * _BLOCK
         n = min(n_sys, lo + _BLOCK) - lo
+        # a short (last) block runs its lanes rounded up to a multiple of 8, not all _BLOCK: the padding lanes
+        # repeat its last system and are never copied out
+        width = min(_BLOCK, (n + 7) // 8 * 8)
         # structure of arrays: a row per parameter and per state, a column per lane (allocated per block)
         pb = np.empty((12, _BLOCK))
         for m in range(_BLOCK):
@@ -468,7 +471,7 @@ def _kernel_body(par, vehicle, road, vel, h, sub, first, lag, switching, out, of
             r0, d0 = r[2 * j], rd[2 * j]
             mid, end = min(2 * j + 1, 2 * n_steps), min(2 * j + 2, 2 * n_steps)
             rm, dm, r1, d1 = r[mid], rd[mid], r[end], rd[end]
-            for m in range(_BLOCK):
+            for m in range(width):
                 p = _lane_params(pb, m)
                 x1, x2, v1, v2, w = z[0, m], z[1, m], z[2, m], z[3, m], z[4, m]
                 d = _rhs(x1, x2, v1, v2, w, r0, d0, p, lag, switching)
@@ -645,6 +648,8 @@ def simulate(vehicle, law, profiles, sample_rate, *, lag="gate", time_constant=L
     n_sys = par.shape[0]
     # lanes per call: at most `chunk`, and few enough that the records stay within _RECORD_ELEMENTS
     per_chunk = max(1, min(chunk, _RECORD_ELEMENTS // (3 * n_record)) // n_ens)
+    if per_chunk > _BLOCK:  # whole blocks of systems per call, so no call ends in a short block
+        per_chunk -= per_chunk % _BLOCK
     bound = DIVERGENCE_FACTOR * max(float(np.max(np.abs(y))), 1e-12)
     psd = np.empty((n_sys, n_ens, f.size, 3))
     n_out = 3 if aw_weighting is None else 4
