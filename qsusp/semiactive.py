@@ -490,11 +490,11 @@ def _kernel_body(par, vehicle, road, vel, h, sub, first, lag, switching, out, of
 
 # no fastmath: reassociation and fused multiply-adds would make a lane's bytes depend on the machine and on
 # whether the lane fell in the vectorised body or a scalar remainder
-_JIT = dict(cache=True, error_model="numpy")
-_kernel = numba.njit(parallel=True, **_JIT)(_kernel_body)
-# small batches run on one thread: waking a second thread on a shared core costs more than it saves
-_kernel_serial = numba.njit(**_JIT)(_kernel_body)
-_SERIAL_BELOW = 8 * _BLOCK  # lanes
+# One dispatcher only: numba's cache keys a compiled function by its Python function and signature, not by
+# `parallel`, so a serial and a parallel dispatcher of the same body shared one cache entry (whichever compiled
+# first ran for both); small batches now run the parallel kernel on one thread instead.
+_kernel = numba.njit(parallel=True, cache=True, error_model="numpy")(_kernel_body)
+_SERIAL_BELOW = 8 * _BLOCK  # lanes; fewer run on one thread: waking a second on a shared core costs more
 
 
 def _integrate(par, vehicle, road, vel, h, sub, first, lag, switching, n_channels, n_record, engine):
@@ -503,8 +503,13 @@ def _integrate(par, vehicle, road, vel, h, sub, first, lag, switching, n_channel
     if engine == "numba":
         out = np.empty((n_lanes, n_channels, n_record))
         off = np.empty(n_lanes)
-        kernel = _kernel_serial if n_lanes < _SERIAL_BELOW else _kernel
-        kernel(par, vehicle, road, vel, h, sub, first, lag, switching, out, off)
+        threads = numba.get_num_threads()  # the caller's (numba's thread count is per calling thread)
+        if n_lanes < _SERIAL_BELOW:
+            numba.set_num_threads(1)
+        try:
+            _kernel(par, vehicle, road, vel, h, sub, first, lag, switching, out, off)
+        finally:
+            numba.set_num_threads(threads)
         return out, off
     if engine != "numpy":
         raise ValueError(f"engine must be 'numba' or 'numpy', got {engine!r}")
