@@ -94,7 +94,13 @@ def _layout(name):
 
 
 def admittance(layout):
-    """Y(s) of a layout as a Python expression in ``s`` and its parameter columns."""
+    """Y(s) of a layout as a Python expression in ``s`` and its parameter columns.
+
+    Parameters
+    ----------
+    layout : str
+        A strut layout of :data:`LAYOUTS`.
+    """
     return _layout(layout).admittance
 
 

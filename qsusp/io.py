@@ -196,6 +196,11 @@ def remove_stale_temporaries(path):
     :func:`atomic_path`) whose process no longer runs; returns the paths removed.
 
     Only the same target's temporaries are touched, and a live writer's never.
+
+    Parameters
+    ----------
+    path : path-like
+        The target whose earlier temporaries are removed.
     """
     path = Path(path)
     pattern = re.compile(rf"^\.{re.escape(path.name)}\.(\d+)\.tmp{re.escape(path.suffix)}$")

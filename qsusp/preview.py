@@ -76,8 +76,8 @@ class PreviewLaw:
     G: np.ndarray
     R: np.ndarray
     J_feedback: float
-    q1: float = np.nan
-    q2: float = np.nan
+    q1: float | None = None  # the weights, where the law was built from them (preview_law)
+    q2: float | None = None
     gains: np.ndarray = None
 
 
@@ -294,6 +294,16 @@ def preview_structure(vehicle, road, band, preview_s):
     """X (n, 2) of log10 (q1, q2) -> Metrics of the preview laws (NaN where a law has no solution).
 
     A structure for :func:`qsusp.search.best_designs`: the best preview law at a row's targets.
+
+    Parameters
+    ----------
+    vehicle : QuarterCar
+    road : Road
+        The road the designs are evaluated on.
+    band : Band
+        The analysis lines.
+    preview_s : float
+        Preview time tau, s.
     """
     from .errors import QsuspError
     from .linear import Metrics

@@ -127,6 +127,13 @@ def resolved_outdir(outdir, cwd=None):
 
     Snakemake keeps its records and locks per path string; resolving first makes a symlinked name of a folder the
     same paths as the folder itself, so it shares its records and its lock.
+
+    Parameters
+    ----------
+    outdir : path
+        The configured output folder.
+    cwd : path, optional
+        The folder relative paths start from; the current one when None.
     """
     cwd = Path.cwd() if cwd is None else Path(cwd)
     real = (cwd / outdir).resolve()
@@ -137,7 +144,13 @@ def resolved_outdir(outdir, cwd=None):
 
 
 def study_hash(config):
-    """The configuration hash a folder records: every setting but the folder's own name."""
+    """The configuration hash a folder records: every setting but the folder's own name.
+
+    Parameters
+    ----------
+    config : mapping
+        The run's validated configuration.
+    """
     return config_hash({key: value for key, value in config.items() if key != "outdir"})
 
 
@@ -502,7 +515,13 @@ class _Package:
 
 def script_imports(script):
     """Every import statement of a script, as ``(module, names)`` pairs (``names`` None for ``import a.b``);
-    imports inside its functions included (they run when the script calls them)."""
+    imports inside its functions included (they run when the script calls them).
+
+    Parameters
+    ----------
+    script : path
+        A Python source file (a workflow script).
+    """
     imports = _parse_imports(Path(script).read_text(), "__main__", False)
     return [(module, names) for module, names in imports.eager + imports.deferred if module]
 
@@ -541,6 +560,15 @@ def library_module_names(script, package_dir, cache=None):
 
 def library_modules(script, package_dir, cache=None):
     """The source files of the package that a script runs (see :func:`library_module_names`).
+
+    Parameters
+    ----------
+    script : path
+        A Python source file (a workflow script).
+    package_dir : path
+        The package's folder (``qsusp/``).
+    cache : dict, optional
+        Shared between calls so that each module is parsed once per run.
 
     Returns
     -------

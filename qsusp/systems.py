@@ -70,7 +70,13 @@ THESIS_TYPES = ("passive", "passive_light_wheel", "active_full", "active_limited
 
 
 def register(system_type):
-    """Add a type to :data:`SYSTEM_TYPES` (a name may be registered once)."""
+    """Add a type to :data:`SYSTEM_TYPES` (a name may be registered once).
+
+    Parameters
+    ----------
+    system_type : SystemType
+        The entry; its name must not be registered yet.
+    """
     if system_type.name in SYSTEM_TYPES:
         raise ValueError(f"system type {system_type.name!r} is registered already")
     SYSTEM_TYPES[system_type.name] = system_type
@@ -78,7 +84,13 @@ def register(system_type):
 
 
 def get_system(name):
-    """The registered type of a name (``ValueError`` naming the known ones otherwise)."""
+    """The registered type of a name (``ValueError`` naming the known ones otherwise).
+
+    Parameters
+    ----------
+    name : str
+        A registered system type.
+    """
     if name not in SYSTEM_TYPES:
         raise ValueError(f"unknown system type {name!r}; known: {', '.join(SYSTEM_TYPES)}")
     return SYSTEM_TYPES[name]
@@ -97,7 +109,16 @@ def table_labels(names=None):
 
 
 def build_model(name, vehicle, **parameters):
-    """A LinearModel batch of designs of a type."""
+    """A LinearModel batch of designs of a type.
+
+    Parameters
+    ----------
+    name : str
+        A registered system type.
+    vehicle : QuarterCar
+    **parameters : float or array
+        The type's parameters by name (arrays broadcast to a batch).
+    """
     t = get_system(name)
     if t.build is None:
         raise ValueError(f"system type {name!r} has no registered linear model"
@@ -106,7 +127,16 @@ def build_model(name, vehicle, **parameters):
 
 
 def structure(name, vehicle, road, band):
-    """X (n, p) -> Metrics of a linear type's designs, for :func:`qsusp.search.best_designs`."""
+    """X (n, p) -> Metrics of a linear type's designs, for :func:`qsusp.search.best_designs`.
+
+    Parameters
+    ----------
+    name : str
+        A registered system type.
+    vehicle : QuarterCar
+    road : Road
+    band : Band
+    """
     from .search import linear_structure
 
     names = get_system(name).parameter_names
@@ -115,7 +145,15 @@ def structure(name, vehicle, road, band):
 
 
 def bounds_for(name, config):
-    """The :class:`qsusp.search.Bounds` of a type's parameters from the config section it names."""
+    """The :class:`qsusp.search.Bounds` of a type's parameters from the config section it names.
+
+    Parameters
+    ----------
+    name : str
+        A registered system type.
+    config : mapping
+        The validated configuration holding the type's bounds section.
+    """
     from .search import Bounds
 
     t = get_system(name)
@@ -159,7 +197,13 @@ def fixed_designs(name, frame, rows=None):
 
 
 def plot_style(name):
-    """Matplotlib keyword arguments of a type's curves."""
+    """Matplotlib keyword arguments of a type's curves.
+
+    Parameters
+    ----------
+    name : str
+        A registered system type.
+    """
     return dict(get_system(name).style)
 
 

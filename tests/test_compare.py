@@ -161,7 +161,7 @@ def all_claims():
     """Every claim decided together on the thesis's and the small tables, by id."""
     results = {**_thesis_results(), **_other_results()}
     results["table_6_1"] = results["table_6_1"].assign(off_fraction=0.1)
-    return {c.id: c for c in evaluate_claims(results, THRESHOLDS, QuarterCar())}
+    return {c.id: c for c in evaluate_claims(results, THRESHOLDS, QuarterCar(250.0, 50.0, 120000.0))}
 
 
 @pytest.mark.parametrize("claim_id", list(CLAIMS))

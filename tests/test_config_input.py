@@ -14,7 +14,7 @@ from qsusp.config import MAX_YAML_VALUES, load_schema, load_yaml, validate_confi
 from qsusp.errors import ConfigError
 
 ROOT = Path(__file__).resolve().parents[1]
-SCHEMA = load_schema(ROOT / "workflow" / "schemas" / "config.schema.yaml")
+SCHEMA = load_schema()
 CONFIG_FILE = ROOT / "config.yaml"
 
 

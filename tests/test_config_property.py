@@ -25,7 +25,7 @@ from qsusp.road import road_profiles  # noqa: E402
 from qsusp.search import fn_for_sws  # noqa: E402
 
 ROOT = Path(__file__).resolve().parents[1]
-SCHEMA = load_schema(ROOT / "workflow" / "schemas" / "config.schema.yaml")
+SCHEMA = load_schema()
 BASE = load_yaml(ROOT / "config.yaml")
 THESIS = ROOT / "workflow" / "resources" / "thesis"
 EXAMPLES = 200

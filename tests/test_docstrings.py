@@ -17,16 +17,53 @@ import qsusp
 #: Modules other work is rewriting at the time this test was written; their lacking docstrings are expected
 #: failures (xfail, not strict) until that work lands. Shrink this as they are fixed: a module removed here is
 #: checked like every other.
-BEING_REWRITTEN = {
-    "qsusp.search": "being split into the qsusp.search package (its submodules included)",
-    "qsusp.semiactive": "numeric defaults moving into the config",
-    "qsusp.envelope": "envelope study and summary moving into the library",
-    "qsusp.config": "config loader and validation being reworked",
-    "qsusp.cli": "command-line output being reworked",
-    "qsusp.compare": "claims and summary being reworked",
-    "qsusp.bench": "simulator benchmark being reworked",
-    "qsusp.slowactive": "numeric defaults moving into the config",
-    "qsusp.report": "findings and table readers being reworked",
+#: Public functions whose docstrings do not yet name every parameter: each is a strict xfail, so documenting one
+#: fails the suite until it is removed from here (the list only shrinks).
+UNDOCUMENTED = {
+    "qsusp.bench.flops_per_step",
+    "qsusp.bench.main",
+    "qsusp.bench.measured_peak_flops",
+    "qsusp.cli.check",
+    "qsusp.cli.main",
+    "qsusp.cli.run",
+    "qsusp.compare.claims_frame",
+    "qsusp.compare.improvement",
+    "qsusp.compare.reduction",
+    "qsusp.config.ConfigLoader",
+    "qsusp.config.check_cross_fields",
+    "qsusp.config.check_memory",
+    "qsusp.config.check_runnable",
+    "qsusp.config.check_work_size",
+    "qsusp.config.load_schema",
+    "qsusp.config.load_yaml",
+    "qsusp.config.merge_configs",
+    "qsusp.config.outdir_entries",
+    "qsusp.envelope.SemiActiveSystem",
+    "qsusp.envelope.absorber_system",
+    "qsusp.envelope.active_system",
+    "qsusp.envelope.choice_records",
+    "qsusp.envelope.concat_laws",
+    "qsusp.envelope.lift_probability",
+    "qsusp.envelope.linear_fixed",
+    "qsusp.envelope.linear_frequencies",
+    "qsusp.envelope.repeated_conditions",
+    "qsusp.envelope.semiactive_system",
+    "qsusp.envelope.slowactive_system",
+    "qsusp.envelope.static_wheel_load",
+    "qsusp.envelope.switched_system",
+    "qsusp.envelope.travel_probability",
+    "qsusp.report.ComparedTable",
+    "qsusp.report.finding_reader",
+    "qsusp.report.format_number",
+    "qsusp.report.format_scientific",
+    "qsusp.report.read_section_spec",
+    "qsusp.report.write_pdf",
+    "qsusp.search.active.active_law_metrics",
+    "qsusp.search.problems.corrections_for",
+    "qsusp.search.weights.sweep_distances",
+    "qsusp.semiactive.simulate_history",
+    "qsusp.slowactive.hac_noise_intensity",
+    "qsusp.slowactive.hac_road_rate",
 }
 
 SECTION = re.compile(r"^(?P<indent>[ \t]*)(?P<title>[A-Z][A-Za-z ]+)\n(?P=indent)-{3,}[ \t]*$", re.M)
@@ -86,17 +123,9 @@ def public_objects():
     return found
 
 
-def _being_rewritten(module):
-    """Why ``module`` (or the package it belongs to) is in :data:`BEING_REWRITTEN`, or None."""
-    for name, reason in BEING_REWRITTEN.items():
-        if module == name or module.startswith(name + "."):
-            return reason
-    return None
-
-
 def _case(module, name, obj):
-    reason = _being_rewritten(module)
-    marks = [pytest.mark.xfail(reason=reason, strict=False)] if reason else []
+    undocumented = f"{module}.{name}" in UNDOCUMENTED
+    marks = [pytest.mark.xfail(reason="docstring does not yet name every parameter", strict=True)] if undocumented else []
     return pytest.param(obj, id=f"{module}.{name}", marks=marks)
 
 

@@ -9,7 +9,7 @@ from qsusp.road import gaussian_profiles, road_profiles
 from qsusp.semiactive import always_on_model, semiactive_law, simulate
 from qsusp.weighting import wk
 
-CAR = QuarterCar()
+CAR = QuarterCar(250.0, 50.0, 120000.0)  # the thesis car (config.yaml vehicle)
 BAND = Band(0.25, 15.0, 0.25)
 SIMULATION = {"lag": "gate", "time_constant": 9.764e-3, "substeps": 1, "transient": 2.0}
 
@@ -71,7 +71,7 @@ def test_counted_probabilities_of_an_always_on_law_match_the_gaussian_values():
     # switching off, the law is linear: its counted p_travel and p_lift (Gaussian profiles) must agree with the
     # exact Gaussian values of its linear model within the stated 95 % interval (three half-widths for safety)
     law = semiactive_law(np.array([[16000.0, -4000.0, 1500.0, -1200.0]]), "limited_state")
-    model = always_on_model(CAR, law)
+    model = always_on_model(CAR, law, SIMULATION["lag"], SIMULATION["time_constant"])
     road = Road(3.14e-6, 2.5, 20.0) 
     exact = evaluate(model, road, BAND, sws_rate=True)
     fs, period = 512.0, 512 * 16

@@ -45,6 +45,8 @@ ALLOWED = {
         "finite-difference step of the Newton finish, accepted only when the analytic gradient meets gtol",
     ("search/passive.py", "solve_scalar", "xtol"):
         "Brent's termination 1e-10 in log fn or log Cs, four orders below the six digits a table is written with",
+    ("envelope.py", "repeated_conditions", "rtol"):
+        "two spectra are the same spectrum when equal to rounding (1e-9): a decision of equality, not a setting",
     ("identification.py", "identify", "xtol"):
         "least-squares termination 1e-12, far below the uncertainty of the identified parameters it reports",
 }

@@ -33,7 +33,7 @@ def test_one_state_kernel_against_its_analytic_solution():
 
 def test_zero_preview_is_the_full_state_law_of_table_5_1():
     law = preview_law(CAR, *WEIGHTS, 0.0)
-    assert law.gains == pytest.approx(quarter_car_full_state(CAR, *WEIGHTS).gains, rel=1e-9, abs=1e-9)
+    assert law.gains == pytest.approx(quarter_car_full_state(CAR, *WEIGHTS, noise_intensity=1.0).gains, rel=1e-9, abs=1e-9)
     m = evaluate(preview_model(CAR, [law]), ROAD, BAND)
     m0 = evaluate(two_mass(CAR, gains=law.gains, road_relative=True), ROAD, BAND)
     assert (m.rcp[0], m.dtl[0], m.sws[0]) == pytest.approx((m0.rcp, m0.dtl, m0.sws), rel=1e-9)

@@ -8,6 +8,8 @@ import pytest
 from qsusp import bench
 from qsusp import semiactive as sa
 
+# the simulator settings of config.yaml (section semiactive), which the simulator takes from its caller
+SETTINGS = dict(time_constant=9.764e-3, transient=2.0)
 FS = bench.SAMPLE_RATE
 
 
@@ -45,7 +47,7 @@ def test_simulate_bitwise_identical_for_one_and_two_threads(case, threads, lag):
     runs = []
     for n in (1, 2):
         numba.set_num_threads(n)
-        runs.append(sa.simulate(bench.VEHICLE, law, profiles, FS, band=bench.BAND, lag=lag, substeps=1))
+        runs.append(sa.simulate(bench.VEHICLE, law, profiles, FS, band=bench.BAND, lag=lag, substeps=1, **SETTINGS))
     _assert_identical(*runs)
 
 
@@ -53,8 +55,9 @@ def test_a_lane_does_not_depend_on_its_batch(case):
     """Systems 3..9 alone (the serial kernel, a short block) give the bytes they give inside the full batch."""
     profiles, law = case
     rows = np.arange(3, 10)
-    full = sa.simulate(bench.VEHICLE, law, profiles, FS, band=bench.BAND)
-    alone = sa.simulate(bench.VEHICLE, bench._subset(law, rows), profiles, FS, band=bench.BAND)
+    full = sa.simulate(bench.VEHICLE, law, profiles, FS, band=bench.BAND, lag="gate", substeps=1, **SETTINGS)
+    alone = sa.simulate(bench.VEHICLE, bench._subset(law, rows), profiles, FS, band=bench.BAND, lag="gate", substeps=1,
+                        **SETTINGS)
     for x, y in zip(_arrays(full), _arrays(alone)):
         assert x[rows].tobytes() == y.tobytes()
 
@@ -65,10 +68,11 @@ def test_numba_lanes_are_the_numpy_lanes_bitwise(case, lag, switching):
     """No fastmath: the compiled, vectorised step rounds exactly as numpy's element-wise operations."""
     profiles, law = case
     small = bench._subset(law, np.arange(2))
-    options = dict(band=bench.BAND, lag=lag, switching=switching, substeps=2)
+    options = dict(band=bench.BAND, lag=lag, switching=switching, substeps=2, **SETTINGS)
     _assert_identical(sa.simulate(bench.VEHICLE, small, profiles[:2], FS, engine="numba", **options),
                       sa.simulate(bench.VEHICLE, small, profiles[:2], FS, engine="numpy", **options))
-    history = [sa.simulate_history(bench.VEHICLE, small, profiles[:1], FS, lag=lag, engine=engine)
+    history = [sa.simulate_history(bench.VEHICLE, small, profiles[:1], FS, lag=lag, engine=engine, substeps=2,
+                                   **SETTINGS)
                for engine in ("numba", "numpy")]
     for name in ("body_acceleration", "tyre_load", "sws", "demanded", "delivered", "on"):
         assert getattr(history[0], name).tobytes() == getattr(history[1], name).tobytes()
