@@ -417,15 +417,20 @@ def work_size(config):
         sizes.append(("passive absorber search elements (mass ratios x absorber ratios x lines)",
                       len(passive["mass_ratios"]) * len(passive["absorber_ratios"]) * lines, "max_batch_elements"))
     envelope = config.get("envelope")
-    if envelope and lines:
+    if envelope and lines:  # the envelope evaluates its linear candidates on its own log-spaced lines
         sizes.append(("envelope candidate elements (gamma points x fn points x lines)",
-                      _envelope_candidates(envelope) * lines, "max_batch_elements"))
+                      _envelope_candidates(envelope) * _envelope_lines(envelope, lines), "max_batch_elements"))
     semi = config.get("semiactive")
     if semi and profiles:
         sizes.append(("semi-active sweep lane samples (laws x profiles x samples)",
                       _semiactive_sweep_laws(semi) * int(profiles["n_profiles"]) * _samples(profiles)
                       * int(semi["substeps"]), "max_batch_elements"))
     return sizes
+
+
+def _envelope_lines(envelope, band_lines):
+    """Analysis lines of the envelope's linear candidates: ``envelope.linear_points`` where given, else the band's."""
+    return int(envelope.get("linear_points", band_lines))
 
 
 def _envelope_candidates(envelope):
@@ -910,7 +915,7 @@ def job_memory(config):
                      f"{designs:,} laws (q1 points x q2 points) x {lines:,} lines"))
     envelope = config.get("envelope")
     if envelope and lines:
-        designs = _envelope_candidates(envelope)
+        designs, lines = _envelope_candidates(envelope), _envelope_lines(envelope, lines)
         roads = (len(envelope["classes"]) + bool(envelope.get("thesis_road"))) * len(envelope["speeds"])
         jobs.append(("envelope_study", designs * lines * EVALUATE_BYTES["two_mass"] + designs * roads * 4 * 8 * 3,
                      f"{designs:,} candidates (gamma points x fn points) x {lines:,} lines, x {roads} roads"))

@@ -288,6 +288,8 @@ def test_work_size_counts_candidates_absorbers_and_lanes(config):
     from qsusp.config import work_size
 
     sizes = {what: size for what, size, _ in work_size(validate_config(config, SCHEMA))}
-    assert sizes["envelope candidate elements (gamma points x fn points x lines)"] == 80 * 46 * 60
+    candidates = config["envelope"]["candidates"]
+    assert sizes["envelope candidate elements (gamma points x fn points x lines)"] == \
+        candidates["gamma"]["points"] * candidates["fn_hz"]["points"] * config["envelope"]["linear_points"]
     assert sizes["passive absorber search elements (mass ratios x absorber ratios x lines)"] == 2 * 13 * 60
     assert sizes["semi-active sweep lane samples (laws x profiles x samples)"] == 3 * 30 * 5 * 3072

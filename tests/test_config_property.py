@@ -121,7 +121,8 @@ def run_road_and_passive(config):
         ks = spring_stiffness(fn_grid, mb)
         evaluate(two_mass(car, ks, damping_coefficient(gamma_grid, ks, mb)), road, band)
         thesis = read_thesis_table(THESIS / f"{table}.csv")
-        fns = [fn_for_sws(car, g, s / 100.0, road, band) for g, s in zip(thesis["gamma"], thesis["sws_cm"])]
+        fns = [fn_for_sws(car, g, s / 100.0, road, band, fn_range=config["passive"]["fn_bracket_hz"])
+               for g, s in zip(thesis["gamma"], thesis["sws_cm"])]
         ks = spring_stiffness(np.asarray(fns), mb)
         evaluate(two_mass(car, ks, damping_coefficient(thesis["gamma"].to_numpy(), ks, mb)), road, band)
 
