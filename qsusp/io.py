@@ -43,7 +43,8 @@ def read_results_table(path, columns=(), finite=(), design_rows=False):
     columns : sequence of str
         Columns the reader needs.
     finite : sequence of str
-        Columns whose every value must be a finite number.
+        Columns whose every value must be a finite number (but in rows whose ``status`` is ``infeasible``: an
+        outcome that found no design leaves its values empty and gives its reason).
     design_rows : bool
         The rows are designs keyed by :data:`DESIGN_KEYS`: groups ``a``, ``b``, ``c``, each numbered ``1..n`` with
         one ``n`` (a removed or a cut row breaks it).
@@ -70,9 +71,11 @@ def read_results_table(path, columns=(), finite=(), design_rows=False):
         fail(f"columns {missing} missing")
     if not len(frame):
         fail("no rows")
+    # a design row whose outcome is "infeasible" reports no design, by contract, and says why in its reason
+    exempt = (frame["status"] == "infeasible").to_numpy() if "status" in frame.columns else np.zeros(len(frame), bool)
     for column in finite:
         values = pd.to_numeric(frame[column], errors="coerce").to_numpy(dtype=float)
-        bad = ~np.isfinite(values)
+        bad = ~np.isfinite(values) & ~exempt
         if bad.any():
             fail(f"column {column!r} not finite in {int(bad.sum())} row(s), first at row {int(np.argmax(bad)) + 1}")
     if design_rows:

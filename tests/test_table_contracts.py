@@ -48,3 +48,17 @@ def test_a_damaged_table_stops_its_reader_naming_the_file(design_table, damage):
         design_table.write_bytes(bytes(range(256)) * 4)
     with pytest.raises(ResultsTableError, match=str(design_table)):
         read(design_table)
+
+
+def test_an_infeasible_row_may_leave_its_values_empty_but_no_other_row(tmp_path):
+    """A thesis-method row whose search found no design (status "infeasible", as Table 5.2 (c)2) has no values by
+    contract; the same empty values in a row that claims a design are damage."""
+    rows = [{"group": g, "no": n, "sws_cm": 2.5, "status": "met"} for g in "abc" for n in (1, 2)]
+    rows[5] = {"group": "c", "no": 2, "sws_cm": np.nan, "status": "infeasible"}
+    path = tmp_path / "table_5_2.csv"
+    write_csv(pd.DataFrame(rows), path)
+    assert len(read_results_table(path, finite=["sws_cm"], design_rows=True)) == 6
+    rows[5]["status"] = "not met"
+    write_csv(pd.DataFrame(rows), path)
+    with pytest.raises(ResultsTableError, match="table_5_2.csv"):
+        read_results_table(path, finite=["sws_cm"], design_rows=True)
