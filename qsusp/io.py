@@ -43,8 +43,9 @@ def read_results_table(path, columns=(), finite=(), design_rows=False):
     columns : sequence of str
         Columns the reader needs.
     finite : sequence of str
-        Columns whose every value must be a finite number (but in rows whose ``status`` is ``infeasible``: an
-        outcome that found no design leaves its values empty and gives its reason).
+        Columns whose every value must be a finite number (but in rows whose ``status`` is neither ``met`` nor
+        ``not met``, such as ``infeasible``: an outcome that found no design leaves its values empty and gives its
+        reason).
     design_rows : bool
         The rows are designs keyed by :data:`DESIGN_KEYS`: groups ``a``, ``b``, ``c``, each numbered ``1..n`` with
         one ``n`` (a removed or a cut row breaks it).
@@ -71,8 +72,10 @@ def read_results_table(path, columns=(), finite=(), design_rows=False):
         fail(f"columns {missing} missing")
     if not len(frame):
         fail("no rows")
-    # a design row whose outcome is "infeasible" reports no design, by contract, and says why in its reason
-    exempt = (frame["status"] == "infeasible").to_numpy() if "status" in frame.columns else np.zeros(len(frame), bool)
+    # a design row whose outcome found no design ("infeasible", "outside family": any status but "met" and "not
+    # met", which give a design) leaves its values empty by contract, and says why in its reason
+    exempt = (~frame["status"].isin(("met", "not met"))).to_numpy() if "status" in frame.columns else \
+        np.zeros(len(frame), bool)
     for column in finite:
         values = pd.to_numeric(frame[column], errors="coerce").to_numpy(dtype=float)
         bad = ~np.isfinite(values) & ~exempt

@@ -58,6 +58,9 @@ def test_an_infeasible_row_may_leave_its_values_empty_but_no_other_row(tmp_path)
     path = tmp_path / "table_5_2.csv"
     write_csv(pd.DataFrame(rows), path)
     assert len(read_results_table(path, finite=["sws_cm"], design_rows=True)) == 6
+    rows[5]["status"] = "outside family"  # Table 6.1 (c)1: no converged law of the parent family reaches it
+    write_csv(pd.DataFrame(rows), path)
+    assert len(read_results_table(path, finite=["sws_cm"], design_rows=True)) == 6
     rows[5]["status"] = "not met"
     write_csv(pd.DataFrame(rows), path)
     with pytest.raises(ResultsTableError, match="table_5_2.csv"):
