@@ -150,7 +150,7 @@ write_csv(pd.DataFrame([{k: v for k, v in p.items() if k != "rules"}
           snakemake.output.gains)
 # The thesis's own rows against the same contact limit (Tables 4.1, 4.2 on their mass ratios, 5.1-7.1 on the car).
 ratios = dict(zip(("table_4_1", "table_4_2"), snakemake.params.passive["mass_ratios"]))
-static_loads = {name: env.static_wheel_load(QuarterCar(vehicle.body_mass, ratios[name] * vehicle.body_mass))
+static_loads = {name: env.static_wheel_load(vehicle.with_mass_ratio(ratios[name]))
                 if name in ratios else env.static_wheel_load(vehicle) for name in sources.tables}
 thesis_lost = env.thesis_contact(sources.tables, static_loads, cfg["contact_max_p_lift"])
 gd = gd_n0(thesis_road)
