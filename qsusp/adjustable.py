@@ -361,8 +361,13 @@ def appendix_tables(setup, section, a1, a2, printed_best, printed_ratios, log=No
         log.info("standard damping %.1f +- %.1f", std_cs, fit.std_error)
 
     # Table A.2: the best system of each condition, and the standard vehicle, under every condition.
-    systems = {name: tuple(table_a_1[(table_a_1["group"] == g) & (table_a_1["no"] == n)][["ks", "cs"]].iloc[0])
-               for name, (g, n) in section["systems"].items()}
+    # rows in the published table's order (the config's mapping is compared by value, its keys sorted), then any
+    # system the thesis does not list
+    printed_order = list(dict.fromkeys(a2["system"]))
+    names = sorted(section["systems"], key=lambda n: printed_order.index(n) if n in printed_order else len(printed_order))
+    systems = {name: tuple(table_a_1[(table_a_1["group"] == section["systems"][name][0])
+                                     & (table_a_1["no"] == section["systems"][name][1])][["ks", "cs"]].iloc[0])
+               for name in names}
     systems["standard"] = (std_ks, std_cs)
     rows = []
     for name, (ks, cs) in systems.items():
