@@ -15,7 +15,8 @@ profiles, fs = sa.profile_arrays(pd.read_csv(snakemake.input.profiles))
 y = profiles[p["history_profile"] - 1]
 FAMILY = sa.TABLE_FAMILIES
 frames = []
-for figure, (table, group, no) in p["histories"].items():
+# in figure order (6.7 before 6.10: the canonical config sorts the figures' names as text)
+for figure, (table, group, no) in sorted(p["histories"].items(), key=lambda item: tuple(map(int, item[0].split(".")))):
     thesis = read_thesis_table(snakemake.input[table])
     row = thesis[(thesis["group"] == group) & (thesis["no"] == no)]
     law = sa.semiactive_law(row[["k1", "k2", "k3", "k4"]].to_numpy()[0], FAMILY[table], name=f"{table} {no}({group})")
