@@ -606,7 +606,8 @@ def validate_config(config, schema=None, *, partial=False, notes=None, repositor
 # A rule is data (the kind of relation and the two keys), so a new key needs one line here.
 
 #: Where the published tables are (``<table>.csv``, columns ``group, no, ...``): rows a config may name.
-THESIS_TABLES = Path(__file__).resolve().parents[1] / "workflow" / "resources" / "thesis"
+#: The thesis's tables, transcribed (package data; the workflow reads them through workflow/resources/thesis).
+THESIS_TABLES = resources.files(__package__) / "thesis_tables"
 
 _MISSING = object()
 
