@@ -505,8 +505,11 @@ def build_report(sections, template_path, stylesheet_path, extra=None, findings=
     grouped = {}
     for finding in (build_findings(sections) if findings is None else findings):
         grouped.setdefault(finding.topic, []).append(finding)
+    # the best designs of the thesis's design rows (table_<t>_best.csv), against their published laws; the new system
+    # types' best designs (inerter_best.csv, preview_best.csv) have no published law and are reported in their chapter
     best = [(s["title"], line) for s in sections for line in best_design_lines(
-        {t.name: s["frames"][t.name] for t in s["tables"] if t.file.endswith("_best.csv")})]
+        {t.name: s["frames"][t.name] for t in s["tables"]
+         if Path(t.file).name.startswith("table_") and t.file.endswith("_best.csv")})]
     env = jinja2.Environment(loader=jinja2.FileSystemLoader(str(Path(template_path).parent)),
                              autoescape=False, undefined=jinja2.StrictUndefined)
     template = env.get_template(Path(template_path).name)
