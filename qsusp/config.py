@@ -646,6 +646,12 @@ def _member(config, key, list_key):
         raise ConfigError(key, f"must be one of {list_key} ({', '.join(map(str, names))}), got {value!r}")
 
 
+def _member_if(config, key, list_key, switch_key):
+    """``key`` among ``list_key`` when the switch ``switch_key`` is on."""
+    if _lookup(config, switch_key) is True:
+        _member(config, key, list_key)
+
+
 def _multiple_of_record(config, key, duration_key, transient_key):
     """Band lines on the semi-active record's FFT grid: multiples of 1 / (duration - transient)."""
     value, duration, transient = (_lookup(config, k) for k in (key, duration_key, transient_key))
@@ -683,6 +689,8 @@ CROSS_FIELD_RULES = (
     (_member, "semiactive.lag", "semiactive.lags_compared"),                          # semiactive_check's lag table
     (_ratio_within, "vehicle.wheel_mass", "vehicle.body_mass", "passive.mass_ratios"),
     (_ratio_within, "adjustable.vehicle.wheel_mass", "adjustable.vehicle.body_mass", "passive.mass_ratios"),
+    # envelope_study: the band-convergence table compares the configured road at its own speed
+    (_member_if, "road.speed", "envelope.speeds", "envelope.thesis_road"),
 )
 
 #: envelope system type -> the thesis tables a published row of it may come from

@@ -32,7 +32,7 @@ best:
   semiactive: {iterations: 2, samples: 15}
 envelope:
   classes: [B, E]
-  speeds: [20.0, 40.0]
+  speeds: [30.0, 40.0]   # the road's own speed among them (the band-convergence table)
   candidates:
     gamma: {min: 0.05, max: 2.0, points: 20}
     fn_hz: {min: 0.3, max: 3.0, points: 8}

@@ -201,7 +201,7 @@ def test_envelope_row_must_be_a_thesis_row(config):
 
 
 @pytest.mark.parametrize("change, message", [
-    ({"road": {"speed": 149.0}}, r"^road: .*table_4_1 target SWS 1\.5 cm at gamma 0\.4 .* is not reached for fn in "
+    ({"road": {"speed": 149.0}, "envelope": {"thesis_road": False}}, r"^road: .*table_4_1 target SWS 1\.5 cm at gamma 0\.4 .* is not reached for fn in "
                                  r"0\.05\.\.10 Hz"),
     ({"vehicle": {"tyre_stiffness": 1.0e+9}}, r"^vehicle\.tyre_stiffness: .* greater than the maximum"),
     ({"vehicle": {"body_mass": 1.0e-9}}, r"^vehicle\.body_mass: .* less than the minimum"),
@@ -293,3 +293,13 @@ def test_work_size_counts_candidates_absorbers_and_lanes(config):
         candidates["gamma"]["points"] * candidates["fn_hz"]["points"] * config["envelope"]["linear_points"]
     assert sizes["passive absorber search elements (mass ratios x absorber ratios x lines)"] == 2 * 13 * 60
     assert sizes["semi-active sweep lane samples (laws x profiles x samples)"] == 3 * 30 * 5 * 3072
+
+
+def test_the_envelope_speeds_hold_the_roads_own_speed(config):
+    """The envelope's band-convergence table compares the configured road at its own speed: a speed outside
+    envelope.speeds is refused before any job, naming both keys (unless the configured road is left out)."""
+    from qsusp.config import merge_configs
+
+    with pytest.raises(ConfigError, match=r"^road\.speed: must be one of envelope\.speeds"):
+        validate_config(merge_configs(config, {"road": {"speed": 17.0}}), SCHEMA)
+    validate_config(merge_configs(config, {"road": {"speed": 17.0}, "envelope": {"thesis_road": False}}), SCHEMA)

@@ -1,5 +1,5 @@
 """The envelope chapter (rules envelope_*) of the reduced whole study (conftest's ``study``: classes B and E,
-speeds 20 and 40 m/s, another car); the envelope.csv contract itself is checked in tests/test_pipeline.py."""
+speeds 30 and 40 m/s, another car); the envelope.csv contract itself is checked in tests/test_pipeline.py."""
 
 import json
 

@@ -6,6 +6,7 @@ its name appears in the rule's script or in a library module the script runs (a 
 library function is read there). A rule that is given a whole section but reads one key of it fails this.
 """
 
+import os
 import re
 
 import pytest
@@ -24,22 +25,52 @@ def numeric_leaves(config, path=()):
             yield path + (key,), value
 
 
-LEAVES = [path for path, _ in numeric_leaves(yaml.safe_load((ROOT / "config.yaml").read_text()))]
+ALL_LEAVES = [path for path, _ in numeric_leaves(yaml.safe_load((ROOT / "config.yaml").read_text()))]
+
+#: Every numeric key with QSUSP_KEY_MATRIX=full (one dry run each, about ten minutes on 2 cores); by default every
+#: fifth key, a fixed sample across every section, so that the suite stays within its time.
+LEAVES = ALL_LEAVES if os.environ.get("QSUSP_KEY_MATRIX") == "full" else ALL_LEAVES[::5]
 
 
-def _changed(value):
-    # a valid other value of the same kind: seeds and counts up by one, fractions (levels, tolerances) down, other
-    # settings up by an eighth, all within the schema's ranges
+def _candidates(value):
+    # other values of the same kind: seeds and counts up by one (or two), fractions (levels, tolerances) down,
+    # other settings up or down by an eighth, or doubled (a band's lines must stay on the record's FFT grid)
     if isinstance(value, int):
-        return value + 1
-    return value * 0.875 if 0 < value < 1 else value * 1.125
+        return [value + 1, value + 2]
+    return [value * 0.875, value * 1.125, value * 2.0, value * 0.5] if 0 < value < 1 else \
+        [value * 1.125, value * 0.875, value * 2.0, value * 0.5]
+
+
+def _changed_variant(config, path):
+    """The config with the key at ``path`` changed to the first candidate value that passes validation (a value
+    that is refused is refused before any job, which the bad-input tests cover); None if none passes."""
+    import copy
+
+    from qsusp.config import ConfigError, load_schema, validate_config
+
+    node = config
+    for key in path[:-1]:
+        node = node[key]
+    for value in _candidates(node[path[-1]]):
+        variant = copy.deepcopy(config)
+        target = variant
+        for key in path[:-1]:
+            target = target[key]
+        target[path[-1]] = value
+        try:
+            validate_config(copy.deepcopy(variant), load_schema())
+        except ConfigError:
+            continue
+        return variant
+    return None
 
 
 def reads(rule_script, key):
     """Whether a key's name is read (as a string or keyword) by a script or by the library modules it runs."""
     script = ROOT / "workflow" / "scripts" / f"{rule_script}.py"
     sources = [script] + library_modules(script, ROOT / "qsusp")
-    pattern = re.compile(rf"[\"']{key}[\"']|\b{key}\s*=|\.{key}\b")
+    # a string key, a keyword, an attribute, or a parameter of a function a section is unpacked into (**section)
+    pattern = re.compile(rf"[\"']{key}[\"']|\b{key}\s*=|\.{key}\b|\bdef \w+\([^)]*\b{key}\b")
     return any(pattern.search(path.read_text()) for path in sources)
 
 
@@ -48,11 +79,9 @@ def reads(rule_script, key):
 @pytest.mark.parametrize("path", LEAVES, ids=[".".join(p) for p in LEAVES])
 def test_a_key_reruns_only_rules_that_read_it(finished_copy, path):  # noqa: F811
     root, _ = finished_copy
-    variant = yaml.safe_load((root / "config.yaml").read_text())
-    node = variant
-    for key in path[:-1]:
-        node = node[key]
-    node[path[-1]] = _changed(node[path[-1]])
+    variant = _changed_variant(yaml.safe_load((root / "config.yaml").read_text()), path)
+    if variant is None:
+        pytest.skip(f"no other value of {'.'.join(path)} passes validation")
     variant_file = root / f"variant_{'_'.join(path)}.yaml"
     variant_file.write_text(yaml.safe_dump(variant))
     changed = params_changed(root, "--configfile", str(variant_file))

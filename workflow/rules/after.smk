@@ -31,7 +31,7 @@ rule after_inerter:
         vehicle=config["vehicle"],
         road=config["road"],
         band=config["band"],
-        best=pick("best", "linear", "sws_rtol", "dtl_rtol", "corrected_targets", "bounds"),
+        best=pick("best", "linear", "sws_rtol", "dtl_rtol", "corrected_targets", "bounds.active"),
         inerter=config["inerter"],
         qsusp_code=library_code("after_inerter.py"),
     script:
@@ -55,7 +55,7 @@ rule after_preview:
         road=config["road"],
         band=config["band"],
         best=pick("best", "linear", "sws_rtol", "dtl_rtol", "corrected_targets"),
-        preview=config["preview"],
+        preview=pick("preview", "previews_s", "best_previews_s", "kernel_points", "log_weight_bounds", "search"),
         qsusp_code=library_code("after_preview.py"),
     script:
         f"{SCRIPTS}/after_preview.py"

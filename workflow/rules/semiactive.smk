@@ -23,7 +23,7 @@ rule semiactive_check:
         vehicle=config["vehicle"],
         road=config["road"],
         band=config["band"],
-        semiactive=pick("semiactive", *SIMULATION_KEYS, "lags_compared", "convergence_substeps", "design"),
+        semiactive=pick("semiactive", *SIMULATION_KEYS, "lags_compared", "convergence_substeps", "design.parent_gtol"),
         active=pick("active", "alpha", "limited_form", "noise_intensity"),
         qsusp_code=library_code("semiactive_check.py"),
     threads: NUMBA_THREADS
