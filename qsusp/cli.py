@@ -36,7 +36,6 @@ import os
 import sys
 
 import numpy as np
-import pandas as pd
 
 from .config import load_yaml, merge_configs, validate_config, work_size
 from .errors import ConfigError, QsuspError, UnstableSystemError
@@ -256,7 +255,7 @@ def _passive_design_values(args, vehicle):
     _require_evaluable(spring, ks, vehicle, "spring stiffness (N/m)")
     _require_evaluable(damper if given == {"ks", "cs"} else "--fn and --gamma", cs, vehicle,
                        "damper coefficient (N s/m)", per=2)
-    return pd.DataFrame({"ks": np.ravel(ks), "cs": np.ravel(cs), "fn_hz": np.ravel(fn), "gamma": np.ravel(gamma)})
+    return {"ks": np.ravel(ks), "cs": np.ravel(cs), "fn_hz": np.ravel(fn), "gamma": np.ravel(gamma)}
 
 
 def _simulate_chunked(vehicle, gains, family, road, band, profiles, semi):
@@ -278,9 +277,9 @@ def run(args):
 
     Returns
     -------
-    DataFrame
-        One row per design: its parameters, then ``rcp`` (m/s^2), ``dtl_n`` (N) and ``sws_cm`` (cm)
-        (semi-active designs also ``off_fraction``, the share of time the damper is off).
+    dict
+        Column name -> one value per design, in order: its parameters, then ``rcp`` (m/s^2), ``dtl_n`` (N) and
+        ``sws_cm`` (cm) (semi-active designs also ``off_fraction``, the share of time the damper is off).
 
     Raises
     ------
@@ -292,34 +291,64 @@ def run(args):
     """
     vehicle, road, band, profiles, semi = _settings(args)
     if args.kind == "passive":
-        frame = _passive_design(args, vehicle)
-        ks, cs = frame["ks"].to_numpy(), frame["cs"].to_numpy()
+        columns = _passive_design(args, vehicle)
+        ks, cs = columns["ks"], columns["cs"]
+        n = len(ks)
         metrics = _evaluate_chunked(lambda rows: two_mass(vehicle, ks[rows], cs[rows], name="passive design"),
-                                    len(frame), road, band)
+                                    n, road, band)
     else:
         gains = np.asarray(args.gains, dtype=float)
         _require("--gains", gains, positive=False)
         _require_evaluable("--gains", gains[:, :2], vehicle, "displacement gain (N/m)")
         _require_evaluable("--gains", gains[:, 2:], vehicle, "velocity gain (N s/m)", per=2)
-        frame = pd.DataFrame(gains, columns=["k1", "k2", "k3", "k4"])
+        n = len(gains)
+        columns = {name: gains[:, i] for i, name in enumerate(("k1", "k2", "k3", "k4"))}
         if args.kind == "active":
             _require("--ks", args.ks, allow_zero=True)
             _require("--cs", args.cs, allow_zero=True)
             _require_evaluable("--ks", args.ks, vehicle, "spring stiffness (N/m)")
             _require_evaluable("--cs", args.cs, vehicle, "damper coefficient (N s/m)", per=2)
-            frame.insert(0, "cs", args.cs)
-            frame.insert(0, "ks", args.ks)
+            columns = {"ks": np.full(n, float(args.ks)), "cs": np.full(n, float(args.cs)), **columns}
             name = "active law" + (" (road-relative)" if args.road_relative else "")
             metrics = _evaluate_chunked(lambda rows: two_mass(vehicle, args.ks, args.cs, gains=gains[rows],
                                                               road_relative=args.road_relative, name=name),
-                                        len(frame), road, band)
+                                        n, road, band)
         else:
             metrics, off = _simulate_chunked(vehicle, gains, args.family, road, band, profiles, semi)
-            frame.insert(0, "family", args.family)
-            frame["off_fraction"] = off
-    frame.insert(0, "system", [f"{args.kind} {i + 1}" for i in range(len(frame))])
+            columns = {"family": [args.family] * n, **columns, "off_fraction": off}
     rcp, dtl, sws_cm = metrics
-    return frame.assign(rcp=rcp, dtl_n=dtl, sws_cm=sws_cm)
+    return {"system": [f"{args.kind} {i + 1}" for i in range(n)], **columns, "rcp": rcp, "dtl_n": dtl,
+            "sws_cm": sws_cm}
+
+
+def _cell(value):
+    """A plain Python value of a column's cell (numpy floats as float)."""
+    return value if isinstance(value, str) else float(value)
+
+
+def _records(columns):
+    """The designs as JSON records, one mapping per design (non-finite numbers as null)."""
+    names = list(columns)
+    return [{name: _strict(_cell(columns[name][i])) for name in names} for i in range(len(columns[names[0]]))]
+
+
+def _text_table(columns):
+    """The designs as a text table: each column right-aligned, numbers to 5 significant digits, NaN as ``NaN``.
+
+    The layout is pandas' ``to_string(index=False)`` (a number column's width leaves one space before its
+    header), written out so that the command needs no pandas to print.
+    """
+    cells, widths = {}, {}
+    for name, values in columns.items():
+        text = [value if isinstance(value, str) else ("NaN" if math.isnan(value) else f"{value:.5g}")
+                for value in values]
+        numeric = not all(isinstance(value, str) for value in values)
+        cells[name] = text
+        widths[name] = max([len(name) + numeric, *map(len, text)])
+    rows = len(next(iter(cells.values())))
+    lines = [" ".join(name.rjust(widths[name]) for name in cells)]
+    lines += [" ".join(cells[name][i].rjust(widths[name]) for name in cells) for i in range(rows)]
+    return "\n".join(lines)
 
 
 def _strict(value):
@@ -382,12 +411,11 @@ def main(argv=None):
         if args.kind == "check":
             _emit(check(args.configs))
             return 0
-        frame = run(args)
+        columns = run(args)
         if args.json:
-            records = [{k: _strict(v) for k, v in row.items()} for row in frame.to_dict(orient="records")]
-            _emit(json.dumps(records, indent=2, allow_nan=False))
+            _emit(json.dumps(_records(columns), indent=2, allow_nan=False))
         else:
-            _emit(frame.to_string(index=False, float_format=lambda v: f"{v:.5g}"))
+            _emit(_text_table(columns))
     except _OutputError as error:
         print(f"qsusp {args.kind}: cannot write the output: {error}", file=sys.stderr)
         return EXIT_OUTPUT
