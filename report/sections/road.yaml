@@ -19,8 +19,7 @@ method: |
 tables:
   - name: "Road profiles"
     file: road/profiles.csv
-    caption: "first rows of the five eq 3.3 profiles (m)"
-    show: [t, profile_1, profile_2, profile_3, profile_4, profile_5]
+    caption: "first rows of the eq 3.3 profiles (m), one column per configured profile"
     max_rows: 6
   - name: "Workflow rules"
     file: road/rules.csv
