@@ -254,6 +254,13 @@ envelope:            # beyond the thesis: every system over ISO 8608 road classe
   hold_dtl: true         # adaptive tunings may not raise the DTL above the fixed design's in the same condition
   adapt_comfort: aw      # the comfort measure the adaptive tuning minimises: aw (ISO 2631-1 a_w) or rcp (the thesis's)
   best_designs: true     # add the (c)2 rows of the best-designs chapter (table_<t>_best.csv) as systems of their own
+  registry_designs: true # add the registered system types beyond the thesis that have an adjustable version
+                         # (qsusp.systems: the inerter struts of inerter_best.csv, the preview law of preview_best.csv)
+  registry_row: [c, 2]   # ... with their design of this row (Table 5.1's targets: 2.5 cm, 785 N)
+  preview_distance_m: 2.0   # m: the preview law's road sensor this far ahead of the wheel. A sensor sits at a fixed
+                         # place on the car, so the distance is what is fixed and the preview time tau = d / U falls
+                         # with the speed (2 m: 0.2 s at 10 m/s, 0.1 s at the designs' 20 m/s, 0.057 s at 35 m/s);
+                         # d / road.speed must be one of preview.best_previews_s (the fixed design's row)
   contact_max_p_lift: 0.0013499   # the tyre keeps contact while P(dynamic load < -static load) is at most this
                          # (the Gaussian 3-sigma tail: r.m.s. dynamic load a third of the static load)
   statistics:            # the semi-active travel and lift-off probabilities: Gaussian (random-amplitude and phase)

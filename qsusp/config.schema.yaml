@@ -420,6 +420,13 @@ properties:
       travel_limit_cm: {$ref: "#/definitions/positive"}
       hold_dtl: {type: boolean}
       best_designs: {type: boolean}
+      registry_designs: {type: boolean}
+      registry_row:
+        type: array
+        prefixItems: [{enum: [a, b, c]}, {type: integer, minimum: 0}]
+        minItems: 2
+        maxItems: 2
+      preview_distance_m: {type: number, exclusiveMinimum: 0, maximum: 100}
       contact_max_p_lift: {type: number, exclusiveMinimum: 0, maximum: 1}
       adapt_comfort: {enum: [aw, rcp]}
       band: {$ref: "#/definitions/band"}
@@ -459,6 +466,7 @@ properties:
           required: [name, type]
           additionalProperties: false
     required: [classes, speeds, waviness, thesis_road, sws_limit_cm, travel_limit_cm, hold_dtl, best_designs, candidates,
+               registry_designs, registry_row, preview_distance_m,
                systems, contact_max_p_lift, statistics, adapt_comfort, band, linear_points]
     additionalProperties: false
   # -- after the thesis (chapter `after`): inerter struts and road-preview control --------------------------------

@@ -29,7 +29,7 @@ from scipy import special, stats
 
 from .errors import ConfigError
 from .io import GAIN_COLUMNS
-from .linear import LinearModel, evaluate, stack_models
+from .linear import LinearModel, Metrics, evaluate, stack_models
 from .models import three_mass, two_mass
 from .slowactive import slow_active
 from .vehicle import QuarterCar, damping_coefficient, spring_stiffness
@@ -114,6 +114,11 @@ class LinearSystem:
         What the adaptive system retunes (for the report).
     wheel_mass : float
         Unsprung mass, kg (verdicts compare like with like: systems of one wheel mass).
+    speeds : tuple of float, optional
+        Empty for a system that is the same at every speed. A system whose law depends on the speed (a road
+        sensor a fixed distance ahead of the wheel: preview time d / U) holds one design per speed here:
+        ``fixed`` has batch (n_speeds,) and ``candidates`` (n_candidates, n_speeds), and each condition is
+        evaluated with the design of its speed.
     """
 
     name: str
@@ -123,6 +128,7 @@ class LinearSystem:
     static_load: float
     adapts: str
     wheel_mass: float
+    speeds: tuple = ()
 
 
 @dataclass(frozen=True)
@@ -252,7 +258,32 @@ def linear_fixed(systems, roads, band):
         Shape (n_systems,) + roads.batch_shape, with ``aw`` (ISO 2631-1 Wk).
     """
     stacked = stack_models([s.fixed for s in systems], name="envelope fixed designs")
-    return evaluate(stacked, roads, band, aw_weighting=wk, sws_rate=True)
+    metrics = evaluate(stacked, roads, band, aw_weighting=wk, sws_rate=True)
+    if not any(s.speeds for s in systems):
+        return metrics
+    sizes = [int(np.prod(s.fixed.batch_shape)) for s in systems]
+    offsets = np.concatenate([[0], np.cumsum(sizes)])
+
+    def per_system(values):  # each system's designs to its conditions (speed-dependent ones: the design of each speed)
+        return np.stack([_at_speeds(values[a:b], s, roads, axis=0) if s.speeds else values[a]
+                         for s, a, b in zip(systems, offsets[:-1], offsets[1:])])
+
+    return Metrics(*(per_system(getattr(metrics, k)) for k in ("rcp", "dtl", "sws")), aw=per_system(metrics.aw),
+                   sws_rate=per_system(metrics.sws_rate))
+
+
+def _at_speeds(values, system, roads, axis):
+    """From values over a speed-dependent system's designs (along ``axis``) x the road batch, each condition's
+    value with the design of its own speed (``ValueError`` where a condition's speed has no design)."""
+    speed = np.broadcast_to(roads.speed, roads.batch_shape)
+    designed = np.asarray(system.speeds, dtype=float)
+    match = np.isclose(speed[..., None], designed, rtol=1e-12, atol=0.0)
+    if not match.any(axis=-1).all():
+        missing = sorted(set(np.ravel(speed)[~match.any(axis=-1).ravel()]))
+        raise ValueError(f"{system.name}: no design for the speed(s) {missing} m/s (designed for {list(designed)})")
+    index = np.argmax(match, axis=-1)
+    index = np.expand_dims(index, tuple(range(axis + 1)))
+    return np.take_along_axis(values, index, axis=axis).squeeze(axis)
 
 
 def linear_frequencies(band, points):
@@ -287,11 +318,16 @@ def candidate_metrics(system, roads, band):
         ``rcp``, ``dtl``, ``sws``, ``aw``, ``sws_rate`` of shape (n_candidates,) + roads.batch_shape;
         unstable candidates are NaN.
     """
+    n = system.candidates.batch_shape[0]
+    if system.speeds:  # a law that changes with the speed: every candidate's design of each speed on the roads
+        m = evaluate(system.candidates, roads, band, require_stable=False, aw_weighting=wk, sws_rate=True,
+                     method="modal")
+        return {key: _at_speeds(getattr(m, key), system, roads, axis=1) for key in ("rcp", "dtl", "sws", "aw",
+                                                                                      "sws_rate")}
     groups = spectrum_shapes(roads)
     references = Road(np.array([g[3] for g in groups]), np.array([g[0] for g in groups]), 1.0)
     m = evaluate(system.candidates, references, band, require_stable=False, aw_weighting=wk, sws_rate=True,
                  method="modal")  # thousands of candidates on hundreds of lines: the modal response
-    n = system.candidates.batch_shape[0]
     out = {}
     for key in ("rcp", "dtl", "sws", "aw", "sws_rate"):
         value = np.empty((n, int(np.prod(roads.batch_shape))))
@@ -1095,3 +1131,303 @@ def band_convergence(frame, thesis_band_values, condition, thesis_band, band):
             entry[f"{key}_change_pct"] = _clean(100.0 * (wide[key] / ref[key] - 1.0))
         rows.append(entry)
     return pd.DataFrame(rows)
+
+
+def registry_systems(tables, vehicle, row, grids, speeds, preview_distance_m, design_speed):
+    """The designs of the registered system types with an adjustable version, as envelope systems.
+
+    Every type of :data:`qsusp.systems.SYSTEM_TYPES` that declares :attr:`~qsusp.systems.SystemType.adjustable`
+    and whose result table is given joins with its design of ``row`` (targets met), built by the registry
+    (:func:`qsusp.systems.fixed_designs`, :func:`qsusp.systems.build_model`): so a type registered beyond the
+    thesis (the inerter struts, the preview law) is in the envelope without a branch here. A type with a
+    preview parameter (:attr:`~qsusp.systems.SystemType.preview`) is a road sensor ``preview_distance_m`` ahead
+    of the wheel: its fixed design is the row designed with the preview d / U at the design speed, and at each
+    speed U of the envelope its law (fixed and candidates) has the preview d / U (the feed-forward kernel over
+    the interval the sensor sees at that speed; the weights are what stays fixed).
+
+    Parameters
+    ----------
+    tables : dict
+        Result table name (:attr:`~qsusp.systems.SystemType.table`, e.g. ``"inerter_best"``) -> DataFrame.
+    vehicle : QuarterCar
+        The car the tables were designed on.
+    row : (str, int)
+        ``(group, no)`` of the design that joins.
+    grids : dict
+        Candidate grids handed to each type's ``adjustable``: ``gamma`` (damping ratios), ``q1``, ``q2``
+        (weights of the full-state sweep).
+    speeds : sequence of float
+        The envelope's speeds, m/s.
+    preview_distance_m : float
+        Distance of the road sensor ahead of the wheel, m.
+    design_speed : float
+        The speed the tables' designs were made for (the configured road's), m/s.
+
+    Returns
+    -------
+    list of LinearSystem
+    """
+    from .systems import SYSTEM_TYPES, build_model, fixed_designs
+
+    speeds = tuple(float(u) for u in speeds)
+    out = []
+    for t in SYSTEM_TYPES.values():
+        if t.adjustable is None or t.table not in tables:
+            continue
+        designs = fixed_designs(t.name, tables[t.table], rows=[row])
+        if t.preview:
+            tau = preview_distance_m / design_speed
+            designs = [(f"{label}, sensor {preview_distance_m:g} m ahead", d) for label, d in designs
+                       if np.isclose(d[t.preview], tau, rtol=1e-9, atol=0.0)]
+            if not designs:
+                raise ConfigError("envelope.preview_distance_m",
+                                  f"{preview_distance_m:g} m at the design speed {design_speed:g} m/s is a preview of "
+                                  f"{tau:g} s, which {t.table}.csv has no design ({row[0]}){row[1]} for (make it "
+                                  "one of preview.best_previews_s times road.speed)")
+        for label, design in designs:
+            candidates, adapts = t.adjustable(vehicle, design, grids)
+            n = int(np.broadcast(*candidates.values()).size)
+            shown = [p for p in t.parameter_names if p != t.preview]
+            labels = tuple(_label(**{p: float(np.broadcast_to(candidates[p], (n,))[i]) for p in shown})
+                           for i in range(n))
+            if t.preview:
+                at_speed = preview_distance_m / np.asarray(speeds)
+                fixed = build_model(t.name, vehicle, **(design | {t.preview: at_speed}))
+                candidates = {p: np.broadcast_to(v, (n,))[:, None] for p, v in candidates.items()}
+                model = build_model(t.name, vehicle, **(candidates | {t.preview: at_speed[None, :]}))
+            else:
+                fixed = build_model(t.name, vehicle, **design)
+                model = build_model(t.name, vehicle, **candidates)
+            out.append(LinearSystem(label, fixed, model, labels, static_wheel_load(vehicle), adapts,
+                                    vehicle.wheel_mass, speeds if t.preview else ()))
+    return out
+
+
+def read_sources(inputs, appendix, read_table, read_best):
+    """The other chapters' result files of the envelope's systems, read.
+
+    Parameters
+    ----------
+    inputs : dict
+        Input name -> path: ``table_<t>`` (published tables), the sweeps (``sweep_full``, ``sweep_limited``,
+        ``semiactive_sweep``, ``slowactive_sweep``), ``absorber``, ``appendix`` (the adjustable summary),
+        ``best_<t>`` (best-design tables) and ``registry_<table>`` (result tables of registered types).
+    appendix : dict
+        Config section ``adjustable`` (``vehicle``, ``switch_stiffnesses``).
+    read_table, read_best : callable
+        Readers of a published table and of a best-design table (``qsusp.io``).
+
+    Returns
+    -------
+    sources : EnvelopeSources
+    best_tables : dict
+        Best table id -> DataFrame.
+    registry_tables : dict
+        Registered type's table name -> DataFrame.
+    """
+    import json
+
+    from .identification import VEHICLE_PARAMETERS, quarter_car
+
+    appendix_source = None
+    if "appendix" in inputs:
+        with open(inputs["appendix"]) as handle:
+            summary = json.load(handle)
+        appendix_source = {"car": quarter_car([appendix["vehicle"][n] for n in VEHICLE_PARAMETERS], name="appendix car"),
+                           "ks": summary["standard_ks"], "cs": summary["standard_cs"],
+                           "switch_stiffnesses": appendix["switch_stiffnesses"]}
+    sources = EnvelopeSources(
+        tables={k: read_table(v) for k, v in inputs.items() if k.startswith("table_")},
+        sweeps={k: pd.read_csv(inputs[k]) for k in ("sweep_full", "sweep_limited", "semiactive_sweep",
+                                                     "slowactive_sweep") if k in inputs},
+        absorber=pd.read_csv(inputs["absorber"]) if "absorber" in inputs else None, appendix=appendix_source)
+    best_tables = {k[len("best_"):]: read_best(v) for k, v in inputs.items() if k.startswith("best_")}
+    registry_tables = {k[len("registry_"):]: pd.read_csv(v) for k, v in inputs.items() if k.startswith("registry_")}
+    return sources, best_tables, registry_tables
+
+
+def envelope_study(settings, vehicle, thesis_road, thesis_band, sources, best_tables, registry_tables, profiles,
+                   simulation, slowactive, passive, switch_stiffnesses, log):
+    """The whole envelope study: every system over the roads and speeds, fixed and adaptive, and its verdicts.
+
+    Parameters
+    ----------
+    settings : dict
+        Config section ``envelope``.
+    vehicle : QuarterCar
+        The chapters' car.
+    thesis_road : Road
+        The configured road (its speed is the designs' speed).
+    thesis_band : Band
+        The chapters' band (the band-convergence table's reference).
+    sources, best_tables, registry_tables
+        As :func:`read_sources` returns them.
+    profiles : dict
+        ``n_profiles``, ``duration``, ``sample_rate``, ``seed`` of section ``road_profiles``.
+    simulation : dict
+        ``lag``, ``time_constant``, ``substeps``, ``transient`` of section ``semiactive``.
+    slowactive : dict
+        ``design_cutoff_hz``, ``filter_damping``.
+    passive : dict
+        ``absorber_comparison`` (its ``mass_ratio``) and ``mass_ratios`` (of Tables 4.1, 4.2).
+    switch_stiffnesses : sequence of float
+        The appendix's switchable springs, N/m (for the summary).
+    log : logging.Logger
+
+    Returns
+    -------
+    dict
+        DataFrames ``envelope``, ``choices``, ``systems``, ``gains``, ``bands`` and the dict ``summary``.
+    """
+    import time
+
+    from .linear import Band
+    from .road import gd_n0, iso_class_of
+    from .weighting import comfort_reaction
+
+    cfg = settings
+    band = Band(**cfg["band"])  # the envelope's: wide enough for a_w (Wk's own band limits) and a converged DTL and SWS
+    roads, road_names = envelope_roads(cfg["classes"], cfg["speeds"], thesis_road if cfg["thesis_road"] else None,
+                                       cfg["waviness"])
+    speeds = np.asarray(cfg["speeds"], dtype=float)
+    repeated = repeated_conditions(roads, road_names, speeds)
+    if repeated:
+        (r, u), (q, w) = repeated[0]
+        raise ConfigError("envelope.speeds", f"{len(repeated)} conditions repeat another's temporal spectrum (road {r} "
+                          f"at {u:g} m/s is road {q} at {w:g} m/s); choose speeds or classes so that none repeats")
+    sws_limit, travel_limit = cfg["sws_limit_cm"] / 100.0, cfg["travel_limit_cm"] / 100.0
+    grid = lambda r: np.geomspace(r["min"], r["max"], r["points"])
+    gammas = grid(cfg["candidates"]["gamma"])
+    linear, semi = build_systems(cfg["systems"], vehicle, sources,
+                                 {"gamma": gammas, "fn_hz": grid(cfg["candidates"]["fn_hz"]),
+                                  "static_deflection_max_m": cfg["candidates"]["static_deflection_max_m"]},
+                                 slowactive, passive["absorber_comparison"]["mass_ratio"], best_rows(best_tables))
+    if registry_tables:  # the registered types beyond the thesis (inerter struts, preview), built by the registry
+        weights = _sweep(sources, "sweep_full")
+        linear += registry_systems(registry_tables, vehicle, tuple(cfg["registry_row"]),
+                                   {"gamma": gammas, "q1": weights["q1"].to_numpy(float),
+                                    "q2": weights["q2"].to_numpy(float)},
+                                   speeds, cfg["preview_distance_m"], thesis_road.speed)
+
+    # Fixed linear designs: one vectorised evaluation of every design x road x speed (timed: best of three), on
+    # log-spaced lines over the envelope's band.
+    lines = linear_frequencies(band, cfg["linear_points"])
+    fixed = linear_fixed(linear, roads, lines)
+    times = []
+    for _ in range(3):
+        start = time.perf_counter()
+        linear_fixed(linear, roads, lines)
+        times.append(time.perf_counter() - start)
+    log.info("linear fixed envelope: %d designs x %d conditions in %.3f s", len(linear), roads.roughness.size,
+             min(times))
+    # Scaling: Gd(n0) x 4 must double every linear r.m.s. value.
+    scaled = linear_fixed(linear, Road(4.0 * roads.roughness, roads.exponent, roads.speed), lines)
+    linear_ratios = np.concatenate([(getattr(scaled, k) / getattr(fixed, k)).ravel() for k in ("rcp", "dtl", "sws",
+                                                                                               "aw")])
+
+    speed_grid = np.broadcast_to(roads.speed, roads.batch_shape)
+    records, choices, tiers, alternative = [], [], {}, {}
+    row = lambda system, tuning, metrics: envelope_records(system, tuning, metrics, road_names, speeds,
+                                                           cfg["contact_max_p_lift"], comfort_reaction)
+    start = time.perf_counter()
+    for i, system in enumerate(linear):
+        metrics = {k: getattr(fixed, k)[i] for k in ("rcp", "dtl", "sws", "aw", "sws_rate")}
+        records += row(system, "fixed", metrics | linear_probabilities(metrics, system.static_load, travel_limit,
+                                                                       speed_grid))
+        candidates = candidate_metrics(system, roads, lines)
+        chosen, index, tier = adaptive_choice(candidates, sws_limit, cfg["hold_dtl"], cfg["adapt_comfort"])
+        alternative[system.name] = adaptive_choice(candidates, sws_limit, not cfg["hold_dtl"], cfg["adapt_comfort"])[0]
+        records += row(system, "adaptive", chosen | linear_probabilities(chosen, system.static_load, travel_limit,
+                                                                         speed_grid))
+        choices += choice_records(system, index, tier, road_names, speeds)
+        tiers[system.name] = tier
+    adaptive_time = time.perf_counter() - start
+    log.info("linear fixed and adaptive rows: %.2f s", adaptive_time)
+
+    semi_ratios, semi_time, lanes = [], 0.0, {}
+    if semi:
+        # the eq 3.3 profiles on the envelope band: an analysed window of 1 / df, so its lines are the band's
+        envelope_profiles = dict(profiles, duration=simulation["transient"] + 1.0 / band.df)
+        if envelope_profiles["sample_rate"] <= 2.0 * band.f_max:
+            raise ConfigError("envelope.band.f_max", f"{band.f_max} Hz needs road profiles sampled above twice that "
+                              f"(road_profiles.sample_rate is {envelope_profiles['sample_rate']})")
+        start = time.perf_counter()
+        results, lanes = semiactive_envelope(semi, roads, band, envelope_profiles, cfg["statistics"], simulation,
+                                             sws_limit, travel_limit, cfg["hold_dtl"], cfg["adapt_comfort"])
+        semi_time = time.perf_counter() - start
+        log.info("semi-active: %d systems, %d laws, %d spectrum shapes in %.2f s (%s)", len(semi),
+                 sum(s.candidates.spring.size for s in semi), lanes["spectrum_shapes"], semi_time, lanes)
+        for system, res in zip(semi, results):
+            records += row(system, "fixed", res["fixed"]) + row(system, "adaptive", res["adaptive"])
+            choices += choice_records(system, res["index"], res["tier"], road_names, speeds)
+            tiers[system.name] = res["tier"]
+            alternative[system.name] = adaptive_choice(res["candidates"], sws_limit, not cfg["hold_dtl"],
+                                                       cfg["adapt_comfort"])[0]
+        # The homogeneity the study relies on, checked: the same seeded profiles of the thesis's road, times 2.
+        fs = profiles["sample_rate"]
+        base = road_profiles(thesis_road, thesis_band, np.arange(int(round(profiles["duration"] * fs))) / fs,
+                             profiles["n_profiles"], profiles["seed"])
+        laws = concat_laws([s.fixed for s in semi])
+        one = simulate(vehicle, laws, base, fs, band=thesis_band, aw_weighting=wk, **simulation)
+        two = simulate(vehicle, laws, 2.0 * base, fs, band=thesis_band, aw_weighting=wk, **simulation)
+        semi_ratios = np.concatenate([(getattr(two.metrics, k) / getattr(one.metrics, k)).ravel()
+                                      for k in ("rcp", "dtl", "sws", "aw")])
+
+    frame = pd.DataFrame(records, columns=ENVELOPE_COLUMNS)
+    # Band convergence: every fixed design at the thesis's road and speed on the thesis's band against the envelope's.
+    on_thesis_band = linear_fixed(linear, thesis_road, thesis_band)
+    thesis_band_values = {s.name: {"aw": on_thesis_band.aw[i], "dtl": on_thesis_band.dtl[i],
+                                   "sws": on_thesis_band.sws[i]} for i, s in enumerate(linear)}
+    if semi:
+        thesis_band_values |= {s.name: {"aw": one.metrics.aw[i], "dtl": one.metrics.dtl[i], "sws": one.metrics.sws[i]}
+                               for i, s in enumerate(semi)}
+    bands = band_convergence(frame, thesis_band_values, ("thesis", thesis_road.speed), thesis_band, band)
+    systems = linear + semi
+    system_table = pd.DataFrame([{"system": s.name, "kind": "semi-active" if s in semi else "linear",
+                                  "adapts": s.adapts, "candidates": len(s.labels), "fixed_setting": s.labels[0],
+                                  "static_load_n": s.static_load, "wheel_mass_kg": s.wheel_mass} for s in systems])
+
+    n_conditions = len(road_names) * speeds.size
+    per_system, best = summarise(frame, systems, alternative, tiers, cfg["sws_limit_cm"],
+                                 ("thesis", thesis_road.speed), n_conditions)
+    short = dict(zip(RULES.values(), ("rule_both_limits", "rule_sws_only", "rule_least_sws")))
+    gains = pd.DataFrame([{k: v for k, v in p.items() if k != "rules"}
+                          | {short[n]: p["rules"].get(n, 0) for n in RULES.values()} for p in per_system])
+    # The thesis's own rows against the same contact limit (Tables 4.1, 4.2 on their mass ratios, 5.1-7.1 on the car).
+    ratios = dict(zip(("table_4_1", "table_4_2"), passive["mass_ratios"]))
+    static_loads = {name: static_wheel_load(vehicle.with_mass_ratio(ratios[name]))
+                    if name in ratios else static_wheel_load(vehicle) for name in sources.tables}
+    thesis_lost = thesis_contact(sources.tables, static_loads, cfg["contact_max_p_lift"])
+    gd = gd_n0(thesis_road)
+    within_all = [p["rcp_gain_pct_mean_within"] for p in per_system if p["rcp_gain_pct_mean_within"] is not None]
+    semi_rows = frame[frame["system"].isin([s.name for s in semi])]
+    summary = {
+        "thesis_gd_n0_m3": gd, "thesis_class": iso_class_of(gd),
+        "n_linear": len(linear), "n_semiactive": len(semi), "n_conditions": n_conditions,
+        "linear_fixed_seconds": min(times), "linear_fixed_designs": len(linear),
+        "linear_adaptive_seconds": adaptive_time, "semiactive_seconds": semi_time, "semiactive_lanes": lanes,
+        "linear_scaling_min": float(np.min(linear_ratios)), "linear_scaling_max": float(np.max(linear_ratios)),
+        "semiactive_scaling_min": float(np.min(semi_ratios)) if len(semi_ratios) else None,
+        "semiactive_scaling_max": float(np.max(semi_ratios)) if len(semi_ratios) else None,
+        "sws_limit_cm": cfg["sws_limit_cm"], "hold_dtl": cfg["hold_dtl"], "adapt_comfort": cfg["adapt_comfort"],
+        "candidates": cfg["candidates"],
+        "switch_stiffnesses": switch_stiffnesses,
+        "travel_limit_cm": cfg["travel_limit_cm"],
+        "contact_max_p_lift": cfg["contact_max_p_lift"], "statistics": cfg["statistics"],
+        "rows": len(frame), "rows_contact_lost": int((~frame["contact_ok"]).sum()),
+        "semiactive_max_p_travel_ci": float(semi_rows["p_travel_ci"].max()) if len(semi_rows) else None,
+        "semiactive_max_p_lift_ci": float(semi_rows["p_lift_ci"].max()) if len(semi_rows) else None,
+        "thesis_rows_contact_lost": thesis_lost, "band": cfg["band"], "thesis_band": thesis_band_dict(thesis_band),
+        "band_aw_change_pct_max": float(bands["aw_change_pct"].abs().max()),
+        "band_dtl_change_pct_max": float(bands["dtl_change_pct"].abs().max()),
+        "band_sws_change_pct_max": float(bands["sws_change_pct"].abs().max()), "systems": per_system, "best": best,
+        "mean_gain_within_pct": float(np.mean(within_all)) if within_all else None,
+    }
+    log.info("envelope written: %d rows, %d without tyre contact", len(frame), int((~frame["contact_ok"]).sum()))
+    return {"envelope": frame, "choices": pd.DataFrame(choices), "systems": system_table, "gains": gains,
+            "bands": bands, "summary": summary}
+
+
+def thesis_band_dict(band):
+    """A Band as the config writes it (``f_min``, ``f_max``, ``df``)."""
+    return {"f_min": band.f_min, "f_max": band.f_max, "df": band.df}

@@ -32,6 +32,7 @@ __all__ = [
     "line_count",
     "LinearModel",
     "RoadFeedForward",
+    "reshape_batch",
     "Metrics",
     "frequency_response",
     "output_psd",
@@ -260,14 +261,24 @@ def _modal_response(model, f):
     ill = np.linalg.cond(V) > MODAL_CONDITION_LIMIT
     V = np.where(ill[..., None, None], np.eye(n), V)  # replaced below; keeps the inverse finite
     road = np.stack([np.ones_like(jw), jw], axis=0)  # (2, nf)
-    modal_input = np.linalg.inv(V) @ (model.B @ road)  # (..., n, nf)
+    forcing, direct_part = model.B @ road, model.D @ road  # (..., n, nf), (..., 3, nf)
+    ff = model.feedforward
+    if ff is not None:  # the road-ahead force u = T(jw) x0 enters as a further input, line by line
+        u = np.asarray(ff.transfer(f))[..., None, :]
+        forcing = forcing + np.asarray(ff.input)[..., :, None] * u
+        direct_part = direct_part + np.asarray(ff.output)[..., :, None] * u
+    modal_input = np.linalg.inv(V) @ forcing  # (..., n, nf)
     x = modal_input / (jw - lam[..., :, None])
-    h = np.swapaxes((model.C @ V) @ x + model.D @ road, -1, -2)
+    h = np.swapaxes((model.C @ V) @ x + direct_part, -1, -2)
     if np.any(ill):
         index = np.nonzero(ill)
-        direct = LinearModel(A[index], np.broadcast_to(model.B, shape + model.B.shape[-2:])[index],
-                             np.broadcast_to(model.C, shape + model.C.shape[-2:])[index],
-                             np.broadcast_to(model.D, shape + model.D.shape[-2:])[index], name=model.name)
+        pick = lambda m: np.broadcast_to(m, shape + np.shape(m)[-2:])[index]
+        feedforward = None if ff is None else RoadFeedForward(
+            np.broadcast_to(ff.input, shape + np.shape(ff.input)[-1:])[index],
+            np.broadcast_to(ff.output, shape + np.shape(ff.output)[-1:])[index],
+            lambda g: np.broadcast_to(ff.transfer(g), shape + (np.size(g),))[index])
+        direct = LinearModel(A[index], pick(model.B), pick(model.C), pick(model.D), name=model.name,
+                             feedforward=feedforward)
         h[index] = frequency_response(direct, f)
     return h
 
@@ -448,12 +459,33 @@ def _trapezoid_weights(f):
     return w
 
 
+def reshape_batch(model: LinearModel, shape: tuple[int, ...]) -> LinearModel:
+    """The same designs with the batch reshaped (as ``numpy.reshape`` on the batch axes), feed-forward included.
+
+    Parameters
+    ----------
+    model : LinearModel
+    shape : tuple of int
+        The new batch shape (same number of designs).
+    """
+    old = model.batch_shape
+    re = lambda m, tail: np.reshape(np.broadcast_to(m, old + np.shape(m)[len(np.shape(m)) - tail:]),
+                                    tuple(shape) + np.shape(m)[len(np.shape(m)) - tail:])
+    ff = model.feedforward
+    feedforward = None if ff is None else RoadFeedForward(
+        re(ff.input, 1), re(ff.output, 1), lambda f: np.reshape(ff.transfer(f), tuple(shape) + (np.size(f),)))
+    return LinearModel(re(model.A, 2), re(model.B, 2), re(model.C, 2), re(model.D, 2), name=model.name,
+                       states=model.states, feedforward=feedforward)
+
+
 def stack_models(models: Sequence[LinearModel], name: str = "stacked models") -> LinearModel:
     """One batch of linear models of different sizes, for one call of the evaluator.
 
     Each model's batch is flattened and its state space padded to the largest state
     count with decoupled, stable states (x' = -x, not driven, not observed), which
-    change no output.
+    change no output. Models with a road feed-forward (:class:`RoadFeedForward`, the
+    preview laws) keep it: the stack's feed-forward is each model's own on its designs and
+    zero on the designs of the models without one (their responses are unchanged).
 
     Parameters
     ----------
@@ -465,10 +497,9 @@ def stack_models(models: Sequence[LinearModel], name: str = "stacked models") ->
     LinearModel
         Batch shape (N,), N the total number of designs, in the order given.
     """
-    if any(m.feedforward is not None for m in models):
-        raise ValueError(f"{name}: a model with a road feed-forward cannot be stacked (its transfer is per batch)")
     n = max(m.n_states for m in models)
     parts = {key: [] for key in "ABCD"}
+    counts, inputs, outputs = [], [], []
     for m in models:
         shape, k = m.batch_shape, m.n_states
         count = int(np.prod(shape)) if shape else 1
@@ -481,4 +512,23 @@ def stack_models(models: Sequence[LinearModel], name: str = "stacked models") ->
         D = np.broadcast_to(m.D, shape + (3, 2)).reshape(count, 3, 2)
         for key, value in zip("ABCD", (A, B, C, D)):
             parts[key].append(value)
-    return LinearModel(*(np.concatenate(parts[key]) for key in "ABCD"), name=name)
+        counts.append(count)
+        if m.feedforward is not None:
+            b_u = np.zeros((count, n))
+            b_u[:, :k] = np.broadcast_to(m.feedforward.input, shape + (k,)).reshape(count, k)
+            inputs.append(b_u)
+            outputs.append(np.broadcast_to(m.feedforward.output, shape + (3,)).reshape(count, 3))
+        else:
+            inputs.append(np.zeros((count, n)))
+            outputs.append(np.zeros((count, 3)))
+    stacked = [np.concatenate(parts[key]) for key in "ABCD"]
+    if all(m.feedforward is None for m in models):
+        return LinearModel(*stacked, name=name)
+
+    def transfer(f):
+        nf = np.size(f)
+        return np.concatenate([np.zeros((c, nf), dtype=complex) if m.feedforward is None
+                               else np.reshape(m.feedforward.transfer(f), (c, nf)) for m, c in zip(models, counts)])
+
+    return LinearModel(*stacked, name=name,
+                       feedforward=RoadFeedForward(np.concatenate(inputs), np.concatenate(outputs), transfer))

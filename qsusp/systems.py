@@ -14,9 +14,11 @@ LinearModel`` broadcasting over arrays), :func:`register` a :class:`SystemType` 
 parameters, bounds and table, and list it where a study takes its systems from.
 """
 
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, replace
 
 import numpy as np
+
+from .linear import reshape_batch
 
 __all__ = ["SystemType", "SYSTEM_TYPES", "THESIS_TYPES", "register", "get_system", "table_labels", "build_model", "structure",
            "bounds_for", "fixed_designs", "plot_style", "comparison_systems"]
@@ -45,6 +47,14 @@ class SystemType:
         Matplotlib keyword arguments of its curves and markers.
     law_family : str
         ``qsusp.semiactive`` law family of a simulated type.
+    adjustable : callable or None
+        ``(vehicle, design, grids) -> (candidates, adapts)``: the tunings an adjustable version of a design can
+        take (a dict of parameter arrays broadcasting to a batch, the design's own values where they are fixed)
+        and what it retunes, in words; ``grids`` holds the envelope's candidate grids (``gamma``: damping
+        ratios; ``q1``, ``q2``: the full-state sweep's weights). None: the type has no adjustable version.
+    preview : str
+        The parameter that is a preview time (s) set by a road sensor a fixed distance ahead of the wheel
+        (tau = d / U, so it changes with the speed); empty for types without preview.
     """
 
     name: str
@@ -55,6 +65,8 @@ class SystemType:
     bounds: tuple = ()
     style: dict = field(default_factory=dict)
     law_family: str = ""
+    adjustable: object = None
+    preview: str = ""
 
     @property
     def parameter_names(self):
@@ -239,9 +251,32 @@ def _strut(layout):
 def _preview(vehicle, q1, q2, preview_s):
     from .preview import preview_law, preview_model
 
-    q1, q2, tau = (np.atleast_1d(np.asarray(v, dtype=float)) for v in (q1, q2, preview_s))
-    q1, q2, tau = np.broadcast_arrays(q1, q2, tau)
-    return preview_model(vehicle, [preview_law(vehicle, a, b, t) for a, b, t in zip(q1, q2, tau)])
+    q1, q2, tau = np.broadcast_arrays(*(np.atleast_1d(np.asarray(v, dtype=float)) for v in (q1, q2, preview_s)))
+    # the feedback and the Riccati solution do not depend on the preview: one solution per pair of weights
+    laws = {}
+    for a, b in zip(q1.ravel(), q2.ravel()):
+        if (a, b) not in laws:
+            laws[(a, b)] = preview_law(vehicle, a, b, 0.0)
+    flat = preview_model(vehicle, [replace(laws[(a, b)], preview_s=float(t))
+                                   for a, b, t in zip(q1.ravel(), q2.ravel(), tau.ravel())])
+    return reshape_batch(flat, q1.shape)
+
+
+def _strut_candidates(vehicle, design, grids):
+    """An adjustable damper in the strut: the damping ratios of the grid on the strut's main spring ks."""
+    from .vehicle import damping_coefficient
+
+    others = ", ".join(p for p in design if p not in ("cs",))
+    return (design | {"cs": np.concatenate([[design["cs"]], damping_coefficient(grids["gamma"], design["ks"],
+                                                                                  vehicle.body_mass)])},
+            f"damping ({others} fixed)")
+
+
+def _preview_candidates(vehicle, design, grids):
+    """The preview law's weights retuned: the design's own, then the full-state sweep's weights."""
+    return (design | {"q1": np.concatenate([[design["q1"]], grids["q1"]]),
+                      "q2": np.concatenate([[design["q2"]], grids["q2"]])},
+            "weights of the optimal preview law (the sensor's distance fixed)")
 
 
 _GAINS = (("k1", "N/m"), ("k2", "N/m"), ("k3", "N s/m"), ("k4", "N s/m"))
@@ -277,13 +312,13 @@ def _register_inerters():
         register(SystemType(f"inerter_{layout.name}", f"inerter strut {layout.network}",
                             tuple((p, units[p]) for p in layout.parameters), _strut(layout.name), "inerter_best",
                             ("inerter", "bounds"), {"color": "tab:brown", "marker": markers.get(layout.name, "x"),
-                                                    "linestyle": "--"}))
+                                                    "linestyle": "--"}, adjustable=_strut_candidates))
 
 
 _register_inerters()
 register(SystemType("preview", "active, full state with preview",
                     (("q1", "-"), ("q2", "-"), ("preview_s", "s")), _preview, "preview_best", (),
-                    {"color": "tab:pink", "marker": "*"}))
+                    {"color": "tab:pink", "marker": "*"}, adjustable=_preview_candidates, preview="preview_s"))
 
 
 def comparison_systems(tables, inerter=None, preview_best=None, tolerance=None):

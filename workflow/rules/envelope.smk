@@ -7,6 +7,13 @@ ENVELOPE_THESIS = {name: f"{THESIS}/{name}.csv" for name in
 # their (c)2 rows join the study.
 ENVELOPE_BEST = ({f"best_{t}": path for t, path in BEST_TABLES.items()}
                  if "BEST_TABLES" in globals() and config["envelope"]["best_designs"] else {})
+# The registered system types with an adjustable version (qsusp.systems: the inerter struts, the preview law), when
+# envelope.registry_designs is on: their result tables (written by the `after` chapter) are inputs.
+from qsusp.systems import SYSTEM_TYPES as _SYSTEM_TYPES
+
+ENVELOPE_REGISTRY = ({f"registry_{t.table}": out(f"tables/{t.table}.csv") for t in _SYSTEM_TYPES.values()
+                      if t.adjustable is not None and t.table}
+                     if config["envelope"]["registry_designs"] else {})
 
 
 rule envelope_standards:
@@ -41,8 +48,10 @@ _ENVELOPE_NEEDS = {
 }
 _BEST_NEEDS = {"5_1": "sweep_full", "5_2": "sweep_limited", "6_1": "semiactive_sweep", "6_2": "semiactive_sweep",
                "6_3": "semiactive_sweep", "7_1": "slowactive_sweep"}
+# (the registered types' candidates: the struts' damping grid, the preview law's weights of the full-state sweep)
 ENVELOPE_INPUTS = {name: path for name, (types, path) in _ENVELOPE_NEEDS.items()
-                   if types & _ENVELOPE_TYPES or any(_BEST_NEEDS[key[len("best_"):]] == name for key in ENVELOPE_BEST)}
+                   if types & _ENVELOPE_TYPES or any(_BEST_NEEDS[key[len("best_"):]] == name for key in ENVELOPE_BEST)
+                   or (name == "sweep_full" and ENVELOPE_REGISTRY)}
 
 
 rule envelope_study:
@@ -50,6 +59,7 @@ rule envelope_study:
         **ENVELOPE_THESIS,
         **ENVELOPE_BEST,
         **ENVELOPE_INPUTS,
+        **ENVELOPE_REGISTRY,
     output:
         envelope=out("tables/envelope.csv"),
         choices=out("envelope/adaptive_choices.csv"),
@@ -70,10 +80,11 @@ rule envelope_study:
         slowactive=pick("slowactive", "design_cutoff_hz", "filter_damping"),
         passive=pick("passive", "absorber_comparison", "mass_ratios"),
         adjustable=pick("adjustable", "switch_stiffnesses", "vehicle"),
-        # best_designs chooses inputs (the best tables), not a value the script reads
+        # best_designs and registry_designs choose inputs (the best and registered types' tables), not values the
+        # script reads
         envelope=pick("envelope", "adapt_comfort", "band", "candidates", "classes", "contact_max_p_lift", "hold_dtl",
                       "linear_points", "speeds", "statistics", "sws_limit_cm", "systems", "thesis_road",
-                      "travel_limit_cm", "waviness"),
+                      "travel_limit_cm", "waviness", "registry_row", "preview_distance_m"),
         qsusp_code=library_code("envelope_study.py"),
     threads: NUMBA_THREADS
     script:
