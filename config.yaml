@@ -260,7 +260,7 @@ envelope:            # beyond the thesis: every system over ISO 8608 road classe
   preview_distance_m: 2.0   # m: the preview law's road sensor this far ahead of the wheel. A sensor sits at a fixed
                          # place on the car, so the distance is what is fixed and the preview time tau = d / U falls
                          # with the speed (2 m: 0.2 s at 10 m/s, 0.1 s at the designs' 20 m/s, 0.057 s at 35 m/s);
-                         # d / road.speed must be one of preview.best_previews_s (the fixed design's row)
+                         # the fixed law has the weights of preview_best.csv's design for d / road.speed (or the nearest)
   contact_max_p_lift: 0.0013499   # the tyre keeps contact while P(dynamic load < -static load) is at most this
                          # (the Gaussian 3-sigma tail: r.m.s. dynamic load a third of the static load)
   statistics:            # the semi-active travel and lift-off probabilities: Gaussian (random-amplitude and phase)

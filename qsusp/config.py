@@ -672,17 +672,6 @@ def _ratio_within(config, key, denominator_key, ratio_key):
                                f" (the mass ratios of {ratio_key} that the passive searches run on)")
 
 
-def _preview_time_designed(config, key, speed_key, previews_key, switch_key):
-    """With ``switch_key`` on, ``key / speed_key`` (the sensor's preview time at the designs' speed) among
-    ``previews_key`` (the preview times the best preview laws are designed for)."""
-    distance, speed, previews = (_lookup(config, k) for k in (key, speed_key, previews_key))
-    if _lookup(config, switch_key) is not True or _MISSING in (distance, speed, previews):
-        return
-    if not any(abs(distance / speed - tau) <= 1e-9 * max(tau, 1e-300) for tau in previews):
-        raise ConfigError(key, f"{key} / {speed_key} = {distance / speed:g} s must be one of {previews_key} "
-                               f"{list(previews)} (the envelope's fixed preview law is the one designed for it)")
-
-
 #: wheel mass / body mass that the chapters run on (the schema's range of passive.mass_ratios)
 _MASS_RATIO_RANGE = (0.05, 0.5)
 
@@ -702,9 +691,6 @@ CROSS_FIELD_RULES = (
     (_ratio_within, "adjustable.vehicle.wheel_mass", "adjustable.vehicle.body_mass", "passive.mass_ratios"),
     # envelope_study: the band-convergence table compares the configured road at its own speed
     (_member_if, "road.speed", "envelope.speeds", "envelope.thesis_road"),
-    # envelope_study: the preview law's fixed design is preview_best.csv's at the sensor's preview time
-    (_preview_time_designed, "envelope.preview_distance_m", "road.speed", "preview.best_previews_s",
-     "envelope.registry_designs"),
 )
 
 #: envelope system type -> the thesis tables a published row of it may come from

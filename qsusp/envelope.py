@@ -1141,7 +1141,8 @@ def registry_systems(tables, vehicle, row, grids, speeds, preview_distance_m, de
     (:func:`qsusp.systems.fixed_designs`, :func:`qsusp.systems.build_model`): so a type registered beyond the
     thesis (the inerter struts, the preview law) is in the envelope without a branch here. A type with a
     preview parameter (:attr:`~qsusp.systems.SystemType.preview`) is a road sensor ``preview_distance_m`` ahead
-    of the wheel: its fixed design is the row designed with the preview d / U at the design speed, and at each
+    of the wheel: its fixed design is the row designed with the preview d / U at the design speed (or the nearest
+    preview the table was designed for, which its ``adapts`` text then names), and at each
     speed U of the envelope its law (fixed and candidates) has the preview d / U (the feed-forward kernel over
     the interval the sensor sees at that speed; the weights are what stays fixed).
 
@@ -1175,17 +1176,19 @@ def registry_systems(tables, vehicle, row, grids, speeds, preview_distance_m, de
         if t.adjustable is None or t.table not in tables:
             continue
         designs = fixed_designs(t.name, tables[t.table], rows=[row])
-        if t.preview:
+        note = ""
+        if t.preview and designs:
+            # the weights of the design made for the sensor's preview at the design speed (the nearest designed
+            # preview where the table has none at exactly d / U: a variant's other road speed)
             tau = preview_distance_m / design_speed
+            designed = min((d[t.preview] for _, d in designs), key=lambda v: abs(v - tau))
             designs = [(f"{label}, sensor {preview_distance_m:g} m ahead", d) for label, d in designs
-                       if np.isclose(d[t.preview], tau, rtol=1e-9, atol=0.0)]
-            if not designs:
-                raise ConfigError("envelope.preview_distance_m",
-                                  f"{preview_distance_m:g} m at the design speed {design_speed:g} m/s is a preview of "
-                                  f"{tau:g} s, which {t.table}.csv has no design ({row[0]}){row[1]} for (make it "
-                                  "one of preview.best_previews_s times road.speed)")
+                       if d[t.preview] == designed]
+            if not np.isclose(designed, tau, rtol=1e-9, atol=0.0):
+                note = f"; weights of the {designed:g} s design, the nearest to d / U = {tau:.3g} s at {design_speed:g} m/s"
         for label, design in designs:
             candidates, adapts = t.adjustable(vehicle, design, grids)
+            adapts += note
             n = int(np.broadcast(*candidates.values()).size)
             shown = [p for p in t.parameter_names if p != t.preview]
             labels = tuple(_label(**{p: float(np.broadcast_to(candidates[p], (n,))[i]) for p in shown})

@@ -33,7 +33,7 @@ best:
 envelope:
   classes: [B, E]
   speeds: [30.0, 40.0]   # the road's own speed among them (the band-convergence table)
-  preview_distance_m: 3.0   # 0.1 s of preview at the road's 30 m/s (one of preview.best_previews_s)
+  preview_distance_m: 3.0   # 0.1 s of preview at the road's 30 m/s (a designed preview: preview.best_previews_s)
   candidates:
     gamma: {min: 0.05, max: 2.0, points: 20}
     fn_hz: {min: 0.3, max: 3.0, points: 8}

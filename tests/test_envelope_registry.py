@@ -7,8 +7,6 @@ import pytest
 
 from qsusp import Band, QuarterCar, Road
 from qsusp import envelope as env
-from qsusp.config import CROSS_FIELD_RULES
-from qsusp.errors import ConfigError
 from qsusp.linear import evaluate, frequency_response, reshape_batch, stack_models
 from qsusp.preview import preview_law, preview_model
 from qsusp.systems import build_model
@@ -108,13 +106,11 @@ def test_speed_dependent_system_is_evaluated_with_each_speeds_design():
         env.linear_fixed([systems[k]], Road(5e-6, 2.0, 30.0), LINES)
 
 
-def test_preview_distance_without_its_design_is_refused():
-    with pytest.raises(ConfigError, match="preview_distance_m"):
-        env.registry_systems(_tables(), CAR, ("c", 2), GRIDS, SPEEDS, 3.0, 20.0)
-    rule = next(r for r in CROSS_FIELD_RULES if r[1] == "envelope.preview_distance_m")
-    config = {"envelope": {"preview_distance_m": 3.0, "registry_designs": True}, "road": {"speed": 20.0},
-              "preview": {"best_previews_s": [0.05, 0.1, 0.2]}}
-    with pytest.raises(ConfigError, match="best_previews_s"):
-        rule[0](config, *rule[1:])
-    config["envelope"]["preview_distance_m"] = 2.0
-    rule[0](config, *rule[1:])
+def test_preview_distance_between_designs_takes_the_nearest_designs_weights_and_says_so():
+    exact = env.registry_systems(_tables(), CAR, ("c", 2), GRIDS, SPEEDS, 2.0, 20.0)
+    near = env.registry_systems(_tables(), CAR, ("c", 2), GRIDS, SPEEDS, 2.4, 20.0)  # 0.12 s: the 0.1 s design
+    p_exact, p_near = (next(s for s in systems if s.speeds) for systems in (exact, near))
+    assert "nearest" not in p_exact.adapts and "weights of the 0.1 s design" in p_near.adapts
+    assert p_near.labels[0] == p_exact.labels[0]  # the same weights
+    # with the sensor further ahead, each speed's law has the longer preview (and a different response)
+    assert not np.allclose(frequency_response(p_near.fixed, LINES), frequency_response(p_exact.fixed, LINES))
