@@ -84,15 +84,22 @@ GRAVITY = 9.80665
 #: (about 160 MB of float64): a memory bound, not a numerical setting.
 _HISTORY_ELEMENTS = 20_000_000
 
+def _best_kinds():
+    """Best table id -> (envelope system kind, law family or None), from the registry: the thesis's types whose
+    designs are the four gains k1..k4 (the chapters with best-design tables); the simulated ones are the envelope's
+    ``semiactive`` kind of their law family."""
+    from .systems import SYSTEM_TYPES, THESIS_TYPES
+
+    kinds = {}
+    for name in THESIS_TYPES:
+        t = SYSTEM_TYPES[name]
+        if t.parameter_names == tuple(GAIN_COLUMNS) and t.table:
+            kinds[t.table.removeprefix("table_")] = ("semiactive", t.law_family) if t.law_family else (t.name, None)
+    return kinds
+
+
 #: The best-design tables of the other chapters: table id -> (system kind, law family or None).
-BEST_KINDS = {
-    "5_1": ("active_full", None),
-    "5_2": ("active_limited", None),
-    "6_1": ("semiactive", "full_state"),
-    "6_2": ("semiactive", "limited_state"),
-    "6_3": ("semiactive", "limited_state_damper"),
-    "7_1": ("slowactive", None),
-}
+BEST_KINDS = _best_kinds()
 
 
 @dataclass(frozen=True)
