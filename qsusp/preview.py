@@ -35,7 +35,7 @@ from dataclasses import dataclass, replace
 import numpy as np
 from scipy import linalg
 
-from .linear import RoadFeedForward, evaluate
+from .linear import MODAL_CONDITION_LIMIT, RoadFeedForward, evaluate
 from .models import two_mass
 from .optimal import full_state_law, printed_gains, quarter_car_system, thompson_subsystem
 
@@ -168,11 +168,22 @@ def feedforward_transfer(law, f):
     n = law.A_c.shape[0]
     if law.preview_s == 0.0:
         return np.zeros(jw.shape, dtype=complex)
-    E = linalg.expm(law.A_c.T * law.preview_s)
+    E = _transition(law.A_c.T, law.preview_s)
     PG = (law.P @ law.G)[:, 0]
     rhs = (np.exp(jw * law.preview_s)[:, None] * (E @ PG)[None, :] - PG[None, :])  # (nf, n)
     x = np.linalg.solve(law.A_c.T[None] + jw[:, None, None] * np.eye(n), rhs[..., None])[..., 0]
     return -jw * (x @ np.linalg.solve(law.R, law.B.T)[0])
+
+
+def _transition(A, t):
+    """exp(A t) by A's eigenvectors, as :func:`kernel` (A_c is stable with distinct eigenvalues); by ``expm`` where
+    the eigenvectors are ill-conditioned (above :data:`qsusp.linear.MODAL_CONDITION_LIMIT`). The eigenvectors, not
+    Pade's squarings: a few small LAPACK calls instead of a chain of matrix products, which on a busy machine with
+    a threaded BLAS cost some 30 times more for a 4 x 4 matrix (the envelope builds a law per candidate and speed)."""
+    w, V = np.linalg.eig(A)
+    if np.linalg.cond(V) > MODAL_CONDITION_LIMIT:
+        return linalg.expm(A * t)
+    return np.real((V * np.exp(w * t)) @ np.linalg.inv(V))
 
 
 def sampled_transfer(sigma, values, f):
