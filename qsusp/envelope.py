@@ -1312,12 +1312,14 @@ def envelope_study(settings, vehicle, thesis_road, thesis_band, sources, best_ta
                                  {"gamma": gammas, "fn_hz": grid(cfg["candidates"]["fn_hz"]),
                                   "static_deflection_max_m": cfg["candidates"]["static_deflection_max_m"]},
                                  slowactive, passive["absorber_comparison"]["mass_ratio"], best_rows(best_tables))
+    registered = []
     if registry_tables:  # the registered types beyond the thesis (inerter struts, preview), built by the registry
         weights = _sweep(sources, "sweep_full")
-        linear += registry_systems(registry_tables, vehicle, tuple(cfg["registry_row"]),
+        registered = registry_systems(registry_tables, vehicle, tuple(cfg["registry_row"]),
                                    {"gamma": gammas, "q1": weights["q1"].to_numpy(float),
                                     "q2": weights["q2"].to_numpy(float)},
                                    speeds, cfg["preview_distance_m"], thesis_road.speed)
+        linear += registered
 
     # Fixed linear designs: one vectorised evaluation of every design x road x speed (timed: best of three), on
     # log-spaced lines over the envelope's band.
@@ -1432,6 +1434,8 @@ def envelope_study(settings, vehicle, thesis_road, thesis_band, sources, best_ta
         "band_dtl_change_pct_max": float(bands["dtl_change_pct"].abs().max()),
         "band_sws_change_pct_max": float(bands["sws_change_pct"].abs().max()), "systems": per_system, "best": best,
         "mean_gain_within_pct": float(np.mean(within_all)) if within_all else None,
+        "registry_systems": [{"system": s.name, "adapts": s.adapts, "per_speed": bool(s.speeds)} for s in registered],
+        "registry_row": list(cfg["registry_row"]), "preview_distance_m": cfg["preview_distance_m"],
     }
     log.info("envelope written: %d rows, %d without tyre contact", len(frame), int((~frame["contact_ok"]).sum()))
     return {"envelope": frame, "choices": pd.DataFrame(choices), "systems": system_table, "gains": gains,

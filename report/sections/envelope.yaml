@@ -35,7 +35,13 @@ method: |
   on the thesis's road at 20 m/s; over roads {{ e.road.unique().tolist() | join(", ") }} at {{ e.speed_ms.unique().tolist() | map("int") | join(", ") }} m/s on the configured
   band: {{ s.n_conditions }} conditions, no two of the same temporal spectrum (an ISO class at 4U is the next class at U, so the
   speeds are chosen with no ratio of 4; the study refuses a configuration that repeats one). Where the best-designs tables exist
-  their (c)2 rows with targets met join as "best &hellip;" systems. The {{ s.n_linear }} linear fixed designs (passive two- and three-mass, active, slow-active: state spaces of
+  their (c)2 rows with targets met join as "best &hellip;" systems.{% if s.registry_systems %} The registered system types
+  beyond the thesis (chapter "After the thesis") join through the registry (<code>qsusp.envelope.registry_systems</code>, no
+  branch per type) with their ({{ s.registry_row[0] }}){{ s.registry_row[1] }} designs whose targets were met:
+  {% for p in s.registry_systems %}{{ p.system }}{{ ", " if not loop.last }}{% endfor %}. The preview law's road sensor sits
+  {{ s.preview_distance_m }} m ahead of the wheel: a sensor is fixed on the car, so the distance is what stays the same and
+  the preview time is d / U at each speed (its fixed design keeps the weights designed for d / U at the designs' speed, its
+  feed-forward kernel is the optimal one for the preview of each speed).{% endif %} The {{ s.n_linear }} linear fixed designs (passive two- and three-mass, active, slow-active: state spaces of
   different sizes padded with decoupled stable states, <code>qsusp.linear.stack_models</code>) over all roads and speeds are
   <b>one call</b> of <code>qsusp.linear.evaluate</code> (the road batch broadcast against the design batch):
   {{ "%.1f" | format(1000 * s.linear_fixed_seconds) }} ms on this machine.{% if s.n_semiactive %} The semi-active ones are
@@ -90,7 +96,9 @@ method: |
   deflection g / (2&pi; f<sub>n</sub>)<sup>2</sup> is at most {{ s.candidates.static_deflection_max_m }} m; the
   "spring adapts" systems); absorber, the suspension damping; active, every law of the chapter-5 weight sweeps of its family;
   slow-active, the laws of the chapter-7 sweep at its (K<sub>s</sub>, C<sub>s</sub>); semi-active, every law of the chapter-6 sweep
-  (<code>semiactive/sweep.csv</code>) of its parent family; the standard car, its damping; the switched-stiffness car, each of its
+  (<code>semiactive/sweep.csv</code>) of its parent family; an inerter strut, its damper (the damping-ratio grid on its
+  main spring, the spring, inerter and second spring fixed); the preview law, the weights of the full-state sweep with the
+  sensor's distance fixed; the standard car, its damping; the switched-stiffness car, each of its
   switchable springs ({{ s.switch_stiffnesses | join(", ") }} N/m) with any damping, the appendix's strategy.
   <b>The rule</b> (<code>qsusp.envelope.choose_adaptive</code>): the candidate of least {{ "a<sub>w</sub>" if s.adapt_comfort == "aw" else "RCP" }} among those whose r.m.s. working space is
   within {{ s.sws_limit_cm }} cm {% if s.hold_dtl %}and whose DTL is no larger than the fixed design's in the same condition (comfort may not be
