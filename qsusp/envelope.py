@@ -88,14 +88,10 @@ def _best_kinds():
     """Best table id -> (envelope system kind, law family or None), from the registry: the thesis's types whose
     designs are the four gains k1..k4 (the chapters with best-design tables); the simulated ones are the envelope's
     ``semiactive`` kind of their law family."""
-    from .systems import SYSTEM_TYPES, THESIS_TYPES
+    from .systems import best_design_types
 
-    kinds = {}
-    for name in THESIS_TYPES:
-        t = SYSTEM_TYPES[name]
-        if t.parameter_names == tuple(GAIN_COLUMNS) and t.table:
-            kinds[t.table.removeprefix("table_")] = ("semiactive", t.law_family) if t.law_family else (t.name, None)
-    return kinds
+    return {t.table.removeprefix("table_"): ("semiactive", t.law_family) if t.law_family else (t.name, None)
+            for t in best_design_types()}
 
 
 #: The best-design tables of the other chapters: table id -> (system kind, law family or None).

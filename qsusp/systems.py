@@ -21,7 +21,7 @@ import numpy as np
 from .linear import reshape_batch
 
 __all__ = ["SystemType", "SYSTEM_TYPES", "THESIS_TYPES", "register", "get_system", "table_labels", "build_model", "structure",
-           "bounds_for", "fixed_designs", "plot_style", "comparison_systems"]
+           "bounds_for", "fixed_designs", "best_design_types", "plot_style", "comparison_systems"]
 
 
 @dataclass(frozen=True)
@@ -206,6 +206,18 @@ def fixed_designs(name, frame, rows=None):
         if chosen is None or (r["group"], int(r["no"])) in chosen:
             out.append((f"{t.label} ({r['group']}){int(r['no'])}", {p: float(r[p]) for p in t.parameter_names}))
     return out
+
+
+def best_design_types():
+    """The thesis's types whose designs are the four gains k1..k4 of an active law (chapters 5-7): those with a
+    best-design table (``table_<t>_best.csv``), in chapter 8's order.
+
+    Returns
+    -------
+    list of SystemType
+    """
+    gains = tuple(name for name, _ in _GAINS)
+    return [SYSTEM_TYPES[n] for n in THESIS_TYPES if SYSTEM_TYPES[n].parameter_names == gains and SYSTEM_TYPES[n].table]
 
 
 def plot_style(name):

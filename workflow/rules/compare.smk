@@ -1,15 +1,11 @@
 # Chapter 8 (comparison of all systems) and the quantitative claims of chapters 8 and 9.
 # Reads the other chapters' output tables (their file and column contracts); recomputes none of their systems.
 
+# The thesis's system types' tables, from the registry (qsusp.systems, chapter 8's order), and the absorber comparison.
+from qsusp.systems import SYSTEM_TYPES as _TYPES, THESIS_TYPES as _THESIS_TYPES
+
 COMPARE_TABLES = {
-    "table_4_1": out("tables/table_4_1.csv"),
-    "table_4_2": out("tables/table_4_2.csv"),
-    "table_5_1": out("tables/table_5_1.csv"),
-    "table_5_2": out("tables/table_5_2.csv"),
-    "table_6_1": out("tables/table_6_1.csv"),
-    "table_6_2": out("tables/table_6_2.csv"),
-    "table_6_3": out("tables/table_6_3.csv"),
-    "table_7_1": out("tables/table_7_1.csv"),
+    **{_TYPES[name].table: out(f"tables/{_TYPES[name].table}.csv") for name in _THESIS_TYPES},
     "absorber_gain": out("tables/absorber_gain.csv"),
 }
 #: The same systems with qsusp's best designs (best chapter) in place of the chapters' weight-family designs.

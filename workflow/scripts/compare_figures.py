@@ -9,10 +9,11 @@ import pandas as pd
 
 from qsusp.compare import GROUP_SWS_CM
 from qsusp.plotting import save_figure, tradeoff_figure
+from qsusp.systems import best_design_types
 
 systems = pd.read_csv(snakemake.input.systems)
 best = pd.read_csv(snakemake.input.systems_best)
-best = best[best["table"].isin(["table_5_1", "table_5_2", "table_6_1", "table_6_2", "table_6_3", "table_7_1"])]
+best = best[best["table"].isin([t.table for t in best_design_types()])]  # the registry's types with best designs
 absorber = pd.read_csv(snakemake.input.absorber_gain)
 absorber = absorber[absorber["absorber_ratio"] > 0]
 numbers = {"c": "8_1", "b": "8_2", "a": "8_3"}
