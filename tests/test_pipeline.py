@@ -3,6 +3,7 @@ chapter, the report) read by the contract tests, and the few runs that must be t
 recovery, a fresh rerun's bytes) or only plan (dry runs against the study)."""
 
 import hashlib
+import json
 import os
 import signal
 import subprocess
@@ -269,7 +270,10 @@ def test_envelope_meets_its_contract(study):
     assert set(frame["tuning"]) == {"fixed", "adaptive"}
     configured = {s["name"] for s in section["systems"]}
     systems = set(frame["system"])
-    assert configured <= systems and all(s.startswith("best ") for s in systems - configured)
+    # besides the configured ones: the best designs and the registered types beyond the thesis (summary names them)
+    registered = {p["system"] for p in json.loads((study.outdir / "tables/envelope_summary.json").read_text())
+                  ["registry_systems"]}
+    assert configured <= systems and all(s.startswith("best ") or s in registered for s in systems - configured)
     assert len(frame) == len(systems) * (len(section["classes"]) + 1) * len(section["speeds"]) * 2
     assert set(frame["comfort"]) <= {"not uncomfortable", "a little uncomfortable", "fairly uncomfortable",
                                      "uncomfortable", "very uncomfortable", "extremely uncomfortable"}
