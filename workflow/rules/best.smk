@@ -1,11 +1,14 @@
 # Best designs: for every design row of Tables 5.1-7.1, the least-RCP law of the row's structure that meets the
 # row's SWS and DTL, by constrained optimisation within physical bounds (beyond the thesis's weight families).
 
-BEST_LINEAR = ["5_1", "5_2", "7_1"]
-BEST_SEMIACTIVE = ["1", "2", "3"]
+# The tables come from the system-type registry (qsusp.systems.best_design_types: the thesis's gain-law types, in
+# chapter 8's order): the linear laws (5_1, 5_2, 7_1) and the semi-active families (6_1, 6_2, 6_3).
+from qsusp.systems import best_design_types as _best_design_types
+
+BEST_LINEAR = [t.table.removeprefix("table_") for t in _best_design_types() if not t.law_family]
+BEST_SEMIACTIVE = [t.table.removeprefix("table_6_") for t in _best_design_types() if t.law_family]
 #: table id -> its best-designs table (read by the envelope and compare chapters)
-BEST_TABLES = {t: out(f"tables/table_{t}_best.csv") for t in BEST_LINEAR[:2] + [f"6_{n}" for n in BEST_SEMIACTIVE]
-               + BEST_LINEAR[2:]}
+BEST_TABLES = {t.table.removeprefix("table_"): out(f"tables/{t.table}_best.csv") for t in _best_design_types()}
 
 
 rule best_linear:
@@ -15,7 +18,7 @@ rule best_linear:
     output:
         out("tables/table_{t}_best.csv"),
     wildcard_constraints:
-        t="5_1|5_2|7_1",
+        t="|".join(BEST_LINEAR),
     benchmark:
         bench("best_linear", ["t"]),
     log:
@@ -40,7 +43,7 @@ rule best_semiactive:
     output:
         out("tables/table_6_{n}_best.csv"),
     wildcard_constraints:
-        n="[123]",
+        n="|".join(BEST_SEMIACTIVE),
     benchmark:
         bench("best_semiactive", ["n"]),
     log:
