@@ -374,7 +374,11 @@ properties:
           seed: {type: integer, minimum: 0}
           select_tol: {$ref: "#/definitions/positive"}
           bound_rtol: {$ref: "#/definitions/positive"}
-        required: [method, iterations, samples, radius, penalty, seed, select_tol, bound_rtol]
+          polish_maxiter: {type: integer, minimum: 0}
+          polish_fd_step: {type: number, exclusiveMinimum: 0, maximum: 0.1}
+          polish_ftol: {$ref: "#/definitions/positive"}
+        required: [method, iterations, samples, radius, penalty, seed, select_tol, bound_rtol, polish_maxiter,
+                   polish_fd_step, polish_ftol]
         additionalProperties: false
       confidence: {type: number, exclusiveMinimum: 0, exclusiveMaximum: 1}
     required: [sws_rtol, dtl_rtol, dominance_rtol, corrected_targets, bounds, starts, linear, semiactive, confidence]

@@ -14,7 +14,7 @@ from qsusp.search import (METHODS, Bounds, DesignProblem, SLSQPSettings, Surroga
 SLSQP = SLSQPSettings(population=50, spread=0.3, polish=3, fd_step=1e-6, maxiter=200, ftol=1e-12, seed=3,
                       select_tol=1e-5, bound_rtol=1e-3)
 SURROGATE = SurrogateSettings(iterations=15, samples=12, radius=0.3, penalty=20.0, seed=3, select_tol=1e-4,
-                              bound_rtol=1e-3)
+                              bound_rtol=1e-3, polish_maxiter=30, polish_fd_step=1e-6, polish_ftol=1e-12)
 SETTINGS = {"slsqp": SLSQP, "surrogate": SURROGATE}
 # how close each method comes to a flat optimum: the surrogate picks the least RCP within select_tol of the
 # constraints, which on this bowl may sit up to ~1e-2 from the exact point (at an RCP difference of ~1e-4)
@@ -105,7 +105,7 @@ def test_method_and_settings_must_agree():
 
 def test_settings_from_config_checks_the_keys():
     block = {"method": "surrogate", "iterations": 3, "samples": 15, "radius": 0.1, "penalty": 10.0, "seed": 1,
-             "select_tol": 1e-3, "bound_rtol": 1e-3}
+             "select_tol": 1e-3, "bound_rtol": 1e-3, "polish_maxiter": 10, "polish_fd_step": 1e-2, "polish_ftol": 1e-6}
     method, settings = settings_from_config(block)
     assert method == "surrogate" and settings.samples == 15
     with pytest.raises(ValueError, match="unknown"):
@@ -115,7 +115,8 @@ def test_settings_from_config_checks_the_keys():
 
 
 def test_too_few_samples_for_a_quadratic():
-    few = SurrogateSettings(iterations=2, samples=5, radius=0.1, penalty=1.0, seed=1, select_tol=1e-3, bound_rtol=0.0)
+    few = SurrogateSettings(iterations=2, samples=5, radius=0.1, penalty=1.0, seed=1, select_tol=1e-3, bound_rtol=0.0,
+                            polish_maxiter=0, polish_fd_step=1e-2, polish_ftol=1e-6)
     with pytest.raises(ValueError, match="cannot fit a quadratic"):
         best_designs(bowl, [problem(2.0, 10.0)], BOX, few, "surrogate")
 

@@ -10,7 +10,8 @@ from .slsqp import SLSQPSettings, slsqp_designs
 from .surrogate import SurrogateSettings, surrogate_designs
 
 
-__all__ = ["settings_from_config", "METHODS", "best_designs", "dtl_floors", "dtl_floor_bound", "dominates"]
+__all__ = ["settings_from_config", "METHODS", "best_designs", "dtl_floors", "dtl_floor_bound", "dominates",
+           "dominance_reasons"]
 
 
 def settings_from_config(section):
@@ -155,3 +156,53 @@ def dominates(outcomes, published, rtol):
     rcp, dtl = np.asarray(published.rcp, dtype=float), np.asarray(published.dtl, dtype=float)
     return np.array([bool(o.targets_met and o.rcp <= rcp[k] * (1 + rtol) and o.dtl <= dtl[k] * (1 + rtol))
                      for k, o in enumerate(outcomes)])
+
+
+def dominance_reasons(outcomes, published, rtol, published_parameters, bounds):
+    """Why each best design does not dominate its row's published law (empty where it does).
+
+    Parameters
+    ----------
+    outcomes : sequence of DesignOutcome
+    published : Metrics
+        The published laws' metrics by the same evaluator, shape (n,).
+    rtol : float
+        As for :func:`dominates`.
+    published_parameters : ndarray, shape (n, p)
+        The published laws, in the order of ``bounds.names``.
+    bounds : Bounds
+        The searched bounds: a published law outside them is not a member of the searched structure.
+
+    Returns
+    -------
+    list of str
+    """
+    rcp, dtl = np.asarray(published.rcp, dtype=float), np.asarray(published.dtl, dtype=float)
+    sws = np.asarray(published.sws, dtype=float)
+    held = dominates(outcomes, published, rtol)
+    reasons = []
+    for k, o in enumerate(outcomes):
+        if held[k]:
+            reasons.append("")
+            continue
+        why = []
+        outside = [name for name, v, lo, hi in zip(bounds.names, published_parameters[k], bounds.lower, bounds.upper)
+                   if not lo <= v <= hi]
+        if outside:
+            why.append(f"the published law lies outside the searched bounds ({', '.join(outside)})")
+        if not o.targets_met:
+            why.append("the best design does not meet the row's targets")
+        if not np.isfinite(rcp[k]):
+            why.append("the published law is unstable in this evaluator")
+        if np.isfinite(o.dtl) and o.dtl > dtl[k] * (1 + rtol):
+            limit = o.details.get("dtl_target_n", np.nan)
+            why.append(f"its DTL {o.dtl:.1f} N is above the published law's {dtl[k]:.1f} N as evaluated"
+                       + (f", which lies below the row's DTL limit {limit:.1f} N that the best design may use"
+                          if np.isfinite(limit) and limit > dtl[k] * (1 + rtol) else ""))
+        if np.isfinite(o.rcp) and o.rcp > rcp[k] * (1 + rtol):
+            why.append(f"its RCP {o.rcp:.4g} is above the published law's {rcp[k]:.4g} as evaluated")
+        target = o.details.get("sws_target_cm", np.nan) / 100.0
+        if why and np.isfinite(target) and np.isfinite(sws[k]) and abs(sws[k] / target - 1.0) > rtol:
+            why.append(f"the published law itself is at SWS {100 * sws[k]:.4g} cm, not the row's {100 * target:.4g} cm")
+        reasons.append("does not dominate the published law: " + "; ".join(why or ["no design found"]))
+    return reasons

@@ -6,16 +6,17 @@ import logging
 import numpy as np
 
 from ..io import best_design_table
+from ..linear import Metrics
 from .best import best_designs, dtl_floors
 
 
-__all__ = ["best_problems", "best_table", "semiactive_best_table"]
+__all__ = ["best_problems", "best_table", "semiactive_best_table", "judge_against_published"]
 
 _log = logging.getLogger("qsusp.search")
 
 
 def best_table(thesis, problems, notes, structures, bounds, settings, method, parameters, weight_family=None,
-               fixed=()):
+               fixed=(), dominance_rtol=None):
     """A best-designs table (``table_<t>_best.csv``): the least-RCP design of every row, and the DTL floors.
 
     Parameters
@@ -39,12 +40,16 @@ def best_table(thesis, problems, notes, structures, bounds, settings, method, pa
         The thesis-method designs of the same table (their RCP is reported beside).
     fixed : sequence of str, optional
         Published columns held fixed in every row's structure (the printed ``ks, cs`` of Table 7.1).
+    dominance_rtol : float, optional
+        Where given (the config's ``best.dominance_rtol``), each row's published law is evaluated by the row's own
+        structure and the table judged against it (:func:`judge_against_published`).
 
     Returns
     -------
     frame : DataFrame
-        The table, ``dtl_floor_n`` last: the least DTL the row's structure reaches at the row's SWS, where the row
-        is not met (NaN where it is).
+        The table, then ``dtl_floor_n``: the least DTL the row's structure reaches at the row's SWS, where the row
+        is not met (NaN where it is); with ``dominance_rtol``, the published laws' metrics and
+        ``dominates_published`` last.
     outcomes : list of DesignOutcome
         One per row, in the table's order.
     """
@@ -68,6 +73,15 @@ def best_table(thesis, problems, notes, structures, bounds, settings, method, pa
                   f", on bound {o.on_bound}" if o.on_bound else "", f": {o.reason}" if o.reason else "")
     frame = best_design_table(thesis, outcomes, notes, parameters, fixed=list(fixed), weight_family=weight_family)
     frame["dtl_floor_n"] = floors
+    if dominance_rtol is not None:
+        X = thesis[list(parameters)].to_numpy(float)
+        if callable(structures):
+            published = structures(X)
+        else:  # each row's law in its own structure, one evaluation per row
+            rows = [structure(X[k:k + 1]) for k, structure in enumerate(structures)]
+            published = Metrics(**{c: np.concatenate([np.asarray(getattr(m, c), dtype=float).reshape(-1) for m in rows])
+                                   for c in ("rcp", "dtl", "sws")})
+        frame = judge_against_published(frame, outcomes, published, X, bounds, dominance_rtol)
     return frame, outcomes
 
 
@@ -112,7 +126,7 @@ def semiactive_best_table(vehicle, family, profiles, sample_rate, thesis, weight
         ``dtl_published_sim_n``, ``sws_published_sim_cm``) and ``dominates_published``.
     """
     from .. import semiactive as sa  # the compiled simulator, loaded only where a semi-active table is searched
-    from .best import dominates, dtl_floor_bound
+    from .best import dtl_floor_bound
     from .problems import Targets, corrections_for, ensemble_ci_pct, table_problems
 
     structure = sa.law_structure(vehicle, family, profiles, sample_rate, **simulation)
@@ -142,9 +156,45 @@ def semiactive_best_table(vehicle, family, profiles, sample_rate, thesis, weight
         off[found] = result.off_fraction
     frame.insert(frame.columns.get_loc("seconds") + 1, "rcp_ci_pct", ci)
     frame.insert(frame.columns.get_loc("rcp_ci_pct") + 1, "off_fraction", off)
+    return judge_against_published(frame, outcomes, published, thesis[list(parameters)].to_numpy(float), bounds,
+                                   best["dominance_rtol"])
+
+
+def judge_against_published(frame, outcomes, published, published_parameters, bounds, rtol):
+    """The published laws as the same evaluator gives them, and whether each best design dominates its row's.
+
+    Dominance (:func:`qsusp.search.dominates`): the design meets its targets and has DTL and RCP no higher than
+    the published law's, within ``rtol``. Where it does not, ``reason`` says why
+    (:func:`qsusp.search.dominance_reasons`).
+
+    Parameters
+    ----------
+    frame : DataFrame
+        A best-designs table (one row per outcome).
+    outcomes : sequence of DesignOutcome
+    published : Metrics
+        The published laws' metrics by the row's own structure, shape (n,).
+    published_parameters : ndarray, shape (n, p)
+        The published laws, in the order of ``bounds.names``.
+    bounds : Bounds
+    rtol : float
+        The config's ``best.dominance_rtol``.
+
+    Returns
+    -------
+    DataFrame
+        ``frame`` with ``rcp_published_sim``, ``dtl_published_sim_n``, ``sws_published_sim_cm`` and
+        ``dominates_published`` last.
+    """
+    from .best import dominance_reasons, dominates
+
+    frame = frame.copy()
     frame["rcp_published_sim"], frame["dtl_published_sim_n"] = published.rcp, published.dtl
-    frame["sws_published_sim_cm"] = 100 * published.sws
-    frame["dominates_published"] = dominates(outcomes, published, best["dominance_rtol"])
+    frame["sws_published_sim_cm"] = 100 * np.asarray(published.sws, dtype=float)
+    frame["dominates_published"] = dominates(outcomes, published, rtol)
+    why = dominance_reasons(outcomes, published, rtol, np.asarray(published_parameters, dtype=float), bounds)
+    frame["reason"] = ["; ".join(r for r in (str(old) if isinstance(old, str) else "", new) if r)
+                       for old, new in zip(frame["reason"], why)]
     return frame
 
 

@@ -64,9 +64,13 @@ def _population(starts, bounds, scale, settings):
     return np.clip(np.concatenate(rows), bounds.lower, bounds.upper)
 
 
-def _slsqp(evaluate_, x0, bounds, targets, scale, rcp_ref, settings):
-    """SLSQP from x0; the objective, constraints and their central differences from one batched stencil."""
-    p, h = x0.size, settings.fd_step
+def _slsqp(evaluate_, x0, bounds, targets, scale, rcp_ref, fd_step, maxiter, ftol):
+    """SLSQP from x0; the objective, constraints and their central differences from one batched stencil.
+
+    ``fd_step`` is the central-difference step in units of ``scale``, ``maxiter`` and ``ftol`` SLSQP's own. Returns
+    ``(seen, message)``: (x, rcp, dtl, sws) of every valid stencil centre, and SLSQP's exit message.
+    """
+    p, h = x0.size, fd_step
     cache, seen = {}, []  # seen: (x, rcp, dtl, sws) of every valid stencil centre
 
     def stencil(z):
@@ -91,7 +95,7 @@ def _slsqp(evaluate_, x0, bounds, targets, scale, rcp_ref, settings):
                    {"type": "ineq", "fun": lambda z: stencil(z)[4], "jac": lambda z: stencil(z)[5]}]
     result = optimize.minimize(lambda z: stencil(z)[0], x0 / scale, jac=lambda z: stencil(z)[1], method="SLSQP",
                                bounds=list(zip(lo, hi)), constraints=constraints,
-                               options={"maxiter": settings.maxiter, "ftol": settings.ftol})
+                               options={"maxiter": maxiter, "ftol": ftol})
     stencil(np.clip(result.x, lo, hi))
     return seen, result.message
 
@@ -134,7 +138,8 @@ def slsqp_designs(structure, problems, bounds, settings):
             ranked = [i for i in np.argsort(merit, kind="stable") if np.isfinite(merit[i])]
             own = [i for i in range(len(starts)) if valid[i]]  # every valid start is polished
             for i in list(dict.fromkeys(own + ranked))[: max(settings.polish, len(own))]:
-                seen, message = _slsqp(counter, X[i], bounds, problem.targets, scale, rcp_ref, settings)
+                seen, message = _slsqp(counter, X[i], bounds, problem.targets, scale, rcp_ref, settings.fd_step,
+                                       settings.maxiter, settings.ftol)
                 candidates += [(x, r, d, s, labels[origin[i]]) for x, r, d, s in seen]
                 messages.append(message)
         note = f" (SLSQP: {messages[-1]})" if messages else ""

@@ -1,6 +1,8 @@
 """Best designs on noisy, batch-efficient structures (the semi-active simulations): a batched
-trust-region quadratic response surface, every start of every row simulated in one call per iteration."""
+trust-region quadratic response surface, every start of every row simulated in one call per iteration, then a
+constrained polish of each row's best design on the simulator itself."""
 
+import threading
 import time
 from dataclasses import dataclass
 
@@ -8,6 +10,7 @@ import numpy as np
 from scipy import optimize
 
 from .outcome import _scales, _select
+from .slsqp import _slsqp
 
 
 __all__ = ["SurrogateSettings", "surrogate_designs"]
@@ -32,6 +35,15 @@ class SurrogateSettings:
         Seed of the samples.
     select_tol, bound_rtol : float
         As in :class:`SLSQPSettings`.
+    polish_maxiter : int
+        SLSQP iterations of the final polish of each row's best design on the simulated metrics themselves
+        (the same road profiles throughout: common random numbers, so the metrics are a deterministic function
+        of the design); 0 leaves the surrogate's design as it is.
+    polish_fd_step : float
+        Central-difference step of the polish, as a fraction of each parameter's magnitude: above the
+        switching noise of the simulation, far below the trust radius.
+    polish_ftol : float
+        SLSQP's tolerance on the objective (RCP over the surrogate design's RCP) of the polish.
     """
 
     iterations: int
@@ -41,6 +53,9 @@ class SurrogateSettings:
     seed: int
     select_tol: float
     bound_rtol: float
+    polish_maxiter: int
+    polish_fd_step: float
+    polish_ftol: float
 
 
 
@@ -178,9 +193,115 @@ def surrogate_designs(structure, problems, bounds, settings):
             proposals[r] = _surrogate_step(offsets, y, problems[run["problem"]].targets, lo, hi)[None, :]
     seconds = time.perf_counter() - clock
     total = max(int(evaluations.sum()), 1)
-    return [_select(problem, bounds, candidates[k], settings, int(evaluations[k]), seconds * evaluations[k] / total,
-                    prepared[k][1])
-            for k, problem in enumerate(problems)]
+    outcomes = [_select(problem, bounds, candidates[k], settings, int(evaluations[k]),
+                        seconds * evaluations[k] / total, prepared[k][1]) for k, problem in enumerate(problems)]
+    return _polish(structure, problems, bounds, settings, outcomes, candidates, [d for _, d in prepared])
+
+
+def _polish(structure, problems, bounds, settings, outcomes, candidates, dropped):
+    """Every problem's surrogate design polished by SLSQP on the simulated metrics (a local optimum of them).
+
+    The trust-region surrogate stops where its fitted quadratics stop improving, short of the simulator's own
+    constrained optimum; SLSQP from that design, with central differences on the same (common random number) road
+    profiles, converges to it. The problems' SLSQP runs advance side by side, their stencils simulated in one call
+    (:func:`_lockstep`); each outcome is chosen again from every design either search evaluated, and its time is its
+    share (by designs evaluated) of the polish's wall time.
+    """
+    if settings.polish_maxiter <= 0:
+        return outcomes
+    clock = time.perf_counter()
+    todo, jobs = [], []
+    for k, outcome in enumerate(outcomes):
+        x0 = np.array([outcome.parameters[name] for name in bounds.names], dtype=float)
+        if not (np.all(np.isfinite(x0)) and np.isfinite(outcome.rcp)):
+            continue
+        scale = _scales(x0[None, :], bounds)  # the design's own magnitudes: the step is relative to each gain
+        jobs.append(lambda evaluate, x0=x0, scale=scale, k=k: _slsqp(
+            evaluate, x0, bounds, problems[k].targets, scale, outcomes[k].rcp, settings.polish_fd_step,
+            settings.polish_maxiter, settings.polish_ftol))
+        todo.append(k)
+    results, counts = _lockstep(structure, jobs)
+    seconds = time.perf_counter() - clock
+    total = max(sum(counts), 1)
+    outcomes = list(outcomes)
+    for k, (seen, message), count in zip(todo, results, counts):
+        o = outcomes[k]
+        polished = candidates[k] + [(x, r, d, s, o.start) for x, r, d, s in seen]
+        outcomes[k] = _select(problems[k], bounds, polished, settings, o.evaluations + count,
+                              o.seconds + seconds * count / total, dropped[k], note=f" (polish: {message})")
+    return outcomes
+
+
+def _lockstep(structure, jobs):
+    """Run searches side by side, every round of their evaluations simulated in ONE call of ``structure``.
+
+    Each job is ``job(evaluate)``, ``evaluate(X) -> (rcp, dtl, sws)`` arrays; the jobs run in threads (SciPy's
+    SLSQP keeps its state per call), and each round waits until every running job has asked for its designs, so
+    the batch simulator sees one large batch instead of many small ones. The results do not depend on the grouping:
+    each design is simulated on its own lanes.
+
+    Returns
+    -------
+    outputs : list
+        What each job returned.
+    counts : list of int
+        Designs each job evaluated.
+    """
+    condition = threading.Condition()
+    pending, delivered, running = {}, {}, set(range(len(jobs)))
+    outputs, counts, failures = [None] * len(jobs), [0] * len(jobs), []
+
+    def evaluator(k):
+        def evaluate(X):
+            X = np.atleast_2d(np.asarray(X, dtype=float))
+            with condition:
+                pending[k] = X
+                condition.notify_all()
+                condition.wait_for(lambda: k in delivered)
+                result = delivered.pop(k)
+            if isinstance(result, BaseException):
+                raise result
+            counts[k] += len(X)
+            return result
+        return evaluate
+
+    def run(k):
+        try:
+            outputs[k] = jobs[k](evaluator(k))
+        except BaseException as exc:  # re-raised in the calling thread
+            failures.append(exc)
+        finally:
+            with condition:
+                running.discard(k)
+                condition.notify_all()
+
+    threads = [threading.Thread(target=run, args=(k,), daemon=True) for k in range(len(jobs))]
+    for thread in threads:
+        thread.start()
+    while True:
+        with condition:
+            condition.wait_for(lambda: len(pending) == len(running))
+            if not running:
+                break
+            batch = sorted(pending.items())
+            pending.clear()
+        try:
+            m = structure(np.vstack([X for _, X in batch]))
+            arrays = [np.asarray(a, dtype=float).reshape(-1) for a in (m.rcp, m.dtl, m.sws)]
+            at, parts = 0, {}
+            for k, X in batch:
+                parts[k] = tuple(a[at:at + len(X)] for a in arrays)
+                at += len(X)
+        except BaseException as exc:  # every waiting job gets the failure
+            parts = {k: exc for k, _ in batch}
+        with condition:
+            delivered.update(parts)
+            condition.notify_all()
+    for thread in threads:
+        thread.join()
+    if failures:
+        raise failures[0]
+    return outputs, counts
 
 
 #: Design methods by name: (function (structure, problems, bounds, settings) -> list of DesignOutcome, settings class).

@@ -25,7 +25,7 @@ rule best_linear:
         road=config["road"],
         band=config["band"],
         best=pick("best", "linear", "bounds.active", "bounds.slowactive", "sws_rtol", "dtl_rtol", "corrected_targets",
-                  "starts"),
+                  "starts", "dominance_rtol"),
         filter=pick("slowactive", "design_cutoff_hz", "filter_damping"),
         qsusp_code=library_code("best_linear.py"),
     script:
