@@ -15,8 +15,9 @@ from pathlib import Path
 import numpy as np
 import yaml
 
-__all__ = ["ComparedTable", "compare_table", "read_section_spec", "load_section", "build_report", "write_pdf",
-           "format_number", "format_scientific", "Finding", "FINDING_READERS", "finding_reader", "build_findings"]
+__all__ = ["ComparedTable", "Erratum", "errata_of", "compare_table", "read_section_spec", "load_section", "build_report",
+           "write_pdf", "format_number", "format_scientific", "Finding", "FINDING_READERS", "finding_reader",
+           "build_findings", "erratum_labels"]
 
 
 def format_number(value):
@@ -68,6 +69,75 @@ class ComparedTable:
     worst_label: str = ""
     compared: bool = True
     notes: list = field(default_factory=list)
+    explained: int = 0
+    errata: list = field(default_factory=list)
+
+    @property
+    def unexplained(self):
+        """Compared cells beyond tolerance that no erratum explains."""
+        return self.cells - self.within - self.explained
+
+
+@dataclass(frozen=True)
+class Erratum:
+    """An erratum of the thesis as a section file states it.
+
+    Attributes
+    ----------
+    id : str
+        Its anchor in the report's errata section (``erratum-<section>-<id>``).
+    text : str
+        The erratum (HTML).
+    explains : tuple of dict
+        The compared cells it explains: each ``{"table": name, "rows": [{key column: value, ...}, ...],
+        "columns": [...]}`` (no ``rows`` or ``columns``: every row or column of the table).
+    """
+
+    id: str
+    text: str
+    explains: tuple = ()
+
+    def __str__(self):
+        return self.text
+
+    def covers(self, table, record, key, column):
+        """Whether this erratum explains the cell (``column`` of ``record``) of the compared table ``table``."""
+        for scope in self.explains:
+            if scope["table"] != table or column not in scope.get("columns", [column]):
+                continue
+            rows = scope.get("rows")
+            if rows is None or any(all(c in key and format_number(record[c]) == format_number(v) for c, v in row.items())
+                                   for row in rows):
+                return True
+        return False
+
+
+def errata_of(spec, section):
+    """The errata of a section file as :class:`Erratum`: a plain string, or ``{id, text, explains}``.
+
+    Parameters
+    ----------
+    spec : dict
+        The parsed section file.
+    section : str
+        The section's key (its file's stem), which makes the anchors unique across sections.
+
+    Returns
+    -------
+    list of Erratum
+    """
+    errata = []
+    for n, entry in enumerate(spec.get("errata", []) or [], start=1):
+        if isinstance(entry, str):
+            errata.append(Erratum(f"erratum-{section}-{n}", entry))
+            continue
+        unknown = set(entry) - {"id", "text", "explains"}
+        if unknown or "text" not in entry:
+            raise ValueError(f"section {section}: erratum {n} needs 'text' (and optionally 'id', 'explains'), "
+                             f"unknown keys {sorted(unknown)}")
+        errata.append(Erratum(f"erratum-{section}-{entry.get('id', n)}", entry["text"],
+                              tuple(entry.get("explains", []) or [])))
+    return errata
 
 
 def _shown_class(value):
@@ -85,7 +155,7 @@ def _tolerance(spec):
     return ("rel", float(spec))
 
 
-def compare_table(frame, spec):
+def compare_table(frame, spec, errata=()):
     """Lay out one table: key columns, then reproduced / thesis / deviation per compared column.
 
     Parameters
@@ -95,6 +165,9 @@ def compare_table(frame, spec):
     spec : dict
         The table's entry of a section file (``name``, ``file``, ``key``, ``compare``, ``show``,
         optionally ``max_rows`` to show only the first rows).
+    errata : sequence of Erratum, optional
+        A cell beyond tolerance that one of them explains (:meth:`Erratum.covers`) is counted in ``explained``
+        and the erratum's anchor listed in ``errata``.
 
     Returns
     -------
@@ -139,6 +212,11 @@ def compare_table(frame, spec):
             if size > worst:
                 worst = size
                 table.worst_label = text
+            why = None if ok else next((e for e in errata if e.covers(spec["name"], record, key, column)), None)
+            if why is not None:
+                table.explained += 1
+                if why.id not in table.errata:
+                    table.errata.append(why.id)
             cells.append({"text": text, "cls": "ok" if ok else "bad"})
         table.rows.append(cells)
     table.worst = max(worst, 0.0)
@@ -219,7 +297,7 @@ def load_section(path, outdir, config=None):
     -------
     dict
         The section with ``tables`` as :class:`ComparedTable`, ``frames`` (name -> DataFrame),
-        ``data`` (name -> parsed JSON) and rendered ``method`` HTML.
+        ``data`` (name -> parsed JSON), ``errata`` as :class:`Erratum` and rendered ``method`` HTML.
     """
     import pandas as pd
 
@@ -227,7 +305,8 @@ def load_section(path, outdir, config=None):
     outdir = Path(outdir)
     frames = {t["name"]: pd.read_csv(outdir / t["file"]) for t in spec.get("tables", [])}
     data = {d["name"]: json.loads((outdir / d["file"]).read_text()) for d in spec.get("data", [])}
-    tables = [compare_table(frames[t["name"]], t) for t in spec.get("tables", [])]
+    errata = errata_of(spec, Path(path).stem)
+    tables = [compare_table(frames[t["name"]], t, errata) for t in spec.get("tables", [])]
     try:
         method = _method_environment().from_string(spec.get("method", "")).render(
             tables=frames, data=data, np=np, config=config or {}, run=_run_values(config))
@@ -236,7 +315,8 @@ def load_section(path, outdir, config=None):
     for figure in spec.get("figures", []):
         if not (outdir / figure["file"]).exists():
             raise FileNotFoundError(f"{path}: figure {figure['file']} is not in {outdir}")
-    return {**spec, "key": Path(path).stem, "method": method, "tables": tables, "frames": frames, "data": data}
+    return {**spec, "key": Path(path).stem, "method": method, "tables": tables, "frames": frames, "data": data,
+            "errata": errata}
 
 
 @dataclass(frozen=True)
@@ -371,9 +451,11 @@ def build_findings(sections, files=(), outdir=None):
         forward = [t for _, t in tables if not is_method_rerun(t)]
         exact = sum(t.within == t.cells for t in forward)
         within, cells = sum(t.within for t in forward), sum(t.cells for t in forward)
+        explained = sum(t.explained for t in forward)
         findings.append(Finding("Tables reproduced", (
             f"{len(forward)} tables compared with the thesis: {exact} entirely within tolerance; {within} of {cells} "
-            f"compared cells ({100 * within / cells:.1f} %) within tolerance." if cells else
+            f"compared cells ({100 * within / cells:.1f} %) within tolerance, {explained} explained by an erratum, "
+            f"{cells - within - explained} unexplained." if cells else
             f"{len(forward)} tables compared."), "summary"))
         reruns = [t for _, t in tables if is_method_rerun(t)]
         rerun_cells = sum(t.cells for t in reruns)
@@ -384,9 +466,11 @@ def build_findings(sections, files=(), outdir=None):
                 f"compared cells ({100 * rerun_within / rerun_cells:.1f} %) within tolerance."), "summary"))
         off = sorted((t for _, t in tables if t.within < t.cells), key=lambda t: (t.within - t.cells, -t.worst))
         for t in off:
+            why = (f" ({t.explained} explained by " + ", ".join(f"<a href=\"#{e}\">{e}</a>" for e in t.errata) + ")"
+                   if t.explained else "")
             findings.append(Finding("Tables reproduced", (
                 f"<a href=\"#{t.name.replace(' ', '-')}\">{t.name}</a>: {t.cells - t.within} of {t.cells} cells beyond "
-                f"tolerance, worst deviation {t.worst_label}."), t.file, bad=True))
+                f"tolerance{why}, worst deviation {t.worst_label}."), t.file, bad=t.unexplained > 0))
     for s in sections:
         for name, frame in s.get("frames", {}).items():
             if "holds" not in frame.columns:
@@ -426,6 +510,8 @@ class BestDesignLine:
 
     ``beat`` counts the rows met and strictly better than published, ``beat_mean_pct`` is their mean gain, and
     ``largest_gain_pct`` / ``largest_gain_row`` the largest gain among them (NaN / "" when there is none).
+    ``judged`` counts the rows judged against the published law as evaluated here (a ``dominates_published``
+    column), ``dominating`` those whose best design dominates it.
     """
 
     name: str
@@ -439,6 +525,8 @@ class BestDesignLine:
     beat_mean_pct: float = float("nan")
     largest_gain_pct: float = float("nan")
     largest_gain_row: str = ""
+    judged: int = 0
+    dominating: int = 0
 
 
 def best_design_lines(frames):
@@ -458,12 +546,22 @@ def best_design_lines(frames):
         beat = gain[gain > 0]
         top = frame.loc[beat.idxmax()] if len(beat) else None
         row = "".join(str(top[c]) for c in ("group", "no") if c in frame.columns) if top is not None else ""
+        judged = "dominates_published" in frame.columns
         lines.append(BestDesignLine(name, len(frame), int(met.sum()), int((gain >= 0).sum()), int((gain > 1).sum()),
                                     float(gain.mean()) if met.any() else float("nan"),
                                     int((bound != "").sum()) if bound is not None else 0, len(beat),
                                     float(beat.mean()) if len(beat) else float("nan"),
-                                    float(beat.max()) if len(beat) else float("nan"), row))
+                                    float(beat.max()) if len(beat) else float("nan"), row,
+                                    len(frame) if judged else 0,
+                                    int(_holds(frame["dominates_published"]).sum()) if judged else 0))
     return lines
+
+
+def erratum_labels(sections):
+    """The errata's short labels by anchor, ``E1``, ``E2``, ... in the order the report lists them."""
+    sections = sorted(sections, key=lambda s: s.get("order", 0))
+    anchors = [getattr(e, "id", None) for s in sections for e in s.get("errata", []) or []]
+    return {anchor: f"E{n}" for n, anchor in enumerate(anchors, start=1) if anchor}
 
 
 def is_method_rerun(table):
@@ -500,6 +598,7 @@ def build_report(sections, template_path, stylesheet_path, extra=None, findings=
     summary = [(c, t) for c, t in compared if not is_method_rerun(t)]
     reruns = [(c, t) for c, t in compared if is_method_rerun(t)]
     errata = [(s["title"], e) for s in sections for e in s.get("errata", []) or []]
+    labels = erratum_labels(sections)
     claims = [(s["title"], name, int(_holds(frame["holds"]).sum()), len(frame))
               for s in sections for name, frame in s.get("frames", {}).items() if "holds" in frame.columns]
     grouped = {}
@@ -514,6 +613,7 @@ def build_report(sections, template_path, stylesheet_path, extra=None, findings=
                              autoescape=False, undefined=jinja2.StrictUndefined)
     template = env.get_template(Path(template_path).name)
     return template.render(sections=sections, summary=summary, reruns=reruns, errata=errata, claims=claims, best=best,
+                           erratum_labels=labels,
                            findings=list(grouped.items()),
                            figure_prefix=str(prefix), fmt=format_number,
                            stylesheet=Path(stylesheet_path).read_text(), **(extra or {}))

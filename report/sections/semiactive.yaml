@@ -160,5 +160,7 @@ figures:
      caption: "As Fig 6.7, Table 6.1 system 2(c) (full-state law, SWS 2.5 cm, DTL nearest Fig 6.9's)."}
 errata:
   - "Section 6.2: where the 16.3 Hz switching lag sits is not stated. A lag on the on/off gate (delivered force = gate &times; S.A.F.) fits Tables 6.1-6.3 best; a lag on the delivered force or on the force command raises RCP well beyond the thesis's 2 % scatter (table 'Lag placement')."
-  - "Table 6.3 group (a): the printed gains give a working space 5-7 % below the nominal 1.5 cm under every lag reading (gains read off Fig 6.3)."
+  - id: table-6-3-a-sws
+    explains: [{table: "Table 6.3", rows: [{group: a}], columns: [sws_cm]}]
+    text: "Table 6.3 group (a): the printed gains give a working space 5-7 % below the nominal 1.5 cm under every lag reading (gains read off Fig 6.3)."
   - "Tables 6.2 and 6.3 groups (b) and (c): the printed limited-state laws are not converged optima of the limited-state index (table 'Stationarity of the printed limited-state laws')."

@@ -126,6 +126,8 @@ figures:
 errata:
   - "Eq 7.1, 7.3 and 7.6 print the actuator term with the sign that puts the actuator end at x<sub>2</sub> - u' (spring force on the wheel -Ks(x<sub>1</sub> - x<sub>2</sub> + &omega;<sub>f</sub><sup>2</sup>x<sub>5</sub>)). Table 7.1 reproduces only with the other sign, -Ks(x<sub>1</sub> - x<sub>2</sub> - &omega;<sub>f</sub><sup>2</sup>x<sub>5</sub>) (actuator end at x<sub>2</sub> + u'); with the printed sign most of its laws are unstable (test <code>test_printed_sign_of_eq_7_3_does_not_reproduce</code>). Read as 'the actuator end sits at x<sub>2</sub> + u'', the model reproduces the table."
   - "Table 7.1 gives the gains in N/m and N s/m; the demand u is a displacement (eq 7.1: x<sub>2</sub> - x<sub>3</sub> = C<sub>m</sub>u'), so Ks1, Ks2 are dimensionless and Ks3, Ks4 in seconds."
-  - "Row c1 of Table 7.1: its printed law gives SWS 2.25 cm, not 2.5 cm (the rounding of the gains moves it by less than 0.01 cm); its RCP and DTL agree. The passive system with the same Ks and Cs alone has 2.50 cm."
+  - id: table-7-1-c1-sws
+    explains: [{table: "Table 7.1 (published laws)", rows: [{group: c, no: 1}], columns: [sws_cm]}]
+    text: "Row c1 of Table 7.1: its printed law gives SWS 2.25 cm, not 2.5 cm (the rounding of the gains moves it by less than 0.01 cm); its RCP and DTL agree. The passive system with the same Ks and Cs alone has 2.50 cm."
   - "Eq 7.4 leaves the time constant &tau; of the road filter unstated; &alpha; = 0.005 cycles/m of section 2.4.2 is used (1/&tau; = 2&pi;U&alpha;)."
   - "With four free gains the optimisation of eq 7.4-7.6 is ill-posed for most weights: its infimum is the spring-cancelling limit Ks1 = -Ks2 = 1, with a closed-loop pole at the origin, which a test of Re &lambda; &lt; 0 does not exclude. The printed laws (Ks1 &asymp; Ks2) are consistent with the restricted form used here."
