@@ -182,7 +182,7 @@ best:                # best designs: for every design row of Tables 5.1-7.1, the
     seed: 20261216
     select_tol: 1.0e-3
     bound_rtol: 1.0e-3
-    polish_maxiter: 30     # SLSQP iterations polishing each row's best design on the simulated metrics (same profiles)
+    polish_maxiter: 15     # SLSQP iterations polishing each row's best design on the simulated metrics (same profiles)
     polish_fd_step: 1.0e-2 # its central-difference step, relative to each gain: the metrics jump by ~1e-4 at
                            # switching events, so smaller steps see the jumps, not the slope
     polish_ftol: 1.0e-4    # its tolerance on RCP relative to the surrogate design's: the size of those jumps

@@ -101,7 +101,23 @@ class Erratum:
         return self.text
 
     def covers(self, table, record, key, column):
-        """Whether this erratum explains the cell (``column`` of ``record``) of the compared table ``table``."""
+        """Whether this erratum explains the cell (``column`` of ``record``) of the compared table ``table``.
+
+        Parameters
+        ----------
+        table : str
+            The compared table's name.
+        record : mapping
+            The cell's row of the results file.
+        key : sequence of str
+            The table's key columns (a scope's ``rows`` name values of these).
+        column : str
+            The compared column.
+
+        Returns
+        -------
+        bool
+        """
         for scope in self.explains:
             if scope["table"] != table or column not in scope.get("columns", [column]):
                 continue
@@ -558,7 +574,18 @@ def best_design_lines(frames):
 
 
 def erratum_labels(sections):
-    """The errata's short labels by anchor, ``E1``, ``E2``, ... in the order the report lists them."""
+    """The errata's short labels by anchor, ``E1``, ``E2``, ... in the order the report lists them.
+
+    Parameters
+    ----------
+    sections : list of dict
+        As returned by :func:`load_section` (their ``errata`` as :class:`Erratum`).
+
+    Returns
+    -------
+    dict
+        Anchor -> label.
+    """
     sections = sorted(sections, key=lambda s: s.get("order", 0))
     anchors = [getattr(e, "id", None) for s in sections for e in s.get("errata", []) or []]
     return {anchor: f"E{n}" for n, anchor in enumerate(anchors, start=1) if anchor}

@@ -22,7 +22,11 @@ method: |
   response-surface method: per iteration, 24 Latin-hypercube designs in the trust box of every start of every row of
   the table are simulated in ONE call; quadratics in the gains are fitted by least squares to log RCP, log SWS and
   log DTL, and SLSQP solves the fitted constrained problem in the box; the centre moves to the best simulated design
-  (log RCP + 20 &times; constraint violation), and the box halves when nothing improved. rcp_ci_pct is the half-width of
+  (log RCP + 20 &times; constraint violation), and the box halves when nothing improved. The surrogate finds the basin,
+  not the simulator's own optimum, so each row's design is then polished by SLSQP on the simulated metrics themselves
+  (the same five profiles throughout, so the metrics are a deterministic function of the gains; central differences of
+  1 % of each gain, above the ~10<sup>-4</sup> jumps the switching events make; config <code>best.semiactive.polish_*</code>),
+  the rows' stencils simulated together. rcp_ci_pct is the half-width of
   the 95 % Student-t interval of the RCP over the five road ensembles, in per cent.</p>
   <p><b>Corrected target.</b> Table 5.1 row (a)3 uses DTL 862 N, the value its printed gains give (826 is a transposition;
   see the errata of chapter 5); the table's <code>target_note</code> says so.</p>
@@ -32,7 +36,13 @@ method: |
   published law's as simulated (rcp_published_sim, dtl_published_sim_n; within 0.5 %):
   {% for name in ["Table 6.1 (best)", "Table 6.2 (best)", "Table 6.3 (best)"] %}{% set t = tables[name] %}{{ name | replace(" (best)", "") }}
   {{ t[t.dominates_published == True] | length }} of {{ t | length }}{{ ", " if not loop.last else "." }}{% endfor %}
-  Where no design meets a row, dtl_floor_n is never above a design of the table found at that working space.</p>
+  Where no design meets a row, dtl_floor_n is never above a design of the table found at that working space.
+  The linear tables are judged the same way against their published laws as the one evaluator gives them:
+  {% for name in ["Table 5.1 (best)", "Table 5.2 (best)", "Table 7.1 (best)"] %}{% set t = tables[name] %}{{ name | replace(" (best)", "") }}
+  {{ t[t.dominates_published == True] | length }} of {{ t | length }}{{ ", " if not loop.last else "." }}{% endfor %}
+  Where a row does not dominate, its <code>reason</code> says why
+  {%- for name in ["Table 5.1 (best)", "Table 5.2 (best)", "Table 7.1 (best)"] %}{% set t = tables[name] %}{% for _, r in t[t.dominates_published == False].iterrows() %}
+  ({{ name | replace(" (best)", "") }} row {{ r.group }}{{ r.no }}: {{ r.reason }}){% endfor %}{% endfor %}.</p>
   <p><b>Rows not met.</b> Where no design meets a row, dtl_floor_n is the least DTL the structure reaches at the row's
   SWS (the same search minimising DTL with the SWS fixed), which shows how far the printed row lies beyond the
   structure's reach in this simulation.
@@ -56,12 +66,12 @@ tables:
     file: tables/table_5_1_best.csv
     caption: "full-state active laws: best design at each row's SWS and DTL beside the published law and the weight-family design (rcp_gain_pct = improvement over the published RCP)"
     key: [group, no]
-    show: [k1, k2, k3, k4, sws_cm, sws_target_cm, dtl_n, dtl_target_n, rcp, rcp_thesis, rcp_weight_family, rcp_gain_pct, targets_met, on_bound, start, evaluations, seconds, target_note]
+    show: [k1, k2, k3, k4, sws_cm, sws_target_cm, dtl_n, dtl_target_n, rcp, rcp_thesis, rcp_weight_family, rcp_gain_pct, targets_met, on_bound, start, evaluations, seconds, target_note, rcp_published_sim, dtl_published_sim_n, dominates_published]
   - name: "Table 5.2 (best)"
     file: tables/table_5_2_best.csv
     caption: "limited-state active laws (x1, x2, x1', x2' measured): best designs"
     key: [group, no]
-    show: [k1, k2, k3, k4, sws_cm, sws_target_cm, dtl_n, dtl_target_n, rcp, rcp_thesis, rcp_weight_family, rcp_gain_pct, targets_met, on_bound, start, evaluations, seconds]
+    show: [k1, k2, k3, k4, sws_cm, sws_target_cm, dtl_n, dtl_target_n, rcp, rcp_thesis, rcp_weight_family, rcp_gain_pct, targets_met, on_bound, start, evaluations, seconds, rcp_published_sim, dtl_published_sim_n, dominates_published]
   - name: "Table 6.1 (best)"
     file: tables/table_6_1_best.csv
     caption: "semi-active laws from full-state laws, no passive damper: best designs (simulated, five road profiles)"
@@ -86,5 +96,5 @@ tables:
     file: tables/table_7_1_best.csv
     caption: "slow-active laws (4 Hz) with each row's printed Ks and Cs: best designs"
     key: [group, no]
-    show: [ks, cs, k1, k2, k3, k4, sws_cm, sws_target_cm, dtl_n, dtl_target_n, rcp, rcp_thesis, rcp_weight_family, rcp_gain_pct, targets_met, on_bound, start, evaluations, seconds, dtl_floor_n]
+    show: [ks, cs, k1, k2, k3, k4, sws_cm, sws_target_cm, dtl_n, dtl_target_n, rcp, rcp_thesis, rcp_weight_family, rcp_gain_pct, targets_met, on_bound, start, evaluations, seconds, dtl_floor_n, rcp_published_sim, dtl_published_sim_n, dominates_published]
 figures: []
