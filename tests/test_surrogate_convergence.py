@@ -78,3 +78,32 @@ def test_the_polish_counts_its_evaluations_and_keeps_the_targets():
     polished, _ = returned(SETTINGS)
     assert polished.evaluations > bare.evaluations and polished.rcp <= bare.rcp
     assert polished.targets_met and float(TARGETS.violation(polished.sws, polished.dtl)) <= SETTINGS.select_tol
+
+
+def test_the_rows_polished_side_by_side_are_the_rows_polished_alone():
+    # the lockstep batches every row's stencils into one call; each row's result must not depend on the others
+    other = DesignProblem("valley 2", Targets(2.2, 3.0, 0.005, 0.005), np.array([[1.0, 1.0]]), ("published",))
+    calls = []
+
+    def counted(X):
+        calls.append(len(X))
+        return valley(X)
+
+    together = best_designs(counted, [PROBLEM, other], BOX, SETTINGS, "surrogate")
+    joint_calls = len(calls)
+    alone = [best_designs(valley, [p], BOX, SETTINGS, "surrogate")[0] for p in (PROBLEM, other)]
+    for a, b in zip(together, alone):
+        assert a.parameters == b.parameters and a.rcp == b.rcp and a.evaluations == b.evaluations
+    calls.clear()
+    best_designs(counted, [PROBLEM], BOX, SETTINGS, "surrogate")
+    assert joint_calls <= 1.5 * len(calls)  # the second row rides in the first's calls, not after them
+
+
+def test_a_failing_simulation_reaches_the_caller():
+    def broken(X):
+        if len(X) == 5:  # a polish stencil (2p + 1 = 5 designs; the surrogate evaluates 2, 11 or 12 at a time)
+            raise FloatingPointError("simulation blew up")
+        return valley(X)
+
+    with pytest.raises(FloatingPointError, match="blew up"):
+        best_designs(broken, [PROBLEM], BOX, SETTINGS, "surrogate")

@@ -216,9 +216,9 @@ def _polish(structure, problems, bounds, settings, outcomes, candidates, dropped
         if not (np.all(np.isfinite(x0)) and np.isfinite(outcome.rcp)):
             continue
         scale = _scales(x0[None, :], bounds)  # the design's own magnitudes: the step is relative to each gain
-        jobs.append(lambda evaluate, x0=x0, scale=scale, k=k: _slsqp(
-            evaluate, x0, bounds, problems[k].targets, scale, outcomes[k].rcp, settings.polish_fd_step,
-            settings.polish_maxiter, settings.polish_ftol))
+        jobs.append(lambda evaluate, x0=x0, scale=scale, targets=problems[k].targets, rcp=outcome.rcp: _slsqp(
+            evaluate, x0, bounds, targets, scale, rcp, settings.polish_fd_step, settings.polish_maxiter,
+            settings.polish_ftol))
         todo.append(k)
     results, counts = _lockstep(structure, jobs)
     seconds = time.perf_counter() - clock
