@@ -71,6 +71,7 @@ class ComparedTable:
     notes: list = field(default_factory=list)
     explained: int = 0
     errata: list = field(default_factory=list)
+    rerun: bool = False
 
     @property
     def unexplained(self):
@@ -180,7 +181,7 @@ def compare_table(frame, spec, errata=()):
         The result file, holding ``c`` and ``c_thesis`` for every compared column ``c``.
     spec : dict
         The table's entry of a section file (``name``, ``file``, ``key``, ``compare``, ``show``,
-        optionally ``max_rows`` to show only the first rows).
+        optionally ``max_rows`` to show only the first rows, ``rerun: true`` for a thesis-method rerun).
     errata : sequence of Erratum, optional
         A cell beyond tolerance that one of them explains (:meth:`Erratum.covers`) is counted in ``explained``
         and the erratum's anchor listed in ``errata``.
@@ -202,7 +203,8 @@ def compare_table(frame, spec, errata=()):
     header = key + show
     for column in compare:
         header += [column, f"{column} (thesis)", "deviation"]
-    table = ComparedTable(spec["name"], spec.get("caption", ""), spec["file"], header, [], compared=bool(compare))
+    table = ComparedTable(spec["name"], spec.get("caption", ""), spec["file"], header, [], compared=bool(compare),
+                          rerun=bool(spec.get("rerun", False)))
     worst = -1.0
     shown = frame if spec.get("max_rows") is None else frame.head(int(spec["max_rows"]))
     for _, record in shown.iterrows():
@@ -593,8 +595,9 @@ def erratum_labels(sections):
 
 def is_method_rerun(table):
     """True for a compared table of the thesis's method rerun ("own designs": designs found again by the thesis's
-    search), as against the forward reproduction of the published designs."""
-    return "(own designs)" in table.name
+    search), as against the forward reproduction of the published designs: named "(own designs)", or marked
+    ``rerun: true`` in its section file."""
+    return table.rerun or "(own designs)" in table.name
 
 
 def build_report(sections, template_path, stylesheet_path, extra=None, findings=None):

@@ -72,3 +72,13 @@ def test_the_summary_links_each_explained_cell_to_its_erratum(tmp_path):
     lines = [f.text for f in build_findings([section])]
     assert any("1 explained by an erratum, 1 unexplained" in line for line in lines)
     assert any('1 explained by <a href="#erratum-five-a2">' in line for line in lines)
+
+
+def test_a_rerun_is_marked_by_its_name_or_its_section_entry():
+    from qsusp.report import is_method_rerun
+
+    frame = pd.DataFrame({"group": ["a"], "no": [1], "rcp": [1.0], "rcp_thesis": [1.0]})
+    spec = {"name": "Table 7.9", "file": "t.csv", "key": ["group", "no"], "compare": {"rcp": 0.01}}
+    assert not is_method_rerun(compare_table(frame, spec))
+    assert is_method_rerun(compare_table(frame, {**spec, "rerun": True}))
+    assert is_method_rerun(compare_table(frame, {**spec, "name": "Table 7.9 (own designs)"}))

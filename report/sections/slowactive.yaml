@@ -86,6 +86,7 @@ tables:
     compare: {rcp: 0.03, dtl_n: 0.03, sws_cm: 0.10}
   - name: "Table 7.1"
     file: tables/table_7_1.csv
+    rerun: true            # the thesis's method run again (own designs), counted apart from the forward reproduction
     caption: "own designs: for each row's Ks and Cs the weights (q3 = 1) whose optimal 4 Hz law (Ks1 = Ks2) meets the row's SWS and DTL (targets_met), else its SWS with the nearest DTL"
     key: [group, no]
     show: [ks, cs, q1, q2, k1, k1_thesis, k3, k3_thesis, k4, k4_thesis, targets_met, dtl_n_family_min, dtl_n_family_max]
