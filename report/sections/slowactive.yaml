@@ -86,6 +86,7 @@ tables:
     compare: {rcp: 0.03, dtl_n: 0.03, sws_cm: 0.10}
   - name: "Table 7.1"
     file: tables/table_7_1.csv
+    rerun: true            # the thesis's method run again (own designs), counted apart from the forward reproduction
     caption: "own designs: for each row's Ks and Cs the weights (q3 = 1) whose optimal 4 Hz law (Ks1 = Ks2) meets the row's SWS and DTL (targets_met), else its SWS with the nearest DTL"
     key: [group, no]
     show: [ks, cs, q1, q2, k1, k1_thesis, k3, k3_thesis, k4, k4_thesis, targets_met, dtl_n_family_min, dtl_n_family_max]
@@ -126,6 +127,8 @@ figures:
 errata:
   - "Eq 7.1, 7.3 and 7.6 print the actuator term with the sign that puts the actuator end at x<sub>2</sub> - u' (spring force on the wheel -Ks(x<sub>1</sub> - x<sub>2</sub> + &omega;<sub>f</sub><sup>2</sup>x<sub>5</sub>)). Table 7.1 reproduces only with the other sign, -Ks(x<sub>1</sub> - x<sub>2</sub> - &omega;<sub>f</sub><sup>2</sup>x<sub>5</sub>) (actuator end at x<sub>2</sub> + u'); with the printed sign most of its laws are unstable (test <code>test_printed_sign_of_eq_7_3_does_not_reproduce</code>). Read as 'the actuator end sits at x<sub>2</sub> + u'', the model reproduces the table."
   - "Table 7.1 gives the gains in N/m and N s/m; the demand u is a displacement (eq 7.1: x<sub>2</sub> - x<sub>3</sub> = C<sub>m</sub>u'), so Ks1, Ks2 are dimensionless and Ks3, Ks4 in seconds."
-  - "Row c1 of Table 7.1: its printed law gives SWS 2.25 cm, not 2.5 cm (the rounding of the gains moves it by less than 0.01 cm); its RCP and DTL agree. The passive system with the same Ks and Cs alone has 2.50 cm."
+  - id: table-7-1-c1-sws
+    explains: [{table: "Table 7.1 (published laws)", rows: [{group: c, no: 1}], columns: [sws_cm]}]
+    text: "Row c1 of Table 7.1: its printed law gives SWS 2.25 cm, not 2.5 cm (the rounding of the gains moves it by less than 0.01 cm); its RCP and DTL agree. The passive system with the same Ks and Cs alone has 2.50 cm."
   - "Eq 7.4 leaves the time constant &tau; of the road filter unstated; &alpha; = 0.005 cycles/m of section 2.4.2 is used (1/&tau; = 2&pi;U&alpha;)."
   - "With four free gains the optimisation of eq 7.4-7.6 is ill-posed for most weights: its infimum is the spring-cancelling limit Ks1 = -Ks2 = 1, with a closed-loop pole at the origin, which a test of Re &lambda; &lt; 0 does not exclude. The printed laws (Ks1 &asymp; Ks2) are consistent with the restricted form used here."
