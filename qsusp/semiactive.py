@@ -411,27 +411,88 @@ def _lane(par, vehicle, road, vel, h, sub, first, lag, switching, out, off):
     return off
 
 
-@register_jitable(inline="always")
-def _lane_params(pb, m):
-    return (pb[0, m], pb[1, m], pb[2, m], pb[3, m], pb[4, m], pb[5, m], pb[6, m], pb[7, m], pb[8, m], pb[9, m],
-            pb[10, m], pb[11, m])
-
-
-@register_jitable(inline="always")
-def _sample(span, q, m, d, x1, x2, v1, r0, d0, p):
-    """Put a lane's channels at a sample into column m, row q of the block's span; 1.0 if the damper is off."""
-    channels = _channels(d, x1, x2, v1, r0, d0, p)
-    for c in range(_N_CHANNELS):
-        span[c, q, m] = channels[c]
-    return 1.0 - channels[5]
-
-
 #: Systems on one road advanced together by one thread: the lane loop is innermost (structure of arrays),
 #: so LLVM vectorises the Runge-Kutta step across it.
 _BLOCK = 64
 #: Samples a block collects (lane-contiguous, so the stores vectorise) before copying them to its records.
-_SPAN = 32
+_SPAN = 8
 _N_CHANNELS = 7  # of _channels
+# Rows of a block's work array (one column per lane, rows _BLOCK apart): the 12 lane parameters of _params, the
+# state z, the next stage's state zs, the Runge-Kutta sum acc (5 rows each) and the off count.
+_Z, _ZS, _ACC, _COUNT, _WORK_ROWS = 12, 17, 22, 27, 28
+
+
+@register_jitable(inline="always")
+def _lane_params(work, m):
+    return (work[m], work[_BLOCK + m], work[2 * _BLOCK + m], work[3 * _BLOCK + m], work[4 * _BLOCK + m],
+            work[5 * _BLOCK + m], work[6 * _BLOCK + m], work[7 * _BLOCK + m], work[8 * _BLOCK + m],
+            work[9 * _BLOCK + m], work[10 * _BLOCK + m], work[11 * _BLOCK + m])
+
+
+@register_jitable(inline="always")
+def _get5(work, row, m):
+    i = row * _BLOCK + m
+    return work[i], work[i + _BLOCK], work[i + 2 * _BLOCK], work[i + 3 * _BLOCK], work[i + 4 * _BLOCK]
+
+
+@register_jitable(inline="always")
+def _set5(work, row, m, a, b, c, d, e):
+    i = row * _BLOCK + m
+    work[i], work[i + _BLOCK], work[i + 2 * _BLOCK], work[i + 3 * _BLOCK], work[i + 4 * _BLOCK] = a, b, c, d, e
+
+
+# A Runge-Kutta step in four lane loops, one per stage, each a short body with one derivative: the four stages of
+# one lane form a chain of dependent operations longer than the processor's reorder window, so a lane loop that
+# carried the whole step ran at the chain's latency; a stage's loop keeps several vectors of lanes in flight.
+# Each stage rounds as _rk4_from (the same expressions in the same order): stage 1 leaves its derivative in acc
+# and the stage-2 state in zs, stages 2 and 3 add 2 k to acc and leave the next state in zs, stage 4 completes
+# x + h / 6 (k1 + 2 k2 + 2 k3 + k4). The stages are functions of their own, called once per step (not per lane)
+# and each compiled and vectorised alone, which keeps numba's inlining, and the compile, small. All of a block's
+# lane data but its sample span sit in one flat array at fixed offsets, so LLVM proves the rows apart; the first
+# stage writes the sample's channels into a row of the span passed as an array of its own (an offset known only at
+# run time inside the work array would keep LLVM from proving the rows apart, and from vectorising).
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _first_stage(work, sample_row, width, weight, r0, d0, g, lag, switching):
+    """k1 at the step's start: the sample's channels into ``sample_row`` (channel c at c _BLOCK), the off count
+    (weight 1.0 at a sample, 0.0 otherwise), acc = k1 and zs = z + g k1."""
+    for m in range(width):
+        p = _lane_params(work, m)
+        x1, x2, v1, v2, w = _get5(work, _Z, m)
+        d = _rhs(x1, x2, v1, v2, w, r0, d0, p, lag, switching)
+        c0, c1, c2, c3, c4, c5, c6 = _channels(d, x1, x2, v1, r0, d0, p)
+        sample_row[m], sample_row[_BLOCK + m], sample_row[2 * _BLOCK + m], sample_row[3 * _BLOCK + m] = c0, c1, c2, c3
+        sample_row[4 * _BLOCK + m], sample_row[5 * _BLOCK + m], sample_row[6 * _BLOCK + m] = c4, c5, c6
+        work[_COUNT * _BLOCK + m] += weight * (1.0 - c5)
+        _set5(work, _ACC, m, d[0], d[1], d[2], d[3], d[4])
+        _set5(work, _ZS, m, x1 + g * d[0], x2 + g * d[1], v1 + g * d[2], v2 + g * d[3], w + g * d[4])
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _middle_stage(work, width, r, rd, c, lag, switching):
+    """k2 or k3 at zs: acc += 2 k and zs = z + c k (c = h / 2 after k2, h after k3)."""
+    for m in range(width):
+        p = _lane_params(work, m)
+        y1, y2, y3, y4, y5 = _get5(work, _ZS, m)
+        d = _rhs(y1, y2, y3, y4, y5, r, rd, p, lag, switching)
+        a1, a2, a3, a4, a5 = _get5(work, _ACC, m)
+        _set5(work, _ACC, m, a1 + 2.0 * d[0], a2 + 2.0 * d[1], a3 + 2.0 * d[2], a4 + 2.0 * d[3], a5 + 2.0 * d[4])
+        x1, x2, v1, v2, w = _get5(work, _Z, m)
+        _set5(work, _ZS, m, x1 + c * d[0], x2 + c * d[1], v1 + c * d[2], v2 + c * d[3], w + c * d[4])
+
+
+@numba.njit(cache=True, error_model="numpy")
+def _last_stage(work, width, r, rd, s, lag, switching):
+    """k4 at zs, and the step: z += s (acc + k4), s = h / 6."""
+    for m in range(width):
+        p = _lane_params(work, m)
+        y1, y2, y3, y4, y5 = _get5(work, _ZS, m)
+        d = _rhs(y1, y2, y3, y4, y5, r, rd, p, lag, switching)
+        a1, a2, a3, a4, a5 = _get5(work, _ACC, m)
+        x1, x2, v1, v2, w = _get5(work, _Z, m)
+        _set5(work, _Z, m, x1 + s * (a1 + d[0]), x2 + s * (a2 + d[1]), v1 + s * (a3 + d[2]), v2 + s * (a4 + d[3]),
+              w + s * (a5 + d[4]))
 
 
 def _kernel_body(par, vehicle, road, vel, h, sub, first, lag, switching, out, off):
@@ -439,13 +500,14 @@ def _kernel_body(par, vehicle, road, vel, h, sub, first, lag, switching, out, of
 
     The work is split into blocks fixed by the batch alone (road, systems lo..lo + _BLOCK), never by the
     thread count, and each lane's arithmetic is exact IEEE in a fixed order: the records are the same bytes
-    for any ``numba.get_num_threads()``. The lane loop has no branch LLVM cannot turn into a select (the
-    lag placement and the on/off condition become compares and blends), so it vectorises.
+    for any ``numba.get_num_threads()``. The lane loops have no branch LLVM cannot turn into a select (the
+    lag placement and the on/off condition become compares and blends), so they vectorise.
     """
     n_sys, n_ens = par.shape[0], road.shape[0]
     n_steps = (road.shape[1] - 1) // 2
     n_channels, n_record = out.shape[1], out.shape[2]
     per_road = (n_sys + _BLOCK - 1) // _BLOCK
+    g, s = 0.5 * h, h / 6.0
     for b in numba.prange(per_road * n_ens):
         e, lo = b // per_road, (b % per_road) * _BLOCK
         n = min(n_sys, lo + _BLOCK) - lo
@@ -453,41 +515,33 @@ def _kernel_body(par, vehicle, road, vel, h, sub, first, lag, switching, out, of
         # repeat its last system and are never copied out
         width = min(_BLOCK, (n + 7) // 8 * 8)
         # structure of arrays: a row per parameter and per state, a column per lane (allocated per block)
-        pb = np.empty((12, _BLOCK))
+        work = np.zeros(_WORK_ROWS * _BLOCK)  # the state and the off count start at 0
         for m in range(_BLOCK):
             q = _params(par[lo + min(m, n - 1)], vehicle)
             for c in range(12):
-                pb[c, m] = q[c]
-        z = np.zeros((5, _BLOCK))
-        count = np.zeros(_BLOCK)
-        span = np.empty((_N_CHANNELS, _SPAN + 1, _BLOCK))
+                work[c * _BLOCK + m] = q[c]
+        span = np.empty((_SPAN + 1, _N_CHANNELS * _BLOCK))  # a row per sample: its channels, lane-contiguous
         r, rd = road[e], vel[e]
         for j in range(n_steps + 1):
             k = j // sub - first
             sample = j % sub == 0 and k >= 0
-            # one lane loop, without a branch: every step writes its channels into the span, a step that is
-            # not a sample into its scratch row _SPAN, and counts off samples times 1.0 or 0.0 (exact);
-            # the step after the last sample is taken on the last road point and never used
+            # every step writes its channels into the span, a step that is not a sample into its scratch row
+            # _SPAN, and counts off samples times 1.0 or 0.0 (exact); the step after the last sample is taken on
+            # the last road point and never used
             q = k % _SPAN if sample else _SPAN
-            weight = 1.0 if sample else 0.0
-            r0, d0 = r[2 * j], rd[2 * j]
             mid, end = min(2 * j + 1, 2 * n_steps), min(2 * j + 2, 2 * n_steps)
-            rm, dm, r1, d1 = r[mid], rd[mid], r[end], rd[end]
-            for m in range(width):
-                p = _lane_params(pb, m)
-                x1, x2, v1, v2, w = z[0, m], z[1, m], z[2, m], z[3, m], z[4, m]
-                d = _rhs(x1, x2, v1, v2, w, r0, d0, p, lag, switching)
-                count[m] += weight * _sample(span, q, m, d, x1, x2, v1, r0, d0, p)
-                z[0, m], z[1, m], z[2, m], z[3, m], z[4, m] = _rk4_from(d, x1, x2, v1, v2, w, rm, dm, r1, d1,
-                                                                        h, p, lag, switching)
+            _first_stage(work, span[q], width, 1.0 if sample else 0.0, r[2 * j], rd[2 * j], g, lag, switching)
+            _middle_stage(work, width, r[mid], rd[mid], g, lag, switching)
+            _middle_stage(work, width, r[mid], rd[mid], h, lag, switching)
+            _last_stage(work, width, r[end], rd[end], s, lag, switching)
             if sample and (q == _SPAN - 1 or k == n_record - 1):  # copy the span to the lanes' records
                 for m in range(n):
                     row = out[(lo + m) * n_ens + e]
                     for c in range(n_channels):
                         for i in range(q + 1):
-                            row[c, k - q + i] = span[c, i, m]
+                            row[c, k - q + i] = span[i, c * _BLOCK + m]
         for m in range(n):
-            off[(lo + m) * n_ens + e] = count[m]
+            off[(lo + m) * n_ens + e] = work[_COUNT * _BLOCK + m]
 
 
 # no fastmath: reassociation and fused multiply-adds would make a lane's bytes depend on the machine and on
