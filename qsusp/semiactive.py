@@ -418,8 +418,9 @@ _BLOCK = 64
 _SPAN = 8
 _N_CHANNELS = 7  # of _channels
 # Rows of a block's work array (one column per lane, rows _BLOCK apart): the 12 lane parameters of _params, the
-# state z, the next stage's state zs, the Runge-Kutta sum acc (5 rows each) and the off count.
-_Z, _ZS, _ACC, _COUNT, _WORK_ROWS = 12, 17, 22, 27, 28
+# state z, the next stage's state zs, the Runge-Kutta sum acc (5 rows each), the off count and the count of
+# samples out of bounds.
+_Z, _ZS, _ACC, _COUNT, _UNBOUNDED, _WORK_ROWS = 12, 17, 22, 27, 28, 29
 
 
 @register_jitable(inline="always")
@@ -454,9 +455,9 @@ def _set5(work, row, m, a, b, c, d, e):
 
 
 @numba.njit(cache=True, error_model="numpy")
-def _first_stage(work, sample_row, width, weight, r0, d0, g, lag, switching):
+def _first_stage(work, sample_row, width, weight, r0, d0, g, bound, lag, switching):
     """k1 at the step's start: the sample's channels into ``sample_row`` (channel c at c _BLOCK), the off count
-    (weight 1.0 at a sample, 0.0 otherwise), acc = k1 and zs = z + g k1."""
+    (weight 1.0 at a sample, 0.0 otherwise) and the count of samples out of ``bound``, acc = k1 and zs = z + g k1."""
     for m in range(width):
         p = _lane_params(work, m)
         x1, x2, v1, v2, w = _get5(work, _Z, m)
@@ -465,6 +466,9 @@ def _first_stage(work, sample_row, width, weight, r0, d0, g, lag, switching):
         sample_row[m], sample_row[_BLOCK + m], sample_row[2 * _BLOCK + m], sample_row[3 * _BLOCK + m] = c0, c1, c2, c3
         sample_row[4 * _BLOCK + m], sample_row[5 * _BLOCK + m], sample_row[6 * _BLOCK + m] = c4, c5, c6
         work[_COUNT * _BLOCK + m] += weight * (1.0 - c5)
+        # samples out of bounds (a non-finite record, c - c is NaN for inf and NaN, or |SWS| over the bound,
+        # NaN compares False): counted here, so no pass over the records looks for them afterwards
+        work[_UNBOUNDED * _BLOCK + m] += weight * (1.0 - ((c0 - c0 == 0.0) & (c1 - c1 == 0.0) & (abs(c2) <= bound)))
         _set5(work, _ACC, m, d[0], d[1], d[2], d[3], d[4])
         _set5(work, _ZS, m, x1 + g * d[0], x2 + g * d[1], v1 + g * d[2], v2 + g * d[3], w + g * d[4])
 
@@ -495,7 +499,7 @@ def _last_stage(work, width, r, rd, s, lag, switching):
               w + s * (a5 + d[4]))
 
 
-def _kernel_body(par, vehicle, road, vel, h, sub, first, lag, switching, out, off):
+def _kernel_body(par, vehicle, road, vel, h, sub, first, lag, switching, bound, out, off, unbounded):
     """numba engine: blocks of systems on one road profile in parallel; in a block, time outside, lanes inside.
 
     The work is split into blocks fixed by the batch alone (road, systems lo..lo + _BLOCK), never by the
@@ -530,7 +534,8 @@ def _kernel_body(par, vehicle, road, vel, h, sub, first, lag, switching, out, of
             # the last road point and never used
             q = k % _SPAN if sample else _SPAN
             mid, end = min(2 * j + 1, 2 * n_steps), min(2 * j + 2, 2 * n_steps)
-            _first_stage(work, span[q], width, 1.0 if sample else 0.0, r[2 * j], rd[2 * j], g, lag, switching)
+            _first_stage(work, span[q], width, 1.0 if sample else 0.0, r[2 * j], rd[2 * j], g, bound, lag,
+                         switching)
             _middle_stage(work, width, r[mid], rd[mid], g, lag, switching)
             _middle_stage(work, width, r[mid], rd[mid], h, lag, switching)
             _last_stage(work, width, r[end], rd[end], s, lag, switching)
@@ -542,6 +547,7 @@ def _kernel_body(par, vehicle, road, vel, h, sub, first, lag, switching, out, of
                             row[c, k - q + i] = span[i, c * _BLOCK + m]
         for m in range(n):
             off[(lo + m) * n_ens + e] = work[_COUNT * _BLOCK + m]
+            unbounded[(lo + m) * n_ens + e] = work[_UNBOUNDED * _BLOCK + m] > 0.0
 
 
 # no fastmath: reassociation and fused multiply-adds would make a lane's bytes depend on the machine and on
@@ -553,20 +559,25 @@ _kernel = numba.njit(parallel=True, cache=True, error_model="numpy")(_kernel_bod
 _SERIAL_BELOW = 8 * _BLOCK  # lanes; fewer run on one thread: waking a second on a shared core costs more
 
 
-def _integrate(par, vehicle, road, vel, h, sub, first, lag, switching, n_channels, n_record, engine):
-    """Records (n_sys * n_ens, n_channels, n_record) and off counts of every lane."""
+def _integrate(par, vehicle, road, vel, h, sub, first, lag, switching, n_channels, n_record, engine, bound=np.inf):
+    """Records (n_sys * n_ens, n_channels, n_record), off counts and unbounded flags of every lane.
+
+    A lane is unbounded when a record of its first three channels is non-finite or its |SWS| exceeds ``bound``
+    (the compiled kernel counts these samples as it records them; the numpy engine looks for them afterwards).
+    """
     n_lanes = par.shape[0] * road.shape[0]
     if engine == "numba":
         out = np.empty((n_lanes, n_channels, n_record))
         off = np.empty(n_lanes)
+        unbounded = np.empty(n_lanes, dtype=np.bool_)
         threads = numba.get_num_threads()  # the caller's (numba's thread count is per calling thread)
         if n_lanes < _SERIAL_BELOW:
             numba.set_num_threads(1)
         try:
-            _kernel(par, vehicle, road, vel, h, sub, first, lag, switching, out, off)
+            _kernel(par, vehicle, road, vel, h, sub, first, lag, switching, float(bound), out, off, unbounded)
         finally:
             numba.set_num_threads(threads)
-        return out, off
+        return out, off, unbounded
     if engine != "numpy":
         raise ValueError(f"engine must be 'numba' or 'numpy', got {engine!r}")
     # numpy lanes: the same _lane code on arrays whose last axis is the lane
@@ -574,7 +585,40 @@ def _integrate(par, vehicle, road, vel, h, sub, first, lag, switching, n_channel
     s, e = lanes // road.shape[0], lanes % road.shape[0]
     out = np.empty((n_channels, n_record, n_lanes))
     off = _lane(par[s].T, vehicle, road[e].T, vel[e].T, h, sub, first, lag, switching, out, 0.0 * lanes)
-    return np.moveaxis(out, -1, 0), off
+    out = np.moveaxis(out, -1, 0)
+    unbounded = (~np.isfinite(out[:, :3]).all(axis=1) | (np.abs(out[:, 2]) > bound)).any(axis=1)
+    return out, off, unbounded
+
+
+def _spectral_in_threads(records, sample_rate, band, aw_weighting):
+    """:func:`spectral_metrics` of records (lanes, 3, N), the lanes split between numba's threads.
+
+    numpy's FFT and ufuncs release the GIL, so the analysis of a chunk runs on the job's threads as its
+    integration does; each lane's figures are computed alone (row-wise transforms and integrals), so they are
+    the same bytes for any split.
+
+    Returns
+    -------
+    parts : list of ndarray, shape (lanes,)
+        rcp, dtl, sws (and aw with ``aw_weighting``).
+    psd : ndarray, shape (lanes, nf, 3)
+    """
+    def analyse(rows):
+        with np.errstate(all="ignore"):  # (numpy's error state is per thread)
+            metrics, psd = spectral_metrics(records[rows], sample_rate, band, aw_weighting)
+        return [metrics.rcp, metrics.dtl, metrics.sws] + ([metrics.aw] if aw_weighting is not None else []), psd
+
+    n_lanes = records.shape[0]
+    n_threads = min(numba.get_num_threads(), max(1, n_lanes // 64))
+    if n_threads == 1:
+        return analyse(slice(None))
+    from concurrent.futures import ThreadPoolExecutor
+
+    bounds = np.linspace(0, n_lanes, n_threads + 1).astype(int)
+    with ThreadPoolExecutor(n_threads) as pool:
+        results = list(pool.map(analyse, [slice(a, b) for a, b in zip(bounds[:-1], bounds[1:])]))
+    parts = [np.concatenate([r[0][i] for r in results]) for i in range(len(results[0][0]))]
+    return parts, np.concatenate([r[1] for r in results])
 
 
 def _prepare(vehicle, law, profiles, sample_rate, lag, time_constant, substeps):
@@ -720,25 +764,22 @@ def simulate(vehicle, law, profiles, sample_rate, *, lag, time_constant, band, s
         raise ValueError(f"simulate: diverged must be 'raise' or 'nan', got {diverged!r}")
     for start in range(0, n_sys, per_chunk):
         rows = slice(start, min(n_sys, start + per_chunk))
-        out, off_count = _integrate(par[rows], veh, road, vel, h, sub, first, code, bool(switching), 3, n_record,
-                                    engine)
+        out, off_count, unbounded = _integrate(par[rows], veh, road, vel, h, sub, first, code, bool(switching), 3,
+                                               n_record, engine, bound)
         n = out.shape[0] // n_ens
-        unbounded = (~np.isfinite(out).all(axis=1) | (np.abs(out[:, 2]) > bound)).any(axis=1)
         if diverged == "raise" and unbounded.any():
             # integrate the first such lane again from t = 0 to find where it first left the bound
             lane = int(np.flatnonzero(unbounded)[0])
             s, e = start + lane // n_ens, lane % n_ens
-            whole, _ = _integrate(par[s:s + 1], veh, road[e:e + 1], vel[e:e + 1], h, sub, 0, code, bool(switching),
-                                  3, nt, engine)
+            whole, _, _ = _integrate(par[s:s + 1], veh, road[e:e + 1], vel[e:e + 1], h, sub, 0, code,
+                                     bool(switching), 3, nt, engine)
             sample = (_first_unbounded(whole, bound) or (0, first + _first_unbounded(out, bound)[1]))[1]
             index = tuple(int(i) for i in np.unravel_index(s, law.batch_shape)) if law.batch_shape else ()
             raise _diverged(law, index, e + 1, whole[0], sample, bound, sample_rate, sub)
         # diverged == "nan": a law diverging on any ensemble gets NaN metrics, the others are analysed as usual
         lost = np.repeat(unbounded.reshape(n, n_ens).any(axis=1), n_ens)
-        with np.errstate(all="ignore"):
-            metrics, chunk_psd = spectral_metrics(np.where(unbounded[:, None, None], 0.0, out) if lost.any() else out,
-                                                  sample_rate, band, aw_weighting)
-        parts = [metrics.rcp, metrics.dtl, metrics.sws] + ([metrics.aw] if aw_weighting is not None else [])
+        records = np.where(unbounded[:, None, None], 0.0, out) if lost.any() else out
+        parts, chunk_psd = _spectral_in_threads(records, sample_rate, band, aw_weighting)
         if lost.any():
             parts, chunk_psd = [np.where(lost, np.nan, a) for a in parts], np.where(lost[:, None, None], np.nan, chunk_psd)
         psd[rows] = chunk_psd.reshape(n, n_ens, f.size, 3)
@@ -802,7 +843,8 @@ def simulate_history(vehicle, law, profiles, sample_rate, *, lag, time_constant,
     code, y, par, veh, sub = _prepare(vehicle, law, profiles, sample_rate, lag, time_constant, substeps)
     n_ens, nt = y.shape
     road, vel = refine_road(y, sample_rate, 2 * sub, period=nt - int(round(transient * sample_rate)))
-    out, _ = _integrate(par, veh, road, vel, 1.0 / (sample_rate * sub), sub, 0, code, bool(switching), 7, nt, engine)
+    out, _, _ = _integrate(par, veh, road, vel, 1.0 / (sample_rate * sub), sub, 0, code, bool(switching), 7, nt,
+                           engine)
     out = out.reshape(law.batch_shape + (n_ens, 7, nt))
     acc, tyre, sws, demanded, delivered, on, x0 = (out[..., i, :] for i in range(7))
     return History(t=np.arange(nt) / sample_rate, road=x0, body_acceleration=acc, tyre_load=tyre, sws=sws,
