@@ -13,7 +13,8 @@ eq 6.2, the configured lag, the thesis's five 6 s road profiles at 512 Hz):
   the simulator's own step code on counting arrays, times the batch rate, beside the peak of a vectorised
   fused multiply-add loop measured in the same run on every numba thread.
 
-Timings are wall-clock; each batch figure is the best of ``repeats`` runs after a warm-up.
+Timings are wall-clock, and CPU time beside them (every thread's; the steadier ratio on a shared machine);
+each batch figure is the best of ``repeats`` runs after a warm-up.
 """
 
 import argparse
@@ -180,12 +181,12 @@ def _max_error(metrics, reference):
                for a, b in zip((metrics.rcp, metrics.dtl, metrics.sws), (reference.rcp, reference.dtl, reference.sws)))
 
 
-def _best_time(run, repeats):
+def _best_time(run, repeats, clock=time.perf_counter):
     best = np.inf
     for _ in range(repeats):
-        start = time.perf_counter()
+        start = clock()
         run()
-        best = min(best, time.perf_counter() - start)
+        best = min(best, clock() - start)
     return best
 
 
@@ -225,6 +226,9 @@ def benchmark(n_systems=1000, n_baseline=3, repeats=3, rtols=(1e-3, 1e-4, 1e-5, 
 
     sa.simulate(vehicle, _subset(law, [0]), profiles, SAMPLE_RATE, **options)  # compile/load outside the timing
     batch_seconds = _best_time(lambda: sa.simulate(vehicle, law, profiles, SAMPLE_RATE, **options), repeats)
+    # CPU seconds (every thread's) as well: on a shared machine the ratio of CPU times is the steadier figure
+    batch_cpu_seconds = _best_time(lambda: sa.simulate(vehicle, law, profiles, SAMPLE_RATE, **options), repeats,
+                                   time.process_time)
     batch_sims = n_systems * N_PROFILES
 
     # accuracy of the batch scheme and of solve_ivp, against a fine-step reference, on the same sims
@@ -242,12 +246,13 @@ def benchmark(n_systems=1000, n_baseline=3, repeats=3, rtols=(1e-3, 1e-4, 1e-5, 
     amplitude = np.sqrt(2.0 * road.psd(f) * band.df)
     baseline = None
     for rtol in rtols:
-        start = time.perf_counter()
+        start, cpu_start = time.perf_counter(), time.process_time()
         results = [solve_ivp_simulation(vehicle, sub_law, k, (f, amplitude, phases[profile_of[k]]), SAMPLE_RATE,
                                         n_samples, rtol, lag=lag) for k in range(n_baseline)]
-        seconds = time.perf_counter() - start
+        seconds, cpu_seconds = time.perf_counter() - start, time.process_time() - cpu_start
         metrics = type(reference)(*(np.array([getattr(r, c) for r in results]) for c in ("rcp", "dtl", "sws")))
-        baseline = {"rtol": rtol, "seconds": seconds, "error": _max_error(metrics, reference)}
+        baseline = {"rtol": rtol, "seconds": seconds, "cpu_seconds": cpu_seconds,
+                    "error": _max_error(metrics, reference)}
         if baseline["error"] <= batch_error:
             break
 
@@ -269,6 +274,9 @@ def benchmark(n_systems=1000, n_baseline=3, repeats=3, rtols=(1e-3, 1e-4, 1e-5, 
         "semiactive_speedup_vs_solve_ivp": semiactive_rate / baseline_rate,
         "batch_sims": batch_sims,
         "batch_seconds": batch_seconds,
+        "batch_cpu_seconds": batch_cpu_seconds,
+        "semiactive_speedup_vs_solve_ivp_cpu": (batch_sims / batch_cpu_seconds)
+        / (n_baseline / baseline["cpu_seconds"]),
         "batch_max_rel_error": batch_error,
         "baseline_method": "scipy.integrate.solve_ivp RK45, one simulation at a time",
         "baseline_rtol": baseline["rtol"],

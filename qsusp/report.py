@@ -16,7 +16,8 @@ import numpy as np
 import yaml
 
 __all__ = ["ComparedTable", "compare_table", "read_section_spec", "load_section", "build_report", "write_pdf",
-           "format_number", "format_scientific", "Finding", "FINDING_READERS", "finding_reader", "build_findings"]
+           "print_figures", "format_number", "format_scientific", "Finding", "FINDING_READERS", "finding_reader",
+           "build_findings"]
 
 
 def format_number(value):
@@ -519,8 +520,76 @@ def build_report(sections, template_path, stylesheet_path, extra=None, findings=
                            stylesheet=Path(stylesheet_path).read_text(), **(extra or {}))
 
 
-def write_pdf(html_path, pdf_path):
+_PNG_SOURCE = re.compile(r'(<img\b[^>]*?\bsrc=")([^"]+\.png)(")')
+
+
+def print_figures(html, base_dir, work_dir, dpi, box_mm):
+    """The HTML with its PNG figures replaced by versions sized for the printed page.
+
+    Each figure is flattened onto white (RGB: WeasyPrint would otherwise split off its alpha channel and compress
+    it as a second image) and resampled (Lanczos) to at most ``dpi`` pixels per inch over the box it can fill on
+    the page; a figure already within it keeps its pixels. As long as ``dpi`` is at least the stylesheet's
+    print ``image-resolution``, a figure shows at the size it had.
+
+    Parameters
+    ----------
+    html : str
+        The report HTML.
+    base_dir : path
+        Where its relative figure paths resolve.
+    work_dir : path
+        An empty directory for the print figures.
+    dpi : float
+        Print resolution, pixels per inch.
+    box_mm : tuple of float
+        (width, height) in mm a figure can fill: the page's content width and the stylesheet's print
+        ``max-height`` of a figure.
+
+    Returns
+    -------
+    str
+        The HTML, its figure sources the print versions' absolute paths.
+    """
+    from PIL import Image
+
+    limit = [size / 25.4 * dpi for size in box_mm]
+    printed = {}
+
+    def replace(match):
+        source = match.group(2)
+        if source not in printed:
+            target = Path(work_dir) / f"figure_{len(printed)}.png"
+            with Image.open(Path(base_dir) / source) as image:
+                image.load()
+                if image.mode in ("RGBA", "LA", "P"):
+                    rgba = image.convert("RGBA")
+                    image = Image.new("RGB", rgba.size, "white")
+                    image.paste(rgba, mask=rgba.getchannel("A"))
+                elif image.mode != "RGB":
+                    image = image.convert("RGB")
+                scale = min(1.0, limit[0] / image.width, limit[1] / image.height)
+                if scale < 1.0:
+                    image = image.resize((max(1, round(image.width * scale)), max(1, round(image.height * scale))),
+                                         Image.LANCZOS)
+                # lightly compressed: WeasyPrint decodes it and compresses the pixels into the PDF itself
+                image.save(target, format="PNG", compress_level=1)
+            printed[source] = target.resolve().as_uri()
+        return match.group(1) + printed[source] + match.group(3)
+
+    return _PNG_SOURCE.sub(replace, html)
+
+
+def write_pdf(html_path, pdf_path, print_dpi=None, figure_box_mm=None):
     """Render the report HTML to PDF with WeasyPrint (figures resolve relative to the HTML file).
+
+    Parameters
+    ----------
+    html_path, pdf_path : path
+    print_dpi : float, optional
+        With ``figure_box_mm``, render from figures sized for the page at this resolution
+        (:func:`print_figures`); without, from the figures as they are.
+    figure_box_mm : tuple of float, optional
+        (width, height) in mm a figure can fill on the page.
 
     Returns
     -------
@@ -530,26 +599,34 @@ def write_pdf(html_path, pdf_path):
     import datetime
     import hashlib
     import os
+    import tempfile
 
     import weasyprint
 
     html_path = Path(html_path)
-    document = weasyprint.HTML(filename=str(html_path), base_url=str(html_path.parent)).render()
-    from .io import atomic_path  # (qsusp.io imports pandas; the Snakefile reads section files through this module)
+    with tempfile.TemporaryDirectory() as work_dir:
+        if print_dpi is None:
+            html = weasyprint.HTML(filename=str(html_path), base_url=str(html_path.parent))
+        else:
+            text = print_figures(html_path.read_text(encoding="utf-8"), html_path.parent, work_dir, print_dpi,
+                                 figure_box_mm)
+            html = weasyprint.HTML(string=text, base_url=str(html_path.parent))
+        document = html.render()
+        from .io import atomic_path  # (qsusp.io imports pandas; the Snakefile reads section files through this module)
 
-    # Byte-identical from the same HTML: fixed dates (SOURCE_DATE_EPOCH, the reproducible-builds convention, or
-    # 1970-01-01) in the PDF's metadata and in the embedded font subsets (fontTools stamps them with the clock
-    # unless SOURCE_DATE_EPOCH is set), and an identifier that is the HTML's hash.
-    epoch = os.environ.get("SOURCE_DATE_EPOCH", "0")
-    stamp = datetime.datetime.fromtimestamp(int(epoch), datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
-    document.metadata.created = document.metadata.modified = stamp
-    identifier = hashlib.sha256(html_path.read_bytes()).hexdigest()[:32].encode()
-    previous = os.environ.get("SOURCE_DATE_EPOCH")
-    os.environ["SOURCE_DATE_EPOCH"] = epoch
-    try:
-        with atomic_path(pdf_path) as temporary:  # no reader sees a half-written PDF
-            document.write_pdf(str(temporary), pdf_identifier=identifier)
-    finally:
-        if previous is None:
-            del os.environ["SOURCE_DATE_EPOCH"]
-    return len(document.pages)
+        # Byte-identical from the same HTML: fixed dates (SOURCE_DATE_EPOCH, the reproducible-builds convention, or
+        # 1970-01-01) in the PDF's metadata and in the embedded font subsets (fontTools stamps them with the clock
+        # unless SOURCE_DATE_EPOCH is set), and an identifier that is the HTML's hash.
+        epoch = os.environ.get("SOURCE_DATE_EPOCH", "0")
+        stamp = datetime.datetime.fromtimestamp(int(epoch), datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
+        document.metadata.created = document.metadata.modified = stamp
+        identifier = hashlib.sha256(html_path.read_bytes()).hexdigest()[:32].encode()
+        previous = os.environ.get("SOURCE_DATE_EPOCH")
+        os.environ["SOURCE_DATE_EPOCH"] = epoch
+        try:
+            with atomic_path(pdf_path) as temporary:  # no reader sees a half-written PDF
+                document.write_pdf(str(temporary), pdf_identifier=identifier)
+        finally:
+            if previous is None:
+                del os.environ["SOURCE_DATE_EPOCH"]
+        return len(document.pages)

@@ -57,7 +57,6 @@ UNDOCUMENTED = {
     "qsusp.report.format_number",
     "qsusp.report.format_scientific",
     "qsusp.report.read_section_spec",
-    "qsusp.report.write_pdf",
     "qsusp.search.active.active_law_metrics",
     "qsusp.search.problems.corrections_for",
     "qsusp.search.weights.sweep_distances",
