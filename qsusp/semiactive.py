@@ -559,11 +559,12 @@ _kernel = numba.njit(parallel=True, cache=True, error_model="numpy")(_kernel_bod
 _SERIAL_BELOW = 8 * _BLOCK  # lanes; fewer run on one thread: waking a second on a shared core costs more
 
 
-def _integrate(par, vehicle, road, vel, h, sub, first, lag, switching, n_channels, n_record, engine, bound=np.inf):
+def _integrate(par, vehicle, road, vel, h, sub, first, lag, switching, n_channels, n_record, engine, bound):
     """Records (n_sys * n_ens, n_channels, n_record), off counts and unbounded flags of every lane.
 
     A lane is unbounded when a record of its first three channels is non-finite or its |SWS| exceeds ``bound``
-    (the compiled kernel counts these samples as it records them; the numpy engine looks for them afterwards).
+    (the compiled kernel counts these samples as it records them; the numpy engine looks for them afterwards;
+    ``np.inf`` where no bound applies).
     """
     n_lanes = par.shape[0] * road.shape[0]
     if engine == "numba":
@@ -772,7 +773,7 @@ def simulate(vehicle, law, profiles, sample_rate, *, lag, time_constant, band, s
             lane = int(np.flatnonzero(unbounded)[0])
             s, e = start + lane // n_ens, lane % n_ens
             whole, _, _ = _integrate(par[s:s + 1], veh, road[e:e + 1], vel[e:e + 1], h, sub, 0, code,
-                                     bool(switching), 3, nt, engine)
+                                     bool(switching), 3, nt, engine, np.inf)
             sample = (_first_unbounded(whole, bound) or (0, first + _first_unbounded(out, bound)[1]))[1]
             index = tuple(int(i) for i in np.unravel_index(s, law.batch_shape)) if law.batch_shape else ()
             raise _diverged(law, index, e + 1, whole[0], sample, bound, sample_rate, sub)
@@ -844,7 +845,7 @@ def simulate_history(vehicle, law, profiles, sample_rate, *, lag, time_constant,
     n_ens, nt = y.shape
     road, vel = refine_road(y, sample_rate, 2 * sub, period=nt - int(round(transient * sample_rate)))
     out, _, _ = _integrate(par, veh, road, vel, 1.0 / (sample_rate * sub), sub, 0, code, bool(switching), 7, nt,
-                           engine)
+                           engine, np.inf)
     out = out.reshape(law.batch_shape + (n_ens, 7, nt))
     acc, tyre, sws, demanded, delivered, on, x0 = (out[..., i, :] for i in range(7))
     return History(t=np.arange(nt) / sample_rate, road=x0, body_acceleration=acc, tyre_load=tyre, sws=sws,
