@@ -34,7 +34,7 @@ class ResultsTableError(QsuspError):
     ``system`` is the file."""
 
 
-def read_results_table(path, columns=(), finite=(), design_rows=False):
+def read_results_table(path, columns=(), finite=(), design_rows=False, complete=()):
     """Read a results table written by the workflow and check it against its contract.
 
     Parameters
@@ -49,6 +49,8 @@ def read_results_table(path, columns=(), finite=(), design_rows=False):
     design_rows : bool
         The rows are designs keyed by :data:`DESIGN_KEYS`: groups ``a``, ``b``, ``c``, each numbered ``1..n`` with
         one ``n`` (a removed or a cut row breaks it).
+    complete : sequence of str
+        Columns with a value in every row (a row's key, text or number).
 
     Returns
     -------
@@ -63,10 +65,15 @@ def read_results_table(path, columns=(), finite=(), design_rows=False):
         raise ResultsTableError(str(path), f"{reason}; rerun the rule that writes it (delete the file first)")
 
     try:
+        with open(path, "rb") as handle:  # the writer (write_csv) ends every line, the last one included
+            if handle.seek(0, os.SEEK_END) and (handle.seek(-1, os.SEEK_END), handle.read(1))[1] != b"\n":
+                fail("cut short: its last line has no line break (the file was truncated)")
         frame = pd.read_csv(path)
+    except OSError as error:
+        fail(f"cannot be read ({error.strerror or error})")
     except (pd.errors.EmptyDataError, pd.errors.ParserError, UnicodeDecodeError) as error:
         fail(f"not a readable table ({type(error).__name__}: {str(error).strip()})")
-    needed = list(dict.fromkeys([*columns, *finite, *(DESIGN_KEYS if design_rows else ())]))
+    needed = list(dict.fromkeys([*columns, *finite, *complete, *(DESIGN_KEYS if design_rows else ())]))
     missing = [column for column in needed if column not in frame.columns]
     if missing:
         fail(f"columns {missing} missing")
@@ -76,6 +83,10 @@ def read_results_table(path, columns=(), finite=(), design_rows=False):
     # met", which give a design) leaves its values empty by contract, and says why in its reason
     exempt = (~frame["status"].isin(("met", "not met"))).to_numpy() if "status" in frame.columns else \
         np.zeros(len(frame), bool)
+    for column in complete:
+        empty = frame[column].isna().to_numpy()
+        if empty.any():
+            fail(f"column {column!r} empty in {int(empty.sum())} row(s), first at row {int(np.argmax(empty)) + 1}")
     for column in finite:
         values = pd.to_numeric(frame[column], errors="coerce").to_numpy(dtype=float)
         bad = ~np.isfinite(values) & ~exempt

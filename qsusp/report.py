@@ -204,6 +204,52 @@ def _run_values(config):
             "analysed_samples": int(round((profiles["duration"] - config["semiactive"]["transient"]) * rate))}
 
 
+def section_table_contract(spec):
+    """What a section's table must hold, from its entry in the section file: the columns the report shows, a value
+    in every key cell (and every verdict of a claims table), a finite number in every compared (reproduced) cell,
+    and, for a thesis design table (``tables/table_*.csv`` keyed by ``group, no``: Tables 4.1-7.1, A.1 and their
+    check and best-design tables), the design rows a, b, c numbered 1..n (the arguments of
+    :func:`qsusp.io.read_results_table`; a file cut short is refused whatever its contract).
+
+    Compared cells of a row whose ``status`` says it found no design (``infeasible``) may be empty: that is its
+    outcome, not damage. The published (``_thesis``) columns may be empty (the thesis prints no value there).
+    """
+    from .io import DESIGN_KEYS
+
+    key = list(spec.get("key", []) or [])
+    compare = list(spec.get("compare", {}) or {})
+    show = list(spec.get("show", []) or [])
+    # a claims table's verdicts: an empty one would count as "does not hold" (build_findings)
+    verdicts = [column for column in ("claim", "holds") if column in show] if "holds" in show else []
+    return {"columns": key + show + compare + [f"{column}_thesis" for column in compare],
+            "complete": key + verdicts, "finite": compare,
+            "design_rows": key == list(DESIGN_KEYS) and Path(spec["file"]).name.startswith("table_")}
+
+
+def read_section_table(path, spec):
+    """A table a report section shows, read against its contract (:func:`section_table_contract`).
+
+    Raises
+    ------
+    qsusp.io.ResultsTableError
+        Naming the file, when it is damaged (cut short, a row or column missing, a value not finite).
+    """
+    from .io import read_results_table
+
+    return read_results_table(path, **section_table_contract(spec))
+
+
+def _read_json(path):
+    """A JSON result file; a damaged one stops the report naming the file."""
+    from .io import ResultsTableError
+
+    try:
+        return json.loads(Path(path).read_text())
+    except (OSError, ValueError) as error:
+        raise ResultsTableError(str(path), f"not a readable JSON file ({type(error).__name__}: {error}); rerun the "
+                                           f"rule that writes it (delete the file first)") from None
+
+
 def load_section(path, outdir, config=None):
     """Read a section file and the result files it names.
 
@@ -221,12 +267,10 @@ def load_section(path, outdir, config=None):
         The section with ``tables`` as :class:`ComparedTable`, ``frames`` (name -> DataFrame),
         ``data`` (name -> parsed JSON) and rendered ``method`` HTML.
     """
-    import pandas as pd
-
     spec = read_section_spec(path)
     outdir = Path(outdir)
-    frames = {t["name"]: pd.read_csv(outdir / t["file"]) for t in spec.get("tables", [])}
-    data = {d["name"]: json.loads((outdir / d["file"]).read_text()) for d in spec.get("data", [])}
+    frames = {t["name"]: read_section_table(outdir / t["file"], t) for t in spec.get("tables", [])}
+    data = {d["name"]: _read_json(outdir / d["file"]) for d in spec.get("data", [])}
     tables = [compare_table(frames[t["name"]], t) for t in spec.get("tables", [])]
     try:
         method = _method_environment().from_string(spec.get("method", "")).render(
@@ -263,14 +307,21 @@ class Finding:
 
 # Results files that add findings when they are among the report's inputs: regular expression on the path
 # relative to the output directory -> function(frame, match, path) returning a list of Finding. A chapter adds a
-# finding by writing its file and registering a reader with @finding_reader.
+# finding by writing its file and registering a reader with @finding_reader, with the contract of the file.
 FINDING_READERS = {}
+#: regular expression (as in FINDING_READERS) -> the contract its files are read against (read_results_table)
+FINDING_CONTRACTS = {}
 
 
-def finding_reader(pattern):
-    """Register ``function(frame, match, path) -> list of Finding`` for the results files matching ``pattern``."""
+def finding_reader(pattern, **contract):
+    """Register ``function(frame, match, path) -> list of Finding`` for the results files matching ``pattern``.
+
+    ``contract`` (``columns``, ``finite``, ``complete``, ``design_rows``) is what every such file must hold: it is
+    read through :func:`qsusp.io.read_results_table`, so a damaged one stops the report naming the file.
+    """
     def register(function):
         FINDING_READERS[re.compile(pattern)] = function
+        FINDING_CONTRACTS[re.compile(pattern)] = contract
         return function
     return register
 
@@ -279,7 +330,8 @@ def _pct(value):
     return f"{value:+.1f} %"
 
 
-@finding_reader(r"(?:^|/)tables/table_(?P<table>\w+?)_best\.csv$")
+@finding_reader(r"(?:^|/)tables/table_(?P<table>\w+?)_best\.csv$", columns=["targets_met", "rcp_gain_pct"],
+                complete=["targets_met"], finite=["rcp_gain_pct"])  # (its rows: as a table of the best section)
 def _best_design_findings(frame, match, path):
     """Own best designs of one thesis table: rows meeting their targets and beating the published RCP."""
     name = "Table " + match.group("table").replace("_", ".")
@@ -296,7 +348,7 @@ def _best_design_findings(frame, match, path):
     return [Finding("Best designs", text + ".", path, bad=not line.beat)]
 
 
-@finding_reader(r"(?:^|/)tables/envelope\.csv$")
+@finding_reader(r"(?:^|/)tables/envelope\.csv$", complete=["system", "road", "comfort"], finite=["speed_ms"])
 def _envelope_findings(frame, match, path):
     """The operating envelope: how many cases, the comfort verdicts, the worst tyre load and travel."""
     cases = (f"{len(frame)} cases ({frame['system'].nunique()} systems, {frame['road'].nunique()} roads, "
@@ -362,7 +414,7 @@ def build_findings(sections, files=(), outdir=None):
         Tables reproduced and the worst deviations, the claims that do not hold and by how much, one line per
         erratum, then the findings of the matched files, in that order.
     """
-    import pandas as pd
+    from .io import read_results_table
 
     sections = sorted(sections, key=lambda s: s.get("order", 0))
     findings = []
@@ -416,7 +468,8 @@ def build_findings(sections, files=(), outdir=None):
         for name, path in relative.items():
             match = pattern.search(name)
             if match:
-                findings.extend(reader(pd.read_csv(path), match, name))
+                contract = FINDING_CONTRACTS[pattern]
+                findings.extend(reader(read_results_table(path, **contract), match, name))
     return findings
 
 
