@@ -26,7 +26,9 @@ _own_files = [] if workflow.config_settings.replace_workflow_config else [
     f for f in workflow.configfiles if Path(f).absolute() not in _cli_files]
 _validated = workflow_config(_own_files, _cli_files, workflow.config_settings.config,
                              _SCHEMA, notes=_notes,
-                             repository=workflow.basedir)
+                             repository=workflow.basedir,
+                             # a config validated before with the same files and code is not checked again
+                             memo=Path(".snakemake", "qsusp", "config.json"))
 config.clear()
 config.update(_validated)
 for _note in _notes:
@@ -48,6 +50,9 @@ include: "workflow/rules/compare.smk"
 include: "workflow/rules/envelope.smk"
 include: "workflow/rules/after.smk"
 include: "workflow/rules/report.smk"
+
+
+_IMPORT_MEMO.save()  # the library modules' parsed imports, for the next run (common.smk)
 
 
 rule all:

@@ -42,7 +42,6 @@ import re
 import tempfile
 from pathlib import Path
 
-import jsonschema
 import yaml
 
 from .errors import ConfigError
@@ -208,7 +207,7 @@ def merge_configs(base, *overrides):
 
 
 def workflow_config(snakefile_configfiles, cli_configfiles=(), cli_config=None, schema=None, notes=None,
-                    repository=None):
+                    repository=None, memo=None):
     """The workflow's config as the Snakefile validates it: every config file re-read by :func:`load_yaml`.
 
     Snakemake reads ``configfile:`` and ``--configfile`` with its own YAML reader, which keeps the last of
@@ -225,15 +224,102 @@ def workflow_config(snakefile_configfiles, cli_configfiles=(), cli_config=None, 
         ``--config key=value`` settings (Snakemake has parsed their values), merged last.
     schema, notes, repository
         As for :func:`validate_config`.
+    memo : path, optional
+        A file keeping the configs validated before (for the workflow ``.snakemake/qsusp/config.json``): a config
+        whose files, ``--config`` settings, schema and checking code (every file of the package) are byte for byte
+        those of a config that passed is not read and checked again, but the checks of the machine and the file
+        system (:func:`check_memory`, :func:`check_outdir`) run every time. A config that fails is never kept.
 
     Returns
     -------
     dict
         The validated config.
     """
-    files = [load_yaml(path) for path in list(snakefile_configfiles) + list(cli_configfiles)]
-    merged = merge_configs({}, *files, dict(cli_config or {}))
-    return validate_config(merged, schema, notes=notes, repository=repository)
+    schema = load_schema() if schema is None else schema
+    paths = list(snakefile_configfiles) + list(cli_configfiles)
+    key = _validation_key(paths, cli_config, schema) if memo is not None else None
+    kept = _read_validation_memo(memo, key) if key is not None else None
+    if kept is not None:
+        config, kept_notes = kept
+        check_memory(config)
+        check_outdir(config["outdir"], repository)
+        if notes is not None:
+            notes.extend(kept_notes)
+        return config
+    merged = merge_configs({}, *(load_yaml(path) for path in paths), dict(cli_config or {}))
+    own_notes = []
+    config = validate_config(merged, schema, notes=own_notes, repository=repository)
+    if notes is not None:
+        notes.extend(own_notes)
+    if key is not None:
+        _write_validation_memo(memo, key, config, own_notes)
+    return config
+
+
+#: configs kept by a validation memo (the most recent ones; a key matrix of variants does not grow it)
+VALIDATION_MEMO_ENTRIES = 8
+
+
+def _validation_key(paths, cli_config, schema):
+    """SHA-256 of everything a config's validation reads but the machine and the file system: the config files
+    (names and bytes), the ``--config`` settings, the schema, every file of the package (the checks, the evaluator
+    that :func:`check_runnable` runs, the thesis tables), Python's version and the installed numpy and jsonschema; None
+    when a config file cannot be read (the reading reports it)."""
+    import hashlib
+    import importlib.util
+    import json
+    import sys
+
+    digest = hashlib.sha256()
+    try:
+        for path in paths:
+            digest.update(str(Path(path).absolute()).encode() + b"\0" + Path(path).read_bytes() + b"\0")
+    except OSError:
+        return None
+    digest.update(json.dumps([cli_config or {}, schema], sort_keys=True, default=repr).encode())
+    package = Path(__file__).parent
+    for source in sorted(package.rglob("*")):
+        if source.is_file() and "__pycache__" not in source.parts:
+            digest.update(str(source.relative_to(package)).encode() + b"\0" + source.read_bytes())
+    for name in ("numpy", "jsonschema"):  # their installed sources (an upgrade rewrites them), not their metadata:
+        spec = importlib.util.find_spec(name)  # importlib.metadata's first look-up costs a tenth of a second
+        origin = Path(spec.origin) if spec is not None and spec.origin else None
+        digest.update(f"{name}={origin}:{origin.stat().st_mtime_ns if origin else ''}".encode())
+    digest.update(sys.version.encode())
+    return digest.hexdigest()
+
+
+def _read_validation_memo(memo, key):
+    import json
+
+    try:
+        entry = json.loads(Path(memo).read_text())[key]
+        return entry["config"], list(entry["notes"])
+    except (OSError, ValueError, KeyError, TypeError):
+        return None
+
+
+def _write_validation_memo(memo, key, config, notes):
+    """Keep a validated config, replacing the memo file whole (concurrent runs never read a torn one); a folder
+    that cannot be written is left alone."""
+    import json
+
+    memo = Path(memo)
+    try:
+        entries = json.loads(memo.read_text())
+        entries = entries if isinstance(entries, dict) else {}
+    except (OSError, ValueError):
+        entries = {}
+    entries.pop(key, None)
+    entries[key] = {"config": config, "notes": list(notes)}
+    entries = dict(list(entries.items())[-VALIDATION_MEMO_ENTRIES:])
+    temporary = memo.with_name(f"{memo.name}.{os.getpid()}.tmp")
+    try:
+        memo.parent.mkdir(parents=True, exist_ok=True)
+        temporary.write_text(json.dumps(entries))
+        os.replace(temporary, memo)
+    except OSError:
+        temporary.unlink(missing_ok=True)
 
 
 def _key(path):
@@ -587,6 +673,8 @@ def validate_config(config, schema=None, *, partial=False, notes=None, repositor
     _check_known_keys(dict(config), schema)
     config = _coerce_numbers(dict(config), schema, _Schema(schema), [], notes if notes is not None else [])
     _check_finite(config, [])
+    import jsonschema  # here, not at the top: a no-op rerun whose config is in the memo imports none of it
+
     validator = jsonschema.Draft202012Validator(schema)
     errors = sorted(validator.iter_errors(config), key=lambda e: (len(e.absolute_path), list(e.absolute_path)))
     if errors:

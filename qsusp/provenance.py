@@ -8,6 +8,7 @@ benchmark files (Snakemake's ``benchmark:`` TSVs) and asking git for the commit.
 import ast
 import hashlib
 import json
+import os
 import platform
 import re
 import subprocess
@@ -16,10 +17,8 @@ from dataclasses import dataclass
 from importlib import metadata
 from pathlib import Path
 
-import numpy as np
-
 __all__ = ["PACKAGES", "Provenance", "git_commit", "config_hash", "package_versions", "read_benchmarks",
-           "collect", "LOCK_FILE", "lock_status", "canonical", "STUDY_RECORD", "FORCE_STUDY_VARIABLE", "resolved_outdir", "study_hash", "claim_outdir", "library_modules", "library_module_names", "script_imports", "code_hash"]
+           "collect", "LOCK_FILE", "lock_status", "canonical", "STUDY_RECORD", "FORCE_STUDY_VARIABLE", "resolved_outdir", "study_hash", "claim_outdir", "library_modules", "library_module_names", "script_imports", "code_hash", "ImportMemo"]
 
 #: Packages whose versions the report records.
 PACKAGES = ("qsusp", "numpy", "scipy", "control", "pandas", "matplotlib", "numba", "jinja2", "snakemake",
@@ -254,7 +253,8 @@ def read_benchmarks(directory: "str | Path", rules: Iterable[str] | None = None)
         Columns ``rule, jobs, seconds, max_rss_mb, cpu_seconds``, sorted by rule name;
         times are summed over a rule's jobs and memory is their peak.
     """
-    import pandas as pd  # imported where used: the Snakefile hashes library code through this module
+    import numpy as np  # numpy and pandas imported where used: the Snakefile hashes library code through this module
+    import pandas as pd
 
     directory = Path(directory)
     found = {}
@@ -443,13 +443,75 @@ def _parse_imports(source, current, is_package):
     return _ModuleImports(tuple(eager), tuple(deferred), lazy)
 
 
+class ImportMemo:
+    """The parsed imports of module sources, kept between runs in a JSON file and keyed by the source's content.
+
+    Every Snakemake invocation parses the Snakefile, which hashes the library modules of every script
+    (``library_code`` in ``workflow/rules/common.smk``); parsing some 60 modules with :mod:`ast` each time is most of
+    that. A module whose bytes are unchanged has the same imports, so its parse is read back from the memo; a changed
+    or new module is parsed again. An entry is keyed by the SHA-256 of the module's name, kind (package or not) and
+    source, so a stale entry can never be used; the whole memo is dropped when this file (the parser) changes.
+
+    Parameters
+    ----------
+    path : path
+        The memo file (for the workflow ``.snakemake/qsusp/imports.json``); missing or unreadable means empty.
+    """
+
+    def __init__(self, path):
+        self.path = Path(path)
+        self.parser = hashlib.sha256(Path(__file__).read_bytes()).hexdigest()[:16]
+        self.used = {}
+        self.stored = {}
+        try:
+            data = json.loads(self.path.read_text())
+            if data.get("parser") == self.parser and isinstance(data.get("modules"), dict):
+                self.stored = data["modules"]
+        except (OSError, ValueError, AttributeError):
+            pass  # no memo yet, or a damaged one: every module is parsed (and the memo rewritten)
+
+    def imports(self, source, module, is_package):
+        """The :class:`_ModuleImports` of a module's source (bytes), from the memo or parsed."""
+        key = hashlib.sha256(f"{module}\0{int(is_package)}\0".encode() + source).hexdigest()
+        if key not in self.used:
+            entry = self.stored.get(key)
+            try:
+                self.used[key] = _ModuleImports(_statements(entry["eager"]), _statements(entry["deferred"]),
+                                                dict(entry["lazy"]))
+            except (TypeError, KeyError, ValueError):
+                self.used[key] = _parse_imports(source.decode("utf-8"), module, is_package)
+        return self.used[key]
+
+    def save(self):
+        """Write the entries this run used (and only those: the memo never grows beyond the package), atomically;
+        nothing is written when they are what the file holds. A folder that cannot be written is left alone."""
+        if set(self.used) == set(self.stored):
+            return
+        modules = {key: {"eager": [list(s) for s in parsed.eager], "deferred": [list(s) for s in parsed.deferred],
+                         "lazy": parsed.lazy} for key, parsed in sorted(self.used.items())}
+        temporary = self.path.with_name(f"{self.path.name}.{os.getpid()}.tmp")
+        try:
+            self.path.parent.mkdir(parents=True, exist_ok=True)
+            temporary.write_text(json.dumps({"parser": self.parser, "modules": modules}))
+            os.replace(temporary, self.path)  # concurrent runs: each replaces the file whole, none reads a torn one
+        except OSError:
+            temporary.unlink(missing_ok=True)
+        self.stored = modules
+
+
+def _statements(entries):
+    """``(module, names)`` import statements from their JSON form (``names`` a list or null)."""
+    return tuple((str(module), None if names is None else tuple(map(str, names))) for module, names in entries)
+
+
 class _Package:
     """The modules of one package on disk, each parsed once (shared by every script of a run)."""
 
-    def __init__(self, package_dir, cache):
+    def __init__(self, package_dir, cache, memo=None):
         self.root = Path(package_dir)
         self.name = self.root.name
         self.cache = cache
+        self.memo = memo
 
     def path(self, module):
         """Source file of a dotted module name of the package, or None if it is not one of its modules."""
@@ -472,7 +534,9 @@ class _Package:
     def imports(self, module):
         if module not in self.cache:
             path = self.path(module)
-            self.cache[module] = _parse_imports(path.read_text(), module, path.name == "__init__.py")
+            is_package = path.name == "__init__.py"
+            self.cache[module] = (_parse_imports(path.read_text(), module, is_package) if self.memo is None
+                                  else self.memo.imports(path.read_bytes(), module, is_package))
         return self.cache[module]
 
     def load(self, module, loaded):
@@ -500,7 +564,14 @@ class _Package:
                 self.load(self.imports(module).lazy[name], loaded)  # a package's name loaded on first use
 
     def closure(self, statements):
-        """Modules run by import statements, then by the function-level imports of every module they load."""
+        """Modules run by import statements, then by the function-level imports of every module they load (found
+        once per set of statements: the rule graph's params ask again for every script)."""
+        key = ("closure", tuple(statements))
+        if key not in self.cache:
+            self.cache[key] = frozenset(self._closure(statements))
+        return set(self.cache[key])
+
+    def _closure(self, statements):
         loaded = set()
         for statement in statements:
             self.execute(statement, loaded)
@@ -526,14 +597,18 @@ def script_imports(script):
     return [(module, names) for module, names in imports.eager + imports.deferred if module]
 
 
-def _cached_script_imports(script, cache):
+def _cached_script_imports(script, cache, memo=None):
     key = ("script", str(Path(script).resolve()))
     if key not in cache:
-        cache[key] = script_imports(script)
+        if memo is None:
+            cache[key] = script_imports(script)
+        else:
+            imports = memo.imports(Path(script).read_bytes(), "__main__", False)
+            cache[key] = [(module, names) for module, names in imports.eager + imports.deferred if module]
     return cache[key]
 
 
-def library_module_names(script, package_dir, cache=None):
+def library_module_names(script, package_dir, cache=None, memo=None):
     """The dotted names of the package's modules that a script runs.
 
     These are the modules defining the names it imports (re-exports and lazily exported names of a package
@@ -549,16 +624,18 @@ def library_module_names(script, package_dir, cache=None):
         The package's folder (``qsusp/``).
     cache : dict, optional
         Module name -> its parsed imports; pass the same dict for many scripts so that each module is parsed once.
+    memo : ImportMemo, optional
+        Parsed imports kept between runs (a module whose source is unchanged is not parsed again).
 
     Returns
     -------
     set of str
     """
     cache = {} if cache is None else cache
-    return _Package(package_dir, cache).closure(_cached_script_imports(script, cache))
+    return _Package(package_dir, cache, memo).closure(_cached_script_imports(script, cache, memo))
 
 
-def library_modules(script, package_dir, cache=None):
+def library_modules(script, package_dir, cache=None, memo=None):
     """The source files of the package that a script runs (see :func:`library_module_names`).
 
     Parameters
@@ -569,6 +646,8 @@ def library_modules(script, package_dir, cache=None):
         The package's folder (``qsusp/``).
     cache : dict, optional
         Shared between calls so that each module is parsed once per run.
+    memo : ImportMemo, optional
+        Parsed imports kept between runs (see :func:`library_module_names`).
 
     Returns
     -------
@@ -577,8 +656,8 @@ def library_modules(script, package_dir, cache=None):
         that a new public name reruns nothing.
     """
     cache = {} if cache is None else cache
-    package = _Package(package_dir, cache)
-    names = package.closure(_cached_script_imports(script, cache)) - {package.name}
+    package = _Package(package_dir, cache, memo)
+    names = package.closure(_cached_script_imports(script, cache, memo)) - {package.name}
     return sorted(package.path(name) for name in names)
 
 

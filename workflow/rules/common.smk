@@ -77,9 +77,14 @@ def pick(section, *keys):
 # of the sources of the qsusp modules its script runs: those defining the names it imports (re-exports of a package
 # resolved), what they import, transitively, and nothing else (qsusp.provenance.library_modules), so a change to
 # the numerics reruns exactly the rules that use them (Snakemake's "params" rerun trigger), and a fresh clone
-# reruns nothing. Each module is parsed and hashed once per run.
+# reruns nothing. Each module is parsed and hashed once per run, and a module's parse is kept between runs in
+# .snakemake/qsusp/imports.json, keyed by its source's content (a changed module is parsed again), so that a
+# no-op rerun reads the sources and their hashes but parses none; the Snakefile saves the memo after the rules.
+from qsusp.provenance import ImportMemo as _ImportMemo
+
 _PARSED_MODULES = {}
 _MODULE_DIGESTS = {}
+_IMPORT_MEMO = _ImportMemo(Path(".snakemake", "qsusp", "imports.json"))
 
 
 def library_code(script_name):
@@ -87,7 +92,8 @@ def library_code(script_name):
     from qsusp.provenance import code_hash, library_modules
 
     script = Path(workflow.basedir, "workflow", "scripts", script_name)
-    return code_hash(library_modules(script, Path(qsusp.__file__).parent, _PARSED_MODULES), _MODULE_DIGESTS)
+    return code_hash(library_modules(script, Path(qsusp.__file__).parent, _PARSED_MODULES, _IMPORT_MEMO),
+                     _MODULE_DIGESTS)
 
 
 def figure_outputs(chapter, names):
