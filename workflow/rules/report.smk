@@ -20,6 +20,8 @@ rule report_html:
         chapters=list(REPORT_INPUTS),
         benchmarks=out("benchmarks"),
         rules=lambda wildcards: BENCHMARKED_RULES,
+        # the report prints the whole config (and its hash) and the method texts its values: every key reruns it
+        config=config,
         qsusp_code=library_code("report_html.py"),
     script:
         f"{SCRIPTS}/report_html.py"

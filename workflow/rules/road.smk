@@ -44,7 +44,7 @@ def _rule_modules(wildcards):
         if rule_.script:
             script = Path(rule_.basedir.get_path_or_uri(secret_free=True), rule_.script)
             if script.exists():
-                modules[rule_.name] = sorted(name.split(".", 1)[1] for name in library_module_names(script, package, cache)
+                modules[rule_.name] = sorted(name.split(".", 1)[1] for name in library_module_names(script, package, cache, _IMPORT_MEMO)
                                               if "." in name)
     return modules
 
@@ -65,6 +65,7 @@ rule road_rulegraph:
     params:
         rules=lambda wildcards: BENCHMARKED_RULES,
         modules=_rule_modules,
+        graph=pick("envelope", "best_designs"),  # the one key that changes the graph (envelope_study's inputs)
         qsusp_code=library_code("road_rulegraph.py"),
     script:
         f"{SCRIPTS}/road_rulegraph.py"

@@ -86,7 +86,7 @@ rule semiactive_designs:
         log_path("semiactive_designs_{n}"),
     params:
         vehicle=config["vehicle"],
-        road=config["road"],
+        road=pick("road", "speed"),  # the profiles are its input; the speed labels the searched design table
         band=config["band"],
         semiactive=pick("semiactive", *SIMULATION_KEYS, "design"),
         active=pick("active", "alpha", "limited_form", "noise_intensity"),
