@@ -16,7 +16,8 @@ rule adjustable_identify:
     log:
         log_path("adjustable_identify"),
     params:
-        adjustable=pick("adjustable", *SETUP_KEYS, "identification"),
+        # the fit reads the setup but its root-find bracket and damping interval (qsusp.identification)
+        adjustable=pick("adjustable", "vehicle", "band", "exponent", "conditions", "sws_limit_cm", "identification"),
         qsusp_code=library_code("adjustable_identify.py"),
     script:
         f"{SCRIPTS}/adjustable_identify.py"
@@ -96,7 +97,7 @@ rule adjustable_diagrams:
     log:
         log_path("adjustable_diagrams"),
     params:
-        adjustable=pick("adjustable", "map_ks"),
+        adjustable=pick("adjustable", "map_ks.min", "map_ks.max"),  # Fig A.1 shows the stiffness range
         qsusp_code=library_code("model_diagrams.py"),
     script:
         f"{SCRIPTS}/model_diagrams.py"

@@ -112,7 +112,7 @@ rule slowactive_figures:
     log:
         log_path("slowactive_figures"),
     params:
-        slowactive=pick("slowactive", "bandwidth", "filter_damping"),
+        slowactive=pick("slowactive", "bandwidth.stiffnesses", "filter_damping"),  # the other grids: in its input
         qsusp_code=library_code("slowactive_figures.py"),
     script:
         f"{SCRIPTS}/slowactive_figures.py"
