@@ -16,10 +16,13 @@ eq 6.2, the configured lag, the thesis's five 6 s road profiles at 512 Hz):
 Timings are wall-clock; each batch figure is the best of ``repeats`` runs after a warm-up.
 """
 
+from __future__ import annotations
+
 import argparse
 import os
 import sys
 import time
+from collections.abc import Sequence
 
 import numba
 import numpy as np
@@ -128,13 +131,32 @@ class _CountingArray(np.ndarray):
         return result.view(_CountingArray) if isinstance(result, np.ndarray) else result
 
 
-def flops_per_step(vehicle, law, lag, switching=True, n_steps=16):
+def flops_per_step(vehicle: QuarterCar, law: sa.SemiActiveLaw, lag: str, switching: bool = True,
+                   n_steps: int = 16) -> float:
     """Floating-point operations of one Runge-Kutta step of one lane, sample recording included.
 
     The simulator's numpy engine runs the same step code as the compiled kernel (``_rhs``, ``_rk4_from``,
     ``_channels``); run on one lane of arrays that count their arithmetic, it counts the kernel's operations
     per lane and step (lane-invariant scalars such as h / 2 are computed once, as the compiled loop hoists
     them; comparisons and selects are not counted).
+
+    Parameters
+    ----------
+    vehicle : QuarterCar
+        The car the step integrates.
+    law : SemiActiveLaw
+        The semi-active law whose force the step evaluates.
+    lag : str
+        The damper's lag model, one of :data:`qsusp.semiactive.LAGS`.
+    switching : bool
+        Whether the damper switches (the semi-active law) or always acts (the always-on law).
+    n_steps : int
+        Steps of the shorter of the two counted runs (their difference cancels the set-up's operations).
+
+    Returns
+    -------
+    float
+        Floating-point operations per step and lane.
     """
     code, _, par, veh, _ = sa._prepare(vehicle, law, np.zeros((1, 4)), SAMPLE_RATE, lag, sa.LAG_TIME_CONSTANT, 1)
 
@@ -164,11 +186,23 @@ def _fma_loop(n_repeats, a, b):
     return total
 
 
-def measured_peak_flops(n_repeats=2_000_000, repeats=3):
+def measured_peak_flops(n_repeats: int = 2_000_000, repeats: int = 3) -> float:
     """Floating-point operations per second of a vectorised FMA loop on all numba threads (best of ``repeats``).
 
     A measured figure for this machine in this run (shared cores lower it as much as the simulator's rate),
     not a datasheet peak.
+
+    Parameters
+    ----------
+    n_repeats : int
+        Passes of the loop over its 64 doubles per thread (two operations per element and pass).
+    repeats : int
+        Timed runs; the fastest counts.
+
+    Returns
+    -------
+    float
+        Operations per second (FLOP/s), all threads together.
     """
     _fma_loop(10, 0.999, 1e-3)
     seconds = _best_time(lambda: _fma_loop(n_repeats, 0.999999, 1e-6), repeats)
@@ -289,11 +323,21 @@ def benchmark(n_systems=1000, n_baseline=3, repeats=3, rtols=(1e-3, 1e-4, 1e-5, 
     }
 
 
-def main(argv=None):
+def main(argv: Sequence[str] | None = None) -> dict:
     """Command line: ``python -m qsusp.bench [--json] [--systems N] [--baseline N]``.
 
     ``--pipeline`` benchmarks the workflow instead (cold run, no-op rerun, restyled plot; see
     :mod:`qsusp.bench_pipeline`, whose options follow it).
+
+    Parameters
+    ----------
+    argv : sequence of str, optional
+        The command's arguments (``sys.argv[1:]`` when None).
+
+    Returns
+    -------
+    dict
+        The benchmark's figures (as :func:`benchmark` returns them, or the pipeline benchmark's).
     """
     argv = list(sys.argv[1:] if argv is None else argv)
     if "--pipeline" in argv:

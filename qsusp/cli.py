@@ -27,6 +27,8 @@ called unstable for rounding noise) or a diverging simulation (naming the step a
 ``| head -c 1``, a full disk), one line on stderr.
 """
 
+from __future__ import annotations
+
 import argparse
 import errno
 from importlib import resources
@@ -34,6 +36,7 @@ import json
 import math
 import os
 import sys
+from collections.abc import Sequence
 
 import numpy as np
 
@@ -109,7 +112,7 @@ def _common(parser):
     parser.add_argument("--json", action="store_true", help="print JSON instead of a table")
 
 
-def build_parser():
+def build_parser() -> argparse.ArgumentParser:
     """The argument parser of the ``qsusp`` command."""
     parser = argparse.ArgumentParser(prog="qsusp", description="RCP (weighted r.m.s. body acceleration, m/s^2), "
                                      "DTL (r.m.s. dynamic tyre load, N) and SWS (r.m.s. working space, cm) of "
@@ -272,8 +275,14 @@ def _simulate_chunked(vehicle, gains, family, road, band, profiles, semi):
     return metrics, np.concatenate([r.off_fraction for r in parts])
 
 
-def run(args):
+def run(args: argparse.Namespace) -> dict[str, np.ndarray | list]:
     """Evaluate the designs of parsed arguments.
+
+    Parameters
+    ----------
+    args : argparse.Namespace
+        The options of one design command (``passive``, ``active`` or ``semiactive``), as
+        :func:`build_parser` parses them.
 
     Returns
     -------
@@ -356,8 +365,18 @@ def _strict(value):
     return None if isinstance(value, float) and not math.isfinite(value) else value
 
 
-def check(paths):
+def check(paths: Sequence[str | os.PathLike]) -> str:
     """Validate workflow config files merged in order; return one line describing the work they ask for.
+
+    Parameters
+    ----------
+    paths : sequence of str or path-like
+        YAML config files, each merged over the previous (as Snakemake merges ``--configfile`` files).
+
+    Returns
+    -------
+    str
+        The files, ``valid``, the output folder, and the largest analysis, profile and batch sizes they ask for.
 
     Raises
     ------
@@ -404,8 +423,19 @@ def _emit(text):
         raise _OutputError(reason) from None
 
 
-def main(argv=None):
-    """Entry point of the ``qsusp`` console script; returns the exit status (see the module docstring)."""
+def main(argv: Sequence[str] | None = None) -> int:
+    """Entry point of the ``qsusp`` console script; returns the exit status (see the module docstring).
+
+    Parameters
+    ----------
+    argv : sequence of str, optional
+        The command's arguments (``sys.argv[1:]`` when None).
+
+    Returns
+    -------
+    int
+        0, or the exit status of the failure (bad input, an unstable design, output not writable).
+    """
     args = build_parser().parse_args(argv)
     try:
         if args.kind == "check":

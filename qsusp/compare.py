@@ -16,6 +16,10 @@ Conventions
   and a lower (or equal) DTL.
 """
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 from dataclasses import asdict, dataclass, replace
 
 import numpy as np
@@ -23,6 +27,10 @@ import pandas as pd
 
 from .models import two_mass
 from .systems import THESIS_TYPES, table_labels
+
+if TYPE_CHECKING:
+    from collections.abc import Iterable
+    import numpy.typing as npt
 
 __all__ = [
     "GROUP_SWS_CM",
@@ -124,8 +132,19 @@ class Claim:
     id: str = ""
 
 
-def claims_frame(claims):
-    """The claims as a table with columns ``id, claim, chapter, evidence, value, holds``."""
+def claims_frame(claims: Iterable[Claim]) -> pd.DataFrame:
+    """The claims as a table with columns ``id, claim, chapter, evidence, value, holds``.
+
+    Parameters
+    ----------
+    claims : iterable of Claim
+        The checked claims, in the order of the table's rows.
+
+    Returns
+    -------
+    pandas.DataFrame
+        One row per claim (an empty table with those columns when there is none).
+    """
     return pd.DataFrame([asdict(c) for c in claims], columns=["id", "claim", "chapter", "evidence", "value", "holds"])
 
 
@@ -146,14 +165,40 @@ def sws_ratio(sws, roughness, speed, exponent):
     return np.asarray(sws, dtype=float) / np.sqrt(roughness * speed ** (exponent - 1.0))
 
 
-def improvement(reference, value):
-    """Relative improvement (reference - value) / value, the convention of Table 4.3."""
+def improvement(reference: npt.ArrayLike, value: npt.ArrayLike) -> np.ndarray:
+    """Relative improvement (reference - value) / value, the convention of Table 4.3.
+
+    Parameters
+    ----------
+    reference : array_like
+        The measure of the system compared against (any unit, the same as ``value``'s).
+    value : array_like
+        The measure of the improved system.
+
+    Returns
+    -------
+    ndarray
+        The improvement as a fraction of ``value`` (0.25 is 25 %), broadcast over the two.
+    """
     value = np.asarray(value, dtype=float)
     return (np.asarray(reference, dtype=float) - value) / value
 
 
-def reduction(reference, value):
-    """Relative reduction (reference - value) / reference ("x % of the standard" reads 1 - reduction)."""
+def reduction(reference: npt.ArrayLike, value: npt.ArrayLike) -> np.ndarray:
+    """Relative reduction (reference - value) / reference ("x % of the standard" reads 1 - reduction).
+
+    Parameters
+    ----------
+    reference : array_like
+        The measure of the standard (any unit, the same as ``value``'s).
+    value : array_like
+        The measure of the system compared with it.
+
+    Returns
+    -------
+    ndarray
+        The reduction as a fraction of ``reference`` (0.25 is 25 % less), broadcast over the two.
+    """
     reference = np.asarray(reference, dtype=float)
     return (reference - np.asarray(value, dtype=float)) / reference
 

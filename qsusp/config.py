@@ -33,6 +33,10 @@ Snakemake before any job, and no output is touched) and by ``qsusp --config`` an
 8. for the workflow, that ``outdir`` is a folder the study may write (:func:`check_outdir`).
 """
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 import copy
 from importlib import resources
 import difflib
@@ -46,6 +50,9 @@ import jsonschema
 import yaml
 
 from .errors import ConfigError
+
+if TYPE_CHECKING:
+    from importlib.resources.abc import Traversable
 
 __all__ = ["SCHEMA_PATH", "DEFAULT_LIMITS", "MAX_YAML_VALUES", "ConfigLoader", "load_schema", "load_yaml",
            "merge_configs", "workflow_config", "work_size", "check_work_size", "job_memory", "check_memory",
@@ -81,7 +88,13 @@ class _LoadError(Exception):
 
 class ConfigLoader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):
     """PyYAML's safe loader (libyaml's parser where installed) that reads ``1.0e6`` and ``3e-6`` as numbers
-    (YAML 1.2) and refuses a key given twice in one mapping."""
+    (YAML 1.2) and refuses a key given twice in one mapping.
+
+    Parameters
+    ----------
+    stream : str, bytes or file
+        The YAML text to read (as ``yaml.load(stream, Loader=ConfigLoader)`` passes it).
+    """
 
     def construct_mapping(self, node, deep=False):
         if isinstance(node, yaml.MappingNode):
@@ -139,14 +152,35 @@ def _expanded_values(root, limit):
     return sizes.get(id(root), 0)
 
 
-def load_schema(path=SCHEMA_PATH):
-    """Read a YAML JSON-schema file."""
+def load_schema(path: str | Path | Traversable = SCHEMA_PATH) -> dict:
+    """Read a YAML JSON-schema file.
+
+    Parameters
+    ----------
+    path : str, Path or importlib.resources.abc.Traversable
+        The schema file (by default the package's ``config.schema.yaml``).
+
+    Returns
+    -------
+    dict
+        The JSON schema.
+    """
     text = (Path(path) if isinstance(path, (str, Path)) else path).read_text()  # a path or a package resource
     return yaml.load(text, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
 
 
-def load_yaml(path):
+def load_yaml(path: str | os.PathLike) -> dict:
     """Read a config file: UTF-8, one YAML mapping, no duplicate key, aliases bounded.
+
+    Parameters
+    ----------
+    path : str or path-like
+        The config file.
+
+    Returns
+    -------
+    dict
+        Its mapping, as read (not validated).
 
     Raises
     ------
@@ -195,8 +229,21 @@ def load_yaml(path):
     return data
 
 
-def merge_configs(base, *overrides):
-    """Deep merge of config dicts, later ones winning (as Snakemake merges ``--configfile`` over the Snakefile's)."""
+def merge_configs(base: dict, *overrides: dict) -> dict:
+    """Deep merge of config dicts, later ones winning (as Snakemake merges ``--configfile`` over the Snakefile's).
+
+    Parameters
+    ----------
+    base : dict
+        The config merged into (not changed).
+    *overrides : dict
+        Configs merged over it in order: a mapping is merged key by key, any other value replaces the base's.
+
+    Returns
+    -------
+    dict
+        A new config (values deep-copied, so editing it changes none of the arguments).
+    """
     merged = copy.deepcopy(base)
     for override in overrides:
         for key, value in override.items():
@@ -442,8 +489,16 @@ def _semiactive_sweep_laws(semi):
     return len(semi["sweep"]["q1"]) * int(semi["sweep"]["q2"]["points"])
 
 
-def check_work_size(config, limits=None):
+def check_work_size(config: dict, limits: dict | None = None) -> None:
     """Refuse a config whose work (:func:`work_size`) exceeds its ``limits`` (or :data:`DEFAULT_LIMITS`).
+
+    Parameters
+    ----------
+    config : dict
+        The study's config.
+    limits : dict, optional
+        Limit key -> largest allowed size (counts of elements, lines or samples); keys it lacks take
+        :data:`DEFAULT_LIMITS`'. When None, the config's own ``limits`` section.
 
     Raises
     ------
@@ -468,10 +523,22 @@ PACKAGE = Path(__file__).resolve().parent
 REPOSITORY = PACKAGE.parent
 
 
-def outdir_entries(rules=None):
+def outdir_entries(rules: str | os.PathLike | None = None) -> set[str]:
     """The names a study writes at the top of its outdir: every folder a rule's output lies in (read from the
     ``out("<folder>/...")`` paths of ``workflow/rules/*.smk``, so a new chapter's folder is known without a list
-    to keep), and :data:`OUTDIR_FILES`."""
+    to keep), and :data:`OUTDIR_FILES`.
+
+    Parameters
+    ----------
+    rules : str or path-like, optional
+        The folder of rule files (by default the repository's ``workflow/rules``; a missing folder gives only
+        :data:`OUTDIR_FILES`).
+
+    Returns
+    -------
+    set of str
+        Folder and file names.
+    """
     rules = Path(rules) if rules is not None else REPOSITORY / "workflow" / "rules"
     names = set(OUTDIR_FILES)
     for path in sorted(rules.glob("*.smk")) if rules.is_dir() else ():
@@ -746,9 +813,14 @@ def check_band_order(config):
                                         f"got {band['f_max']!r}")
 
 
-def check_cross_fields(config):
+def check_cross_fields(config: dict) -> None:
     """Refuse a config whose keys contradict each other (the rules of :data:`CROSS_FIELD_RULES`, ordered pairs,
     rows named among the thesis's rows); each message names both keys.
+
+    Parameters
+    ----------
+    config : dict
+        The study's config, its schema already checked.
 
     Raises
     ------
@@ -827,10 +899,15 @@ def _thesis_column_rows(table, columns):
         return [tuple(float(r[c]) for c in columns) for r in reader]
 
 
-def check_runnable(config):
+def check_runnable(config: dict) -> None:
     """Refuse a config on which a chapter's search cannot start: too few band lines, or a passive SWS target of
     Tables 4.1/4.2 that the root search's fn bracket (``passive.fn_bracket_hz``) does not bracket on this car,
     road and band (the r.m.s. SWS falls as fn rises, so both ends are evaluated, all rows in one batch).
+
+    Parameters
+    ----------
+    config : dict
+        The study's config, its schema and cross-field rules already checked.
 
     Raises
     ------
@@ -968,9 +1045,17 @@ def _gib(size):
     return f"{size / 2 ** 30:.3g} GiB" if size >= 2 ** 30 else f"{size / 2 ** 20:.3g} MiB"
 
 
-def check_memory(config, budget=None):
+def check_memory(config: dict, budget: int | None = None) -> None:
     """Refuse a config of which a job would need more memory than ``limits.max_memory_bytes``, or, without that
     key, than the machine has available now (:func:`job_memory`); independent of the work-size limits.
+
+    Parameters
+    ----------
+    config : dict
+        The study's config.
+    budget : int, optional
+        Bytes a job may use; when None, the config's ``limits.max_memory_bytes``, or without it the memory
+        available on this machine now.
 
     Raises
     ------

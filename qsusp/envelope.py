@@ -21,6 +21,10 @@ with 95 % intervals (:func:`history_statistics`). :func:`summarise` draws the ve
 conditions where the tyre keeps contact.
 """
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 from dataclasses import dataclass
 
 import numpy as np
@@ -36,6 +40,11 @@ from .vehicle import QuarterCar, damping_coefficient, spring_stiffness
 from .road import ISO_WAVINESS, Road, gaussian_profiles, iso_road, road_profiles
 from .semiactive import TABLE_FAMILIES, SemiActiveLaw, semiactive_law, simulate, simulate_history
 from .weighting import wk
+
+if TYPE_CHECKING:
+    from collections.abc import Sequence
+    import numpy.typing as npt
+    from .linear import Band, Metrics
 
 __all__ = [
     "GRAVITY",
@@ -127,7 +136,26 @@ class LinearSystem:
 
 @dataclass(frozen=True)
 class SemiActiveSystem:
-    """A semi-active system of the envelope: fixed law and candidate laws (batch (n,))."""
+    """A semi-active system of the envelope: fixed law and candidate laws (batch (n,)).
+
+    Attributes
+    ----------
+    name : str
+    vehicle : QuarterCar
+        The car the laws are simulated on.
+    fixed : SemiActiveLaw
+        The published law (no batch).
+    candidates : SemiActiveLaw
+        Candidate laws, batch shape (n,), the fixed law first.
+    labels : tuple of str
+        One per candidate (its gains, for the adaptive choices table).
+    static_load : float
+        Static wheel load, N (the DTL ratio's denominator).
+    adapts : str
+        What the adaptive system retunes (for the report).
+    wheel_mass : float
+        Unsprung mass, kg.
+    """
 
     name: str
     vehicle: object
@@ -170,13 +198,39 @@ def envelope_roads(classes, speeds, thesis_road=None, waviness=ISO_WAVINESS):
     return Road(roughness, exponent, np.broadcast_to(speeds, roughness.shape).copy()), names
 
 
-def travel_probability(sws, limit):
-    """P(|x1 - x2| > limit) of a zero-mean Gaussian working space of r.m.s. ``sws`` (same units)."""
+def travel_probability(sws: npt.ArrayLike, limit: npt.ArrayLike) -> np.ndarray:
+    """P(|x1 - x2| > limit) of a zero-mean Gaussian working space of r.m.s. ``sws`` (same units).
+
+    Parameters
+    ----------
+    sws : array_like
+        R.m.s. working space (m, or any unit).
+    limit : array_like
+        The travel limit, in ``sws``'s unit.
+
+    Returns
+    -------
+    ndarray
+        The probability, broadcast over the two.
+    """
     return special.erfc(np.asarray(limit) / (np.sqrt(2.0) * np.asarray(sws)))
 
 
-def lift_probability(dtl, static_load):
-    """P(dynamic tyre load < -static load) of a zero-mean Gaussian tyre load of r.m.s. ``dtl`` (N): lift-off."""
+def lift_probability(dtl: npt.ArrayLike, static_load: npt.ArrayLike) -> np.ndarray:
+    """P(dynamic tyre load < -static load) of a zero-mean Gaussian tyre load of r.m.s. ``dtl`` (N): lift-off.
+
+    Parameters
+    ----------
+    dtl : array_like
+        R.m.s. dynamic tyre load, N.
+    static_load : array_like
+        Static wheel load, N (:func:`static_wheel_load`).
+
+    Returns
+    -------
+    ndarray
+        The probability that the wheel leaves the road, broadcast over the two.
+    """
     return 0.5 * special.erfc(np.asarray(static_load) / (np.sqrt(2.0) * np.asarray(dtl)))
 
 
@@ -207,8 +261,20 @@ def strike_rate(sws, sws_rate, limit, speed):
     return 1000.0 * per_second / np.asarray(speed, dtype=float)
 
 
-def static_wheel_load(vehicle, extra_mass=0.0):
-    """Static load on the tyre, N: body, wheel and any further sprung or unsprung mass, times g."""
+def static_wheel_load(vehicle: QuarterCar, extra_mass: float = 0.0) -> float:
+    """Static load on the tyre, N: body, wheel and any further sprung or unsprung mass, times g.
+
+    Parameters
+    ----------
+    vehicle : QuarterCar
+    extra_mass : float
+        Mass carried besides the body and wheel (an absorber's), kg.
+
+    Returns
+    -------
+    float
+        N (with :data:`GRAVITY`).
+    """
     return (vehicle.body_mass + vehicle.wheel_mass + extra_mass) * GRAVITY
 
 
@@ -243,8 +309,16 @@ def choose_adaptive(rcp, sws, sws_limit, dtl=None, dtl_limit=None):
     return np.choose(tier, [least(both), least(space), least_sws]), tier
 
 
-def linear_fixed(systems, roads, band):
+def linear_fixed(systems: Sequence[LinearSystem], roads: Road, band: Band) -> Metrics:
     """Every linear system's fixed design over the road batch: one call of the evaluator.
+
+    Parameters
+    ----------
+    systems : sequence of LinearSystem
+    roads : Road
+        A batch of roads (:func:`envelope_roads`).
+    band : Band
+        The analysis lines (log-spaced, :func:`linear_frequencies`).
 
     Returns
     -------
@@ -255,13 +329,25 @@ def linear_fixed(systems, roads, band):
     return evaluate(stacked, roads, band, aw_weighting=wk, sws_rate=True)
 
 
-def linear_frequencies(band, points):
+def linear_frequencies(band: Band, points: int) -> np.ndarray:
     """The linear evaluator's lines over a band: ``points`` log-spaced from f_min to f_max, Hz.
 
     Log spacing resolves a lightly damped resonance at 1 Hz as finely as the wheel hop at 10 Hz,
     with far fewer lines than a uniform grid down to a low lower edge (the envelope's
     0.05-80 Hz: 300 points integrate within 0.06 % of a 0.002 Hz grid, where 0.05 Hz lines
     are 0.8 % off for gamma = 0.05).
+
+    Parameters
+    ----------
+    band : Band
+        Its ``f_min`` and ``f_max`` (Hz) bound the lines.
+    points : int
+        Number of lines.
+
+    Returns
+    -------
+    ndarray, shape (points,)
+        Hz, both band edges included.
     """
     return np.geomspace(band.f_min, band.f_max, int(points))
 
@@ -333,8 +419,21 @@ def adaptive_choice(metrics, sws_limit, hold_dtl=True, comfort="aw"):
     return {k: pick(get(k)) for k in keys}, index, tier
 
 
-def concat_laws(laws, name="semi-active laws"):
-    """One flat batch of semi-active laws from several (their batches flattened, in order)."""
+def concat_laws(laws: Sequence[SemiActiveLaw], name: str = "semi-active laws") -> SemiActiveLaw:
+    """One flat batch of semi-active laws from several (their batches flattened, in order).
+
+    Parameters
+    ----------
+    laws : sequence of SemiActiveLaw
+        Laws of any batch shapes.
+    name : str
+        The batch's name (in a diverging simulation's message).
+
+    Returns
+    -------
+    SemiActiveLaw
+        Batch shape (total laws,).
+    """
     flat = lambda a, k: np.reshape(a, (-1,) + k)
     return SemiActiveLaw(np.concatenate([flat(law.spring, ()) for law in laws]),
                          np.concatenate([flat(law.damper, ()) for law in laws]),
@@ -371,8 +470,21 @@ def spectrum_shapes(roads):
     return groups
 
 
-def repeated_conditions(roads, names, speeds, rtol=1e-9):
+def repeated_conditions(roads: Road, names: Sequence[str], speeds: Sequence[float],
+                        rtol: float = 1e-9) -> list[tuple[tuple[str, float], tuple[str, float]]]:
     """Pairs of conditions whose temporal spectra are equal (ISO class k at 4U is class k+1 at U).
+
+    Parameters
+    ----------
+    roads : Road
+        The batch of roads, shape (len(names), len(speeds)).
+    names : sequence of str
+        The road of each row.
+    speeds : sequence of float
+        The speed of each column, m/s.
+    rtol : float
+        Relative tolerance within which two spectrum levels B1 U^(n1 - 1) are equal (their slopes n1 must be
+        equal exactly): rounding, not a setting (the levels of repeated conditions agree to the last digits).
 
     Returns
     -------
@@ -607,8 +719,26 @@ def best_rows(tables):
     return out
 
 
-def semiactive_system(name, vehicle, gains, family, candidate_gains):
-    """A semi-active system from printed gains; candidates: the law itself, then laws of the same family."""
+def semiactive_system(name: str, vehicle: QuarterCar, gains: npt.ArrayLike, family: str,
+                      candidate_gains: npt.ArrayLike) -> SemiActiveSystem:
+    """A semi-active system from printed gains; candidates: the law itself, then laws of the same family.
+
+    Parameters
+    ----------
+    name : str
+    vehicle : QuarterCar
+    gains : array_like, shape (4,)
+        The printed law's k1, k2 (N/m), k3, k4 (N s/m).
+    family : str
+        The law family (:data:`qsusp.semiactive.FAMILIES`).
+    candidate_gains : array_like, shape (n, 4) or (4 n,)
+        The other candidate laws' gains, same units.
+
+    Returns
+    -------
+    SemiActiveSystem
+        The printed law is also the first candidate.
+    """
     batch = np.vstack([np.asarray(gains, dtype=float), np.asarray(candidate_gains, dtype=float).reshape(-1, 4)])
     labels = tuple(_label(k1=a, k2=b, k3=c, k4=d) for a, b, c, d in batch)
     return SemiActiveSystem(name, vehicle, semiactive_law(np.asarray(gains, dtype=float), family, name=name),
@@ -657,8 +787,28 @@ def passive_system(name, vehicle, ks, cs, gammas, fn_hz=None):
                         static_wheel_load(vehicle), adapts, vehicle.wheel_mass)
 
 
-def absorber_system(name, vehicle, ks, cs, absorber_mass, ka, ca, gammas):
-    """A three-mass (dynamic absorber) system; candidates: suspension damping ratios at its spring and absorber."""
+def absorber_system(name: str, vehicle: QuarterCar, ks: float, cs: float, absorber_mass: float, ka: float,
+                    ca: float, gammas: npt.ArrayLike) -> LinearSystem:
+    """A three-mass (dynamic absorber) system; candidates: suspension damping ratios at its spring and absorber.
+
+    Parameters
+    ----------
+    name : str
+    vehicle : QuarterCar
+    ks, cs : float
+        The suspension's spring (N/m) and damper (N s/m).
+    absorber_mass : float
+        The absorber's mass on the wheel, kg.
+    ka, ca : float
+        The absorber's spring (N/m) and damper (N s/m).
+    gammas : array_like
+        Candidate suspension damping ratios gamma = Cs / (2 sqrt(Ks mb)).
+
+    Returns
+    -------
+    LinearSystem
+        The fixed design is also the first candidate.
+    """
     g = np.asarray(gammas, dtype=float)
     c = np.concatenate([[cs], damping_coefficient(g, ks, vehicle.body_mass)])
     labels = tuple(_label(ks=ks, cs=b) for b in c)
@@ -667,8 +817,26 @@ def absorber_system(name, vehicle, ks, cs, absorber_mass, ka, ca, gammas):
                         static_wheel_load(vehicle, absorber_mass), "suspension damping (spring and absorber fixed)", vehicle.wheel_mass)
 
 
-def active_system(name, vehicle, gains, candidate_gains, road_relative):
-    """A full-state (``road_relative``) or limited-state active law; candidates: laws of other weights."""
+def active_system(name: str, vehicle: QuarterCar, gains: npt.ArrayLike, candidate_gains: npt.ArrayLike,
+                  road_relative: bool) -> LinearSystem:
+    """A full-state (``road_relative``) or limited-state active law; candidates: laws of other weights.
+
+    Parameters
+    ----------
+    name : str
+    vehicle : QuarterCar
+    gains : array_like, shape (4,)
+        The printed law's k1, k2 (N/m), k3, k4 (N s/m).
+    candidate_gains : array_like, shape (n, 4) or (4 n,)
+        The other candidate laws' gains, same units.
+    road_relative : bool
+        Whether the displacement feedback is relative to the road (the full-state law) or absolute.
+
+    Returns
+    -------
+    LinearSystem
+        The printed law is also the first candidate.
+    """
     gains = np.asarray(gains, dtype=float)
     batch = np.vstack([gains, np.asarray(candidate_gains, dtype=float).reshape(-1, 4)])
     labels = tuple(_label(k1=a, k2=b, k3=c, k4=d) for a, b, c, d in batch)
@@ -677,8 +845,30 @@ def active_system(name, vehicle, gains, candidate_gains, road_relative):
                         static_wheel_load(vehicle), "weights of the optimal law", vehicle.wheel_mass)
 
 
-def slowactive_system(name, vehicle, ks, cs, gains, candidate_gains, fc, filter_damping):
-    """A slow-active system (actuator of bandwidth fc in series with Ks); candidates: laws of other weights."""
+def slowactive_system(name: str, vehicle: QuarterCar, ks: float, cs: float, gains: npt.ArrayLike,
+                      candidate_gains: npt.ArrayLike, fc: float, filter_damping: float) -> LinearSystem:
+    """A slow-active system (actuator of bandwidth fc in series with Ks); candidates: laws of other weights.
+
+    Parameters
+    ----------
+    name : str
+    vehicle : QuarterCar
+    ks, cs : float
+        The spring in series with the actuator (N/m) and the damper (N s/m).
+    gains : array_like, shape (4,)
+        The printed law's (Ks1, Ks2, Ks3, Ks4): dimensionless, dimensionless, s, s (eq 7.3).
+    candidate_gains : array_like, shape (n, 4) or (4 n,)
+        The other candidate laws' gains, same units.
+    fc : float
+        The actuator's filter cut-off frequency (its bandwidth), Hz.
+    filter_damping : float
+        Damping ratio zeta of the actuator's second-order filter.
+
+    Returns
+    -------
+    LinearSystem
+        The printed law is also the first candidate.
+    """
     gains = np.asarray(gains, dtype=float)
     batch = np.vstack([gains, np.asarray(candidate_gains, dtype=float).reshape(-1, 4)])
     labels = tuple(_label(k1=a, k2=b, k3=c, k4=d) for a, b, c, d in batch)
@@ -688,8 +878,26 @@ def slowactive_system(name, vehicle, ks, cs, gains, candidate_gains, fc, filter_
                         vehicle.wheel_mass)
 
 
-def switched_system(name, vehicle, ks, cs, stiffnesses, gammas):
-    """The appendix's switched-stiffness car: fixed at (ks, cs); candidates: each switchable spring at any damping."""
+def switched_system(name: str, vehicle: QuarterCar, ks: float, cs: float, stiffnesses: npt.ArrayLike,
+                    gammas: npt.ArrayLike) -> LinearSystem:
+    """The appendix's switched-stiffness car: fixed at (ks, cs); candidates: each switchable spring at any damping.
+
+    Parameters
+    ----------
+    name : str
+    vehicle : QuarterCar
+    ks, cs : float
+        The fixed design, N/m and N s/m.
+    stiffnesses : array_like
+        The springs it switches among, N/m.
+    gammas : array_like
+        Candidate damping ratios gamma = Cs / (2 sqrt(Ks mb)) at each spring.
+
+    Returns
+    -------
+    LinearSystem
+        The fixed design is also the first candidate.
+    """
     k, g = (a.ravel() for a in np.meshgrid(np.asarray(stiffnesses, dtype=float), np.asarray(gammas, float),
                                            indexing="ij"))
     k = np.concatenate([[ks], k])
@@ -905,8 +1113,27 @@ def envelope_records(system, tuning, metrics, road_names, speeds, max_p_lift, co
     return rows
 
 
-def choice_records(system, index, tier, road_names, speeds):
-    """Rows of the adaptive choices table: the candidate chosen in every condition and the rule that decided."""
+def choice_records(system: LinearSystem | SemiActiveSystem, index: np.ndarray, tier: np.ndarray,
+                   road_names: Sequence[str], speeds: Sequence[float]) -> list[dict]:
+    """Rows of the adaptive choices table: the candidate chosen in every condition and the rule that decided.
+
+    Parameters
+    ----------
+    system : LinearSystem or SemiActiveSystem
+    index : ndarray of int, shape (n_roads, n_speeds)
+        The candidate chosen in each condition (:func:`choose_adaptive`).
+    tier : ndarray of int, shape (n_roads, n_speeds)
+        The rule that chose it (a key of :data:`RULES`).
+    road_names : sequence of str
+        The road of each row.
+    speeds : sequence of float
+        The speed of each column, m/s.
+
+    Returns
+    -------
+    list of dict
+        One row per condition, roads outer, speeds inner.
+    """
     return [{"system": system.name, "road": road, "speed_ms": float(u), "adapts": system.adapts,
              "candidate": int(index[r, j]), "setting": system.labels[index[r, j]], "rule": RULES[int(tier[r, j])]}
             for r, road in enumerate(road_names) for j, u in enumerate(speeds)]

@@ -7,6 +7,10 @@ one HTML document with Jinja2. (pandas and Jinja2 are imported where used: the S
 reads the section files through :func:`read_section_spec` at parse time.)
 """
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 import json
 import re
 from dataclasses import dataclass, field
@@ -15,12 +19,26 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+if TYPE_CHECKING:
+    from collections.abc import Callable
+
 __all__ = ["ComparedTable", "compare_table", "read_section_spec", "load_section", "build_report", "write_pdf",
            "format_number", "format_scientific", "Finding", "FINDING_READERS", "finding_reader", "build_findings"]
 
 
-def format_number(value):
-    """Compact display of a table value (4 significant figures, integers for large magnitudes)."""
+def format_number(value: object) -> str:
+    """Compact display of a table value (4 significant figures, integers for large magnitudes).
+
+    Parameters
+    ----------
+    value : object
+        A table cell: None or NaN (shown empty), a bool (``yes``/``no``), an integer, a float, or anything else
+        (shown by ``str``).
+
+    Returns
+    -------
+    str
+    """
     if value is None or (isinstance(value, float) and np.isnan(value)):
         return ""
     if isinstance(value, (bool, np.bool_)):
@@ -55,6 +73,12 @@ class ComparedTable:
         Compared cells within tolerance.
     worst : float
         Largest relative (or absolute, for absolute tolerances) deviation.
+    worst_label : str
+        That deviation as the table prints it (``+1.23 %``, or ``+0.05`` for an absolute tolerance).
+    compared : bool
+        Whether the table is compared with published values (False: the reproduced values shown alone).
+    notes : list of str
+        Remarks on the table (empty unless its caller adds them).
     """
 
     name: str
@@ -165,13 +189,35 @@ _SectionLoader.add_implicit_resolver("tag:yaml.org,2002:bool", re.compile(r"^(?:
                                      list("tTfF"))
 
 
-def read_section_spec(path):
-    """The parsed section file alone (no result files read); ``no`` stays a column name, not False."""
+def read_section_spec(path: str | Path) -> dict:
+    """The parsed section file alone (no result files read); ``no`` stays a column name, not False.
+
+    Parameters
+    ----------
+    path : str or Path
+        A report section file (``report/sections/*.yaml``).
+
+    Returns
+    -------
+    dict
+        The section's specification, as written.
+    """
     return yaml.load(Path(path).read_text(), Loader=_SectionLoader)
 
 
-def format_scientific(value):
-    """HTML of a number in scientific notation, as the method texts print road constants: 3.14&times;10<sup>-6</sup>."""
+def format_scientific(value: float) -> str:
+    """HTML of a number in scientific notation, as the method texts print road constants: 3.14&times;10<sup>-6</sup>.
+
+    Parameters
+    ----------
+    value : float
+        Shown to 3 significant figures.
+
+    Returns
+    -------
+    str
+        HTML; a number that ``.3g`` prints without an exponent is returned as that text.
+    """
     text = f"{float(value):.3g}"
     if "e" not in text:
         return text
@@ -267,8 +313,20 @@ class Finding:
 FINDING_READERS = {}
 
 
-def finding_reader(pattern):
-    """Register ``function(frame, match, path) -> list of Finding`` for the results files matching ``pattern``."""
+def finding_reader(pattern: str) -> Callable[[Callable], Callable]:
+    """Register ``function(frame, match, path) -> list of Finding`` for the results files matching ``pattern``.
+
+    Parameters
+    ----------
+    pattern : str
+        A regular expression searched in a results file's path (relative to the outdir); its groups reach the
+        function as ``match``.
+
+    Returns
+    -------
+    callable
+        A decorator that registers the function in :data:`FINDING_READERS` and returns it unchanged.
+    """
     def register(function):
         FINDING_READERS[re.compile(pattern)] = function
         return function
@@ -519,8 +577,15 @@ def build_report(sections, template_path, stylesheet_path, extra=None, findings=
                            stylesheet=Path(stylesheet_path).read_text(), **(extra or {}))
 
 
-def write_pdf(html_path, pdf_path):
+def write_pdf(html_path: str | Path, pdf_path: str | Path) -> int:
     """Render the report HTML to PDF with WeasyPrint (figures resolve relative to the HTML file).
+
+    Parameters
+    ----------
+    html_path : str or Path
+        The report's HTML.
+    pdf_path : str or Path
+        The PDF written (atomically).
 
     Returns
     -------

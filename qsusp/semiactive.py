@@ -18,6 +18,10 @@ one-sided PSDs on the band's lines, weighted and integrated by
 :func:`qsusp.linear.metrics_from_psd`, exactly as the linear analysis.
 """
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 from dataclasses import dataclass
 
 import numba
@@ -26,6 +30,10 @@ from numba.extending import register_jitable
 
 from .errors import SimulationDivergedError
 from .linear import LinearModel, Metrics, metrics_from_psd, output_weights
+
+if TYPE_CHECKING:
+    import numpy.typing as npt
+    from .vehicle import QuarterCar
 
 __all__ = [
     "FAMILIES",
@@ -733,13 +741,37 @@ class History:
     on: np.ndarray
 
 
-def simulate_history(vehicle, law, profiles, sample_rate, *, lag, time_constant, substeps, transient, switching=True,
-                     engine="numba"):
+def simulate_history(vehicle: QuarterCar, law: SemiActiveLaw, profiles: npt.ArrayLike, sample_rate: float, *,
+                     lag: str, time_constant: float, substeps: int, transient: float, switching: bool = True,
+                     engine: str = "numba") -> History:
     """Full time histories at the sample times (for figures such as 6.7-6.11).
 
     Parameters are as for :func:`simulate` (``transient`` only fixes the period tried
     by :func:`refine_road`, so the road is the one :func:`simulate` sees); the whole
     record from t = 0 is returned.
+
+    Parameters
+    ----------
+    vehicle : QuarterCar
+    law : SemiActiveLaw
+        A batch of laws (any batch shape).
+    profiles : array_like, shape (n_ensembles, nt)
+        Road displacements (m) sampled at ``sample_rate`` from t = 0 (eq 3.3 profiles).
+    sample_rate : float
+        Hz.
+    lag : str
+        Placement of the switching lag, one of :data:`LAGS` (config ``semiactive.lag``).
+    time_constant : float
+        Lag time constant, s (config ``semiactive.time_constant``).
+    substeps : int
+        Runge-Kutta steps per sample interval (config ``semiactive.substeps``).
+    transient : float
+        Seconds :func:`simulate` would discard (config ``semiactive.transient``); here it only fixes the
+        period of the refined road.
+    switching : bool, optional
+        False keeps the damper always on.
+    engine : {'numba', 'numpy'}, optional
+        The compiled kernel, or the same step code on numpy arrays.
 
     Returns
     -------

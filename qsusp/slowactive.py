@@ -32,6 +32,10 @@ Two descriptions are built from the same matrices:
   measurement of (x1, x2, x1', x2').
 """
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -39,6 +43,9 @@ import numpy as np
 from .errors import UnstableSystemError
 from .models import from_second_order
 from .optimal import LimitedStateProblem, optimise_limited_state
+
+if TYPE_CHECKING:
+    import numpy.typing as npt
 
 __all__ = [
     "FILTER_DAMPING",
@@ -161,17 +168,42 @@ def slow_active(vehicle, ks, cs, gains, fc, filter_damping, name="slow-active qu
                              name=name, dofs=("x1", "x2", "x5"))
 
 
-def hac_road_rate(alpha, speed):
-    """Break rate 1/tau = 2 pi U alpha (1/s) of Hac's road B / (alpha^2 + nu^2) in time (eq 7.4)."""
+def hac_road_rate(alpha: npt.ArrayLike, speed: npt.ArrayLike) -> np.ndarray:
+    """Break rate 1/tau = 2 pi U alpha (1/s) of Hac's road B / (alpha^2 + nu^2) in time (eq 7.4).
+
+    Parameters
+    ----------
+    alpha : array_like
+        Hac's road constant, cycles/m (the wavenumber below which the spectrum flattens).
+    speed : array_like
+        Road speed U, m/s.
+
+    Returns
+    -------
+    ndarray
+        1/tau, 1/s.
+    """
     return 2.0 * np.pi * speed * alpha
 
 
-def hac_noise_intensity(roughness, speed):
+def hac_noise_intensity(roughness: npt.ArrayLike, speed: npt.ArrayLike) -> np.ndarray:
     """White-noise intensity V of eq 7.4 for Hac's road D(nu) = B / (alpha^2 + nu^2).
 
     With x0' = -x0/tau + xi, E[xi(t) xi(t')] = V delta(t - t') and the one-sided
     wavenumber spectrum of the road equal to B / (alpha^2 + nu^2), V = 2 pi^2 B U
     (independent of alpha). The optimal gains do not depend on V; it only scales J.
+
+    Parameters
+    ----------
+    roughness : array_like
+        B of D(nu) = B / (alpha^2 + nu^2), the road's roughness as configured (D in m^3/cycle, nu in cycles/m).
+    speed : array_like
+        Road speed U, m/s.
+
+    Returns
+    -------
+    ndarray
+        V, m^2/s (xi is a road velocity; cycles counted as dimensionless).
     """
     return 2.0 * np.pi**2 * roughness * speed
 

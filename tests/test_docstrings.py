@@ -14,58 +14,6 @@ import pytest
 
 import qsusp
 
-#: Modules other work is rewriting at the time this test was written; their lacking docstrings are expected
-#: failures (xfail, not strict) until that work lands. Shrink this as they are fixed: a module removed here is
-#: checked like every other.
-#: Public functions whose docstrings do not yet name every parameter: each is a strict xfail, so documenting one
-#: fails the suite until it is removed from here (the list only shrinks).
-UNDOCUMENTED = {
-    "qsusp.bench.flops_per_step",
-    "qsusp.bench.main",
-    "qsusp.bench.measured_peak_flops",
-    "qsusp.cli.check",
-    "qsusp.cli.main",
-    "qsusp.cli.run",
-    "qsusp.compare.claims_frame",
-    "qsusp.compare.improvement",
-    "qsusp.compare.reduction",
-    "qsusp.config.ConfigLoader",
-    "qsusp.config.check_cross_fields",
-    "qsusp.config.check_memory",
-    "qsusp.config.check_runnable",
-    "qsusp.config.check_work_size",
-    "qsusp.config.load_schema",
-    "qsusp.config.load_yaml",
-    "qsusp.config.merge_configs",
-    "qsusp.config.outdir_entries",
-    "qsusp.envelope.SemiActiveSystem",
-    "qsusp.envelope.absorber_system",
-    "qsusp.envelope.active_system",
-    "qsusp.envelope.choice_records",
-    "qsusp.envelope.concat_laws",
-    "qsusp.envelope.lift_probability",
-    "qsusp.envelope.linear_fixed",
-    "qsusp.envelope.linear_frequencies",
-    "qsusp.envelope.repeated_conditions",
-    "qsusp.envelope.semiactive_system",
-    "qsusp.envelope.slowactive_system",
-    "qsusp.envelope.static_wheel_load",
-    "qsusp.envelope.switched_system",
-    "qsusp.envelope.travel_probability",
-    "qsusp.report.ComparedTable",
-    "qsusp.report.finding_reader",
-    "qsusp.report.format_number",
-    "qsusp.report.format_scientific",
-    "qsusp.report.read_section_spec",
-    "qsusp.report.write_pdf",
-    "qsusp.search.active.active_law_metrics",
-    "qsusp.search.problems.corrections_for",
-    "qsusp.search.weights.sweep_distances",
-    "qsusp.semiactive.simulate_history",
-    "qsusp.slowactive.hac_noise_intensity",
-    "qsusp.slowactive.hac_road_rate",
-}
-
 SECTION = re.compile(r"^(?P<indent>[ \t]*)(?P<title>[A-Z][A-Za-z ]+)\n(?P=indent)-{3,}[ \t]*$", re.M)
 ENTRY = re.compile(r"^(?P<names>\*{0,2}\w+(?:[ \t]*,[ \t]*\*{0,2}\w+)*)[ \t]*(?::.*)?$")
 
@@ -123,13 +71,7 @@ def public_objects():
     return found
 
 
-def _case(module, name, obj):
-    undocumented = f"{module}.{name}" in UNDOCUMENTED
-    marks = [pytest.mark.xfail(reason="docstring does not yet name every parameter", strict=True)] if undocumented else []
-    return pytest.param(obj, id=f"{module}.{name}", marks=marks)
-
-
-@pytest.mark.parametrize("obj", [_case(*entry) for entry in public_objects()])
+@pytest.mark.parametrize("obj", [pytest.param(obj, id=f"{module}.{name}") for module, name, obj in public_objects()])
 def test_docstring_names_every_parameter(obj):
     parameters = signature_parameters(obj)
     if inspect.isclass(obj):

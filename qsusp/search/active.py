@@ -1,5 +1,9 @@
 """Active designs (chapter 5): the full- and limited-state laws that meet a row's SWS and DTL."""
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 import logging
 import time
 from dataclasses import dataclass
@@ -13,6 +17,12 @@ from ..optimal import law_model, quarter_car_law
 from .outcome import weight_family_outcome
 from .tables import design_table
 from .weights import WeightSearch, nearest_sweep_point, weights_for_targets
+
+if TYPE_CHECKING:
+    from ..linear import Band, Metrics
+    from ..optimal import QuarterCarLaw
+    from ..road import Road
+    from ..vehicle import QuarterCar
 
 
 _log = logging.getLogger("qsusp.search")
@@ -50,8 +60,26 @@ class ActiveDesign:
     search: WeightSearch
 
 
-def active_law_metrics(vehicle, law, road, band, name):
-    """Frequency-domain Metrics of a :class:`qsusp.optimal.QuarterCarLaw` on the two-mass car."""
+def active_law_metrics(vehicle: QuarterCar, law: QuarterCarLaw, road: Road, band: Band, name: str) -> Metrics:
+    """Frequency-domain Metrics of a :class:`qsusp.optimal.QuarterCarLaw` on the two-mass car.
+
+    Parameters
+    ----------
+    vehicle : QuarterCar
+    law : QuarterCarLaw
+        The active law (its gains, N/m and N s/m, and whether they feed back road-relative displacements).
+    road : Road
+        The evaluation road (any batch shape).
+    band : Band
+        The analysis lines, Hz.
+    name : str
+        The closed loop's name (in an unstable design's message).
+
+    Returns
+    -------
+    Metrics
+        RCP (m/s^2), DTL (N) and SWS (m) of the closed loop on each road.
+    """
     return evaluate(law_model(vehicle, law, name=name), road, band)
 
 

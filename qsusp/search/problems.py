@@ -1,10 +1,17 @@
 """Design problems: physical bounds, targets, one row's problem and the table-level problem builders."""
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 from dataclasses import dataclass
 
 import numpy as np
 
 from ..linear import evaluate
+
+if TYPE_CHECKING:
+    from collections.abc import Iterable
 
 
 __all__ = ["Bounds", "Targets", "DesignProblem", "linear_structure", "gain_bounds", "corrections_for", "table_problems", "ensemble_ci_pct"]
@@ -160,11 +167,23 @@ def gain_bounds(names, displacement, velocity):
     return Bounds(tuple(names), -limit, limit)
 
 
-def corrections_for(entries, table):
+def corrections_for(entries: Iterable[dict], table: str) -> dict[tuple[str, int], dict[str, float]]:
     """The corrected targets of one table: (group, no) -> {column: value} from the config's list.
 
     Each entry names its ``table``, its ``row`` as group and number (``"a3"``) and the corrected
     ``sws_cm`` and/or ``dtl_n``.
+
+    Parameters
+    ----------
+    entries : iterable of dict
+        The config's list of corrected targets (entries of every table).
+    table : str
+        The table whose entries are kept (``"table_5_1"`` ...).
+
+    Returns
+    -------
+    dict
+        (group, no) -> {``"sws_cm"``: cm and/or ``"dtl_n"``: N}; empty when the table has no correction.
     """
     return {(e["row"][0], int(e["row"][1:])): {c: float(v) for c, v in e.items() if c not in ("table", "row")}
             for e in entries if e["table"] == table}

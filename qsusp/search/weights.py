@@ -1,11 +1,18 @@
 """Weight searches (chapters 5-7): the performance-index weights whose optimal law meets targets."""
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 from dataclasses import dataclass
 
 import numpy as np
 from scipy import optimize
 
 from ..errors import InfeasibleDesignError, QsuspError
+
+if TYPE_CHECKING:
+    import numpy.typing as npt
 
 
 __all__ = ["WeightSearch", "weights_for_targets", "nearest_sweep_point", "sweep_distances"]
@@ -156,7 +163,20 @@ def nearest_sweep_point(points, targets):
     return int(np.nanargmin(sweep_distances(points, targets)))
 
 
-def sweep_distances(points, targets):
+def sweep_distances(points: npt.ArrayLike, targets: npt.ArrayLike) -> np.ndarray:
     """Squared distances of sweep points from the targets in the logarithms of the metrics (see
-    :func:`nearest_sweep_point`); shape (n,)."""
+    :func:`nearest_sweep_point`); shape (n,).
+
+    Parameters
+    ----------
+    points : array_like, shape (n, m)
+        Positive metrics of the n sweep points (for example SWS and DTL).
+    targets : array_like, shape (m,)
+        The targets, in the same units.
+
+    Returns
+    -------
+    ndarray, shape (n,)
+        Sum over the metrics of (ln point - ln target)^2 (dimensionless; NaN where a point is NaN).
+    """
     return np.sum((np.log(np.asarray(points, dtype=float)) - np.log(np.asarray(targets, dtype=float))) ** 2, axis=1)
