@@ -10,6 +10,10 @@ working space is obtained by raising the damping until the working space is just
 comfort optimum), which is what the appendix recommends.
 """
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 from dataclasses import dataclass
 
 import numpy as np
@@ -23,6 +27,11 @@ from .identification import VEHICLE_PARAMETERS, identify, quarter_car, rounding_
 from .linear import Band, evaluate
 from .models import two_mass
 from .road import Road
+
+if TYPE_CHECKING:
+    from collections.abc import Mapping, Sequence
+    from logging import Logger
+    from .vehicle import QuarterCar
 
 __all__ = ["AppendixSetup", "appendix_setup", "DampingSetting", "setting", "best_damping", "limited_damping",
            "switched_stiffness", "StandardDamping", "fit_standard_damping", "AppendixTables", "appendix_tables"]
@@ -56,7 +65,7 @@ class AppendixSetup:
     damping_interval: tuple
 
 
-def appendix_setup(section, name="appendix vehicle"):
+def appendix_setup(section: dict, name: str = "appendix vehicle") -> AppendixSetup:
     """Build the appendix study from the ``adjustable`` section of the workflow configuration.
 
     Parameters
@@ -127,7 +136,8 @@ def setting(vehicle: "QuarterCar", ks: float, cs: float, road: Road, band: Band,
     return DampingSetting(float(ks), float(cs), float(m.rcp), float(m.dtl), float(m.sws), limited)
 
 
-def best_damping(vehicle, ks, road, band, output, cs_range):
+def best_damping(vehicle: QuarterCar, ks: float, road: Road, band: Band, output: str,
+                 cs_range: tuple[float, ...]) -> DampingSetting:
     """Damping that minimises the r.m.s. RCP or DTL at a fixed stiffness.
 
     A bounded scalar search over log Cs (the r.m.s. values are smooth and unimodal in
@@ -170,7 +180,8 @@ def best_damping(vehicle, ks, road, band, output, cs_range):
     return setting(vehicle, ks, float(np.exp(result.x)), road, band)
 
 
-def limited_damping(vehicle, ks, road, band, sws_limit, output, cs_range):
+def limited_damping(vehicle: QuarterCar, ks: float, road: Road, band: Band, sws_limit: float, output: str,
+                    cs_range: tuple[float, ...]) -> DampingSetting:
     """The best setting of the damping at fixed stiffness within a working-space limit.
 
     The unconstrained optimum of ``output`` if its r.m.s. working space is within
@@ -199,7 +210,8 @@ def limited_damping(vehicle, ks, road, band, sws_limit, output, cs_range):
     return setting(vehicle, ks, cs, road, band, limited=True)
 
 
-def switched_stiffness(vehicle, stiffnesses, road, band, sws_limit, cs_range):
+def switched_stiffness(vehicle: QuarterCar, stiffnesses: Sequence[float], road: Road, band: Band, sws_limit: float,
+                       cs_range: tuple[float, ...]) -> DampingSetting:
     """Best comfort on a road when the stiffness can be switched among a few values.
 
     For each available stiffness the damping is set by :func:`limited_damping`; the
@@ -246,7 +258,8 @@ class StandardDamping:
     residual_pct: np.ndarray
 
 
-def fit_standard_damping(vehicle, ks, road, band, printed, cs_start, fit_floor):
+def fit_standard_damping(vehicle: QuarterCar, ks: float, road: Road, band: Band, printed: Mapping, cs_start: float,
+                         fit_floor: float) -> StandardDamping:
     """The damping of a printed passive system (Ks known) that reproduces its printed RCP, DTL and SWS.
 
     A weighted least-squares fit in the logarithms of the three values, each weighted by its rounding to the
@@ -314,7 +327,9 @@ def _fn_gamma(ks, cs, body_mass):
     return np.sqrt(ks / body_mass) / (2 * np.pi), cs / (2 * np.sqrt(ks * body_mass))
 
 
-def appendix_tables(setup, section, a1, a2, printed_best, printed_ratios, log=None):
+def appendix_tables(setup: AppendixSetup, section: Mapping, a1: pd.DataFrame, a2: pd.DataFrame,
+                    printed_best: pd.DataFrame, printed_ratios: pd.DataFrame,
+                    log: Logger | None = None) -> AppendixTables:
     """Tables A.1 and A.2, the standard vehicle's damping, Fig A.8's optima and the adjustment strategies.
 
     Parameters

@@ -18,6 +18,8 @@ Timings are wall-clock; each batch figure is the best of ``repeats`` runs after 
 
 from __future__ import annotations
 
+from typing import TYPE_CHECKING
+
 import argparse
 import os
 import sys
@@ -34,6 +36,10 @@ from .linear import Band
 from .optimal import quarter_car_full_state
 from .road import Road, random_phases, sine_sum_profiles
 from .vehicle import QuarterCar
+
+if TYPE_CHECKING:
+    from .linear import Metrics
+    from .semiactive import SemiActiveLaw
 
 __all__ = ["benchmark", "solve_ivp_simulation", "flops_per_step", "measured_peak_flops", "main"]
 
@@ -61,8 +67,9 @@ def _subset(law, rows):
     return sa.SemiActiveLaw(law.spring[rows], law.damper[rows], law.saf[rows], law.name)
 
 
-def solve_ivp_simulation(vehicle, law, index, lines, sample_rate, n_samples, rtol, lag="gate",
-                         time_constant=sa.LAG_TIME_CONSTANT, transient=2.0, band=BAND):
+def solve_ivp_simulation(vehicle: QuarterCar, law: SemiActiveLaw, index: int, lines: tuple, sample_rate: float,
+                         n_samples: int, rtol: float, lag: str = "gate", time_constant: float = sa.LAG_TIME_CONSTANT,
+                         transient: float = 2.0, band: Band = BAND) -> Metrics:
     """One semi-active simulation by scipy's RK45 (the one-at-a-time baseline).
 
     Parameters
@@ -223,8 +230,9 @@ def _best_time(run, repeats):
     return best
 
 
-def benchmark(n_systems=1000, n_baseline=3, repeats=3, rtols=(1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8),
-              n_numpy=100, lag="gate", substeps=1, seed=1):
+def benchmark(n_systems: int = 1000, n_baseline: int = 3, repeats: int = 3,
+              rtols: Sequence[float] = (1e-3, 1e-4, 1e-5, 1e-6, 1e-7, 1e-8), n_numpy: int = 100, lag: str = "gate",
+              substeps: int = 1, seed: int = 1) -> dict:
     """Run the benchmark and return its figures as a dict.
 
     Parameters

@@ -10,6 +10,10 @@ never touches the repository) with a fresh output directory:
    rerun is timed.
 """
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 import argparse
 import json
 import re
@@ -20,6 +24,9 @@ import tempfile
 import time
 from pathlib import Path
 
+if TYPE_CHECKING:
+    from collections.abc import Sequence
+
 __all__ = ["WORKFLOW_PATHS", "copy_workflow", "planned_jobs", "benchmark_pipeline", "main"]
 
 #: What a workflow copy needs (relative to the repository root).
@@ -29,7 +36,7 @@ WORKFLOW_PATHS = ("Snakefile", "config.yaml", "workflow", "report")
 REPORT_RULES = {"report_html", "report_pdf", "all", "report"}
 
 
-def copy_workflow(root, destination):
+def copy_workflow(root: str | Path, destination: str | Path) -> None:
     """Copy the workflow files of ``root`` (not its results) into ``destination``.
 
     Parameters
@@ -49,7 +56,7 @@ def copy_workflow(root, destination):
             shutil.copy2(source, destination / name)
 
 
-def planned_jobs(text):
+def planned_jobs(text: str) -> dict:
     """Rule -> job count from the "Job stats" table of a Snakemake (dry-)run log ({} when nothing to do).
 
     Parameters
@@ -83,8 +90,9 @@ def _snakemake(workdir, cores, *args):
     return elapsed, result.stdout + result.stderr
 
 
-def benchmark_pipeline(root, cores=2, plot_script="workflow/scripts/passive_figures.py", plot_rule="passive_figures",
-                       workdir=None, targets=()):
+def benchmark_pipeline(root: str | Path, cores: int = 2, plot_script: str = "workflow/scripts/passive_figures.py",
+                       plot_rule: str = "passive_figures", workdir: str | Path | None = None,
+                       targets: Sequence[str] = ()) -> dict:
     """Time a cold run, a no-op rerun and a rerun after a plotting script changes.
 
     Parameters
@@ -134,7 +142,7 @@ def benchmark_pipeline(root, cores=2, plot_script="workflow/scripts/passive_figu
     }
 
 
-def main(argv=None):
+def main(argv: list[str] | None = None) -> dict:
     """Command line: ``python -m qsusp.bench_pipeline [--json] [--cores N] [--root DIR] [targets...]``.
 
     Parameters

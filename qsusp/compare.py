@@ -29,6 +29,8 @@ from .models import two_mass
 from .systems import THESIS_TYPES, table_labels
 
 if TYPE_CHECKING:
+    from collections.abc import Mapping
+    from .vehicle import QuarterCar
     from collections.abc import Iterable
     import numpy.typing as npt
 
@@ -59,7 +61,7 @@ GROUP_SWS_CM = {"a": 1.5, "b": 2.0, "c": 2.5}
 SYSTEM_TABLES = table_labels(THESIS_TYPES)
 
 
-def on_target(frame, tolerance):
+def on_target(frame: pd.DataFrame, tolerance: float) -> np.ndarray:
     """Boolean mask of the systems whose r.m.s. working space is within ``tolerance`` of their group's.
 
     Parameters
@@ -77,7 +79,7 @@ def on_target(frame, tolerance):
     return np.abs(frame["sws_cm"].to_numpy(dtype=float) / target - 1.0) <= tolerance
 
 
-def collect_systems(tables, tolerance):
+def collect_systems(tables: dict, tolerance: float) -> pd.DataFrame:
     """All systems of the chapter tables in one long table, for Figs 8.1-8.3 and the claims.
 
     Parameters
@@ -148,7 +150,7 @@ def claims_frame(claims: Iterable[Claim]) -> pd.DataFrame:
     return pd.DataFrame([asdict(c) for c in claims], columns=["id", "claim", "chapter", "evidence", "value", "holds"])
 
 
-def sws_ratio(sws, roughness, speed, exponent):
+def sws_ratio(sws: npt.ArrayLike, roughness: float, speed: float, exponent: float) -> np.ndarray:
     """Working space over the road's r.m.s. scale, SWS / sqrt(B1 U^(n1-1)) (chapter 8).
 
     Parameters
@@ -208,7 +210,7 @@ def _curve(frame):
     return rows["dtl_n"].to_numpy(dtype=float), rows["rcp"].to_numpy(dtype=float)
 
 
-def rcp_gap_at_equal_dtl(candidate, reference):
+def rcp_gap_at_equal_dtl(candidate: pd.DataFrame, reference: pd.DataFrame) -> float:
     """Mean relative RCP gap of one system type to another at equal DTL.
 
     Parameters
@@ -236,7 +238,7 @@ def rcp_gap_at_equal_dtl(candidate, reference):
     return float(np.mean(gap))
 
 
-def dominated_fraction(systems, by):
+def dominated_fraction(systems: pd.DataFrame, by: pd.DataFrame) -> float:
     """Fraction of ``systems`` for which some system of ``by`` has RCP and DTL no larger.
 
     Parameters
@@ -254,7 +256,7 @@ def dominated_fraction(systems, by):
     return float(np.mean(dominated.any(axis=1))) if r.size else float("nan")
 
 
-def bandwidth_fraction(fc, rcp, fc_limit):
+def bandwidth_fraction(fc: npt.ArrayLike, rcp: npt.ArrayLike, fc_limit: float) -> float:
     """Share of the comfort gain of an unlimited actuator that a band-limited one achieves.
 
     Parameters
@@ -278,7 +280,8 @@ def bandwidth_fraction(fc, rcp, fc_limit):
     return float((rcp[0] - at_limit) / (rcp[0] - rcp[-1]))
 
 
-def static_stiffness(vehicle, gains, road_relative=False, ks=0.0):
+def static_stiffness(vehicle: QuarterCar, gains: npt.ArrayLike, road_relative: bool = False,
+                     ks: npt.ArrayLike = 0.0) -> np.ndarray:
     """Static suspension stiffness of actively controlled quarter cars: body load per body-to-wheel deflection.
 
     The steady state under a constant force F on the body, with the road still, of the
@@ -825,7 +828,8 @@ def _on_target_tables(tables, tolerance):
     return tables, dropped
 
 
-def evaluate_claims(tables, thresholds, vehicle=None, ids=None):
+def evaluate_claims(tables: Mapping, thresholds: dict, vehicle: QuarterCar | None = None,
+                    ids: Iterable[str] | None = None) -> list[Claim]:
     """The quantitative claims of chapters 8 and 9 that the available result tables can decide.
 
     Parameters

@@ -52,6 +52,7 @@ import yaml
 from .errors import ConfigError
 
 if TYPE_CHECKING:
+    from collections.abc import Mapping, Sequence
     from importlib.resources.abc import Traversable
 
 __all__ = ["SCHEMA_PATH", "DEFAULT_LIMITS", "MAX_YAML_VALUES", "ConfigLoader", "load_schema", "load_yaml",
@@ -254,8 +255,9 @@ def merge_configs(base: dict, *overrides: dict) -> dict:
     return merged
 
 
-def workflow_config(snakefile_configfiles, cli_configfiles=(), cli_config=None, schema=None, notes=None,
-                    repository=None):
+def workflow_config(snakefile_configfiles: Sequence[str | Path], cli_configfiles: Sequence[str | Path] = (),
+                    cli_config: Mapping | None = None, schema: dict | None = None, notes: list | None = None,
+                    repository: str | Path | None = None) -> dict:
     """The workflow's config as the Snakefile validates it: every config file re-read by :func:`load_yaml`.
 
     Snakemake reads ``configfile:`` and ``--configfile`` with its own YAML reader, which keeps the last of
@@ -414,7 +416,7 @@ def _samples(profiles):
     return int(round(profiles["duration"] * profiles["sample_rate"]))
 
 
-def work_size(config):
+def work_size(config: dict) -> list[tuple[str, int, str]]:
     """Sizes of the work a config asks for, computed before any job.
 
     Parameters
@@ -546,7 +548,7 @@ def outdir_entries(rules: str | os.PathLike | None = None) -> set[str]:
     return names
 
 
-def check_outdir(outdir, repository=None, rules=None):
+def check_outdir(outdir: str, repository: str | Path | None = None, rules: str | Path | None = None) -> None:
     """Refuse an output folder the study must not write to.
 
     Refused: the file-system root; the repository (checkout) itself, or any folder inside the package
@@ -620,7 +622,8 @@ def check_outdir(outdir, repository=None, rules=None):
             from None
 
 
-def validate_config(config, schema=None, *, partial=False, notes=None, repository=None):
+def validate_config(config: dict, schema: dict | None = None, *, partial: bool = False, notes: list | None = None,
+                    repository: str | Path | None = None) -> dict:
     """Check a configuration against the schema, the cross-field rules and the work-size limits.
 
     Parameters
@@ -968,7 +971,7 @@ SYNTHESIS_BYTES = 18
 SEMIACTIVE_PSD_BYTES, SEMIACTIVE_ROAD_BYTES = 24, 32
 
 
-def job_memory(config):
+def job_memory(config: dict) -> list[tuple[str, int, str]]:
     """Each job's peak memory, estimated from the config before any job.
 
     Parameters
@@ -1026,7 +1029,7 @@ def job_memory(config):
     return jobs
 
 
-def available_memory():
+def available_memory() -> int | None:
     """Bytes of memory available to a new process now (Linux's MemAvailable; else free physical pages), or None."""
     try:
         with open("/proc/meminfo") as handle:

@@ -13,6 +13,8 @@ The flowcharts are lists of steps (:func:`draw_flowchart`); :func:`layered_layou
 (the workflow's rule graph, from ``snakemake --rulegraph``) in layers for :func:`draw_graph`, without Graphviz.
 """
 
+from __future__ import annotations
+
 import re
 from collections.abc import Iterable, Sequence
 from dataclasses import dataclass, field
@@ -28,6 +30,7 @@ from matplotlib.patches import FancyArrowPatch, FancyBboxPatch, Rectangle  # noq
 from .plotting import apply_style  # noqa: E402
 
 if TYPE_CHECKING:
+    from matplotlib.figure import Figure
     from .linear import Band
     from .road import Road
     from .vehicle import QuarterCar
@@ -934,7 +937,7 @@ def _draw_network(ax, node, x0, y0, y1):
     return x
 
 
-def strut_diagrams(networks, titles):
+def strut_diagrams(networks: Sequence, titles: Sequence[str]) -> Figure:
     """One figure of strut networks between wheel (below) and body (above), side by side.
 
     Parameters

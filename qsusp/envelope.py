@@ -42,6 +42,7 @@ from .semiactive import TABLE_FAMILIES, SemiActiveLaw, semiactive_law, simulate,
 from .weighting import wk
 
 if TYPE_CHECKING:
+    from collections.abc import Callable
     from collections.abc import Sequence
     import numpy.typing as npt
     from .linear import Band, Metrics
@@ -167,7 +168,8 @@ class SemiActiveSystem:
     wheel_mass: float
 
 
-def envelope_roads(classes, speeds, thesis_road=None, waviness=ISO_WAVINESS):
+def envelope_roads(classes: Sequence[str], speeds: Sequence[float], thesis_road: Road | None = None,
+                   waviness: float = ISO_WAVINESS) -> tuple:
     """The envelope's roads as one batch of shape (n_roads, n_speeds).
 
     Parameters
@@ -234,7 +236,7 @@ def lift_probability(dtl: npt.ArrayLike, static_load: npt.ArrayLike) -> np.ndarr
     return 0.5 * special.erfc(np.asarray(static_load) / (np.sqrt(2.0) * np.asarray(dtl)))
 
 
-def strike_rate(sws, sws_rate, limit, speed):
+def strike_rate(sws: npt.ArrayLike, sws_rate: npt.ArrayLike, limit: float, speed: npt.ArrayLike) -> np.ndarray:
     """Expected bump-stop strikes per km: Rice's rate of crossings of |x1 - x2| = limit.
 
     For a zero-mean Gaussian working space of r.m.s. ``sws`` whose rate has r.m.s.
@@ -278,7 +280,8 @@ def static_wheel_load(vehicle: QuarterCar, extra_mass: float = 0.0) -> float:
     return (vehicle.body_mass + vehicle.wheel_mass + extra_mass) * GRAVITY
 
 
-def choose_adaptive(rcp, sws, sws_limit, dtl=None, dtl_limit=None):
+def choose_adaptive(rcp: np.ndarray, sws: np.ndarray, sws_limit: float, dtl: np.ndarray | None = None,
+                    dtl_limit: npt.ArrayLike | None = None) -> tuple:
     """Index (along axis 0) of the adaptive choice in each condition.
 
     The rule: least RCP among the candidates within the working-space limit whose DTL is
@@ -352,7 +355,7 @@ def linear_frequencies(band: Band, points: int) -> np.ndarray:
     return np.geomspace(band.f_min, band.f_max, int(points))
 
 
-def candidate_metrics(system, roads, band):
+def candidate_metrics(system: LinearSystem, roads: Road, band: Band | npt.ArrayLike) -> dict:
     """Every candidate tuning of a linear system over the road batch: one evaluator call per spectrum shape.
 
     The linear systems are homogeneous, so each candidate is evaluated on one reference road per
@@ -387,7 +390,7 @@ def candidate_metrics(system, roads, band):
     return out
 
 
-def adaptive_choice(metrics, sws_limit, hold_dtl=True, comfort="aw"):
+def adaptive_choice(metrics: Metrics | dict, sws_limit: float, hold_dtl: bool = True, comfort: str = "aw") -> tuple:
     """The adaptive tuning in every condition from the candidates' metrics (candidate 0: the fixed design).
 
     Parameters
@@ -440,7 +443,7 @@ def concat_laws(laws: Sequence[SemiActiveLaw], name: str = "semi-active laws") -
                          np.concatenate([flat(law.saf, (5,)) for law in laws]), name=name)
 
 
-def spectrum_shapes(roads):
+def spectrum_shapes(roads: Road) -> list[tuple[float, np.ndarray, np.ndarray, float]]:
     """The conditions grouped by the shape of their temporal road spectrum.
 
     D(f) = B1 U^(n1 - 1) f^-n1: conditions of one slope n1 differ by the factor
@@ -503,7 +506,7 @@ def repeated_conditions(roads: Road, names: Sequence[str], speeds: Sequence[floa
     return out
 
 
-def batch_mean_interval(per_batch, floor):
+def batch_mean_interval(per_batch: np.ndarray, floor: float) -> np.ndarray:
     """Mean over independent batches and the half-width of its 95 % interval (Student t).
 
     Batches are whole profiles, independent by construction, so the interval accounts for
@@ -525,8 +528,9 @@ def batch_mean_interval(per_batch, floor):
     return per_batch.mean(axis=0), np.maximum(half, floor)
 
 
-def history_statistics(vehicle, laws, profiles, sample_rate, simulation, factors, travel_limit, static_load, speeds,
-                       max_elements=_HISTORY_ELEMENTS):
+def history_statistics(vehicle: QuarterCar, laws: SemiActiveLaw, profiles: np.ndarray, sample_rate: float,
+                       simulation: dict, factors: np.ndarray, travel_limit: float, static_load: float,
+                       speeds: np.ndarray, max_elements: int = _HISTORY_ELEMENTS) -> dict:
     """Travel and lift-off probabilities, and bump-stop strikes, counted from simulated histories.
 
     The laws are simulated once on the reference profiles; a condition whose road is the
@@ -590,8 +594,9 @@ def history_statistics(vehicle, laws, profiles, sample_rate, simulation, factors
     return out
 
 
-def semiactive_envelope(systems, roads, band, profile_settings, statistics, simulation, sws_limit, travel_limit,
-                        hold_dtl=True, comfort="aw"):
+def semiactive_envelope(systems: Sequence[SemiActiveSystem], roads: Road, band: Band, profile_settings: dict,
+                        statistics: dict, simulation: dict, sws_limit: float, travel_limit: float,
+                        hold_dtl: bool | None = True, comfort: str | None = "aw") -> tuple:
     """Semi-active systems over the envelope: one simulation batch per spectrum shape, every law as a lane.
 
     Every candidate law of every system is simulated on the seeded eq 3.3 profiles of one
@@ -686,7 +691,7 @@ def semiactive_envelope(systems, roads, band, profile_settings, statistics, simu
                      "spectrum_shapes": len(groups)}
 
 
-def best_rows(tables):
+def best_rows(tables: dict) -> list[dict]:
     """The (c)2 row of each best-design table whose targets are met, as extra envelope systems.
 
     Parameters
@@ -751,7 +756,8 @@ def _label(**values):
     return " ".join(f"{k}={v:.6g}" for k, v in values.items())
 
 
-def passive_system(name, vehicle, ks, cs, gammas, fn_hz=None):
+def passive_system(name: str, vehicle: QuarterCar, ks: float, cs: float, gammas: npt.ArrayLike,
+                   fn_hz: npt.ArrayLike | None = None) -> LinearSystem:
     """A two-mass passive system; candidates: damping ratios ``gammas`` at its spring, or every (fn, gamma).
 
     Parameters
@@ -955,7 +961,8 @@ def _slowactive_candidates(sources, ks, cs):
     return same[GAIN_COLUMNS].to_numpy(float)
 
 
-def build_systems(specs, vehicle, sources, candidates, slowactive, absorber_mass_ratio, best=()):
+def build_systems(specs: Sequence[dict], vehicle: QuarterCar, sources: EnvelopeSources, candidates: dict,
+                  slowactive: dict, absorber_mass_ratio: float, best: Sequence[dict] = ()) -> tuple:
     """Every system of the envelope, from the configured specs and the best designs: the one place a type is added.
 
     Parameters
@@ -1052,7 +1059,7 @@ ENVELOPE_COLUMNS = ["system", "road", "speed_ms", "tuning", "rcp", "aw_wk_ms2", 
                     "sws_cm", "p_travel", "p_travel_ci", "strikes_per_km", "p_lift", "p_lift_ci", "contact_ok"]
 
 
-def linear_probabilities(metrics, static_load, travel_limit, speed):
+def linear_probabilities(metrics: dict, static_load: float, travel_limit: float, speed: npt.ArrayLike) -> dict:
     """The exact Gaussian travel and lift-off probabilities and Rice's strike rate of a linear system.
 
     Parameters
@@ -1077,7 +1084,8 @@ def linear_probabilities(metrics, static_load, travel_limit, speed):
             "strikes_per_km": strike_rate(metrics["sws"], metrics["sws_rate"], travel_limit, speed)}
 
 
-def envelope_records(system, tuning, metrics, road_names, speeds, max_p_lift, comfort_reaction):
+def envelope_records(system: LinearSystem | SemiActiveSystem, tuning: str, metrics: dict, road_names: Sequence,
+                     speeds: Sequence, max_p_lift: float, comfort_reaction: Callable) -> list[dict]:
     """Rows of the envelope table for one system and tuning (every road x speed).
 
     Parameters
@@ -1162,7 +1170,8 @@ def _best_where(table, key, sws_limit_cm, contact):
     return ok.loc[ok.groupby(key)["aw_wk_ms2"].idxmin()].set_index(key)["system"]
 
 
-def summarise(frame, systems, alternative, tiers, sws_limit_cm, design_condition, n_conditions):
+def summarise(frame: pd.DataFrame, systems: Sequence[LinearSystem | SemiActiveSystem], alternative: dict, tiers: dict,
+              sws_limit_cm: float, design_condition: tuple[str, float], n_conditions: int) -> tuple:
     """The envelope's verdicts: per system, and who is best where, over the conditions where the tyre keeps contact.
 
     A condition is valid for a system where both its fixed and its adaptive rows keep the tyre on the road
@@ -1260,7 +1269,7 @@ def summarise(frame, systems, alternative, tiers, sws_limit_cm, design_condition
     return per_system, best
 
 
-def thesis_contact(tables, static_loads, max_p_lift):
+def thesis_contact(tables: dict, static_loads: dict, max_p_lift: float) -> list[dict]:
     """The published rows (Tables 4.1-7.1) whose printed DTL means the tyre leaves the road.
 
     Parameters
@@ -1289,7 +1298,8 @@ def thesis_contact(tables, static_loads, max_p_lift):
     return out
 
 
-def band_convergence(frame, thesis_band_values, condition, thesis_band, band):
+def band_convergence(frame: pd.DataFrame, thesis_band_values: dict, condition: tuple[str, float], thesis_band: Band,
+                     band: Band) -> pd.DataFrame:
     """Each system's fixed design at one condition on the thesis's band against the envelope's band.
 
     Parameters

@@ -14,6 +14,10 @@ alternative modelling choices (for example, analysis bands) and ranks them by th
 results and of published fn/gamma hints.
 """
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 from dataclasses import dataclass
 
 import logging
@@ -27,6 +31,10 @@ from .linear import Band, evaluate
 from .models import two_mass
 from .road import Road
 from .vehicle import QuarterCar, damping_ratio, natural_frequency
+
+if TYPE_CHECKING:
+    from collections.abc import Callable, Mapping, Sequence
+    import numpy.typing as npt
 
 _log = logging.getLogger("qsusp.identification")
 
@@ -100,7 +108,8 @@ class Identification:
         return {n: float(v) for n, v in zip(self.names, self.values)}
 
 
-def identify(residual, x0, names, lower=None, upper=None, xtol=1e-12):
+def identify(residual: Callable, x0: Sequence[float], names: Sequence[str], lower: Sequence[float] | None = None,
+             upper: Sequence[float] | None = None, xtol: float = 1e-12) -> Identification:
     """Weighted least-squares estimate of positive parameters.
 
     The search runs over the logarithms of the parameters, so every trial is positive
@@ -153,7 +162,8 @@ def identify(residual, x0, names, lower=None, upper=None, xtol=1e-12):
                           int(result.nfev), str(result.message))
 
 
-def identify_candidates(residuals, x0, names, lower=None, upper=None):
+def identify_candidates(residuals: Mapping, x0: Sequence[float], names: Sequence[str],
+                        lower: Sequence[float] | None = None, upper: Sequence[float] | None = None) -> tuple:
     """Fit the same parameters under several alternative modelling choices.
 
     Parameters
@@ -175,7 +185,7 @@ def identify_candidates(residuals, x0, names, lower=None, upper=None):
     return fits, best
 
 
-def rounding_sigma(value, decimals, floor=0.0):
+def rounding_sigma(value: npt.ArrayLike, decimals: npt.ArrayLike, floor: float = 0.0) -> np.ndarray:
     """Relative uncertainty of a printed value: half a unit of its last digit, with a floor.
 
     Parameters
@@ -268,7 +278,7 @@ def passive_metrics(vehicle: QuarterCar, observations: "PassiveObservations", ba
     return out
 
 
-def passive_residuals(vehicle, observations, band):
+def passive_residuals(vehicle: QuarterCar, observations: PassiveObservations, band: Band | npt.ArrayLike) -> np.ndarray:
     """Weighted log-ratio residuals of the published passive results.
 
     Parameters
@@ -309,7 +319,7 @@ class Hint:
     gamma_tol: float
 
 
-def hint_residuals(body_mass, hints):
+def hint_residuals(body_mass: float, hints: Sequence[Hint]) -> np.ndarray:
     """Residuals (model - printed) / tolerance of fn and gamma for each hint.
 
     Parameters
@@ -329,7 +339,8 @@ def hint_residuals(body_mass, hints):
     return np.asarray(out, dtype=float)
 
 
-def vehicle_residual(observations, band, hints=(), name="identified vehicle"):
+def vehicle_residual(observations: PassiveObservations, band: Band | npt.ArrayLike, hints: Sequence[Hint] = (),
+                     name: str = "identified vehicle") -> Callable:
     """Residual function of (mb, mw, Kt, Ct) for published passive results and hints.
 
     Parameters
@@ -374,7 +385,7 @@ class AppendixIdentification:
     record: dict
 
 
-def identify_appendix_vehicle(p, thesis):
+def identify_appendix_vehicle(p: Mapping, thesis: pd.DataFrame) -> AppendixIdentification:
     """Identify the appendix's lost vehicle (mb, mw, Kt, Ct) from Table A.1 and the text's hints.
 
     Every row of Table A.1 is a (Ks, Cs) design that needs the working-space limit under its road condition and

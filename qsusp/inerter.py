@@ -24,6 +24,10 @@ two for the layouts with k2: the deflection and rate of the inner pair), so ever
 an ordinary state space for the one evaluator :func:`qsusp.linear.evaluate`.
 """
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -31,6 +35,17 @@ import numpy as np
 from .linear import LinearModel, evaluate
 from .models import two_mass
 from .vehicle import damping_coefficient, spring_stiffness
+
+if TYPE_CHECKING:
+    from collections.abc import Sequence
+    import numpy.typing as npt
+    import pandas as pd
+    from .linear import Band
+    from .road import Road
+    from .search.outcome import DesignOutcome
+    from .search.problems import Bounds, Targets
+    from .search.slsqp import SLSQPSettings
+    from .vehicle import QuarterCar
 
 __all__ = ["Layout", "LAYOUTS", "NETWORKS", "strut_model", "admittance", "evaluate_admittance", "layout_bounds",
            "layout_starts", "inerter_problems", "full_state_reference", "inerter_best", "layout_summary", "gap_recovered",
@@ -93,7 +108,7 @@ def _layout(name):
     return LAYOUTS[name]
 
 
-def admittance(layout):
+def admittance(layout: str) -> str:
     """Y(s) of a layout as a Python expression in ``s`` and its parameter columns.
 
     Parameters
@@ -104,7 +119,7 @@ def admittance(layout):
     return _layout(layout).admittance
 
 
-def evaluate_admittance(expression, s, **parameters):
+def evaluate_admittance(expression: str, s: npt.ArrayLike, **parameters: float) -> np.ndarray:
     """Evaluate an admittance expression of ``inerter_best.csv`` at complex frequencies ``s``.
 
     Parameters
@@ -124,7 +139,8 @@ def evaluate_admittance(expression, s, **parameters):
     return eval(expression, {"__builtins__": {}}, {"s": np.asarray(s, dtype=complex), **parameters})
 
 
-def strut_model(vehicle, layout, ks, cs, b_kg=0.0, k2=np.inf, name=None):
+def strut_model(vehicle: QuarterCar, layout: str, ks: npt.ArrayLike, cs: npt.ArrayLike, b_kg: npt.ArrayLike = 0.0,
+                k2: npt.ArrayLike = np.inf, name: str | None = None) -> LinearModel:
     """The two-mass quarter car with a strut of a given layout, as a LinearModel batch.
 
     States (x1, x2, x1', x2') of the wheel and body, then the branch's states: for ``series``
@@ -204,7 +220,7 @@ def strut_model(vehicle, layout, ks, cs, b_kg=0.0, k2=np.inf, name=None):
     return LinearModel(A, B, C, D, name=name or f"{layout} strut ({spec.network})", states=states)
 
 
-def layout_bounds(layout, bounds):
+def layout_bounds(layout: str, bounds: dict) -> Bounds:
     """The :class:`qsusp.search.Bounds` of a layout's parameters from the config's ``inerter.bounds``.
 
     Parameters
@@ -219,7 +235,7 @@ def layout_bounds(layout, bounds):
     return Bounds(names, np.array([bounds[p]["min"] for p in names]), np.array([bounds[p]["max"] for p in names]))
 
 
-def layout_starts(layout, vehicle, starts, seeds=()):
+def layout_starts(layout: str, vehicle: QuarterCar, starts: dict, seeds: Sequence[tuple[str, dict]] = ()) -> tuple:
     """Starting designs of a layout: the grid of the config's ``inerter.starts`` plus given seeds.
 
     Parameters
@@ -257,7 +273,8 @@ def layout_starts(layout, vehicle, starts, seeds=()):
     return np.array(rows, dtype=float), tuple(labels)
 
 
-def inerter_problems(thesis, corrections, sws_rtol, dtl_rtol, unconstrained_dtl_n):
+def inerter_problems(thesis: pd.DataFrame, corrections: dict, sws_rtol: float, dtl_rtol: float,
+                     unconstrained_dtl_n: float) -> list[tuple[str, int, float, float, Targets]]:
     """The target rows: per working space the conventional strut's least-RCP design, then Table 5.1's design rows.
 
     Parameters
@@ -297,7 +314,9 @@ def _matched(targets, outcome):
     return replace(targets, dtl=float(outcome.dtl))
 
 
-def full_state_reference(vehicle, road, band, thesis, rows, bounds, settings, method):
+def full_state_reference(vehicle: QuarterCar, road: Road, band: Band, thesis: pd.DataFrame,
+                         rows: Sequence[tuple[str, Targets]], bounds: Bounds, settings: SLSQPSettings,
+                         method: str) -> list[DesignOutcome]:
     """The least-RCP full-state active law at given targets (the gap an inerter strut is measured against).
 
     The same constrained search as the best designs of Table 5.1 (``qsusp.search.best_designs`` on
@@ -334,7 +353,8 @@ def full_state_reference(vehicle, road, band, thesis, rows, bounds, settings, me
     return outcomes
 
 
-def inerter_best(vehicle, road, band, targets, layouts, bounds, starts, settings, method):
+def inerter_best(vehicle: QuarterCar, road: Road, band: Band, targets: list, layouts: Sequence[str], bounds: dict,
+                 starts: dict, settings: SLSQPSettings, method: str) -> list[dict]:
     """The best design of every layout at every target row, beside the best conventional strut.
 
     For each row the conventional strut is designed first (its least-RCP design meeting the
@@ -403,7 +423,7 @@ def inerter_best(vehicle, road, band, targets, layouts, bounds, starts, settings
     return rows
 
 
-def layout_summary(frame):
+def layout_summary(frame: pd.DataFrame) -> pd.DataFrame:
     """Per inerter layout: its largest RCP gain over the best conventional strut at equal targets, and where.
 
     Also the largest DTL cut where the conventional strut cannot meet a row: the conventional strut's least DTL at
@@ -446,7 +466,7 @@ def layout_summary(frame):
     return pd.DataFrame(rows)
 
 
-def gap_recovered(frame, active):
+def gap_recovered(frame: pd.DataFrame, active: pd.DataFrame) -> pd.DataFrame:
     """Share of the RCP gap between the best conventional strut and the full-state law an inerter strut recovers.
 
     At each working space's conventional optimum (rows ``no`` 0: equal SWS and DTL for all), the best layout's
@@ -486,7 +506,9 @@ def gap_recovered(frame, active):
     return pd.DataFrame(rows)
 
 
-def stiffness_study(vehicle, road, band, layouts, ks_values, gammas, bounds, starts, settings, method):
+def stiffness_study(vehicle: QuarterCar, road: Road, band: Band, layouts: Sequence[str], ks_values: Sequence[float],
+                    gammas: Sequence[float], bounds: dict, starts: dict, settings: SLSQPSettings,
+                    method: str) -> list[dict]:
     """The least RCP of each layout at a fixed static stiffness, with no SWS or DTL limit (Smith and Wang's question).
 
     The constrained optimiser of the best designs (:func:`qsusp.search.best_designs`) on a structure whose SWS

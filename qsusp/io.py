@@ -3,6 +3,10 @@
 Kept apart from the numerics: only workflow scripts and the report call these.
 """
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 import contextlib
 import json
 import logging
@@ -17,6 +21,9 @@ import pandas as pd
 from numpy.typing import ArrayLike, NDArray
 
 from .errors import QsuspError
+
+if TYPE_CHECKING:
+    from .search.outcome import DesignOutcome
 
 # table columns of a four-gain control law (k1..k4 as the thesis prints them)
 GAIN_COLUMNS = ["k1", "k2", "k3", "k4"]
@@ -34,7 +41,8 @@ class ResultsTableError(QsuspError):
     ``system`` is the file."""
 
 
-def read_results_table(path, columns=(), finite=(), design_rows=False):
+def read_results_table(path: str | Path, columns: Sequence[str] = (), finite: Sequence[str] = (),
+                       design_rows: bool = False) -> pd.DataFrame:
     """Read a results table written by the workflow and check it against its contract.
 
     Parameters
@@ -197,7 +205,7 @@ def _process_alive(pid):
     return True
 
 
-def remove_stale_temporaries(path):
+def remove_stale_temporaries(path: str | os.PathLike) -> list[Path]:
     """Remove the temporary files of earlier writers of ``path`` (``.<name>.<pid>.tmp<suffix>``, see
     :func:`atomic_path`) whose process no longer runs; returns the paths removed.
 
@@ -351,7 +359,9 @@ def script_logger(log_file: "str | os.PathLike", name: str = "qsusp") -> logging
     return logger
 
 
-def best_design_table(thesis, outcomes, notes, parameters, fixed=(), weight_family=None):
+def best_design_table(thesis: pd.DataFrame, outcomes: Sequence[DesignOutcome], notes: Sequence[str],
+                      parameters: Sequence[str], fixed: Sequence[str] = (),
+                      weight_family: pd.DataFrame | None = None) -> pd.DataFrame:
     """The best-designs table of a published table (``table_<t>_best.csv``).
 
     Parameters

@@ -37,6 +37,10 @@ wheel and x2 the body; the body equation is mb x2'' = u and the wheel equation
 mw x1'' = -u + Kt (x0 - x1) (eq 2.23).
 """
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -45,6 +49,12 @@ from scipy import linalg, optimize
 from .errors import InfeasibleDesignError, QsuspError, UnstableSystemError
 from .linear import evaluate
 from .models import two_mass
+
+if TYPE_CHECKING:
+    import numpy.typing as npt
+    from .linear import Band, LinearModel
+    from .road import Road
+    from .vehicle import QuarterCar
 
 __all__ = [
     "active_sweep",
@@ -91,7 +101,7 @@ def _balanced(A):
     return scale
 
 
-def controllability_rank(A, B, rtol=1e-9):
+def controllability_rank(A: np.ndarray, B: np.ndarray, rtol: float = 1e-9) -> int:
     """Rank of [B, AB, ..., A^(n-1) B] (eq 2.9), computed on a balanced realisation.
 
     Parameters
@@ -116,7 +126,7 @@ def controllability_rank(A, B, rtol=1e-9):
     return _rank(np.hstack(blocks), rtol)
 
 
-def observability_rank(A, C, rtol=1e-9):
+def observability_rank(A: np.ndarray, C: np.ndarray, rtol: float = 1e-9) -> int:
     """Rank of [C^T, A^T C^T, ..., (A^T)^(n-1) C^T] (eq 2.10).
 
     Parameters
@@ -148,7 +158,7 @@ def _pbh_deficient_modes(A, B, rtol):
     return bad
 
 
-def is_stabilizable(A, B, rtol=1e-10):
+def is_stabilizable(A: np.ndarray, B: np.ndarray, rtol: float = 1e-10) -> bool:
     """True when every mode of A with Re >= 0 is controllable from B (PBH test).
 
     Parameters
@@ -166,7 +176,7 @@ def is_stabilizable(A, B, rtol=1e-10):
     return not _pbh_deficient_modes(A, np.asarray(B, float).reshape(len(A), -1), rtol)
 
 
-def is_detectable(A, C, rtol=1e-10):
+def is_detectable(A: np.ndarray, C: np.ndarray, rtol: float = 1e-10) -> bool:
     """True when every mode of A with Re >= 0 is observable from C (PBH test on (A^T, C^T)).
 
     Parameters
@@ -216,7 +226,8 @@ class FullStateLaw:
     J: float | None = None
 
 
-def full_state_law(A, B, Q, R, N=None, V=None, name="system"):
+def full_state_law(A: np.ndarray, B: np.ndarray, Q: np.ndarray, R: np.ndarray, N: np.ndarray | None = None,
+                   V: np.ndarray | None = None, name: str = "system") -> FullStateLaw:
     """Optimal full-state feedback of the stochastic linear regulator.
 
     Solves A^T P + P A - (P B + N) R^-1 (B^T P + N^T) + Q = 0 with python-control's
@@ -288,7 +299,8 @@ def _fmt(values):
 # Limited-state law (eq 2.15-2.22)
 # ---------------------------------------------------------------------------------------------
 
-def limited_state_cost(A, B, M, K, Q, R, V, N=None, name="system"):
+def limited_state_cost(A: np.ndarray, B: np.ndarray, M: np.ndarray, K: np.ndarray, Q: np.ndarray, R: np.ndarray,
+                       V: np.ndarray, N: np.ndarray | None = None, name: str = "system") -> tuple:
     """Performance index and its gradient for the output feedback u = -K M x.
 
     Parameters
@@ -448,7 +460,9 @@ class LimitedStateResult:
     message: str = field(default="")
 
 
-def optimise_limited_state(problem, K0, scale=None, *, gtol, maxiter=1000, method="BFGS", restarts=1):
+def optimise_limited_state(problem: LimitedStateProblem, K0: npt.ArrayLike, scale: npt.ArrayLike | None = None, *,
+                           gtol: float, maxiter: int = 1000, method: str = "BFGS",
+                           restarts: int = 1) -> LimitedStateResult:
     """Minimise the limited-state performance index by quasi-Newton search (section 2.2.2).
 
     The free parameters theta (see :class:`LimitedStateProblem`) are scaled,
@@ -606,7 +620,7 @@ class QuarterCarSystem:
     C: np.ndarray
 
 
-def quarter_car_system(vehicle, alpha=0.0, speed=None):
+def quarter_car_system(vehicle: QuarterCar, alpha: float = 0.0, speed: float | None = None) -> QuarterCarSystem:
     """The matrices of eq 2.24-2.29 for a :class:`qsusp.vehicle.QuarterCar`.
 
     Parameters
@@ -643,7 +657,7 @@ def _require_hac_road(where, alpha, speed, needed=True):
                          f"got alpha={alpha!r}, speed={speed!r}")
 
 
-def thompson_transform():
+def thompson_transform() -> np.ndarray:
     """Thompson's transformation x_s = S x (section 2.3.1).
 
     x_s = (x0, x1 - x0, x2 - x0, x1', x2').
@@ -657,7 +671,7 @@ def thompson_transform():
     return S
 
 
-def thompson_subsystem(system):
+def thompson_subsystem(system: QuarterCarSystem) -> tuple:
     """The lower-right 4-state partition of the transformed system (section 2.3.1, 2.4.1).
 
     In x_s coordinates the road state x_s0 = x0 (uncontrollable, neutrally stable)
@@ -689,7 +703,7 @@ def thompson_subsystem(system):
     return As[1:, 1:], (S @ system.B)[1:], (S @ system.G)[1:], Cs[:, 1:]
 
 
-def road_noise_intensity(roughness, speed, pi=np.pi):
+def road_noise_intensity(roughness: float, speed: float, pi: float = np.pi) -> float:
     """White-noise intensity V of the road velocity for D_r(nu) = B / nu^2, as the thesis uses it.
 
     V = 2 pi B U. With pi rounded to 3.14 this reproduces the printed J = 27588 of
@@ -732,7 +746,7 @@ MEASUREMENT_FORMS = {
 }
 
 
-def printed_gains(coefficients, coordinates):
+def printed_gains(coefficients: npt.ArrayLike, coordinates: str) -> np.ndarray:
     """Convert a law u = c . x (row of -K M) to the printed four gains of :func:`qsusp.models.two_mass`.
 
     Parameters
@@ -787,7 +801,8 @@ class QuarterCarLaw:
     result: LimitedStateResult | None = None
 
 
-def quarter_car_full_state(vehicle, q1, q2, noise_intensity, name=None):
+def quarter_car_full_state(vehicle: QuarterCar, q1: float, q2: float, noise_intensity: float,
+                           name: str | None = None) -> QuarterCarLaw:
     """Full-state optimal law of section 2.3.1 on Thompson's transformed 4-state system.
 
     Parameters
@@ -813,7 +828,9 @@ def quarter_car_full_state(vehicle, q1, q2, noise_intensity, name=None):
                          eigenvalues=law.eigenvalues, K=law.F)
 
 
-def quarter_car_limited_state_problem(vehicle, q1, q2, form, noise_intensity, alpha=None, speed=None, name=None):
+def quarter_car_limited_state_problem(vehicle: QuarterCar, q1: float, q2: float, form: str, noise_intensity: float,
+                                      alpha: float | None = None, speed: float | None = None,
+                                      name: str | None = None) -> tuple:
     """The limited-state problem of section 2.3.2 for one of the measurement forms of 2.4.2.
 
     Parameters
@@ -847,8 +864,9 @@ def quarter_car_limited_state_problem(vehicle, q1, q2, form, noise_intensity, al
     return problem, coordinates
 
 
-def quarter_car_limited_state(vehicle, q1, q2, form, K0, noise_intensity, alpha=None, speed=None, *, gtol,
-                              name=None):
+def quarter_car_limited_state(vehicle: QuarterCar, q1: float, q2: float, form: str, K0: npt.ArrayLike,
+                              noise_intensity: float, alpha: float | None = None, speed: float | None = None, *,
+                              gtol: float, name: str | None = None) -> QuarterCarLaw:
     """Optimal limited-state law for a measurement form of section 2.4.2.
 
     Parameters
@@ -893,7 +911,7 @@ def quarter_car_limited_state(vehicle, q1, q2, form, K0, noise_intensity, alpha=
                          K=result.gains[0], result=result)
 
 
-def limited_state_start(full_law, form):
+def limited_state_start(full_law: QuarterCarLaw, form: str) -> np.ndarray:
     """A starting gain for a limited-state search, read off the full-state law of the same weights.
 
     The full-state coefficients of (x1 - x0, x2 - x0, x1', x2') are projected onto the
@@ -932,7 +950,7 @@ def _form_system(vehicle, coordinates, alpha, speed):
     return quarter_car_system(vehicle)
 
 
-def law_model(vehicle, law, name="active quarter car"):
+def law_model(vehicle: QuarterCar, law: QuarterCarLaw, name: str = "active quarter car") -> LinearModel:
     """The two-mass quarter car closed by a :class:`QuarterCarLaw`, for :func:`qsusp.linear.evaluate`.
 
     Parameters
@@ -949,7 +967,8 @@ def law_model(vehicle, law, name="active quarter car"):
     return two_mass(vehicle, gains=law.gains, road_relative=law.road_relative, name=name)
 
 
-def stationary_weights(vehicle, gains, form, alpha=None, speed=None):
+def stationary_weights(vehicle: QuarterCar, gains: npt.ArrayLike, form: str, alpha: float | None = None,
+                       speed: float | None = None) -> tuple:
     """The weights (q1, q2) for which a printed limited-state law comes closest to being optimal.
 
     With R = 1 fixed, J and dJ/dK are linear in (q1, q2) at a given gain, so the weights
@@ -995,8 +1014,9 @@ def stationary_weights(vehicle, gains, form, alpha=None, speed=None):
     return q, (G[:, :2] @ q + G[:, 2]) / J, J
 
 
-def quarter_car_law(vehicle, q1, q2, kind, form, K0=None, alpha=None, speed=None, name=None, *, noise_intensity,
-                    gtol):
+def quarter_car_law(vehicle: QuarterCar, q1: float, q2: float, kind: str, form: str, K0: npt.ArrayLike | None = None,
+                    alpha: float | None = None, speed: float | None = None, name: str | None = None, *,
+                    noise_intensity: float, gtol: float) -> QuarterCarLaw:
     """The optimal full- or limited-state quarter-car law of weights (q1, q2), one entry point for both.
 
     Parameters
@@ -1030,7 +1050,8 @@ def quarter_car_law(vehicle, q1, q2, kind, form, K0=None, alpha=None, speed=None
     raise ValueError(f"quarter_car_law: kind must be 'full' or 'limited', got {kind!r}")
 
 
-def active_sweep(vehicle, road, band, q1_values, q2_values, kind, form, alpha=None, *, noise_intensity, gtol):
+def active_sweep(vehicle: QuarterCar, road: Road, band: Band, q1_values: npt.ArrayLike, q2_values: npt.ArrayLike,
+                 kind: str, form: str, alpha: float | None = None, *, noise_intensity: float, gtol: float) -> dict:
     """Optimal active laws over a grid of weights and their performance (Figs 5.1, 5.2).
 
     Limited-state searches along each row of constant q1 warm-start from the previous

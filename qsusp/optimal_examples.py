@@ -1,6 +1,10 @@
 """The worked examples of section 2.4: the full-state Riccati law, the initial limited-state estimate, and the
 limited-state laws of the three measurement forms, printed against properly converged."""
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 import logging
 
 import numpy as np
@@ -9,12 +13,18 @@ from . import optimal as opt
 from .linear import evaluate
 from .models import two_mass
 
+if TYPE_CHECKING:
+    from collections.abc import Mapping
+    from .linear import Band
+    from .road import Road
+    from .vehicle import QuarterCar
+
 __all__ = ["section_2_4_examples"]
 
 _log = logging.getLogger("qsusp.optimal")
 
 
-def section_2_4_examples(vehicle, road, band, thesis, cfg):
+def section_2_4_examples(vehicle: QuarterCar, road: Road, band: Band, thesis: Mapping, cfg: Mapping) -> dict:
     """The section 2.4 examples, beside the values the thesis prints.
 
     Parameters

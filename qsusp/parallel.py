@@ -8,7 +8,7 @@ each run on their own share of the CPUs instead of both starting one thread per 
 __all__ = ["use_threads"]
 
 
-def use_threads(count):
+def use_threads(count: int) -> int:
     """Run numba's parallel loops on ``count`` threads (at most as many as numba started with).
 
     Parameters

@@ -30,6 +30,10 @@ never F or k; the laws are evaluated on the thesis's spectrum by the one evaluat
 (:func:`qsusp.linear.evaluate`, through :class:`qsusp.linear.RoadFeedForward`).
 """
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 from dataclasses import dataclass, replace
 
 import numpy as np
@@ -38,6 +42,16 @@ from scipy import linalg
 from .linear import RoadFeedForward, evaluate
 from .models import two_mass
 from .optimal import full_state_law, printed_gains, quarter_car_system, thompson_subsystem
+
+if TYPE_CHECKING:
+    from collections.abc import Callable, Sequence
+    import numpy.typing as npt
+    import pandas as pd
+    from .linear import Band, LinearModel, Metrics
+    from .road import Road
+    from .search.outcome import DesignOutcome
+    from .search.slsqp import SLSQPSettings
+    from .vehicle import QuarterCar
 
 __all__ = ["PreviewLaw", "optimal_preview", "preview_law", "kernel", "feedforward_transfer", "sampled_transfer", "preview_model",
            "preview_structure", "preview_sweep", "preview_kernels", "preview_best", "preview_saturation",
@@ -81,7 +95,8 @@ class PreviewLaw:
     gains: np.ndarray = None
 
 
-def optimal_preview(A, B, G, Q, R, preview_s, name="system"):
+def optimal_preview(A: np.ndarray, B: np.ndarray, G: np.ndarray, Q: np.ndarray, R: float | np.ndarray, preview_s: float,
+                    name: str = "system") -> PreviewLaw:
     """The optimal LQ law with a white disturbance w previewed over [t, t + tau] (any plant).
 
     Parameters
@@ -108,7 +123,7 @@ def optimal_preview(A, B, G, Q, R, preview_s, name="system"):
                       J_feedback=law.J)
 
 
-def preview_law(vehicle, q1, q2, preview_s):
+def preview_law(vehicle: QuarterCar, q1: float, q2: float, preview_s: float) -> PreviewLaw:
     """The optimal quarter-car law with preview ``preview_s`` for chapter 5's index with weights q1, q2 (R = 1).
 
     Parameters
@@ -129,7 +144,7 @@ def preview_law(vehicle, q1, q2, preview_s):
     return replace(law, q1=float(q1), q2=float(q2), gains=printed_gains(-law.F[0], "thompson"))
 
 
-def kernel(law, sigma):
+def kernel(law: PreviewLaw, sigma: npt.ArrayLike) -> np.ndarray:
     """The feed-forward kernel k(sigma) = -R^-1 B^T exp(A_c^T sigma) P G (N/m for the quarter car: force per road
     velocity per second of preview).
 
@@ -151,7 +166,7 @@ def kernel(law, sigma):
     return np.real(np.exp(np.outer(sigma, w)) @ (left * right))
 
 
-def feedforward_transfer(law, f):
+def feedforward_transfer(law: PreviewLaw, f: npt.ArrayLike) -> np.ndarray:
     """T(jw): the feed-forward force per unit road displacement at the wheel (closed form), N/m.
 
     Parameters
@@ -175,7 +190,7 @@ def feedforward_transfer(law, f):
     return -jw * (x @ np.linalg.solve(law.R, law.B.T)[0])
 
 
-def sampled_transfer(sigma, values, f):
+def sampled_transfer(sigma: npt.ArrayLike, values: npt.ArrayLike, f: npt.ArrayLike) -> np.ndarray:
     """T(jw) from a sampled kernel by the trapezoidal rule: jw sum_trapz k(sigma) e^{jw sigma}.
 
     Parameters
@@ -196,7 +211,8 @@ def sampled_transfer(sigma, values, f):
     return jw * np.trapezoid(values[None, :] * np.exp(np.outer(jw, sigma)), sigma, axis=-1)
 
 
-def preview_model(vehicle, laws, transfer=None, name="preview law"):
+def preview_model(vehicle: QuarterCar, laws: Sequence[PreviewLaw], transfer: Callable | None = None,
+                  name: str = "preview law") -> LinearModel:
     """The quarter car under preview laws as a LinearModel batch for the one evaluator.
 
     Parameters
@@ -229,7 +245,8 @@ def _metrics(vehicle, road, band, laws, **kwargs):
     return m.rcp, m.dtl, m.sws
 
 
-def preview_sweep(vehicle, road, band, designs, previews_s):
+def preview_sweep(vehicle: QuarterCar, road: Road, band: Band, designs: pd.DataFrame,
+                  previews_s: Sequence[float]) -> list[dict]:
     """Each design's weights with every preview: RCP, DTL, SWS and the RCP gain over no preview.
 
     Parameters
@@ -256,7 +273,8 @@ def preview_sweep(vehicle, road, band, designs, previews_s):
     return rows
 
 
-def preview_kernels(vehicle, road, band, designs, previews_s, points):
+def preview_kernels(vehicle: QuarterCar, road: Road, band: Band, designs: pd.DataFrame, previews_s: Sequence[float],
+                    points: int) -> tuple:
     """Sampled kernels of each design and preview, with the RCP their trapezoidal integral gives.
 
     Parameters
@@ -290,7 +308,7 @@ def preview_kernels(vehicle, road, band, designs, previews_s, points):
     return rows, checks
 
 
-def preview_structure(vehicle, road, band, preview_s):
+def preview_structure(vehicle: QuarterCar, road: Road, band: Band, preview_s: float) -> Callable[[np.ndarray], Metrics]:
     """X (n, 2) of log10 (q1, q2) -> Metrics of the preview laws (NaN where a law has no solution).
 
     A structure for :func:`qsusp.search.best_designs`: the best preview law at a row's targets.
@@ -324,7 +342,9 @@ def preview_structure(vehicle, road, band, preview_s):
     return structure
 
 
-def preview_best(vehicle, road, band, designs, targets, previews_s, log_bounds, settings, method):
+def preview_best(vehicle: QuarterCar, road: Road, band: Band, designs: pd.DataFrame, targets: dict,
+                 previews_s: Sequence[float], log_bounds: dict, settings: SLSQPSettings,
+                 method: str) -> list[tuple[float, str, int, DesignOutcome]]:
     """The least-RCP preview law at each row's targets, for each preview.
 
     Parameters
@@ -363,7 +383,7 @@ def preview_best(vehicle, road, band, designs, targets, previews_s, log_bounds, 
     return results
 
 
-def preview_saturation(sweep, step_s, gain_pct):
+def preview_saturation(sweep: pd.DataFrame, step_s: float, gain_pct: float) -> pd.DataFrame:
     """Per design row, the preview beyond which a further ``step_s`` buys less than ``gain_pct`` RCP.
 
     The least tau of the sweep such that for it and every longer preview tau' of the sweep with tau' + step_s
@@ -400,7 +420,7 @@ def preview_saturation(sweep, step_s, gain_pct):
     return pd.DataFrame(rows)
 
 
-def preview_claim(best, preview_s):
+def preview_claim(best: pd.DataFrame, preview_s: float) -> dict:
     """Mean and range of the RCP gains of the best preview laws at ``preview_s`` over Table 5.1's laws (rows met).
 
     Parameters

@@ -5,6 +5,8 @@ provenance section. Nothing here touches the numerics; the only I/O is reading
 benchmark files (Snakemake's ``benchmark:`` TSVs) and asking git for the commit.
 """
 
+from __future__ import annotations
+
 import ast
 import hashlib
 import json
@@ -15,8 +17,12 @@ from collections.abc import Iterable, Mapping, Sequence
 from dataclasses import dataclass
 from importlib import metadata
 from pathlib import Path
+from typing import TYPE_CHECKING
 
 import numpy as np
+
+if TYPE_CHECKING:
+    import pandas
 
 __all__ = ["PACKAGES", "Provenance", "git_commit", "config_hash", "package_versions", "read_benchmarks",
            "collect", "LOCK_FILE", "lock_status", "canonical", "STUDY_RECORD", "FORCE_STUDY_VARIABLE", "resolved_outdir", "study_hash", "claim_outdir", "library_modules", "library_module_names", "script_imports", "code_hash"]
@@ -76,7 +82,7 @@ def _schema_at(schema, node):
     return node if isinstance(node, dict) else {}
 
 
-def canonical(value, schema, node=None):
+def canonical(value: object, schema: Mapping, node: Mapping | None = None) -> object:
     """A configuration value in one canonical form, so that equal settings compare equal as rule params.
 
     Mappings get sorted keys; an integer where the schema says ``number`` becomes a float (``20`` and ``20.0``
@@ -122,7 +128,7 @@ STUDY_RECORD = ".qsusp-study.json"
 FORCE_STUDY_VARIABLE = "QSUSP_FORCE_STUDY"
 
 
-def resolved_outdir(outdir, cwd=None):
+def resolved_outdir(outdir: str | Path, cwd: str | Path | None = None) -> str:
     """The output folder with every symbolic link resolved, relative to ``cwd`` when inside it.
 
     Snakemake keeps its records and locks per path string; resolving first makes a symlinked name of a folder the
@@ -143,7 +149,7 @@ def resolved_outdir(outdir, cwd=None):
         return str(real)
 
 
-def study_hash(config):
+def study_hash(config: Mapping) -> str:
     """The configuration hash a folder records: every setting but the folder's own name.
 
     Parameters
@@ -154,7 +160,7 @@ def study_hash(config):
     return config_hash({key: value for key, value in config.items() if key != "outdir"})
 
 
-def claim_outdir(outdir, config, force=False, record_study=True):
+def claim_outdir(outdir: str | Path, config: Mapping, force: bool = False, record_study: bool = True) -> str:
     """Check that an output folder holds this configuration's study, recording it in a new folder.
 
     Parameters
@@ -285,7 +291,7 @@ def _normalised(name):
     return re.sub(r"[-_.]+", "-", name).lower()
 
 
-def lock_status(lock_file):
+def lock_status(lock_file: str | Path) -> tuple:
     """The lock file's SHA-256 and every locked package whose installed version differs from it.
 
     Parameters
@@ -513,7 +519,7 @@ class _Package:
         return loaded
 
 
-def script_imports(script):
+def script_imports(script: str | Path) -> list[tuple[str, list[str] | None]]:
     """Every import statement of a script, as ``(module, names)`` pairs (``names`` None for ``import a.b``);
     imports inside its functions included (they run when the script calls them).
 
@@ -533,7 +539,7 @@ def _cached_script_imports(script, cache):
     return cache[key]
 
 
-def library_module_names(script, package_dir, cache=None):
+def library_module_names(script: str | Path, package_dir: str | Path, cache: dict | None = None) -> set[str]:
     """The dotted names of the package's modules that a script runs.
 
     These are the modules defining the names it imports (re-exports and lazily exported names of a package
@@ -558,7 +564,7 @@ def library_module_names(script, package_dir, cache=None):
     return _Package(package_dir, cache).closure(_cached_script_imports(script, cache))
 
 
-def library_modules(script, package_dir, cache=None):
+def library_modules(script: str | Path, package_dir: str | Path, cache: dict | None = None) -> list[Path]:
     """The source files of the package that a script runs (see :func:`library_module_names`).
 
     Parameters
@@ -582,7 +588,7 @@ def library_modules(script, package_dir, cache=None):
     return sorted(package.path(name) for name in names)
 
 
-def code_hash(paths, cache=None):
+def code_hash(paths: Iterable[str | Path], cache: dict | None = None) -> str:
     """SHA-256 (first 16 hex digits) of the contents of source files, in the order given.
 
     Parameters

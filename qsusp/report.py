@@ -20,7 +20,9 @@ import numpy as np
 import yaml
 
 if TYPE_CHECKING:
+    from collections.abc import Sequence
     from collections.abc import Callable
+    import pandas as pd
 
 __all__ = ["ComparedTable", "compare_table", "read_section_spec", "load_section", "build_report", "write_pdf",
            "format_number", "format_scientific", "Finding", "FINDING_READERS", "finding_reader", "build_findings"]
@@ -109,7 +111,7 @@ def _tolerance(spec):
     return ("rel", float(spec))
 
 
-def compare_table(frame, spec):
+def compare_table(frame: pd.DataFrame, spec: dict) -> ComparedTable:
     """Lay out one table: key columns, then reproduced / thesis / deviation per compared column.
 
     Parameters
@@ -250,7 +252,7 @@ def _run_values(config):
             "analysed_samples": int(round((profiles["duration"] - config["semiactive"]["transient"]) * rate))}
 
 
-def load_section(path, outdir, config=None):
+def load_section(path: str | Path, outdir: str | Path, config: dict | None = None) -> dict:
     """Read a section file and the result files it names.
 
     Parameters
@@ -401,7 +403,8 @@ def _claim_margin(evidence):
     return ("value", match.group("rule")) if match else (None, None)
 
 
-def build_findings(sections, files=(), outdir=None):
+def build_findings(sections: list[dict], files: Sequence[str | Path] = (),
+                   outdir: str | Path | None = None) -> list[Finding]:
     """The findings page: what the reproduction found, every number read from results files.
 
     Parameters
@@ -530,7 +533,8 @@ def is_method_rerun(table):
     return "(own designs)" in table.name
 
 
-def build_report(sections, template_path, stylesheet_path, extra=None, findings=None):
+def build_report(sections: list[dict], template_path: str | Path, stylesheet_path: str | Path,
+                 extra: dict | None = None, findings: list[Finding] | None = None) -> str:
     """Render the report HTML.
 
     Parameters

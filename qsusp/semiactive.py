@@ -32,6 +32,10 @@ from .errors import SimulationDivergedError
 from .linear import LinearModel, Metrics, metrics_from_psd, output_weights
 
 if TYPE_CHECKING:
+    from collections.abc import Callable, Mapping
+    from typing import Any
+    import pandas as pd
+    from .linear import Band
     import numpy.typing as npt
     from .vehicle import QuarterCar
 
@@ -100,7 +104,7 @@ class SemiActiveLaw:
         return self.saf.shape[:-1]
 
 
-def semiactive_law(gains, family, name=None):
+def semiactive_law(gains: npt.ArrayLike, family: str, name: str | None = None) -> SemiActiveLaw:
     """Split active gains into the passive part and the S.A.F. of eq 6.2, 6.3 or 6.4.
 
     Parameters
@@ -135,7 +139,7 @@ def semiactive_law(gains, family, name=None):
     return SemiActiveLaw(spring=k1, damper=damper, saf=saf, name=name or f"semi-active {family} law")
 
 
-def always_on_model(vehicle, law, lag, time_constant):
+def always_on_model(vehicle: QuarterCar, law: SemiActiveLaw, lag: str, time_constant: float) -> LinearModel:
     """The linear system a law becomes if the damper never switches off.
 
     With the lag on the force or on the command, the delivered force is the S.A.F.
@@ -204,7 +208,7 @@ def _lag_code(lag):
 # Road between samples
 
 
-def profile_arrays(frame):
+def profile_arrays(frame: pd.DataFrame) -> tuple:
     """Road profiles and their sample rate from a table with a column ``t`` and one column per profile.
 
     Parameters
@@ -224,7 +228,7 @@ def profile_arrays(frame):
     return frame.drop(columns="t").to_numpy(dtype=float).T, rate
 
 
-def refine_road(profiles, sample_rate, factor, period=None):
+def refine_road(profiles: npt.ArrayLike, sample_rate: float, factor: int, period: int | None = None) -> np.ndarray:
     """Road displacement and velocity on a grid ``factor`` times finer than the samples.
 
     A profile that repeats with ``period`` samples (eq 3.3 with lines on a 1/period
@@ -269,7 +273,7 @@ def refine_road(profiles, sample_rate, factor, period=None):
     return spline(t_fine), spline(t_fine, 1)
 
 
-def one_sided_psd(x, sample_rate, f):
+def one_sided_psd(x: np.ndarray, sample_rate: float, f: npt.ArrayLike) -> np.ndarray:
     """One-sided PSD of periodic records at the lines ``f``, by FFT.
 
     For a record of N samples the lines are k * sample_rate / N; a sine of amplitude
@@ -297,7 +301,8 @@ def one_sided_psd(x, sample_rate, f):
     return 2.0 * np.abs(spectrum) ** 2 / df
 
 
-def spectral_metrics(records, sample_rate, band, aw_weighting=None):
+def spectral_metrics(records: np.ndarray, sample_rate: float, band: Band,
+                     aw_weighting: Callable | None = None) -> tuple:
     """R.m.s. metrics of analysed records, exactly as the linear analysis integrates its PSDs.
 
     Parameters
@@ -603,8 +608,10 @@ class SimulationResult:
     f: np.ndarray
 
 
-def simulate(vehicle, law, profiles, sample_rate, *, lag, time_constant, band, substeps, transient, switching=True,
-             engine="numba", chunk=1024, aw_weighting=None, diverged="raise"):
+def simulate(vehicle: QuarterCar, law: SemiActiveLaw, profiles: npt.ArrayLike, sample_rate: float, *, lag: str,
+             time_constant: float, band: Band, substeps: int, transient: float, switching: bool = True,
+             engine: str = "numba", chunk: int = 1024, aw_weighting: Callable | None = None,
+             diverged: str = "raise") -> SimulationResult:
     """Simulate every law over every road profile and analyse the steady state spectrally.
 
     Parameters
@@ -787,7 +794,8 @@ def simulate_history(vehicle: QuarterCar, law: SemiActiveLaw, profiles: npt.Arra
                    demanded=demanded, delivered=delivered, on=on)
 
 
-def law_structure(vehicle, family, profiles, sample_rate, **simulation):
+def law_structure(vehicle: QuarterCar, family: str, profiles: npt.ArrayLike, sample_rate: float,
+                  **simulation: Any) -> Callable:
     """A batch evaluator of a law family's gains for the design searches of :mod:`qsusp.search`.
 
     Parameters
@@ -817,7 +825,7 @@ def law_structure(vehicle, family, profiles, sample_rate, **simulation):
 SIMULATION_KEYS = ("lag", "time_constant", "substeps", "transient")
 
 
-def simulation_settings(section, band):
+def simulation_settings(section: Mapping, band: Band) -> dict:
     """The keywords of :func:`simulate` that fix a study's simulations, from the config, built once.
 
     Parameters

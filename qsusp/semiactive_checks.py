@@ -2,6 +2,10 @@
 sits, the integration step's convergence, the always-on cross-check against the frequency-domain evaluator, and
 whether the printed limited-state laws are optima of the limited-state index."""
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 import logging
 import time
 from dataclasses import dataclass
@@ -14,6 +18,13 @@ from .errors import QsuspError
 from .io import GAIN_COLUMNS, attach_thesis
 from .linear import evaluate
 from .optimal import quarter_car_limited_state, stationary_weights
+
+if TYPE_CHECKING:
+    from collections.abc import Mapping
+    import numpy.typing as npt
+    from .linear import Band
+    from .road import Road
+    from .vehicle import QuarterCar
 
 __all__ = ["SemiActiveChecks", "semiactive_checks"]
 
@@ -50,8 +61,9 @@ def _deviation_pct(a, b):
     return 100.0 * (np.asarray(a) / np.asarray(b) - 1.0)
 
 
-def semiactive_checks(vehicle, published, profiles, sample_rate, road, band, section, form, alpha, noise_intensity,
-                      parent_gtol):
+def semiactive_checks(vehicle: QuarterCar, published: Mapping, profiles: npt.ArrayLike, sample_rate: float, road: Road,
+                      band: Band, section: Mapping, form: str, alpha: float, noise_intensity: float,
+                      parent_gtol: float) -> SemiActiveChecks:
     """Every check of the semi-active simulation on the thesis's printed laws.
 
     Parameters

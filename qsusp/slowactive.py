@@ -45,6 +45,10 @@ from .models import from_second_order
 from .optimal import LimitedStateProblem, optimise_limited_state
 
 if TYPE_CHECKING:
+    from collections.abc import Mapping, Sequence
+    from typing import Any
+    from .linear import LinearModel
+    from .vehicle import QuarterCar
     import numpy.typing as npt
 
 __all__ = [
@@ -88,7 +92,7 @@ LAW_FORMS = {
 """Parametrisations of the gains searched by :func:`optimal_law` (bases of u = Ks . (M x))."""
 
 
-def filter_response(f, fc, damping):
+def filter_response(f: npt.ArrayLike, fc: npt.ArrayLike, damping: float) -> np.ndarray:
     """Frequency response of the actuator filter wf^2 / (s^2 + 2 zeta wf s + wf^2) (eq 7.2, Fig 7.2).
 
     Parameters
@@ -112,7 +116,8 @@ def filter_response(f, fc, damping):
     return wf**2 / (s**2 + 2.0 * damping * wf * s + wf**2)
 
 
-def slow_active(vehicle, ks, cs, gains, fc, filter_damping, name="slow-active quarter car"):
+def slow_active(vehicle: QuarterCar, ks: npt.ArrayLike, cs: npt.ArrayLike, gains: npt.ArrayLike, fc: npt.ArrayLike,
+                filter_damping: float, name: str = "slow-active quarter car") -> LinearModel:
     """The slow-active quarter car (eq 7.1-7.3) as a batch of linear models.
 
     Degrees of freedom are the wheel x1, the body x2 and the filter state x5 (whose
@@ -260,8 +265,9 @@ class SlowActiveProblem:
         return self.Cz.T @ self.Q @ self.Cz
 
 
-def slow_active_problem(vehicle, ks, cs, fc, weights, road_rate, noise_intensity, control_weight, filter_damping,
-                        name=None):
+def slow_active_problem(vehicle: QuarterCar, ks: float, cs: float, fc: float, weights: Sequence, road_rate: float,
+                        noise_intensity: float, control_weight: float, filter_damping: float,
+                        name: str | None = None) -> SlowActiveProblem:
     """Matrices of the optimisation problem of eq 7.3-7.6 for one design.
 
     Parameters
@@ -316,7 +322,7 @@ def slow_active_problem(vehicle, ks, cs, fc, weights, road_rate, noise_intensity
                              R=np.array([[float(control_weight)]]), M=Mmeas, name=name)
 
 
-def law_settings(section, road):
+def law_settings(section: Mapping, road: Mapping) -> dict:
     """Keyword arguments of :func:`optimal_law` (and the sweeps and searches built on it) from settings.
 
     Parameters
@@ -369,8 +375,10 @@ class SlowActiveLaw:
     iterations: int
 
 
-def optimal_law(vehicle, ks, cs, fc, weights, road_rate, noise_intensity, control_weight, start=None,
-                form="equal_displacement", *, gtol, gain_scale, filter_damping):
+def optimal_law(vehicle: QuarterCar, ks: float, cs: float, fc: float, weights: Sequence, road_rate: float,
+                noise_intensity: float, control_weight: float, start: npt.ArrayLike | None = None,
+                form: str = "equal_displacement", *, gtol: float, gain_scale: float,
+                filter_damping: float) -> SlowActiveLaw:
     """The optimal 4-gain slow-active law for one design and cut-off (section 7.2).
 
     Builds :func:`slow_active_problem` and minimises its index with the shared
@@ -426,8 +434,9 @@ def optimal_law(vehicle, ks, cs, fc, weights, road_rate, noise_intensity, contro
                          iterations=result.iterations)
 
 
-def optimal_laws_over_cutoff(vehicle, ks, cs, cutoffs, weights, road_rate, noise_intensity, control_weight,
-                             start=None, **options):
+def optimal_laws_over_cutoff(vehicle: QuarterCar, ks: float, cs: float, cutoffs: npt.ArrayLike,
+                             weights: Sequence[float], road_rate: float, noise_intensity: float, control_weight: float,
+                             start: npt.ArrayLike | None = None, **options: Any) -> list[SlowActiveLaw]:
     """Optimal laws along a sweep of filter cut-offs, each search started from the previous optimum.
 
     Parameters

@@ -14,9 +14,21 @@ LinearModel`` broadcasting over arrays), :func:`register` a :class:`SystemType` 
 parameters, bounds and table, and list it where a study takes its systems from.
 """
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 from dataclasses import dataclass, field
 
 import numpy as np
+
+if TYPE_CHECKING:
+    from collections.abc import Callable, Mapping, Sequence
+    import pandas as pd
+    from .linear import Band, LinearModel, Metrics
+    from .road import Road
+    from .search.problems import Bounds
+    from .vehicle import QuarterCar
 
 __all__ = ["SystemType", "SYSTEM_TYPES", "THESIS_TYPES", "register", "get_system", "table_labels", "build_model", "structure",
            "bounds_for", "fixed_designs", "plot_style", "comparison_systems"]
@@ -69,7 +81,7 @@ THESIS_TYPES = ("passive", "passive_light_wheel", "active_full", "active_limited
                 "semiactive_limited", "semiactive_damper", "slowactive")
 
 
-def register(system_type):
+def register(system_type: SystemType) -> SystemType:
     """Add a type to :data:`SYSTEM_TYPES` (a name may be registered once).
 
     Parameters
@@ -83,7 +95,7 @@ def register(system_type):
     return system_type
 
 
-def get_system(name):
+def get_system(name: str) -> SystemType:
     """The registered type of a name (``ValueError`` naming the known ones otherwise).
 
     Parameters
@@ -96,7 +108,7 @@ def get_system(name):
     return SYSTEM_TYPES[name]
 
 
-def table_labels(names=None):
+def table_labels(names: Sequence[str] | None = None) -> dict[str, str]:
     """Result table -> report label of the registered types that read a table (chapter 8's ``SYSTEM_TABLES``).
 
     Parameters
@@ -108,7 +120,7 @@ def table_labels(names=None):
     return {t.table: t.label for t in chosen if t.table}
 
 
-def build_model(name, vehicle, **parameters):
+def build_model(name: str, vehicle: QuarterCar, **parameters: float | np.ndarray) -> LinearModel:
     """A LinearModel batch of designs of a type.
 
     Parameters
@@ -126,7 +138,7 @@ def build_model(name, vehicle, **parameters):
     return t.build(vehicle, **parameters)
 
 
-def structure(name, vehicle, road, band):
+def structure(name: str, vehicle: QuarterCar, road: Road, band: Band) -> Callable[[np.ndarray], Metrics]:
     """X (n, p) -> Metrics of a linear type's designs, for :func:`qsusp.search.best_designs`.
 
     Parameters
@@ -144,7 +156,7 @@ def structure(name, vehicle, road, band):
                             road, band)
 
 
-def bounds_for(name, config):
+def bounds_for(name: str, config: Mapping) -> Bounds:
     """The :class:`qsusp.search.Bounds` of a type's parameters from the config section it names.
 
     Parameters
@@ -167,7 +179,8 @@ def bounds_for(name, config):
                   np.array([section[p]["max"] for p in names], dtype=float))
 
 
-def fixed_designs(name, frame, rows=None):
+def fixed_designs(name: str, frame: pd.DataFrame,
+                  rows: Sequence[tuple[str, int]] | None = None) -> list[tuple[str, dict]]:
     """The designs of a type in a result table, as (label, parameter dict) pairs (e.g. for the envelope).
 
     Parameters
@@ -196,7 +209,7 @@ def fixed_designs(name, frame, rows=None):
     return out
 
 
-def plot_style(name):
+def plot_style(name: str) -> dict:
     """Matplotlib keyword arguments of a type's curves.
 
     Parameters
@@ -286,7 +299,8 @@ register(SystemType("preview", "active, full state with preview",
                     {"color": "tab:pink", "marker": "*"}))
 
 
-def comparison_systems(tables, inerter=None, preview_best=None, tolerance=None):
+def comparison_systems(tables: dict, inerter: pd.DataFrame | None = None, preview_best: pd.DataFrame | None = None,
+                       tolerance: float | None = None) -> pd.DataFrame:
     """Every system of the registered types in one long table, for an RCP-DTL comparison as Figs 8.1-8.3.
 
     Parameters

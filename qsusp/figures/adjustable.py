@@ -3,16 +3,23 @@
 Drawn from the chapter's result files only; :func:`adjustable_figures` is the whole of the rule's work.
 """
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
 from ..plotting import apply_style, save_figure
 
+if TYPE_CHECKING:
+    from collections.abc import Mapping
+
 __all__ = ["adjustable_figures"]
 
 
-def adjustable_figures(inp, out, params):
+def adjustable_figures(inp: Mapping, out: Mapping, params: Mapping) -> None:
     """Draw the figures of the appendix from its result tables.
 
     Parameters

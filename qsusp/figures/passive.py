@@ -3,6 +3,10 @@
 Drawn from the chapter's result files only; :func:`passive_figures` is the whole of the rule's work.
 """
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
@@ -10,10 +14,13 @@ import pandas as pd
 from ..io import read_results_table, response_arrays
 from ..plotting import apply_style, response_figure, save_figure, tradeoff_figure
 
+if TYPE_CHECKING:
+    from collections.abc import Mapping
+
 __all__ = ["passive_figures"]
 
 
-def passive_figures(inp, out, params):
+def passive_figures(inp: Mapping, out: Mapping, params: Mapping) -> None:
     """Draw the figures of chapter 4 from its result tables.
 
     Parameters

@@ -3,6 +3,10 @@
 Drawn from the chapter's result files only; :func:`semiactive_figures` is the whole of the rule's work.
 """
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
@@ -10,10 +14,13 @@ import pandas as pd
 from ..plotting import apply_style, save_figure, tradeoff_figure
 from ..semiactive import TABLE_FAMILIES
 
+if TYPE_CHECKING:
+    from collections.abc import Mapping
+
 __all__ = ["semiactive_figures"]
 
 
-def semiactive_figures(inp, out, params):
+def semiactive_figures(inp: Mapping, out: Mapping, params: Mapping) -> None:
     """Draw the figures of chapter 6 from its result tables.
 
     Parameters

@@ -3,16 +3,23 @@
 Drawn from the chapter's result files only; :func:`slowactive_figures` is the whole of the rule's work.
 """
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 import matplotlib.pyplot as plt
 import pandas as pd
 
 from ..io import response_arrays
 from ..plotting import apply_style, response_figure, save_figure, tradeoff_figure
 
+if TYPE_CHECKING:
+    from collections.abc import Mapping
+
 __all__ = ["slowactive_figures"]
 
 
-def slowactive_figures(inp, out, params):
+def slowactive_figures(inp: Mapping, out: Mapping, params: Mapping) -> None:
     """Draw the figures of chapter 7 from its result tables.
 
     Parameters

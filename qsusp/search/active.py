@@ -19,6 +19,9 @@ from .tables import design_table
 from .weights import WeightSearch, nearest_sweep_point, weights_for_targets
 
 if TYPE_CHECKING:
+    from collections.abc import Mapping
+    import numpy.typing as npt
+    import pandas as pd
     from ..linear import Band, Metrics
     from ..optimal import QuarterCarLaw
     from ..road import Road
@@ -83,9 +86,11 @@ def active_law_metrics(vehicle: QuarterCar, law: QuarterCarLaw, road: Road, band
     return evaluate(law_model(vehicle, law, name=name), road, band)
 
 
-def active_design_for_targets(vehicle, road, band, sws_target, dtl_target, log_q0, *, kind, form, rtol, diff_step,
-                              q_bounds, noise_intensity, gtol, K0=None, alpha=None, name="active design",
-                              closest=False):
+def active_design_for_targets(vehicle: QuarterCar, road: Road, band: Band, sws_target: float, dtl_target: float,
+                              log_q0: npt.ArrayLike, *, kind: str, form: str, rtol: float, diff_step: float,
+                              q_bounds: tuple[float, float], noise_intensity: float, gtol: float,
+                              K0: npt.ArrayLike | None = None, alpha: float | None = None, name: str = "active design",
+                              closest: bool = False) -> ActiveDesign:
     """The (q1, q2) whose optimal active law has a given SWS and DTL (Tables 5.1, 5.2).
 
     Parameters
@@ -150,7 +155,8 @@ def active_design_for_targets(vehicle, road, band, sws_target, dtl_target, log_q
                         float(m.sws), float(law.J), search)
 
 
-def active_row_design(vehicle, road, band, row, kind, sweep, settings, name, dtl=None):
+def active_row_design(vehicle: QuarterCar, road: Road, band: Band, row: Mapping, kind: str, sweep: pd.DataFrame,
+                      settings: Mapping, name: str, dtl: float | None = None) -> ActiveDesign:
     """The design of one row of Table 5.1 (``kind="full"``) or 5.2 (``"limited"``), started from the sweep.
 
     Parameters
@@ -189,7 +195,8 @@ def active_row_design(vehicle, road, band, row, kind, sweep, settings, name, dtl
                                      closest=kind == "limited")
 
 
-def active_design_table(vehicle, road, band, thesis, kind, sweep, settings, table):
+def active_design_table(vehicle: QuarterCar, road: Road, band: Band, thesis: pd.DataFrame, kind: str,
+                        sweep: pd.DataFrame, settings: Mapping, table: str) -> pd.DataFrame:
     """Table 5.1 or 5.2 by the thesis's method: for each row, the weights whose optimal law meets its SWS and DTL.
 
     Parameters
@@ -236,7 +243,8 @@ def active_design_table(vehicle, road, band, thesis, kind, sweep, settings, tabl
     return frame
 
 
-def active_design_at(vehicle, road, band, thesis, row, sweep, settings, sws_cm=None, dtl_n=None):
+def active_design_at(vehicle: QuarterCar, road: Road, band: Band, thesis: pd.DataFrame, row: str, sweep: pd.DataFrame,
+                     settings: Mapping, sws_cm: float | None = None, dtl_n: float | None = None) -> dict:
     """The full-state design of one published Table 5.1 row at corrected targets, beside the printed values.
 
     The errata's check of a row: the design for the corrected SWS or DTL shows which printed values belong

@@ -1,5 +1,9 @@
 """The best-design front end: the methods by name, the least-RCP design of a structure per row, DTL floors."""
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 from dataclasses import replace
 
 import numpy as np
@@ -9,11 +13,16 @@ from .problems import DesignProblem, Targets
 from .slsqp import SLSQPSettings, slsqp_designs
 from .surrogate import SurrogateSettings, surrogate_designs
 
+if TYPE_CHECKING:
+    from collections.abc import Callable, Sequence
+    from .outcome import DesignOutcome
+    from .problems import Bounds
+
 
 __all__ = ["settings_from_config", "METHODS", "best_designs", "dtl_floors", "dtl_floor_bound", "dominates"]
 
 
-def settings_from_config(section):
+def settings_from_config(section: dict) -> tuple:
     """The method name and its settings from a config block ``{method: ..., <settings>}``.
 
     Parameters
@@ -41,7 +50,8 @@ def settings_from_config(section):
 METHODS = {"slsqp": (slsqp_designs, SLSQPSettings), "surrogate": (surrogate_designs, SurrogateSettings)}
 
 
-def best_designs(structure, problems, bounds, settings, method):
+def best_designs(structure: Callable, problems: Sequence[DesignProblem], bounds: Bounds,
+                 settings: SLSQPSettings | SurrogateSettings, method: str) -> list[DesignOutcome]:
     """Best designs of a structure for each problem, by a method of :data:`METHODS`.
 
     Parameters
@@ -67,7 +77,8 @@ def best_designs(structure, problems, bounds, settings, method):
     return function(structure, problems, bounds, settings)
 
 
-def dtl_floors(structure, problems, bounds, settings, method):
+def dtl_floors(structure: Callable[[np.ndarray], Metrics], problems: Sequence[DesignProblem], bounds: Bounds,
+               settings: SLSQPSettings | SurrogateSettings, method: str) -> list[DesignOutcome]:
     """The least DTL each problem's structure reaches at its SWS target (why a row cannot be met).
 
     The same search on the structure with DTL in the objective's place and no DTL limit:
@@ -104,7 +115,8 @@ def dtl_floors(structure, problems, bounds, settings, method):
     return outcomes
 
 
-def dtl_floor_bound(floors, outcomes, problems):
+def dtl_floor_bound(floors: np.ndarray, outcomes: Sequence[DesignOutcome],
+                    problems: Sequence[DesignProblem]) -> np.ndarray:
     """The DTL floors made true lower bounds of the table: no design found at a row's SWS lies below its floor.
 
     The floor search is local, so a design found for another row (or the row's own best design) at the same
@@ -135,7 +147,7 @@ def dtl_floor_bound(floors, outcomes, problems):
     return floors
 
 
-def dominates(outcomes, published, rtol):
+def dominates(outcomes: Sequence[DesignOutcome], published: Metrics, rtol: float) -> np.ndarray:
     """Whether each best design dominates its row's published law as simulated by the same evaluator.
 
     Dominance: the design meets its targets (SWS at the row's target, DTL within the row's limit)

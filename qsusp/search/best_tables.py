@@ -1,6 +1,10 @@
 """The row loop of every best-design table (``table_<t>_best.csv``), written once: a best-design method
 (:data:`qsusp.search.METHODS`) on every row's :class:`DesignProblem`, each unmet row's DTL floor, the table."""
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 import logging
 
 import numpy as np
@@ -8,14 +12,25 @@ import numpy as np
 from ..io import best_design_table
 from .best import best_designs, dtl_floors
 
+if TYPE_CHECKING:
+    from collections.abc import Callable, Mapping, Sequence
+    import numpy.typing as npt
+    import pandas as pd
+    from ..vehicle import QuarterCar
+    from .problems import Bounds, DesignProblem
+    from .slsqp import SLSQPSettings
+    from .surrogate import SurrogateSettings
+
 
 __all__ = ["best_problems", "best_table", "semiactive_best_table"]
 
 _log = logging.getLogger("qsusp.search")
 
 
-def best_table(thesis, problems, notes, structures, bounds, settings, method, parameters, weight_family=None,
-               fixed=()):
+def best_table(thesis: pd.DataFrame, problems: Sequence[DesignProblem], notes: Sequence[str],
+               structures: Callable | Sequence[Callable], bounds: Bounds, settings: SLSQPSettings | SurrogateSettings,
+               method: str, parameters: Sequence[str], weight_family: pd.DataFrame | None = None,
+               fixed: Sequence[str] = ()) -> tuple:
     """A best-designs table (``table_<t>_best.csv``): the least-RCP design of every row, and the DTL floors.
 
     Parameters
@@ -71,8 +86,10 @@ def best_table(thesis, problems, notes, structures, bounds, settings, method, pa
     return frame, outcomes
 
 
-def semiactive_best_table(vehicle, family, profiles, sample_rate, thesis, weight_family, best, table, bounds,
-                          settings, method, parameters, simulation):
+def semiactive_best_table(vehicle: QuarterCar, family: str, profiles: npt.ArrayLike, sample_rate: float,
+                          thesis: pd.DataFrame, weight_family: pd.DataFrame, best: Mapping, table: str, bounds: Bounds,
+                          settings: SurrogateSettings, method: str, parameters: Sequence[str],
+                          simulation: Mapping) -> pd.DataFrame:
     """A semi-active best-designs table (Tables 6.1-6.3): :func:`best_table` on the batch simulation of the
     table's law family (every row and start in one simulation per iteration), judged against the published laws as
     this simulator runs them.
@@ -148,7 +165,7 @@ def semiactive_best_table(vehicle, family, profiles, sample_rate, thesis, weight
     return frame
 
 
-def best_problems(thesis, weight_family, best, table):
+def best_problems(thesis: pd.DataFrame, weight_family: pd.DataFrame, best: Mapping, table: str) -> tuple:
     """The rows' problems of a best-designs table from the config's ``best`` section.
 
     Parameters

@@ -70,8 +70,9 @@ class DesignOutcome:
 OUTCOME_COLUMNS = ["targets_met", "status", "reason", "on_bound", "start", "evaluations"]
 
 
-def weight_family_outcome(name, parameters, rcp, dtl, sws, met, reason, evaluations, seconds, details=None,
-                          status=None):
+def weight_family_outcome(name: str, parameters: dict, rcp: float, dtl: float, sws: float, met: bool, reason: str,
+                          evaluations: int, seconds: float, details: dict | None = None,
+                          status: str | None = None) -> DesignOutcome:
     """The outcome record of a thesis-method (weight-family) design, as the tables are written from it.
 
     Parameters

@@ -1,5 +1,9 @@
 """Passive systems (chapter 4): the fn or Cs at a working space, and the least-DTL absorber."""
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 from dataclasses import dataclass
 
 import numpy as np
@@ -11,12 +15,19 @@ from ..linear import evaluate
 from ..models import three_mass, two_mass
 from ..vehicle import damping_coefficient, spring_stiffness
 
+if TYPE_CHECKING:
+    from collections.abc import Callable, Mapping, Sequence
+    from logging import Logger
+    from ..linear import Band
+    from ..road import Road
+    from ..vehicle import QuarterCar
+
 
 __all__ = ["solve_scalar", "fn_for_sws", "cs_for_sws", "AbsorberDesign", "optimal_absorber", "absorber_sweep",
            "absorber_start", "absorber_comparison"]
 
 
-def solve_scalar(residual, lo, hi, name, xtol=1e-10):
+def solve_scalar(residual: Callable, lo: float, hi: float, name: str, xtol: float = 1e-10) -> float:
     """Root of a scalar function on [lo, hi] by Brent's method, with a clear error if it has none.
 
     Parameters
@@ -45,7 +56,8 @@ def solve_scalar(residual, lo, hi, name, xtol=1e-10):
     return optimize.brentq(residual, lo, hi, xtol=xtol)
 
 
-def fn_for_sws(vehicle, gamma, sws_target, road, band, *, fn_range):
+def fn_for_sws(vehicle: QuarterCar, gamma: float, sws_target: float, road: Road, band: Band, *,
+               fn_range: tuple[float, ...]) -> float:
     """Body natural frequency fn at which the two-mass passive system has a given r.m.s. SWS.
 
     Parameters
@@ -75,7 +87,8 @@ def fn_for_sws(vehicle, gamma, sws_target, road, band, *, fn_range):
     return float(np.exp(_solve_for_sws(model, sws_target, road, band, np.log(fn_range), name)))
 
 
-def cs_for_sws(vehicle, ks, sws_target, road, band, *, cs_range):
+def cs_for_sws(vehicle: QuarterCar, ks: float, sws_target: float, road: Road, band: Band, *,
+               cs_range: tuple[float, ...]) -> float:
     """Suspension damping Cs at which the two-mass passive system of stiffness Ks has a given SWS.
 
     Parameters
@@ -132,7 +145,8 @@ class AbsorberDesign:
     evaluations: int
 
 
-def optimal_absorber(vehicle, absorber_mass, road, band, start, sws_target=None):
+def optimal_absorber(vehicle: QuarterCar, absorber_mass: float, road: Road, band: Band, start: Sequence[float],
+                     sws_target: float | None = None) -> AbsorberDesign:
     """Suspension and absorber parameters of least r.m.s. dynamic tyre load (section 4.3).
 
     The search runs over the logarithms of the parameters, so every trial is
@@ -197,7 +211,8 @@ FIRST_ABSORBER_DAMPING = 0.2
 FALLBACK_ABSORBER_RATE, FALLBACK_ABSORBER_DAMPING = 3000.0, 50.0
 
 
-def absorber_sweep(vehicle, absorber_ratios, road, band, log=None):
+def absorber_sweep(vehicle: QuarterCar, absorber_ratios: Sequence[float], road: Road, band: Band,
+                   log: Logger | None = None) -> list[tuple[float, AbsorberDesign]]:
     """The least-DTL system at each absorber mass ratio ma/mw, each search warm-started from the last.
 
     The first search (ratio 0, the two-mass system, if given) starts from fn = 1 Hz; the first absorber is tuned
@@ -234,7 +249,7 @@ def absorber_sweep(vehicle, absorber_ratios, road, band, log=None):
     return designs
 
 
-def absorber_start(swept, ks, cs, absorber_mass):
+def absorber_start(swept: Sequence[float | None], ks: float, cs: float, absorber_mass: float) -> tuple[float, ...]:
     """Start of a single absorber search: a swept design of the same absorber, else the given two-mass Ks, Cs
     with a moderate absorber.
 
@@ -257,7 +272,8 @@ def absorber_start(swept, ks, cs, absorber_mass):
     return (ks, cs, absorber_mass * FALLBACK_ABSORBER_RATE, FALLBACK_ABSORBER_DAMPING)
 
 
-def absorber_comparison(vehicle, base, optima, comparison, published, road, band):
+def absorber_comparison(vehicle: QuarterCar, base: Mapping, optima: pd.DataFrame, comparison: Mapping,
+                        published: Mapping, road: Road, band: Band) -> tuple:
     """Section 4.3's comparison: a two-mass system against the least-DTL absorber system at its working space.
 
     The absorber system both as the search finds it (its SWS is the thesis's "same" working space) and

@@ -11,6 +11,11 @@ import numpy as np
 from ..linear import evaluate
 
 if TYPE_CHECKING:
+    from collections.abc import Callable, Sequence
+    import numpy.typing as npt
+    import pandas as pd
+    from ..linear import Band
+    from ..road import Road
     from collections.abc import Iterable
 
 
@@ -130,7 +135,7 @@ class DesignProblem:
         return self.starts[ok], labels, dropped
 
 
-def linear_structure(model_of, road, band):
+def linear_structure(model_of: Callable, road: Road, band: Band) -> Callable:
     """A batch evaluator for linear designs: X (n, p) -> Metrics through the one linear evaluator.
 
     Parameters
@@ -148,7 +153,7 @@ def linear_structure(model_of, road, band):
     return lambda X: evaluate(model_of(np.asarray(X, dtype=float)), road, band, require_stable=False)
 
 
-def gain_bounds(names, displacement, velocity):
+def gain_bounds(names: Sequence, displacement: float, velocity: float) -> Bounds:
     """Symmetric bounds |k| <= displacement on the two displacement gains and |k| <= velocity on the two velocity gains.
 
     Parameters
@@ -189,8 +194,9 @@ def corrections_for(entries: Iterable[dict], table: str) -> dict[tuple[str, int]
             for e in entries if e["table"] == table}
 
 
-def table_problems(thesis, parameters, targets, corrections, weight_family, spread_starts, spread, seed,
-                   table="table"):
+def table_problems(thesis: pd.DataFrame, parameters: Sequence[str], targets: Callable, corrections: dict,
+                   weight_family: pd.DataFrame | None, spread_starts: int, spread: float, seed: int,
+                   table: str = "table") -> tuple:
     """One :class:`DesignProblem` per row of a published design table.
 
     Each row's targets are its printed SWS (an equality) and DTL (an upper limit), unless
@@ -249,7 +255,7 @@ def table_problems(thesis, parameters, targets, corrections, weight_family, spre
     return problems, notes
 
 
-def ensemble_ci_pct(values, confidence):
+def ensemble_ci_pct(values: npt.ArrayLike, confidence: float) -> np.ndarray:
     """Half-width of the confidence interval of the mean over ensembles, in per cent of the mean.
 
     Student's t interval: t_{(1 + confidence)/2, n-1} s / sqrt(n), s the sample standard deviation.

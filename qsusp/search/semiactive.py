@@ -1,6 +1,10 @@
 """Semi-active weight searches (chapter 6): the parent active law whose semi-active version meets an SWS
 and a DTL."""
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 import logging
 import time
 from dataclasses import dataclass
@@ -13,6 +17,13 @@ from ..optimal import quarter_car_full_state, quarter_car_limited_state
 from .outcome import weight_family_outcome
 from .tables import design_table
 from .weights import sweep_distances, weights_for_targets
+
+if TYPE_CHECKING:
+    from collections.abc import Mapping
+    from typing import Any
+    import numpy.typing as npt
+    import pandas as pd
+    from ..vehicle import QuarterCar
 
 
 __all__ = ["SemiActiveDesign", "semiactive_design_start", "semiactive_design_for_targets", "semiactive_design_starts",
@@ -44,7 +55,8 @@ class SemiActiveDesign:
     search: object
 
 
-def semiactive_design_start(log_q, sws, dtl, sws_target, dtl_target):
+def semiactive_design_start(log_q: np.ndarray, sws: np.ndarray, dtl: np.ndarray, sws_target: float,
+                            dtl_target: float) -> tuple:
     """Starting log-weights for a target search, interpolated in a sweep of semi-active results.
 
     The sweep's log(q1, q2) are interpolated linearly over its (log SWS, log DTL) scatter;
@@ -76,10 +88,11 @@ def semiactive_design_start(log_q, sws, dtl, sws_target, dtl_target):
     return np.asarray(log_q, dtype=float)[nearest], False, nearest
 
 
-def semiactive_design_for_targets(vehicle, family, profiles, sample_rate, sws_target, dtl_target, log_q0, *, speed,
-                                  form, gtol, rtol, diff_step, noise_intensity, alpha=None, K0=None,
-                                  name="semi-active design",
-                                  **simulation):
+def semiactive_design_for_targets(vehicle: QuarterCar, family: str, profiles: npt.ArrayLike, sample_rate: float,
+                                  sws_target: float, dtl_target: float, log_q0: npt.ArrayLike, *, speed: float,
+                                  form: str, gtol: float, rtol: float, diff_step: float, noise_intensity: float,
+                                  alpha: float | None = None, K0: npt.ArrayLike | None = None,
+                                  name: str = "semi-active design", **simulation: Any) -> SemiActiveDesign:
     """The parent active law whose semi-active version has a given r.m.s. SWS and DTL.
 
     For ``full_state`` the parent family is the full-state Riccati law of weights
@@ -160,7 +173,7 @@ def semiactive_design_for_targets(vehicle, family, profiles, sample_rate, sws_ta
     return SemiActiveDesign(float(q1), float(q2), law.gains, run(law.gains), search)
 
 
-def semiactive_design_starts(sweep, sws_target, dtl_target, starts):
+def semiactive_design_starts(sweep: pd.DataFrame, sws_target: float, dtl_target: float, starts: int) -> tuple:
     """The starts of a row's searches: the interpolated start, then the sweep points nearest the targets on other
     q1 lines (the weights-to-metrics map folds, so one start can miss the best comfort).
 
@@ -191,8 +204,9 @@ def semiactive_design_starts(sweep, sws_target, dtl_target, starts):
     return inside, nearest, [(start, nearest)] + [(log_q[i], i) for i in others]
 
 
-def semiactive_design_table(vehicle, family, profiles, sample_rate, thesis, sweep, table, *, speed, form, alpha,
-                            noise_intensity, design, simulation):
+def semiactive_design_table(vehicle: QuarterCar, family: str, profiles: npt.ArrayLike, sample_rate: float,
+                            thesis: pd.DataFrame, sweep: pd.DataFrame, table: str, *, speed: float, form: str,
+                            alpha: float, noise_intensity: float, design: Mapping, simulation: Mapping) -> pd.DataFrame:
     """One of Tables 6.1-6.3 by the thesis's method: for each row, the parent law whose semi-active version meets
     the row's SWS and DTL; of the searches from several starts the best comfort is kept.
 

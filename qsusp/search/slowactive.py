@@ -1,5 +1,9 @@
 """Slow-active weight searches (chapter 7)."""
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 import logging
 import time
 from dataclasses import dataclass
@@ -13,6 +17,15 @@ from ..slowactive import SlowActiveLaw, law_settings, optimal_law, slow_active
 from .outcome import OUTCOME_COLUMNS, weight_family_outcome
 from .tables import COMPARED_COLUMNS, design_table
 from .weights import weights_for_targets
+
+if TYPE_CHECKING:
+    from collections.abc import Mapping
+    from typing import Any
+    import numpy.typing as npt
+    import pandas as pd
+    from ..linear import Band
+    from ..road import Road
+    from ..vehicle import QuarterCar
 
 
 __all__ = ["SlowActiveDesign", "slowactive_design_for_targets", "slowactive_search_settings",
@@ -50,9 +63,11 @@ class SlowActiveDesign:
     evaluations: int = 0
 
 
-def slowactive_design_for_targets(vehicle, ks, cs, fc, sws_target, dtl_target, road, band, road_rate, log_q1_lines,
-                                  log_q2_scan, *, q3, noise_intensity, control_weight, rtol, diff_step, name=None,
-                                  **options):
+def slowactive_design_for_targets(vehicle: QuarterCar, ks: float, cs: float, fc: float, sws_target: float,
+                                  dtl_target: float, road: Road, band: Band, road_rate: float,
+                                  log_q1_lines: npt.ArrayLike, log_q2_scan: npt.ArrayLike, *, q3: float,
+                                  noise_intensity: float, control_weight: float, rtol: float, diff_step: float,
+                                  name: str | None = None, **options: Any) -> SlowActiveDesign:
     """Weights (q1, q2; q3 fixed) whose optimal law has the given SWS and DTL on the evaluation road.
 
     Each trial optimises the law (:func:`optimal_law`, started from the last converged
@@ -215,7 +230,7 @@ def _dtl_crossings(trials, valid, targets, name, solver):
     return solutions
 
 
-def slowactive_search_settings(section, road):
+def slowactive_search_settings(section: Mapping, road: Mapping) -> dict:
     """Keyword arguments of :func:`slowactive_design_for_targets` from the config, built once.
 
     Parameters
@@ -234,7 +249,8 @@ def slowactive_search_settings(section, road):
                 q3=section["body_force_weight"], rtol=section["design_rtol"], diff_step=section["design_diff_step"])
 
 
-def slowactive_design_table(vehicle, thesis, fc, road, band, settings):
+def slowactive_design_table(vehicle: QuarterCar, thesis: pd.DataFrame, fc: float, road: Road, band: Band,
+                            settings: dict) -> pd.DataFrame:
     """Table 7.1 by the thesis's method: for each row's printed Ks and Cs, the weights (q1, q2; q3 fixed) whose
     optimal law meets the row's SWS and DTL, or, where none does, its SWS with the DTL nearest to the row's.
 

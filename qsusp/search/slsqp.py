@@ -1,5 +1,9 @@
 """Best designs on smooth structures (the linear systems): a seeded screen, then SLSQP from the best starts."""
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 import time
 from dataclasses import dataclass
 
@@ -7,6 +11,11 @@ import numpy as np
 from scipy import optimize
 
 from .outcome import _Counter, _scales, _select
+
+if TYPE_CHECKING:
+    from collections.abc import Callable, Sequence
+    from .outcome import DesignOutcome
+    from .problems import Bounds, DesignProblem
 
 
 __all__ = ["SLSQPSettings", "slsqp_designs"]
@@ -96,7 +105,8 @@ def _slsqp(evaluate_, x0, bounds, targets, scale, rcp_ref, settings):
     return seen, result.message
 
 
-def slsqp_designs(structure, problems, bounds, settings):
+def slsqp_designs(structure: Callable, problems: Sequence[DesignProblem], bounds: Bounds,
+                  settings: SLSQPSettings) -> list[DesignOutcome]:
     """Best designs of a smooth structure, one problem after another.
 
     For each problem: a seeded population around its starts is screened in one batched

@@ -1,6 +1,10 @@
 """Best designs on noisy, batch-efficient structures (the semi-active simulations): a batched
 trust-region quadratic response surface, every start of every row simulated in one call per iteration."""
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 import time
 from dataclasses import dataclass
 
@@ -8,6 +12,12 @@ import numpy as np
 from scipy import optimize
 
 from .outcome import _scales, _select
+
+if TYPE_CHECKING:
+    from collections.abc import Callable, Sequence
+    from ..linear import Metrics
+    from .outcome import DesignOutcome
+    from .problems import Bounds, DesignProblem
 
 
 __all__ = ["SurrogateSettings", "surrogate_designs"]
@@ -90,7 +100,8 @@ def _surrogate_step(d, y, targets, lo, hi):
     return np.clip(result.x, lo, hi)
 
 
-def surrogate_designs(structure, problems, bounds, settings):
+def surrogate_designs(structure: Callable[[np.ndarray], Metrics], problems: Sequence[DesignProblem], bounds: Bounds,
+                      settings: SurrogateSettings) -> list[DesignOutcome]:
     """Best designs of a batch-efficient structure, every problem and start advanced together.
 
     A trust-region response-surface method: each start of each problem has a centre and a

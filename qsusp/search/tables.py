@@ -5,9 +5,16 @@ published row -> :class:`DesignOutcome`) on every row and writes the outcomes be
 best-design tables have theirs in :mod:`.best_tables`.
 """
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 import pandas as pd
 
 from ..io import GAIN_COLUMNS, attach_thesis
+
+if TYPE_CHECKING:
+    from collections.abc import Callable, Sequence
 
 
 __all__ = ["COMPARED_COLUMNS", "design_table"]
@@ -16,7 +23,8 @@ __all__ = ["COMPARED_COLUMNS", "design_table"]
 COMPARED_COLUMNS = [*GAIN_COLUMNS, "rcp", "dtl_n", "sws_cm"]
 
 
-def design_table(thesis, solve_row, carried=(), columns=None, compared=COMPARED_COLUMNS):
+def design_table(thesis: pd.DataFrame, solve_row: Callable, carried: Sequence[str] = (),
+                 columns: Sequence[str] | None = None, compared: Sequence[str] = COMPARED_COLUMNS) -> pd.DataFrame:
     """A thesis-method design table: one search per published row, the outcomes beside the published values.
 
     Parameters

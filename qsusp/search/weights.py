@@ -12,6 +12,7 @@ from scipy import optimize
 from ..errors import InfeasibleDesignError, QsuspError
 
 if TYPE_CHECKING:
+    from collections.abc import Callable
     import numpy.typing as npt
 
 
@@ -53,8 +54,9 @@ class WeightSearch:
         return np.exp(self.log_weights)
 
 
-def weights_for_targets(metrics_of_log_weights, targets, log_w0, name, *, rtol, diff_step, bounds=None,
-                        closest=False):
+def weights_for_targets(metrics_of_log_weights: Callable, targets: npt.ArrayLike, log_w0: npt.ArrayLike, name: str, *,
+                        rtol: float, diff_step: float, bounds: tuple[npt.ArrayLike, npt.ArrayLike] | None = None,
+                        closest: bool = False) -> WeightSearch:
     """Weights (in log space) at which an optimal law's metrics equal their targets.
 
     Solves log(m_i(log w) / t_i) = 0, i = 1..n, for n log-weights: first Powell's hybrid
@@ -141,7 +143,7 @@ def weights_for_targets(metrics_of_log_weights, targets, log_w0, name, *, rtol, 
     raise InfeasibleDesignError(name, f"targets {targets} not met: {where}{detail}")
 
 
-def nearest_sweep_point(points, targets):
+def nearest_sweep_point(points: npt.ArrayLike, targets: npt.ArrayLike) -> int:
     """Index of the sweep point nearest to the targets, by distance in the logarithms of the metrics.
 
     The one "nearest start" of the weight searches (chapters 5-7): a sweep maps weights to metrics, and the

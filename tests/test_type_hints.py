@@ -1,0 +1,86 @@
+"""Every public function of qsusp (the functions in each module's ``__all__``) annotates its parameters and return.
+
+The modules postpone annotations (``from __future__ import annotations``) and import the names used only in
+annotations under ``if TYPE_CHECKING:``, so that annotating costs no import at run time (the command line imports
+no pandas; a rule's hashed modules stay the modules it runs). Each annotation is therefore evaluated here in the
+module's namespace with its ``TYPE_CHECKING`` imports run: a misspelt or unimported name fails, as it would for a
+type checker.
+"""
+
+import ast
+import importlib
+import inspect
+from pathlib import Path
+
+import pytest
+
+from test_docstrings import public_objects
+
+PUBLIC_FUNCTIONS = [(module, name, obj) for module, name, obj in public_objects() if inspect.isfunction(obj)]
+
+
+def missing_annotations(function):
+    """The parameters of ``function`` without an annotation, and ``"return"`` if its return has none.
+
+    Parameters
+    ----------
+    function : callable
+
+    Returns
+    -------
+    list of str
+    """
+    signature = inspect.signature(function)
+    missing = [name for name, p in signature.parameters.items() if p.annotation is inspect.Parameter.empty]
+    return missing + (["return"] if signature.return_annotation is inspect.Signature.empty else [])
+
+
+def _type_checking_namespace(module):
+    """The module's globals with the imports of its top-level ``if TYPE_CHECKING:`` blocks run."""
+    namespace = dict(vars(module))
+    tree = ast.parse(Path(module.__file__).read_text())
+    for node in tree.body:
+        if isinstance(node, ast.If) and isinstance(node.test, ast.Name) and node.test.id == "TYPE_CHECKING":
+            block = ast.Module(body=[n for n in node.body if isinstance(n, (ast.Import, ast.ImportFrom))],
+                               type_ignores=[])
+            namespace["__package__"] = module.__package__
+            exec(compile(block, module.__file__, "exec"), namespace)
+    return namespace
+
+
+def unresolved_annotations(function, namespace):
+    """(name, annotation, error) of each annotation of ``function`` that does not evaluate in ``namespace``."""
+    found = []
+    for name, annotation in function.__annotations__.items():
+        if isinstance(annotation, str):
+            try:
+                eval(annotation, namespace)  # noqa: S307 (the library's own annotation text)
+            except Exception as error:  # noqa: BLE001 (any failure is the finding)
+                found.append((name, annotation, f"{type(error).__name__}: {error}"))
+    return found
+
+
+def test_the_public_api_is_found():
+    modules = {module for module, _, _ in PUBLIC_FUNCTIONS}
+    assert len(PUBLIC_FUNCTIONS) > 200 and {"qsusp.linear", "qsusp.search.best", "qsusp.cli"} <= modules
+
+
+@pytest.mark.parametrize("function", [pytest.param(obj, id=f"{module}.{name}") for module, name, obj in PUBLIC_FUNCTIONS])
+def test_public_function_is_annotated(function):
+    assert missing_annotations(function) == [], f"{function.__qualname__}: parameters or return not annotated"
+    namespace = _type_checking_namespace(importlib.import_module(function.__module__))
+    assert unresolved_annotations(function, namespace) == []
+
+
+def test_the_checks_see_a_missing_or_misspelt_annotation():
+    namespace = {"__name__": "example"}
+    exec("from __future__ import annotations\n"
+         "def bare(a, b: int): ...\n"
+         "def unreturned(a: int): ...\n"
+         "def misspelt(a: Bnad) -> int: ...\n"
+         "def complete(a: int | None, *args: float, **kw: str) -> list[int]: ...\n", namespace)
+    assert missing_annotations(namespace["bare"]) == ["a", "return"]
+    assert missing_annotations(namespace["unreturned"]) == ["return"]
+    assert missing_annotations(namespace["complete"]) == []
+    assert [a for a, _, _ in unresolved_annotations(namespace["misspelt"], namespace)] == ["a"]
+    assert unresolved_annotations(namespace["complete"], namespace) == []
