@@ -109,3 +109,29 @@ def study(tmp_path_factory):
     for path in configs:
         config = merged(config, yaml.safe_load(path.read_text()))
     return Study(outdir, configs, config)
+
+
+@pytest.fixture(scope="session")
+def finished_copy(tmp_path_factory):
+    """A copy of the workflow (thesis config) whose every output is present and recorded as up to date: the
+    outputs are created empty, then ``--touch --forceall`` records each job's params as Snakemake would.
+
+    Defined here, once for the session, so that the rerun-trigger and key-matrix tests share one copy (a fixture
+    imported into two test modules would be built once for each).
+
+    Returns
+    -------
+    (Path, dict)
+        The copy's root, and output file -> the rule that writes it.
+    """
+    from workflow_copy import _copy_workflow, file_rules, planned_rules, snakemake_in
+
+    root = tmp_path_factory.mktemp("rerun") / "repo"
+    _copy_workflow(root)
+    outputs = file_rules(root)
+    for path in outputs:
+        (root / path).parent.mkdir(parents=True, exist_ok=True)
+        (root / path).touch()
+    snakemake_in(root, "--touch", "--forceall")
+    assert planned_rules(snakemake_in(root, "-n")) == set()
+    return root, outputs

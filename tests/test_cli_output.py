@@ -6,6 +6,7 @@ import sys
 from pathlib import Path
 
 import pytest
+from conftest import HANG_GUARD_S
 
 from qsusp.cli import EXIT_BAD_INPUT, EXIT_OUTPUT, main
 
@@ -16,7 +17,7 @@ PASSIVE = ["passive", "--fn", "1.0", "--gamma", "0.4"]
 def _qsusp(args, **kwargs):
     env = {**os.environ, "PYTHONPATH": str(ROOT)}
     return subprocess.run([sys.executable, "-m", "qsusp.cli", *args], capture_output=kwargs.pop("capture", True),
-                          text=True, timeout=120, env=env, cwd=ROOT, **kwargs)
+                          text=True, timeout=HANG_GUARD_S, env=env, cwd=ROOT, **kwargs)
 
 
 def _one_line(stderr):
@@ -27,7 +28,7 @@ def _one_line(stderr):
 @pytest.mark.parametrize("args", [PASSIVE, ["check", "config.yaml"]])
 def test_closed_stdout_is_one_line_and_exit_4(args):
     result = subprocess.run([sys.executable, "-m", "qsusp.cli", *args], stdout=None, stderr=subprocess.PIPE,
-                            text=True, timeout=120, cwd=ROOT, env={**os.environ, "PYTHONPATH": str(ROOT)},
+                            text=True, timeout=HANG_GUARD_S, cwd=ROOT, env={**os.environ, "PYTHONPATH": str(ROOT)},
                             preexec_fn=lambda: os.close(1))
     assert result.returncode == EXIT_OUTPUT
     assert "cannot write the output: standard output is closed" in _one_line(result.stderr)
@@ -49,7 +50,7 @@ def test_broken_pipe_is_one_line_and_exit_4():
     process = subprocess.Popen([sys.executable, "-m", "qsusp.cli", *PASSIVE], stdout=write, stderr=subprocess.PIPE,
                                text=True, cwd=ROOT, env=env)
     os.close(write)
-    _, stderr = process.communicate(timeout=120)
+    _, stderr = process.communicate(timeout=HANG_GUARD_S)
     assert process.returncode == EXIT_OUTPUT
     assert "cannot write the output: broken pipe" in _one_line(stderr)
 

@@ -8,6 +8,7 @@ import time
 from pathlib import Path
 
 import pytest
+from conftest import HANG_GUARD_S
 
 from qsusp.cli import main
 from qsusp.config import MAX_YAML_VALUES, load_schema, load_yaml, validate_config, workflow_config
@@ -52,13 +53,17 @@ def test_merge_keys_may_be_overridden_without_a_duplicate(tmp_path):
     assert load_yaml(path)["road"] == {"speed": 30.0, "roughness": 1.0}
 
 
-def test_alias_bomb_is_refused_in_milliseconds(tmp_path):
+#: CPU seconds (of this process, so other work on the machine does not count) within which an alias bomb must be
+#: refused: walking its 9**9 values takes minutes, refusing it milliseconds, so the bound is far from both.
+EXPANSION_CPU_S = 5.0
+
+def test_alias_bomb_is_refused_before_it_expands(tmp_path):
     path = _write(tmp_path, "bomb.yaml", _alias_bomb())
     assert path.stat().st_size < 600
-    start = time.perf_counter()
+    start = time.process_time()
     with pytest.raises(ConfigError, match=f"more than {MAX_YAML_VALUES:,} values through its aliases"):
         load_yaml(path)
-    assert time.perf_counter() - start < 0.5
+    assert time.process_time() - start < EXPANSION_CPU_S
 
 
 def test_alias_bomb_built_in_python_is_refused_before_any_walk(config):
@@ -67,10 +72,10 @@ def test_alias_bomb_built_in_python_is_refused_before_any_walk(config):
         leaf = [leaf] * 9  # shared references: 9**9 values, a few hundred objects
     bad = copy.deepcopy(config)
     bad["passive"]["map_gammas"] = leaf
-    start = time.perf_counter()
+    start = time.process_time()
     with pytest.raises(ConfigError, match="more than"):
         validate_config(bad, SCHEMA)
-    assert time.perf_counter() - start < 0.5
+    assert time.process_time() - start < EXPANSION_CPU_S
     bad = copy.deepcopy(config)
     bad["bomb"] = leaf
     with pytest.raises(ConfigError, match="^bomb: unknown key"):
@@ -159,7 +164,7 @@ def test_workflow_config_rereads_every_file_and_merges_cli_settings(tmp_path):
 def test_snakemake_refuses_a_duplicate_key_in_a_configfile_before_any_job(tmp_path):
     dup = _write(tmp_path, "dup.yaml", f"outdir: {tmp_path / 'a'}\nroad: {{speed: 30.0}}\noutdir: {tmp_path / 'b'}\n")
     result = subprocess.run([sys.executable, "-m", "snakemake", "-n", "--configfile", str(dup)], cwd=ROOT,
-                            capture_output=True, text=True, timeout=300)
+                            capture_output=True, text=True, timeout=HANG_GUARD_S)
     assert result.returncode != 0
     assert "duplicate key 'outdir' (first at line 1, again at line 3" in result.stdout + result.stderr
     assert not (tmp_path / "a").exists() and not (tmp_path / "b").exists()

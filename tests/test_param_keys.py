@@ -8,12 +8,13 @@ library function is read there). A rule that is given a whole section but reads 
 
 import os
 import re
+from concurrent.futures import ThreadPoolExecutor
 
 import pytest
 import yaml
 
 from qsusp.provenance import library_modules
-from test_rerun_triggers import ROOT, finished_copy, params_changed, rule_scripts  # noqa: F401 (fixture)
+from workflow_copy import ROOT, params_changed, rule_scripts
 
 
 def numeric_leaves(config, path=()):
@@ -74,17 +75,39 @@ def reads(rule_script, key):
     return any(pattern.search(path.read_text()) for path in sources)
 
 
+def _variant_changes(root, path):
+    """The rules whose params a one-key variant of the copy's config changes (None: no other value passes), or the
+    error of asking Snakemake (raised by the key's test, not by the fixture, so one key fails alone)."""
+    variant = _changed_variant(yaml.safe_load((root / "config.yaml").read_text()), path)
+    if variant is None:
+        return None
+    variant_file = root / f"variant_{'_'.join(path)}.yaml"
+    variant_file.write_text(yaml.safe_dump(variant))
+    try:
+        return params_changed(root, "--configfile", str(variant_file))
+    except AssertionError as error:
+        return error
+
+
+@pytest.fixture(scope="module")
+def key_changes(finished_copy):
+    """Key path -> what :func:`_variant_changes` found: the read-only ``--summary`` runs, one per key, side by side
+    on the machine's cores (each is one single-threaded Snakemake process)."""
+    root, _ = finished_copy
+    with ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
+        return dict(zip(LEAVES, pool.map(lambda path: _variant_changes(root, path), LEAVES)))
+
+
 @pytest.mark.workflow
 @pytest.mark.slow
 @pytest.mark.parametrize("path", LEAVES, ids=[".".join(p) for p in LEAVES])
-def test_a_key_reruns_only_rules_that_read_it(finished_copy, path):  # noqa: F811
+def test_a_key_reruns_only_rules_that_read_it(finished_copy, key_changes, path):
     root, _ = finished_copy
-    variant = _changed_variant(yaml.safe_load((root / "config.yaml").read_text()), path)
-    if variant is None:
+    changed = key_changes[path]
+    if changed is None:
         pytest.skip(f"no other value of {'.'.join(path)} passes validation")
-    variant_file = root / f"variant_{'_'.join(path)}.yaml"
-    variant_file.write_text(yaml.safe_dump(variant))
-    changed = params_changed(root, "--configfile", str(variant_file))
+    if isinstance(changed, Exception):
+        raise changed
     scripts = rule_scripts(root)
     print(".".join(path), "->", " ".join(sorted(changed)))
     assert not {rule for rule in changed if not reads(scripts[rule], path[-1])}

@@ -8,70 +8,103 @@ each core module in a copy of the workflow whose outputs are all up to date and 
 plans.
 """
 
-import ast
 import json
 import os
 import re
-import shutil
 import subprocess
 import sys
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import pytest
+from conftest import HANG_GUARD_S
 
 from qsusp.provenance import library_module_names
+from workflow_copy import _RULE, _SCRIPT, descendants, params_changed, planned_rules, rule_scripts, snakemake_in, summary
 
 ROOT = Path(__file__).resolve().parents[1]
 SCRIPTS = sorted((ROOT / "workflow" / "scripts").glob("*.py"))
 
-#: Run in a fresh interpreter: the script's imports, then the function-level imports of the loaded qsusp modules.
+#: Run in one interpreter: import the third-party packages that qsusp and the scripts import (never a qsusp
+#: module), then fork one child per script, so that each child starts with no qsusp module loaded, as a fresh
+#: interpreter does, without importing the scientific stack again. A child runs its script's import statements,
+#: then the imports inside the functions of every qsusp module loaded (they run when those functions are called),
+#: until nothing new loads, and prints one JSON line: the script and the qsusp modules loaded.
 _LOADER = r"""
-import ast, json, sys
+import ast, json, os, pathlib, sys
+
+def imports(path):
+    return [node for node in ast.walk(ast.parse(pathlib.Path(path).read_text()))
+            if isinstance(node, (ast.Import, ast.ImportFrom))]
 
 def run_imports(nodes, name, package):
     for node in nodes:
         exec(compile(ast.Module(body=[node], type_ignores=[]), name, "exec"),
              {"__name__": name, "__package__": package})
 
-script = sys.argv[1]
-run_imports([node for node in ast.walk(ast.parse(open(script).read()))
-             if isinstance(node, (ast.Import, ast.ImportFrom))], "__main__", None)
-done = set()
-while True:
-    pending = sorted(name for name in sys.modules if name.split(".")[0] == "qsusp" and name not in done)
-    if not pending:
-        break
-    for name in pending:
-        done.add(name)
-        module = sys.modules[name]
-        functions = [node for node in ast.walk(ast.parse(open(module.__file__).read()))
-                     if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef))]
-        run_imports([inner for function in functions for inner in ast.walk(function)
-                     if isinstance(inner, (ast.Import, ast.ImportFrom))], name, module.__package__)
-print(json.dumps(sorted(done)))
+package_dir, scripts = pathlib.Path(sys.argv[1]), sys.argv[2:]
+third_party = set()
+for path in [*package_dir.rglob("*.py"), *scripts]:
+    for node in imports(path):
+        if isinstance(node, ast.Import):
+            third_party.update(alias.name for alias in node.names)
+        elif node.module and not node.level:
+            third_party.add(node.module)
+for name in sorted(third_party):
+    if name.split(".")[0] not in ("qsusp", "__future__"):
+        try:
+            __import__(name)
+        except ImportError:
+            pass  # an optional package (the child then fails to import it exactly as a fresh interpreter would)
+assert not [name for name in sys.modules if name.split(".")[0] == "qsusp"], "a package imported qsusp"
+sys.stdout.flush()
+for script in scripts:
+    pid = os.fork()
+    if pid == 0:
+        try:
+            run_imports(imports(script), "__main__", None)
+            done = set()
+            while True:
+                pending = sorted(name for name in sys.modules if name.split(".")[0] == "qsusp" and name not in done)
+                if not pending:
+                    break
+                for name in pending:
+                    done.add(name)
+                    module = sys.modules[name]
+                    functions = [node for node in ast.walk(ast.parse(open(module.__file__).read()))
+                                 if isinstance(node, (ast.FunctionDef, ast.AsyncFunctionDef))]
+                    run_imports([inner for function in functions for inner in ast.walk(function)
+                                 if isinstance(inner, (ast.Import, ast.ImportFrom))], name, module.__package__)
+            print(json.dumps([script, sorted(done)]))
+            sys.stdout.flush()
+            os._exit(0)
+        except BaseException:
+            import traceback
+            traceback.print_exc()
+            sys.stderr.flush()
+            os._exit(1)
+    _, status = os.waitpid(pid, 0)
+    if status:
+        sys.exit(f"loading the imports of {script} failed")
 """
 
 
 def _environment():
-    return {**os.environ, "PYTHONPATH": str(ROOT)}
-
-
-def _loaded(script):
-    result = subprocess.run([sys.executable, "-c", _LOADER, str(script)], capture_output=True, text=True,
-                            cwd=ROOT.parent, env=_environment(), timeout=300)
-    assert result.returncode == 0, result.stderr[-2000:]
-    return set(json.loads(result.stdout)) - {"qsusp"}
+    return {**os.environ, "PYTHONPATH": str(ROOT), "MPLBACKEND": "Agg"}
 
 
 @pytest.fixture(scope="session")
 def loaded_modules():
     """Script name -> the qsusp modules it runs (the package's own ``__init__`` left out), measured."""
-    with ThreadPoolExecutor(max_workers=2) as pool:
-        return dict(zip((script.stem for script in SCRIPTS), pool.map(_loaded, SCRIPTS)))
+    result = subprocess.run([sys.executable, "-c", _LOADER, str(ROOT / "qsusp"), *map(str, SCRIPTS)],
+                            capture_output=True, text=True, cwd=ROOT.parent, env=_environment(), timeout=HANG_GUARD_S)
+    assert result.returncode == 0, result.stderr[-2000:]
+    found = dict(json.loads(line) for line in result.stdout.splitlines())
+    assert sorted(found) == sorted(map(str, SCRIPTS))
+    return {Path(script).stem: set(modules) - {"qsusp"} for script, modules in found.items()}
 
 
-@pytest.mark.workflow  # 42 fresh interpreters importing the scientific stack: minutes on a shared machine
+@pytest.mark.workflow
 @pytest.mark.slow
 def test_every_script_hashes_exactly_the_modules_it_loads(loaded_modules):
     cache = {}
@@ -120,117 +153,42 @@ def test_resolver_follows_lazy_exports_subpackages_and_deferred_imports(tmp_path
     assert found("import pkg\nimport numpy\n") == set()
 
 
-# --- which rules a dry run plans after editing a module -------------------------------------------------------
+# --- which rules a dry run plans after editing a module (on conftest's finished_copy) -------------------------
 
-_RULE = re.compile(r"^rule (\w+):(.*?)(?=^rule |^use rule |\Z)", re.M | re.S)
-_USE_RULE = re.compile(r"^use rule (\w+) as (\w+)", re.M)
-_SCRIPT = re.compile(r"\{SCRIPTS\}/(\w+)\.py")
-
-
-def rule_scripts(root=ROOT):
-    """Rule name -> its script's name, read from the rule files (``use rule a as b`` runs a's script)."""
-    found, derived = {}, []
-    for path in sorted((root / "workflow" / "rules").glob("*.smk")):
-        text = path.read_text()
-        for name, body in _RULE.findall(text):
-            script = _SCRIPT.search(body)
-            if script:
-                found[name] = script.group(1)
-        derived += _USE_RULE.findall(text)
-    for parent, name in derived:
-        if parent in found:
-            found[name] = found[parent]
-    return found
+#: The core modules edited, one at a time.
+EDITED_MODULES = ("linear", "road", "vehicle", "models", "weighting")
 
 
-def _copy_workflow(target):
-    ignore = shutil.ignore_patterns(".git", ".snakemake", "results", ".venv*", "tests", "__pycache__", "*.egg-info")
-    shutil.copytree(ROOT, target, ignore=ignore)
+@pytest.fixture(scope="module")
+def module_edits(finished_copy):
+    """Module -> (rules whose params changed, rules a dry run plans) after appending a comment to it in the copy.
 
-
-def snakemake_in(root, *args):
-    result = subprocess.run([sys.executable, "-m", "snakemake", "--cores", "1", "--nolock", *args],
-                            cwd=root, capture_output=True, text=True, timeout=600,
-                            env={**os.environ, "PYTHONPATH": str(root)})
-    assert result.returncode == 0, result.stderr[-3000:]
-    return result
-
-
-def planned_rules(result):
-    """Rules of a dry run's job table (empty when there is nothing to do)."""
-    text = result.stdout + result.stderr
-    if "Nothing to be done" in text:
-        return set()
-    table = text.split("Job stats:")[1].split("total")[0].splitlines()[3:]
-    return {line.split()[0] for line in table if line.strip()} - {"all"}
-
-
-def summary(root, *args):
-    """Output file -> (its rule, its status) from ``snakemake --summary``."""
-    lines = snakemake_in(root, "--summary", *args).stdout.splitlines()
-    header = lines[0].split("\t")
-    rows = (line.split("\t") for line in lines[1:])
-    return {fields[0]: (fields[header.index("rule")], fields[header.index("status")]) for fields in rows if fields}
-
-
-def file_rules(root):
-    """Output file -> the rule that writes it."""
-    return {path: rule for path, (rule, _) in summary(root).items()}
-
-
-def params_changed(root, *args):
-    """The rules whose params differ from those recorded with their outputs.
-
-    (``--summary``'s status, not ``--list-changes params``: Snakemake 9.27 lists every recorded output there, changed
-    or not, as its ParamsChange iterates its files even when it holds no change.)
+    The two read-only Snakemake queries on one edited copy run side by side (2 cores); the edits one after the
+    other, each undone before the next.
     """
-    return {rule for rule, status in summary(root, *args).values() if status == "params changed"}
-
-
-def descendants(root, rules):
-    """The rules downstream of ``rules`` in the rule graph (they rerun because their inputs do)."""
-    dot = snakemake_in(root, "--rulegraph").stdout
-    names = dict(re.findall(r"^\s*(\d+)\[label = \"(\w+)\"", dot, re.M))
-    edges = [(names[a], names[b]) for a, b in re.findall(r"^\s*(\d+) -> (\d+)", dot, re.M)]
-    found, pending = set(), set(rules)
-    while pending:
-        rule = pending.pop()
-        for upstream, downstream in edges:
-            if upstream == rule and downstream not in found:
-                found.add(downstream)
-                pending.add(downstream)
+    root, _ = finished_copy
+    found = {}
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        for module in EDITED_MODULES:
+            source = root / "qsusp" / f"{module}.py"
+            original = source.read_bytes()
+            try:
+                source.write_bytes(original + b"\n# an edit\n")
+                changed = pool.submit(params_changed, root)
+                planned = pool.submit(lambda: planned_rules(snakemake_in(root, "-n")))
+                found[module] = changed.result(), planned.result()
+            finally:
+                source.write_bytes(original)
     return found
-
-
-@pytest.fixture(scope="session")
-def finished_copy(tmp_path_factory):
-    """A copy of the workflow (thesis config) whose every output is present and recorded as up to date: the
-    outputs are created empty, then ``--touch --forceall`` records each job's params as Snakemake would."""
-    root = tmp_path_factory.mktemp("rerun") / "repo"
-    _copy_workflow(root)
-    outputs = file_rules(root)
-    for path in outputs:
-        (root / path).parent.mkdir(parents=True, exist_ok=True)
-        (root / path).touch()
-    snakemake_in(root, "--touch", "--forceall")
-    assert planned_rules(snakemake_in(root, "-n")) == set()
-    return root, outputs
 
 
 @pytest.mark.workflow
 @pytest.mark.slow
-@pytest.mark.parametrize("module", ["linear", "road", "vehicle", "models", "weighting"])
-def test_editing_a_module_plans_exactly_the_rules_that_run_it(finished_copy, loaded_modules, module):
+@pytest.mark.parametrize("module", EDITED_MODULES)
+def test_editing_a_module_plans_exactly_the_rules_that_run_it(finished_copy, loaded_modules, module_edits, module):
     root, outputs = finished_copy
     users = {rule for rule, script in rule_scripts(root).items() if f"qsusp.{module}" in loaded_modules[script]}
-    source = root / "qsusp" / f"{module}.py"
-    original = source.read_bytes()
-    try:
-        source.write_bytes(original + b"\n# an edit\n")
-        changed = params_changed(root)
-        planned = planned_rules(snakemake_in(root, "-n"))
-    finally:
-        source.write_bytes(original)
+    changed, planned = module_edits[module]
     assert changed == users
     assert users <= planned <= users | descendants(root, users)
 
@@ -258,18 +216,15 @@ def test_rules_running_the_numba_simulator_declare_threads_and_pass_them_on():
 
 @pytest.mark.workflow
 @pytest.mark.slow
-def test_a_finished_study_reports_itself_current_and_an_edit_names_the_passive_rules(finished_copy):
+def test_a_finished_study_reports_itself_current_and_an_edit_names_the_passive_rules(finished_copy, module_edits):
     """The README's check: on a finished study --summary shows every output ok and --list-changes code/input list
     nothing; after an edit of the one linear evaluator the passive rules show "params changed"."""
     root, _ = finished_copy
-    assert {status for _, status in summary(root).values()} == {"ok"}
-    for change in ("code", "input"):
-        assert snakemake_in(root, "--list-changes", change).stdout.split() == []
-    source = root / "qsusp" / "linear.py"
-    original = source.read_bytes()
-    try:
-        source.write_bytes(original + b"\n# an edit\n")
-        changed = params_changed(root)
-    finally:
-        source.write_bytes(original)
+    with ThreadPoolExecutor(max_workers=2) as pool:
+        statuses = pool.submit(lambda: {status for _, status in summary(root).values()})
+        listed = list(pool.map(lambda change: snakemake_in(root, "--list-changes", change).stdout.split(),
+                               ("code", "input")))
+    assert statuses.result() == {"ok"}
+    assert listed == [[], []]
+    changed, _ = module_edits["linear"]
     assert {"passive_map", "passive_tables", "passive_absorber"} <= changed

@@ -7,6 +7,7 @@ import time
 
 import pandas as pd
 import pytest
+from conftest import HANG_GUARD_S
 
 from qsusp.io import atomic_path, remove_stale_temporaries, write_csv
 
@@ -39,7 +40,7 @@ def test_a_killed_process_leaves_nothing_after_the_rerun(tmp_path):
     target = tmp_path / "out.csv"
     code = ("import os, signal, sys; from qsusp.io import atomic_path\n"
             f"with atomic_path({str(target)!r}) as t:\n    t.write_text('half'); os.kill(os.getpid(), signal.SIGKILL)\n")
-    subprocess.run([sys.executable, "-c", code], env={**os.environ, "PYTHONPATH": os.getcwd()}, timeout=60)
+    subprocess.run([sys.executable, "-c", code], env={**os.environ, "PYTHONPATH": os.getcwd()}, timeout=HANG_GUARD_S)
     assert [p.name for p in tmp_path.iterdir()][0].startswith(".out.csv.")  # the killed job's temporary
     write_csv(pd.DataFrame({"a": [1]}), target)  # the rerun
     assert [p.name for p in tmp_path.iterdir()] == ["out.csv"]
