@@ -8,6 +8,7 @@ import signal
 import subprocess
 import sys
 import time
+from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
 import pandas as pd
@@ -117,10 +118,21 @@ def study_sha256(study):
     return tree_sha256(study.outdir)
 
 
+@pytest.fixture(scope="module")
+def bad_variant_runs(study, study_sha256, tmp_path_factory):
+    """Case -> the run of ``road`` and ``passive`` with that bad variant over the study's configs; the runs (each
+    refused before any job, so none writes) side by side on the machine's cores, after the study was hashed."""
+    folder = tmp_path_factory.mktemp("bad_variants")
+    run = lambda case: snakemake([*study.configs, variant_file(folder, case, BAD_VARIANTS[case][0])], "road",
+                                 "passive")
+    with ThreadPoolExecutor(max_workers=os.cpu_count() or 1) as pool:
+        return dict(zip(sorted(BAD_VARIANTS), pool.map(run, sorted(BAD_VARIANTS))))
+
+
 @pytest.mark.parametrize("case", sorted(BAD_VARIANTS))
-def test_bad_variant_starts_no_job_and_results_stay_byte_identical(study, study_sha256, tmp_path, case):
-    text, message = BAD_VARIANTS[case]
-    result = snakemake([*study.configs, variant_file(tmp_path, case, text)], "road", "passive")
+def test_bad_variant_starts_no_job_and_results_stay_byte_identical(study, study_sha256, bad_variant_runs, case):
+    _, message = BAD_VARIANTS[case]
+    result = bad_variant_runs[case]
     output = result.stdout + result.stderr
     assert result.returncode != 0
     assert message in output

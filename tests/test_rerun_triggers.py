@@ -104,7 +104,7 @@ def loaded_modules():
     return {Path(script).stem: set(modules) - {"qsusp"} for script, modules in found.items()}
 
 
-@pytest.mark.workflow
+@pytest.mark.workflow  # no Snakemake, but the import of every script: with the workflow tests, out of the fast suite
 @pytest.mark.slow
 def test_every_script_hashes_exactly_the_modules_it_loads(loaded_modules):
     cache = {}
