@@ -22,7 +22,6 @@ semiactive:
   sweep: {q2: {min: 1.0e+6, max: 3.0e+9, points: 4}}
   design: {starts: 1}
 slowactive:
-  design_rtol: 1.0e-4
   bandwidth: {cutoffs_hz: [0.0, 2.0, 4.0, 8.0, 30.0]}
   sweep_log_q: {min: 12.0, max: 30.0, points: 4}
 adjustable:
