@@ -10,6 +10,7 @@ type checker.
 import ast
 import importlib
 import inspect
+from functools import lru_cache
 from pathlib import Path
 
 import pytest
@@ -35,8 +36,10 @@ def missing_annotations(function):
     return missing + (["return"] if signature.return_annotation is inspect.Signature.empty else [])
 
 
-def _type_checking_namespace(module):
-    """The module's globals with the imports of its top-level ``if TYPE_CHECKING:`` blocks run."""
+@lru_cache
+def _type_checking_namespace(module_name):
+    """The module's globals with the imports of its top-level ``if TYPE_CHECKING:`` blocks run (once a module)."""
+    module = importlib.import_module(module_name)
     namespace = dict(vars(module))
     tree = ast.parse(Path(module.__file__).read_text())
     for node in tree.body:
@@ -68,7 +71,7 @@ def test_the_public_api_is_found():
 @pytest.mark.parametrize("function", [pytest.param(obj, id=f"{module}.{name}") for module, name, obj in PUBLIC_FUNCTIONS])
 def test_public_function_is_annotated(function):
     assert missing_annotations(function) == [], f"{function.__qualname__}: parameters or return not annotated"
-    namespace = _type_checking_namespace(importlib.import_module(function.__module__))
+    namespace = _type_checking_namespace(function.__module__)
     assert unresolved_annotations(function, namespace) == []
 
 
