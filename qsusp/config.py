@@ -33,6 +33,10 @@ Snakemake before any job, and no output is touched) and by ``qsusp --config`` an
 8. for the workflow, that ``outdir`` is a folder the study may write (:func:`check_outdir`).
 """
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 import copy
 from importlib import resources
 import difflib
@@ -45,6 +49,10 @@ from pathlib import Path
 import yaml
 
 from .errors import ConfigError
+
+if TYPE_CHECKING:
+    from collections.abc import Mapping, Sequence
+    from importlib.resources.abc import Traversable
 
 __all__ = ["SCHEMA_PATH", "DEFAULT_LIMITS", "MAX_YAML_VALUES", "ConfigLoader", "load_schema", "load_yaml",
            "merge_configs", "workflow_config", "work_size", "check_work_size", "job_memory", "check_memory",
@@ -80,7 +88,13 @@ class _LoadError(Exception):
 
 class ConfigLoader(getattr(yaml, "CSafeLoader", yaml.SafeLoader)):
     """PyYAML's safe loader (libyaml's parser where installed) that reads ``1.0e6`` and ``3e-6`` as numbers
-    (YAML 1.2) and refuses a key given twice in one mapping."""
+    (YAML 1.2) and refuses a key given twice in one mapping.
+
+    Parameters
+    ----------
+    stream : str, bytes or file
+        The YAML text to read (as ``yaml.load(stream, Loader=ConfigLoader)`` passes it).
+    """
 
     def construct_mapping(self, node, deep=False):
         if isinstance(node, yaml.MappingNode):
@@ -138,14 +152,35 @@ def _expanded_values(root, limit):
     return sizes.get(id(root), 0)
 
 
-def load_schema(path=SCHEMA_PATH):
-    """Read a YAML JSON-schema file."""
+def load_schema(path: str | Path | Traversable = SCHEMA_PATH) -> dict:
+    """Read a YAML JSON-schema file.
+
+    Parameters
+    ----------
+    path : str, Path or importlib.resources.abc.Traversable
+        The schema file (by default the package's ``config.schema.yaml``).
+
+    Returns
+    -------
+    dict
+        The JSON schema.
+    """
     text = (Path(path) if isinstance(path, (str, Path)) else path).read_text()  # a path or a package resource
     return yaml.load(text, Loader=getattr(yaml, "CSafeLoader", yaml.SafeLoader))
 
 
-def load_yaml(path):
+def load_yaml(path: str | os.PathLike) -> dict:
     """Read a config file: UTF-8, one YAML mapping, no duplicate key, aliases bounded.
+
+    Parameters
+    ----------
+    path : str or path-like
+        The config file.
+
+    Returns
+    -------
+    dict
+        Its mapping, as read (not validated).
 
     Raises
     ------
@@ -194,8 +229,21 @@ def load_yaml(path):
     return data
 
 
-def merge_configs(base, *overrides):
-    """Deep merge of config dicts, later ones winning (as Snakemake merges ``--configfile`` over the Snakefile's)."""
+def merge_configs(base: dict, *overrides: dict) -> dict:
+    """Deep merge of config dicts, later ones winning (as Snakemake merges ``--configfile`` over the Snakefile's).
+
+    Parameters
+    ----------
+    base : dict
+        The config merged into (not changed).
+    *overrides : dict
+        Configs merged over it in order: a mapping is merged key by key, any other value replaces the base's.
+
+    Returns
+    -------
+    dict
+        A new config (values deep-copied, so editing it changes none of the arguments).
+    """
     merged = copy.deepcopy(base)
     for override in overrides:
         for key, value in override.items():
@@ -206,8 +254,9 @@ def merge_configs(base, *overrides):
     return merged
 
 
-def workflow_config(snakefile_configfiles, cli_configfiles=(), cli_config=None, schema=None, notes=None,
-                    repository=None, memo=None):
+def workflow_config(snakefile_configfiles: Sequence[str | Path], cli_configfiles: Sequence[str | Path] = (),
+                    cli_config: Mapping | None = None, schema: dict | None = None, notes: list | None = None,
+                    repository: str | Path | None = None, memo: str | Path | None = None) -> dict:
     """The workflow's config as the Snakefile validates it: every config file re-read by :func:`load_yaml`.
 
     Snakemake reads ``configfile:`` and ``--configfile`` with its own YAML reader, which keeps the last of
@@ -453,7 +502,7 @@ def _samples(profiles):
     return int(round(profiles["duration"] * profiles["sample_rate"]))
 
 
-def work_size(config):
+def work_size(config: dict) -> list[tuple[str, int, str]]:
     """Sizes of the work a config asks for, computed before any job.
 
     Parameters
@@ -528,8 +577,16 @@ def _semiactive_sweep_laws(semi):
     return len(semi["sweep"]["q1"]) * int(semi["sweep"]["q2"]["points"])
 
 
-def check_work_size(config, limits=None):
+def check_work_size(config: dict, limits: dict | None = None) -> None:
     """Refuse a config whose work (:func:`work_size`) exceeds its ``limits`` (or :data:`DEFAULT_LIMITS`).
+
+    Parameters
+    ----------
+    config : dict
+        The study's config.
+    limits : dict, optional
+        Limit key -> largest allowed size (counts of elements, lines or samples); keys it lacks take
+        :data:`DEFAULT_LIMITS`'. When None, the config's own ``limits`` section.
 
     Raises
     ------
@@ -554,10 +611,22 @@ PACKAGE = Path(__file__).resolve().parent
 REPOSITORY = PACKAGE.parent
 
 
-def outdir_entries(rules=None):
+def outdir_entries(rules: str | os.PathLike | None = None) -> set[str]:
     """The names a study writes at the top of its outdir: every folder a rule's output lies in (read from the
     ``out("<folder>/...")`` paths of ``workflow/rules/*.smk``, so a new chapter's folder is known without a list
-    to keep), and :data:`OUTDIR_FILES`."""
+    to keep), and :data:`OUTDIR_FILES`.
+
+    Parameters
+    ----------
+    rules : str or path-like, optional
+        The folder of rule files (by default the repository's ``workflow/rules``; a missing folder gives only
+        :data:`OUTDIR_FILES`).
+
+    Returns
+    -------
+    set of str
+        Folder and file names.
+    """
     rules = Path(rules) if rules is not None else REPOSITORY / "workflow" / "rules"
     names = set(OUTDIR_FILES)
     for path in sorted(rules.glob("*.smk")) if rules.is_dir() else ():
@@ -565,7 +634,7 @@ def outdir_entries(rules=None):
     return names
 
 
-def check_outdir(outdir, repository=None, rules=None):
+def check_outdir(outdir: str, repository: str | Path | None = None, rules: str | Path | None = None) -> None:
     """Refuse an output folder the study must not write to.
 
     Refused: the file-system root; the repository (checkout) itself, or any folder inside the package
@@ -639,7 +708,8 @@ def check_outdir(outdir, repository=None, rules=None):
             from None
 
 
-def validate_config(config, schema=None, *, partial=False, notes=None, repository=None):
+def validate_config(config: dict, schema: dict | None = None, *, partial: bool = False, notes: list | None = None,
+                    repository: str | Path | None = None) -> dict:
     """Check a configuration against the schema, the cross-field rules and the work-size limits.
 
     Parameters
@@ -834,9 +904,14 @@ def check_band_order(config):
                                         f"got {band['f_max']!r}")
 
 
-def check_cross_fields(config):
+def check_cross_fields(config: dict) -> None:
     """Refuse a config whose keys contradict each other (the rules of :data:`CROSS_FIELD_RULES`, ordered pairs,
     rows named among the thesis's rows); each message names both keys.
+
+    Parameters
+    ----------
+    config : dict
+        The study's config, its schema already checked.
 
     Raises
     ------
@@ -915,10 +990,15 @@ def _thesis_column_rows(table, columns):
         return [tuple(float(r[c]) for c in columns) for r in reader]
 
 
-def check_runnable(config):
+def check_runnable(config: dict) -> None:
     """Refuse a config on which a chapter's search cannot start: too few band lines, or a passive SWS target of
     Tables 4.1/4.2 that the root search's fn bracket (``passive.fn_bracket_hz``) does not bracket on this car,
     road and band (the r.m.s. SWS falls as fn rises, so both ends are evaluated, all rows in one batch).
+
+    Parameters
+    ----------
+    config : dict
+        The study's config, its schema and cross-field rules already checked.
 
     Raises
     ------
@@ -979,7 +1059,7 @@ SYNTHESIS_BYTES = 18
 SEMIACTIVE_PSD_BYTES, SEMIACTIVE_ROAD_BYTES = 24, 32
 
 
-def job_memory(config):
+def job_memory(config: dict) -> list[tuple[str, int, str]]:
     """Each job's peak memory, estimated from the config before any job.
 
     Parameters
@@ -1037,7 +1117,7 @@ def job_memory(config):
     return jobs
 
 
-def available_memory():
+def available_memory() -> int | None:
     """Bytes of memory available to a new process now (Linux's MemAvailable; else free physical pages), or None."""
     try:
         with open("/proc/meminfo") as handle:
@@ -1056,9 +1136,17 @@ def _gib(size):
     return f"{size / 2 ** 30:.3g} GiB" if size >= 2 ** 30 else f"{size / 2 ** 20:.3g} MiB"
 
 
-def check_memory(config, budget=None):
+def check_memory(config: dict, budget: int | None = None) -> None:
     """Refuse a config of which a job would need more memory than ``limits.max_memory_bytes``, or, without that
     key, than the machine has available now (:func:`job_memory`); independent of the work-size limits.
+
+    Parameters
+    ----------
+    config : dict
+        The study's config.
+    budget : int, optional
+        Bytes a job may use; when None, the config's ``limits.max_memory_bytes``, or without it the memory
+        available on this machine now.
 
     Raises
     ------

@@ -7,6 +7,10 @@ one HTML document with Jinja2. (pandas and Jinja2 are imported where used: the S
 reads the section files through :func:`read_section_spec` at parse time.)
 """
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 import json
 import re
 from dataclasses import dataclass, field
@@ -15,13 +19,28 @@ from pathlib import Path
 import numpy as np
 import yaml
 
+if TYPE_CHECKING:
+    from collections.abc import Callable, Sequence
+    import pandas as pd
+
 __all__ = ["ComparedTable", "Erratum", "errata_of", "compare_table", "read_section_spec", "load_section", "build_report",
-           "write_pdf", "print_figures", "format_number", "format_scientific", "Finding", "FINDING_READERS",
-           "finding_reader", "build_findings", "erratum_labels"]
+           "write_pdf", "format_number", "format_scientific", "Finding", "FINDING_READERS", "finding_reader",
+           "build_findings", "erratum_labels"]
 
 
-def format_number(value):
-    """Compact display of a table value (4 significant figures, integers for large magnitudes)."""
+def format_number(value: object) -> str:
+    """Compact display of a table value (4 significant figures, integers for large magnitudes).
+
+    Parameters
+    ----------
+    value : object
+        A table cell: None or NaN (shown empty), a bool (``yes``/``no``), an integer, a float, or anything else
+        (shown by ``str``).
+
+    Returns
+    -------
+    str
+    """
     if value is None or (isinstance(value, float) and np.isnan(value)):
         return ""
     if isinstance(value, (bool, np.bool_)):
@@ -56,6 +75,12 @@ class ComparedTable:
         Compared cells within tolerance.
     worst : float
         Largest relative (or absolute, for absolute tolerances) deviation.
+    worst_label : str
+        That deviation as the table prints it (``+1.23 %``, or ``+0.05`` for an absolute tolerance).
+    compared : bool
+        Whether the table is compared with published values (False: the reproduced values shown alone).
+    notes : list of str
+        Remarks on the table (empty unless its caller adds them).
     """
 
     name: str
@@ -172,7 +197,7 @@ def _tolerance(spec):
     return ("rel", float(spec))
 
 
-def compare_table(frame, spec, errata=()):
+def compare_table(frame: pd.DataFrame, spec: dict, errata: Sequence[Erratum] = ()) -> ComparedTable:
     """Lay out one table: key columns, then reproduced / thesis / deviation per compared column.
 
     Parameters
@@ -261,13 +286,35 @@ _SectionLoader.add_implicit_resolver("tag:yaml.org,2002:bool", re.compile(r"^(?:
                                      list("tTfF"))
 
 
-def read_section_spec(path):
-    """The parsed section file alone (no result files read); ``no`` stays a column name, not False."""
+def read_section_spec(path: str | Path) -> dict:
+    """The parsed section file alone (no result files read); ``no`` stays a column name, not False.
+
+    Parameters
+    ----------
+    path : str or Path
+        A report section file (``report/sections/*.yaml``).
+
+    Returns
+    -------
+    dict
+        The section's specification, as written.
+    """
     return yaml.load(Path(path).read_text(), Loader=_SectionLoader)
 
 
-def format_scientific(value):
-    """HTML of a number in scientific notation, as the method texts print road constants: 3.14&times;10<sup>-6</sup>."""
+def format_scientific(value: float) -> str:
+    """HTML of a number in scientific notation, as the method texts print road constants: 3.14&times;10<sup>-6</sup>.
+
+    Parameters
+    ----------
+    value : float
+        Shown to 3 significant figures.
+
+    Returns
+    -------
+    str
+        HTML; a number that ``.3g`` prints without an exponent is returned as that text.
+    """
     text = f"{float(value):.3g}"
     if "e" not in text:
         return text
@@ -300,7 +347,7 @@ def _run_values(config):
             "analysed_samples": int(round((profiles["duration"] - config["semiactive"]["transient"]) * rate))}
 
 
-def section_table_contract(spec):
+def section_table_contract(spec: dict) -> dict:
     """What a section's table must hold, from its entry in the section file: the columns the report shows, a value
     in every key cell (and every verdict of a claims table), a finite number in every compared (reproduced) cell,
     and, for a thesis design table (``tables/table_*.csv`` keyed by ``group, no``: Tables 4.1-7.1, A.1 and their
@@ -322,7 +369,7 @@ def section_table_contract(spec):
             "design_rows": key == list(DESIGN_KEYS) and Path(spec["file"]).name.startswith("table_")}
 
 
-def read_section_table(path, spec):
+def read_section_table(path: str | Path, spec: dict) -> pd.DataFrame:
     """A table a report section shows, read against its contract (:func:`section_table_contract`).
 
     Raises
@@ -335,7 +382,7 @@ def read_section_table(path, spec):
     return read_results_table(path, **section_table_contract(spec))
 
 
-def _read_json(path):
+def _read_json(path: str | Path):
     """A JSON result file; a damaged one stops the report naming the file."""
     from .io import ResultsTableError
 
@@ -346,7 +393,7 @@ def _read_json(path):
                                            f"rule that writes it (delete the file first)") from None
 
 
-def load_section(path, outdir, config=None):
+def load_section(path: str | Path, outdir: str | Path, config: dict | None = None) -> dict:
     """Read a section file and the result files it names.
 
     Parameters
@@ -411,11 +458,24 @@ FINDING_READERS = {}
 FINDING_CONTRACTS = {}
 
 
-def finding_reader(pattern, **contract):
+def finding_reader(pattern: str, **contract) -> Callable[[Callable], Callable]:
     """Register ``function(frame, match, path) -> list of Finding`` for the results files matching ``pattern``.
 
     ``contract`` (``columns``, ``finite``, ``complete``, ``design_rows``) is what every such file must hold: it is
     read through :func:`qsusp.io.read_results_table`, so a damaged one stops the report naming the file.
+
+    Parameters
+    ----------
+    pattern : str
+        A regular expression searched in a results file's path (relative to the outdir); its groups reach the
+        function as ``match``.
+    **contract
+        Keyword arguments of :func:`qsusp.io.read_results_table`.
+
+    Returns
+    -------
+    callable
+        A decorator that registers the function in :data:`FINDING_READERS` and returns it unchanged.
     """
     def register(function):
         FINDING_READERS[re.compile(pattern)] = function
@@ -493,7 +553,8 @@ def _claim_margin(evidence):
     return ("value", match.group("rule")) if match else (None, None)
 
 
-def build_findings(sections, files=(), outdir=None):
+def build_findings(sections: list[dict], files: Sequence[str | Path] = (),
+                   outdir: str | Path | None = None) -> list[Finding]:
     """The findings page: what the reproduction found, every number read from results files.
 
     Parameters
@@ -653,7 +714,8 @@ def is_method_rerun(table):
     return table.rerun or "(own designs)" in table.name
 
 
-def build_report(sections, template_path, stylesheet_path, extra=None, findings=None):
+def build_report(sections: list[dict], template_path: str | Path, stylesheet_path: str | Path,
+                 extra: dict | None = None, findings: list[Finding] | None = None) -> str:
     """Render the report HTML.
 
     Parameters
@@ -702,76 +764,15 @@ def build_report(sections, template_path, stylesheet_path, extra=None, findings=
                            stylesheet=Path(stylesheet_path).read_text(), **(extra or {}))
 
 
-_PNG_SOURCE = re.compile(r'(<img\b[^>]*?\bsrc=")([^"]+\.png)(")')
-
-
-def print_figures(html, base_dir, work_dir, dpi, box_mm):
-    """The HTML with its PNG figures replaced by versions sized for the printed page.
-
-    Each figure is flattened onto white (RGB: WeasyPrint would otherwise split off its alpha channel and compress
-    it as a second image) and resampled (Lanczos) to at most ``dpi`` pixels per inch over the box it can fill on
-    the page; a figure already within it keeps its pixels. As long as ``dpi`` is at least the stylesheet's
-    print ``image-resolution``, a figure shows at the size it had.
-
-    Parameters
-    ----------
-    html : str
-        The report HTML.
-    base_dir : path
-        Where its relative figure paths resolve.
-    work_dir : path
-        An empty directory for the print figures.
-    dpi : float
-        Print resolution, pixels per inch.
-    box_mm : tuple of float
-        (width, height) in mm a figure can fill: the page's content width and the stylesheet's print
-        ``max-height`` of a figure.
-
-    Returns
-    -------
-    str
-        The HTML, its figure sources the print versions' absolute paths.
-    """
-    from PIL import Image
-
-    limit = [size / 25.4 * dpi for size in box_mm]
-    printed = {}
-
-    def replace(match):
-        source = match.group(2)
-        if source not in printed:
-            target = Path(work_dir) / f"figure_{len(printed)}.png"
-            with Image.open(Path(base_dir) / source) as image:
-                image.load()
-                if image.mode in ("RGBA", "LA", "P"):
-                    rgba = image.convert("RGBA")
-                    image = Image.new("RGB", rgba.size, "white")
-                    image.paste(rgba, mask=rgba.getchannel("A"))
-                elif image.mode != "RGB":
-                    image = image.convert("RGB")
-                scale = min(1.0, limit[0] / image.width, limit[1] / image.height)
-                if scale < 1.0:
-                    image = image.resize((max(1, round(image.width * scale)), max(1, round(image.height * scale))),
-                                         Image.LANCZOS)
-                # lightly compressed: WeasyPrint decodes it and compresses the pixels into the PDF itself
-                image.save(target, format="PNG", compress_level=1)
-            printed[source] = target.resolve().as_uri()
-        return match.group(1) + printed[source] + match.group(3)
-
-    return _PNG_SOURCE.sub(replace, html)
-
-
-def write_pdf(html_path, pdf_path, print_dpi=None, figure_box_mm=None):
+def write_pdf(html_path: str | Path, pdf_path: str | Path) -> int:
     """Render the report HTML to PDF with WeasyPrint (figures resolve relative to the HTML file).
 
     Parameters
     ----------
-    html_path, pdf_path : path
-    print_dpi : float, optional
-        With ``figure_box_mm``, render from figures sized for the page at this resolution
-        (:func:`print_figures`); without, from the figures as they are.
-    figure_box_mm : tuple of float, optional
-        (width, height) in mm a figure can fill on the page.
+    html_path : str or Path
+        The report's HTML.
+    pdf_path : str or Path
+        The PDF written (atomically).
 
     Returns
     -------
@@ -781,34 +782,26 @@ def write_pdf(html_path, pdf_path, print_dpi=None, figure_box_mm=None):
     import datetime
     import hashlib
     import os
-    import tempfile
 
     import weasyprint
 
     html_path = Path(html_path)
-    with tempfile.TemporaryDirectory() as work_dir:
-        if print_dpi is None:
-            html = weasyprint.HTML(filename=str(html_path), base_url=str(html_path.parent))
-        else:
-            text = print_figures(html_path.read_text(encoding="utf-8"), html_path.parent, work_dir, print_dpi,
-                                 figure_box_mm)
-            html = weasyprint.HTML(string=text, base_url=str(html_path.parent))
-        document = html.render()
-        from .io import atomic_path  # (qsusp.io imports pandas; the Snakefile reads section files through this module)
+    document = weasyprint.HTML(filename=str(html_path), base_url=str(html_path.parent)).render()
+    from .io import atomic_path  # (qsusp.io imports pandas; the Snakefile reads section files through this module)
 
-        # Byte-identical from the same HTML: fixed dates (SOURCE_DATE_EPOCH, the reproducible-builds convention, or
-        # 1970-01-01) in the PDF's metadata and in the embedded font subsets (fontTools stamps them with the clock
-        # unless SOURCE_DATE_EPOCH is set), and an identifier that is the HTML's hash.
-        epoch = os.environ.get("SOURCE_DATE_EPOCH", "0")
-        stamp = datetime.datetime.fromtimestamp(int(epoch), datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
-        document.metadata.created = document.metadata.modified = stamp
-        identifier = hashlib.sha256(html_path.read_bytes()).hexdigest()[:32].encode()
-        previous = os.environ.get("SOURCE_DATE_EPOCH")
-        os.environ["SOURCE_DATE_EPOCH"] = epoch
-        try:
-            with atomic_path(pdf_path) as temporary:  # no reader sees a half-written PDF
-                document.write_pdf(str(temporary), pdf_identifier=identifier)
-        finally:
-            if previous is None:
-                del os.environ["SOURCE_DATE_EPOCH"]
-        return len(document.pages)
+    # Byte-identical from the same HTML: fixed dates (SOURCE_DATE_EPOCH, the reproducible-builds convention, or
+    # 1970-01-01) in the PDF's metadata and in the embedded font subsets (fontTools stamps them with the clock
+    # unless SOURCE_DATE_EPOCH is set), and an identifier that is the HTML's hash.
+    epoch = os.environ.get("SOURCE_DATE_EPOCH", "0")
+    stamp = datetime.datetime.fromtimestamp(int(epoch), datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
+    document.metadata.created = document.metadata.modified = stamp
+    identifier = hashlib.sha256(html_path.read_bytes()).hexdigest()[:32].encode()
+    previous = os.environ.get("SOURCE_DATE_EPOCH")
+    os.environ["SOURCE_DATE_EPOCH"] = epoch
+    try:
+        with atomic_path(pdf_path) as temporary:  # no reader sees a half-written PDF
+            document.write_pdf(str(temporary), pdf_identifier=identifier)
+    finally:
+        if previous is None:
+            del os.environ["SOURCE_DATE_EPOCH"]
+    return len(document.pages)

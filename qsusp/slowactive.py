@@ -32,6 +32,10 @@ Two descriptions are built from the same matrices:
   measurement of (x1, x2, x1', x2').
 """
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -39,6 +43,13 @@ import numpy as np
 from .errors import UnstableSystemError
 from .models import from_second_order
 from .optimal import LimitedStateProblem, optimise_limited_state
+
+if TYPE_CHECKING:
+    from collections.abc import Mapping, Sequence
+    from typing import Any
+    from .linear import LinearModel
+    from .vehicle import QuarterCar
+    import numpy.typing as npt
 
 __all__ = [
     "FILTER_DAMPING",
@@ -81,7 +92,7 @@ LAW_FORMS = {
 """Parametrisations of the gains searched by :func:`optimal_law` (bases of u = Ks . (M x))."""
 
 
-def filter_response(f, fc, damping):
+def filter_response(f: npt.ArrayLike, fc: npt.ArrayLike, damping: float) -> np.ndarray:
     """Frequency response of the actuator filter wf^2 / (s^2 + 2 zeta wf s + wf^2) (eq 7.2, Fig 7.2).
 
     Parameters
@@ -105,7 +116,8 @@ def filter_response(f, fc, damping):
     return wf**2 / (s**2 + 2.0 * damping * wf * s + wf**2)
 
 
-def slow_active(vehicle, ks, cs, gains, fc, filter_damping, name="slow-active quarter car"):
+def slow_active(vehicle: QuarterCar, ks: npt.ArrayLike, cs: npt.ArrayLike, gains: npt.ArrayLike, fc: npt.ArrayLike,
+                filter_damping: float, name: str = "slow-active quarter car") -> LinearModel:
     """The slow-active quarter car (eq 7.1-7.3) as a batch of linear models.
 
     Degrees of freedom are the wheel x1, the body x2 and the filter state x5 (whose
@@ -161,17 +173,42 @@ def slow_active(vehicle, ks, cs, gains, fc, filter_damping, name="slow-active qu
                              name=name, dofs=("x1", "x2", "x5"))
 
 
-def hac_road_rate(alpha, speed):
-    """Break rate 1/tau = 2 pi U alpha (1/s) of Hac's road B / (alpha^2 + nu^2) in time (eq 7.4)."""
+def hac_road_rate(alpha: npt.ArrayLike, speed: npt.ArrayLike) -> np.ndarray:
+    """Break rate 1/tau = 2 pi U alpha (1/s) of Hac's road B / (alpha^2 + nu^2) in time (eq 7.4).
+
+    Parameters
+    ----------
+    alpha : array_like
+        Hac's road constant, cycles/m (the wavenumber below which the spectrum flattens).
+    speed : array_like
+        Road speed U, m/s.
+
+    Returns
+    -------
+    ndarray
+        1/tau, 1/s.
+    """
     return 2.0 * np.pi * speed * alpha
 
 
-def hac_noise_intensity(roughness, speed):
+def hac_noise_intensity(roughness: npt.ArrayLike, speed: npt.ArrayLike) -> np.ndarray:
     """White-noise intensity V of eq 7.4 for Hac's road D(nu) = B / (alpha^2 + nu^2).
 
     With x0' = -x0/tau + xi, E[xi(t) xi(t')] = V delta(t - t') and the one-sided
     wavenumber spectrum of the road equal to B / (alpha^2 + nu^2), V = 2 pi^2 B U
     (independent of alpha). The optimal gains do not depend on V; it only scales J.
+
+    Parameters
+    ----------
+    roughness : array_like
+        B of D(nu) = B / (alpha^2 + nu^2), the road's roughness as configured (D in m^3/cycle, nu in cycles/m).
+    speed : array_like
+        Road speed U, m/s.
+
+    Returns
+    -------
+    ndarray
+        V, m^2/s (xi is a road velocity; cycles counted as dimensionless).
     """
     return 2.0 * np.pi**2 * roughness * speed
 
@@ -228,8 +265,9 @@ class SlowActiveProblem:
         return self.Cz.T @ self.Q @ self.Cz
 
 
-def slow_active_problem(vehicle, ks, cs, fc, weights, road_rate, noise_intensity, control_weight, filter_damping,
-                        name=None):
+def slow_active_problem(vehicle: QuarterCar, ks: float, cs: float, fc: float, weights: Sequence, road_rate: float,
+                        noise_intensity: float, control_weight: float, filter_damping: float,
+                        name: str | None = None) -> SlowActiveProblem:
     """Matrices of the optimisation problem of eq 7.3-7.6 for one design.
 
     Parameters
@@ -284,7 +322,7 @@ def slow_active_problem(vehicle, ks, cs, fc, weights, road_rate, noise_intensity
                              R=np.array([[float(control_weight)]]), M=Mmeas, name=name)
 
 
-def law_settings(section, road):
+def law_settings(section: Mapping, road: Mapping) -> dict:
     """Keyword arguments of :func:`optimal_law` (and the sweeps and searches built on it) from settings.
 
     Parameters
@@ -337,8 +375,10 @@ class SlowActiveLaw:
     iterations: int
 
 
-def optimal_law(vehicle, ks, cs, fc, weights, road_rate, noise_intensity, control_weight, start=None,
-                form="equal_displacement", *, gtol, gain_scale, filter_damping):
+def optimal_law(vehicle: QuarterCar, ks: float, cs: float, fc: float, weights: Sequence, road_rate: float,
+                noise_intensity: float, control_weight: float, start: npt.ArrayLike | None = None,
+                form: str = "equal_displacement", *, gtol: float, gain_scale: float,
+                filter_damping: float) -> SlowActiveLaw:
     """The optimal 4-gain slow-active law for one design and cut-off (section 7.2).
 
     Builds :func:`slow_active_problem` and minimises its index with the shared
@@ -394,8 +434,9 @@ def optimal_law(vehicle, ks, cs, fc, weights, road_rate, noise_intensity, contro
                          iterations=result.iterations)
 
 
-def optimal_laws_over_cutoff(vehicle, ks, cs, cutoffs, weights, road_rate, noise_intensity, control_weight,
-                             start=None, **options):
+def optimal_laws_over_cutoff(vehicle: QuarterCar, ks: float, cs: float, cutoffs: npt.ArrayLike,
+                             weights: Sequence[float], road_rate: float, noise_intensity: float, control_weight: float,
+                             start: npt.ArrayLike | None = None, **options: Any) -> list[SlowActiveLaw]:
     """Optimal laws along a sweep of filter cut-offs, each search started from the previous optimum.
 
     Parameters

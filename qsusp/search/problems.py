@@ -1,10 +1,22 @@
 """Design problems: physical bounds, targets, one row's problem and the table-level problem builders."""
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 from dataclasses import dataclass
 
 import numpy as np
 
 from ..linear import evaluate
+
+if TYPE_CHECKING:
+    from collections.abc import Callable, Sequence
+    import numpy.typing as npt
+    import pandas as pd
+    from ..linear import Band
+    from ..road import Road
+    from collections.abc import Iterable
 
 
 __all__ = ["Bounds", "Targets", "DesignProblem", "linear_structure", "gain_bounds", "corrections_for", "table_problems", "ensemble_ci_pct"]
@@ -123,7 +135,7 @@ class DesignProblem:
         return self.starts[ok], labels, dropped
 
 
-def linear_structure(model_of, road, band):
+def linear_structure(model_of: Callable, road: Road, band: Band) -> Callable:
     """A batch evaluator for linear designs: X (n, p) -> Metrics through the one linear evaluator.
 
     Parameters
@@ -141,7 +153,7 @@ def linear_structure(model_of, road, band):
     return lambda X: evaluate(model_of(np.asarray(X, dtype=float)), road, band, require_stable=False)
 
 
-def gain_bounds(names, displacement, velocity):
+def gain_bounds(names: Sequence, displacement: float, velocity: float) -> Bounds:
     """Symmetric bounds |k| <= displacement on the two displacement gains and |k| <= velocity on the two velocity gains.
 
     Parameters
@@ -160,18 +172,31 @@ def gain_bounds(names, displacement, velocity):
     return Bounds(tuple(names), -limit, limit)
 
 
-def corrections_for(entries, table):
+def corrections_for(entries: Iterable[dict], table: str) -> dict[tuple[str, int], dict[str, float]]:
     """The corrected targets of one table: (group, no) -> {column: value} from the config's list.
 
     Each entry names its ``table``, its ``row`` as group and number (``"a3"``) and the corrected
     ``sws_cm`` and/or ``dtl_n``.
+
+    Parameters
+    ----------
+    entries : iterable of dict
+        The config's list of corrected targets (entries of every table).
+    table : str
+        The table whose entries are kept (``"table_5_1"`` ...).
+
+    Returns
+    -------
+    dict
+        (group, no) -> {``"sws_cm"``: cm and/or ``"dtl_n"``: N}; empty when the table has no correction.
     """
     return {(e["row"][0], int(e["row"][1:])): {c: float(v) for c, v in e.items() if c not in ("table", "row")}
             for e in entries if e["table"] == table}
 
 
-def table_problems(thesis, parameters, targets, corrections, weight_family, spread_starts, spread, seed,
-                   table="table"):
+def table_problems(thesis: pd.DataFrame, parameters: Sequence[str], targets: Callable, corrections: dict,
+                   weight_family: pd.DataFrame | None, spread_starts: int, spread: float, seed: int,
+                   table: str = "table") -> tuple:
     """One :class:`DesignProblem` per row of a published design table.
 
     Each row's targets are its printed SWS (an equality) and DTL (an upper limit), unless
@@ -230,7 +255,7 @@ def table_problems(thesis, parameters, targets, corrections, weight_family, spre
     return problems, notes
 
 
-def ensemble_ci_pct(values, confidence):
+def ensemble_ci_pct(values: npt.ArrayLike, confidence: float) -> np.ndarray:
     """Half-width of the confidence interval of the mean over ensembles, in per cent of the mean.
 
     Student's t interval: t_{(1 + confidence)/2, n-1} s / sqrt(n), s the sample standard deviation.

@@ -1,11 +1,19 @@
 """Weight searches (chapters 5-7): the performance-index weights whose optimal law meets targets."""
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 from dataclasses import dataclass
 
 import numpy as np
 from scipy import optimize
 
 from ..errors import InfeasibleDesignError, QsuspError
+
+if TYPE_CHECKING:
+    from collections.abc import Callable
+    import numpy.typing as npt
 
 
 __all__ = ["WeightSearch", "weights_for_targets", "nearest_sweep_point", "sweep_distances"]
@@ -46,8 +54,9 @@ class WeightSearch:
         return np.exp(self.log_weights)
 
 
-def weights_for_targets(metrics_of_log_weights, targets, log_w0, name, *, rtol, diff_step, bounds=None,
-                        closest=False):
+def weights_for_targets(metrics_of_log_weights: Callable, targets: npt.ArrayLike, log_w0: npt.ArrayLike, name: str, *,
+                        rtol: float, diff_step: float, bounds: tuple[npt.ArrayLike, npt.ArrayLike] | None = None,
+                        closest: bool = False) -> WeightSearch:
     """Weights (in log space) at which an optimal law's metrics equal their targets.
 
     Solves log(m_i(log w) / t_i) = 0, i = 1..n, for n log-weights: first Powell's hybrid
@@ -134,7 +143,7 @@ def weights_for_targets(metrics_of_log_weights, targets, log_w0, name, *, rtol, 
     raise InfeasibleDesignError(name, f"targets {targets} not met: {where}{detail}")
 
 
-def nearest_sweep_point(points, targets):
+def nearest_sweep_point(points: npt.ArrayLike, targets: npt.ArrayLike) -> int:
     """Index of the sweep point nearest to the targets, by distance in the logarithms of the metrics.
 
     The one "nearest start" of the weight searches (chapters 5-7): a sweep maps weights to metrics, and the
@@ -156,7 +165,20 @@ def nearest_sweep_point(points, targets):
     return int(np.nanargmin(sweep_distances(points, targets)))
 
 
-def sweep_distances(points, targets):
+def sweep_distances(points: npt.ArrayLike, targets: npt.ArrayLike) -> np.ndarray:
     """Squared distances of sweep points from the targets in the logarithms of the metrics (see
-    :func:`nearest_sweep_point`); shape (n,)."""
+    :func:`nearest_sweep_point`); shape (n,).
+
+    Parameters
+    ----------
+    points : array_like, shape (n, m)
+        Positive metrics of the n sweep points (for example SWS and DTL).
+    targets : array_like, shape (m,)
+        The targets, in the same units.
+
+    Returns
+    -------
+    ndarray, shape (n,)
+        Sum over the metrics of (ln point - ln target)^2 (dimensionless; NaN where a point is NaN).
+    """
     return np.sum((np.log(np.asarray(points, dtype=float)) - np.log(np.asarray(targets, dtype=float))) ** 2, axis=1)
