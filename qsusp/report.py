@@ -81,6 +81,13 @@ class ComparedTable:
         Whether the table is compared with published values (False: the reproduced values shown alone).
     notes : list of str
         Remarks on the table (empty unless its caller adds them).
+    explained : int
+        Compared cells beyond tolerance that an erratum of the section explains.
+    errata : list of str
+        The anchors of the errata that explain cells of this table.
+    rerun : bool
+        Whether the table is a thesis-method rerun (the thesis's method run again, with designs of its own),
+        counted apart from the forward reproduction.
     """
 
     name: str
@@ -154,7 +161,7 @@ class Erratum:
         return False
 
 
-def errata_of(spec, section):
+def errata_of(spec: dict, section: str) -> list[Erratum]:
     """The errata of a section file as :class:`Erratum`: a plain string, or ``{id, text, explains}``.
 
     Parameters
@@ -458,7 +465,7 @@ FINDING_READERS = {}
 FINDING_CONTRACTS = {}
 
 
-def finding_reader(pattern: str, **contract) -> Callable[[Callable], Callable]:
+def finding_reader(pattern: str, **contract: object) -> Callable[[Callable], Callable]:
     """Register ``function(frame, match, path) -> list of Finding`` for the results files matching ``pattern``.
 
     ``contract`` (``columns``, ``finite``, ``complete``, ``design_rows``) is what every such file must hold: it is
@@ -689,7 +696,7 @@ def best_design_lines(frames):
     return lines
 
 
-def erratum_labels(sections):
+def erratum_labels(sections: list[dict]) -> dict:
     """The errata's short labels by anchor, ``E1``, ``E2``, ... in the order the report lists them.
 
     Parameters

@@ -5,6 +5,10 @@ weightings, and per-system heat maps of a_w, p_travel and the adaptive gain over
 Drawn from the chapter's result files only; :func:`envelope_figures` is the whole of the rule's work.
 """
 
+from __future__ import annotations
+
+from typing import TYPE_CHECKING
+
 import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
@@ -12,10 +16,13 @@ import pandas as pd
 from ..plotting import apply_style, save_figure
 from ..road import ISO_N0, Road, wavenumber_psd
 
+if TYPE_CHECKING:
+    from collections.abc import Mapping
+
 __all__ = ["envelope_figures"]
 
 
-def envelope_figures(inp, out, params):
+def envelope_figures(inp: Mapping, out: Mapping, params: Mapping) -> None:
     """Draw Figs env 1-5 from the envelope's tables.
 
     Parameters

@@ -170,7 +170,8 @@ def dominates(outcomes: Sequence[DesignOutcome], published: Metrics, rtol: float
                      for k, o in enumerate(outcomes)])
 
 
-def dominance_reasons(outcomes, published, rtol, published_parameters, bounds):
+def dominance_reasons(outcomes: Sequence[DesignOutcome], published: Metrics, rtol: float,
+                      published_parameters: np.ndarray, bounds: Bounds) -> list[str]:
     """Why each best design does not dominate its row's published law (empty where it does).
 
     Parameters

@@ -18,6 +18,7 @@ if TYPE_CHECKING:
     import numpy.typing as npt
     import pandas as pd
     from ..vehicle import QuarterCar
+    from .outcome import DesignOutcome
     from .problems import Bounds, DesignProblem
     from .slsqp import SLSQPSettings
     from .surrogate import SurrogateSettings
@@ -177,7 +178,8 @@ def semiactive_best_table(vehicle: QuarterCar, family: str, profiles: npt.ArrayL
                                    best["dominance_rtol"])
 
 
-def judge_against_published(frame, outcomes, published, published_parameters, bounds, rtol):
+def judge_against_published(frame: pd.DataFrame, outcomes: Sequence[DesignOutcome], published: Metrics,
+                            published_parameters: npt.ArrayLike, bounds: Bounds, rtol: float) -> pd.DataFrame:
     """The published laws as the same evaluator gives them, and whether each best design dominates its row's.
 
     Dominance (:func:`qsusp.search.dominates`): the design meets its targets and has DTL and RCP no higher than
