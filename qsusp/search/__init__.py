@@ -66,6 +66,7 @@ _DEFINED_IN = {
     "design_table": "tables",
     "best_table": "best_tables",
     "best_problems": "best_tables",
+    "published_metrics": "best_tables",
     "ActiveDesign": "active",
     "active_law_metrics": "active",
     "active_design_for_targets": "active",

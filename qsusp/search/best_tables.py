@@ -24,7 +24,7 @@ if TYPE_CHECKING:
     from .surrogate import SurrogateSettings
 
 
-__all__ = ["best_problems", "best_table", "semiactive_best_table", "judge_against_published"]
+__all__ = ["best_problems", "best_table", "published_metrics", "semiactive_best_table", "judge_against_published"]
 
 _log = logging.getLogger("qsusp.search")
 
@@ -91,14 +91,31 @@ def best_table(thesis: pd.DataFrame, problems: Sequence[DesignProblem], notes: S
     frame["dtl_floor_n"] = floors
     if dominance_rtol is not None:
         X = thesis[list(parameters)].to_numpy(float)
-        if callable(structures):
-            published = structures(X)
-        else:  # each row's law in its own structure, one evaluation per row
-            rows = [structure(X[k:k + 1]) for k, structure in enumerate(structures)]
-            published = Metrics(**{c: np.concatenate([np.asarray(getattr(m, c), dtype=float).reshape(-1) for m in rows])
-                                   for c in ("rcp", "dtl", "sws")})
-        frame = judge_against_published(frame, outcomes, published, X, bounds, dominance_rtol)
+        frame = judge_against_published(frame, outcomes, published_metrics(structures, X), X, bounds, dominance_rtol)
     return frame, outcomes
+
+
+def published_metrics(structures: Callable | Sequence[Callable], X: npt.ArrayLike) -> Metrics:
+    """The published laws' metrics, each row's law by its row's structure.
+
+    Parameters
+    ----------
+    structures : callable or sequence of callable
+        As for :func:`best_table`: one structure for every row, or one per row.
+    X : array_like, shape (n, p)
+        The published laws, one row per table row, in the structure's parameter order.
+
+    Returns
+    -------
+    Metrics
+        Shape (n,).
+    """
+    X = np.asarray(X, dtype=float)
+    if callable(structures):
+        return structures(X)
+    rows = [structure(X[k:k + 1]) for k, structure in enumerate(structures)]  # one evaluation per row
+    return Metrics(**{c: np.concatenate([np.asarray(getattr(m, c), dtype=float).reshape(-1) for m in rows])
+                      for c in ("rcp", "dtl", "sws")})
 
 
 def semiactive_best_table(vehicle: QuarterCar, family: str, profiles: npt.ArrayLike, sample_rate: float,
@@ -217,8 +234,14 @@ def judge_against_published(frame: pd.DataFrame, outcomes: Sequence[DesignOutcom
     return frame
 
 
-def best_problems(thesis: pd.DataFrame, weight_family: pd.DataFrame, best: Mapping, table: str) -> tuple:
+def best_problems(thesis: pd.DataFrame, weight_family: pd.DataFrame, best: Mapping, table: str,
+                  published: Metrics | None = None) -> tuple:
     """The rows' problems of a best-designs table from the config's ``best`` section.
+
+    Where the published laws are given and one of them, evaluated here, uses less DTL than its row's target by
+    more than the dominance tolerance (Table 7.1 (c)1: its printed law sits at 2.25 cm, not 2.5, and 818.7 N, not
+    823), that DTL is the row's target (``target_note`` says so): a best design may not buy its RCP with more tyre
+    load than the law it is compared with, so that a design meeting its row dominates the published law.
 
     Parameters
     ----------
@@ -231,6 +254,9 @@ def best_problems(thesis: pd.DataFrame, weight_family: pd.DataFrame, best: Mappi
         ``sigma``, ``seed``).
     table : str
         ``"table_5_1"`` ...
+    published : Metrics, optional
+        The published laws' metrics by the rows' structures (:func:`published_metrics`), shape (n,); with it,
+        ``best`` also holds ``dominance_rtol``.
 
     Returns
     -------
@@ -241,7 +267,19 @@ def best_problems(thesis: pd.DataFrame, weight_family: pd.DataFrame, best: Mappi
     from ..io import GAIN_COLUMNS
     from .problems import Targets, corrections_for, table_problems
 
+    corrections, evaluated_rows = corrections_for(best["corrected_targets"], table), set()
+    if published is not None:
+        for k, (_, row) in enumerate(thesis.iterrows()):
+            key = (row["group"], int(row["no"]))
+            target = corrections.get(key, {}).get("dtl_n", row["dtl_n"])
+            if target > float(published.dtl[k]) * (1 + best["dominance_rtol"]):
+                corrections[key] = corrections.get(key, {}) | {"dtl_n": round(float(published.dtl[k]), 1)}
+                evaluated_rows.add(key)
     starts = best["starts"]
-    return table_problems(thesis, GAIN_COLUMNS, lambda sws, dtl: Targets(sws, dtl, best["sws_rtol"], best["dtl_rtol"]),
-                          corrections_for(best["corrected_targets"], table), weight_family, starts["spread"],
-                          starts["sigma"], starts["seed"], table=table)
+    problems, notes = table_problems(
+        thesis, GAIN_COLUMNS, lambda sws, dtl: Targets(sws, dtl, best["sws_rtol"], best["dtl_rtol"]), corrections,
+        weight_family, starts["spread"], starts["sigma"], starts["seed"], table=table)
+    notes = [note.replace("(errata)", "(the published law as evaluated here uses less)")
+             if (row["group"], int(row["no"])) in evaluated_rows else note
+             for note, (_, row) in zip(notes, thesis.iterrows())]
+    return problems, notes

@@ -29,7 +29,10 @@ method: |
   the rows' stencils simulated together. rcp_ci_pct is the half-width of
   the 95 % Student-t interval of the RCP over the five road ensembles, in per cent.</p>
   <p><b>Corrected target.</b> Table 5.1 row (a)3 uses DTL 862 N, the value its printed gains give (826 is a transposition;
-  see the errata of chapter 5); the table's <code>target_note</code> says so.</p>
+  see the errata of chapter 5); the table's <code>target_note</code> says so. Where a published linear law, evaluated
+  here, uses less DTL than its row's target by more than the dominance tolerance (Table 7.1 (c)1: its printed law sits at
+  2.25 cm and 818.7 N, not at 2.5 cm and 823 N), that DTL is the row's target, so that a best design cannot buy its RCP
+  with more tyre load than the law it is compared with (<code>qsusp.search.best_problems</code>; target_note).</p>
   <p><b>Against the published laws as simulated.</b> For Tables 6.1-6.3 the fair comparison is in one simulator: where a
   published law simulates at another DTL than printed, the row's DTL target is the simulated value (target_note), and a best
   design dominates (dominates_published) when it meets its row's SWS and DTL targets with DTL and RCP no higher than the

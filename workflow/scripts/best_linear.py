@@ -5,7 +5,7 @@ from qsusp import Band, QuarterCar, Road
 from qsusp.io import GAIN_COLUMNS as GAINS
 from qsusp.io import read_results_table, read_thesis_table, script_logger, write_csv
 from qsusp.models import two_mass
-from qsusp.search import best_problems, best_table, gain_bounds, linear_structure, settings_from_config
+from qsusp.search import best_problems, best_table, gain_bounds, linear_structure, published_metrics, settings_from_config
 from qsusp.slowactive import slow_active
 
 script_logger(snakemake.log[0])
@@ -21,7 +21,8 @@ if slow:  # each row has its own printed spring and damper: one structure per ro
 else:
     structures = [linear_structure(lambda X: two_mass(vehicle, gains=X, road_relative=table == "table_5_1",
                                                       name=f"{table} best design"), road, band)] * len(thesis)
-problems, notes = best_problems(thesis, family, best, table)
+published = published_metrics(structures, thesis[list(GAINS)].to_numpy(float))
+problems, notes = best_problems(thesis, family, best, table, published=published)
 method, settings = settings_from_config(best["linear"])
 bounds = gain_bounds(GAINS, **best["bounds"]["slowactive" if slow else "active"])
 frame, _ = best_table(thesis, problems, notes, structures, bounds, settings, method, GAINS, weight_family=family,
