@@ -69,12 +69,12 @@ tables:
     file: tables/table_5_1_best.csv
     caption: "full-state active laws: best design at each row's SWS and DTL beside the published law and the weight-family design (rcp_gain_pct = improvement over the published RCP)"
     key: [group, no]
-    show: [k1, k2, k3, k4, sws_cm, sws_target_cm, dtl_n, dtl_target_n, rcp, rcp_thesis, rcp_weight_family, rcp_gain_pct, targets_met, on_bound, start, evaluations, seconds, target_note, rcp_published_sim, dtl_published_sim_n, dominates_published]
+    show: [k1, k2, k3, k4, sws_cm, sws_target_cm, dtl_n, dtl_target_n, rcp, rcp_thesis, rcp_weight_family, rcp_gain_pct, targets_met, on_bound, start, evaluations, seconds, target_note, rcp_published_sim, dtl_published_sim_n, dominates_published, target_note]
   - name: "Table 5.2 (best)"
     file: tables/table_5_2_best.csv
     caption: "limited-state active laws (x1, x2, x1', x2' measured): best designs"
     key: [group, no]
-    show: [k1, k2, k3, k4, sws_cm, sws_target_cm, dtl_n, dtl_target_n, rcp, rcp_thesis, rcp_weight_family, rcp_gain_pct, targets_met, on_bound, start, evaluations, seconds, rcp_published_sim, dtl_published_sim_n, dominates_published]
+    show: [k1, k2, k3, k4, sws_cm, sws_target_cm, dtl_n, dtl_target_n, rcp, rcp_thesis, rcp_weight_family, rcp_gain_pct, targets_met, on_bound, start, evaluations, seconds, rcp_published_sim, dtl_published_sim_n, dominates_published, target_note]
   - name: "Table 6.1 (best)"
     file: tables/table_6_1_best.csv
     caption: "semi-active laws from full-state laws, no passive damper: best designs (simulated, five road profiles)"
@@ -99,5 +99,5 @@ tables:
     file: tables/table_7_1_best.csv
     caption: "slow-active laws (4 Hz) with each row's printed Ks and Cs: best designs"
     key: [group, no]
-    show: [ks, cs, k1, k2, k3, k4, sws_cm, sws_target_cm, dtl_n, dtl_target_n, rcp, rcp_thesis, rcp_weight_family, rcp_gain_pct, targets_met, on_bound, start, evaluations, seconds, dtl_floor_n, rcp_published_sim, dtl_published_sim_n, dominates_published]
+    show: [ks, cs, k1, k2, k3, k4, sws_cm, sws_target_cm, dtl_n, dtl_target_n, rcp, rcp_thesis, rcp_weight_family, rcp_gain_pct, targets_met, on_bound, start, evaluations, seconds, dtl_floor_n, rcp_published_sim, dtl_published_sim_n, dominates_published, target_note]
 figures: []
