@@ -69,7 +69,7 @@ tables:
     file: tables/table_5_1_best.csv
     caption: "full-state active laws: best design at each row's SWS and DTL beside the published law and the weight-family design (rcp_gain_pct = improvement over the published RCP)"
     key: [group, no]
-    show: [k1, k2, k3, k4, sws_cm, sws_target_cm, dtl_n, dtl_target_n, rcp, rcp_thesis, rcp_weight_family, rcp_gain_pct, targets_met, on_bound, start, evaluations, seconds, target_note, rcp_published_sim, dtl_published_sim_n, dominates_published, target_note]
+    show: [k1, k2, k3, k4, sws_cm, sws_target_cm, dtl_n, dtl_target_n, rcp, rcp_thesis, rcp_weight_family, rcp_gain_pct, targets_met, on_bound, start, evaluations, seconds, target_note, rcp_published_sim, dtl_published_sim_n, dominates_published]
   - name: "Table 5.2 (best)"
     file: tables/table_5_2_best.csv
     caption: "limited-state active laws (x1, x2, x1', x2' measured): best designs"
