@@ -3,10 +3,12 @@
 # Another car, tyre and road speed, so that no result can be the thesis's by accident, and fewer grid points,
 # candidates, starts and iterations and looser search tolerances (1e-4 of the targets), so that every chapter
 # (best designs, the envelope and the studies beyond the thesis included) and the report run in a few minutes.
-# Only counts and tolerances are reduced: every rule, table, figure and contract of the full study is produced. Keep the overrides few, so that config.yaml can change under them. The road profiles stay the
-# configured five: the report's road section lists five profile columns (report/sections/road.yaml).
+# Only counts and tolerances are reduced: every rule, table, figure and contract of the full study is produced.
+# Keep the overrides few, so that config.yaml can change under them. Three road profiles instead of five (every
+# semi-active simulation is a lane per profile; the report shows a column per configured profile).
 vehicle: {body_mass: 300.0, wheel_mass: 40.0, tyre_stiffness: 150000.0}
 road: {speed: 30.0}
+road_profiles: {n_profiles: 3}
 passive:
   map_fn_hz: {min: 0.3, max: 2.0, points: 8}
   absorber_ratios: [0.0, 0.2, 0.5, 1.0]
@@ -31,7 +33,7 @@ adjustable:
 best:
   starts: {spread: 0}
   linear: {population: 20, polish: 1, maxiter: 30}
-  semiactive: {iterations: 2, samples: 15}
+  semiactive: {iterations: 2, samples: 15, polish_maxiter: 3}
 envelope:
   classes: [B, E]
   speeds: [30.0, 40.0]   # the road's own speed among them (the band-convergence table)
