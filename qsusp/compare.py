@@ -25,6 +25,7 @@ from dataclasses import asdict, dataclass, replace
 import numpy as np
 import pandas as pd
 
+from .io import GROUP_SWS_CM  # (re-exported: the chapter 8 scripts read it from here)
 from .models import two_mass
 from .systems import THESIS_TYPES, table_labels
 
@@ -53,8 +54,6 @@ __all__ = [
     "evaluate_claims",
 ]
 
-#: Working space of each group, cm.
-GROUP_SWS_CM = {"a": 1.5, "b": 2.0, "c": 2.5}
 
 #: The chapters' own-design tables of systems at the three working spaces, with their type labels (from the
 #: system-type registry, :mod:`qsusp.systems`).

@@ -28,12 +28,15 @@ if TYPE_CHECKING:
 # table columns of a four-gain control law (k1..k4 as the thesis prints them)
 GAIN_COLUMNS = ["k1", "k2", "k3", "k4"]
 
-__all__ = ["GAIN_COLUMNS", "DESIGN_KEYS", "ResultsTableError", "read_results_table", "read_thesis_table", "attach_thesis", "atomic_path", "remove_stale_temporaries", "write_csv", "write_json",
+__all__ = ["GAIN_COLUMNS", "DESIGN_KEYS", "GROUP_SWS_CM", "ResultsTableError", "read_results_table", "read_thesis_table", "attach_thesis", "atomic_path", "remove_stale_temporaries", "write_csv", "write_json",
            "write_text", "deviation", "response_frame", "response_arrays", "script_logger", "best_design_table"]
 
 
 #: Row key of a design table (Tables 4.1-7.1 and their best-design tables): group a, b, c, each numbered 1..n.
 DESIGN_KEYS = ("group", "no")
+
+#: Working space of each design group of the thesis's tables, cm.
+GROUP_SWS_CM = {"a": 1.5, "b": 2.0, "c": 2.5}
 
 
 class ResultsTableError(QsuspError):

@@ -11,7 +11,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
-from ..io import response_arrays
+from ..io import GROUP_SWS_CM, response_arrays
 from ..plotting import apply_style, response_figure, save_figure, tradeoff_figure
 
 if TYPE_CHECKING:
@@ -33,7 +33,6 @@ def active_figures(inp: Mapping, out: Mapping, params: Mapping) -> None:
         The rule's params (``snakemake.params``): the config values the figures name.
     """
     apply_style()
-    GROUP_SWS = {"a": 1.5, "b": 2.0, "c": 2.5}
     KIND = {"full": ("full state", "table_5_1", "Kf"), "limited": ("limited state", "table_5_2", "Kl")}
     PANELS = [("rcp", "ride comfort parameter (m/s$^2$)"), ("dtl_n", "dynamic tyre load (N)"), (None, None),
               ("k1", "{K}1 (N/m)"), ("k2", "{K}2 (N/m)"), ("k3", "{K}3 (N s/m)"), ("k4", "{K}4 (N s/m)")]
@@ -80,17 +79,17 @@ def active_figures(inp: Mapping, out: Mapping, params: Mapping) -> None:
                 sel = sel[sel["law"] == "thesis"]
             f, gain, psd, keys = response_arrays(sel, ["law", "no"])
             names = [f"system ({no})" if kind == "full" else f"{law} ({no})" for law, no in keys]
-            fig = response_figure(f, gain, psd, names, title=f"{label} feedback active systems, SWS = {GROUP_SWS[group]} cm")
+            fig = response_figure(f, gain, psd, names, title=f"{label} feedback active systems, SWS = {GROUP_SWS_CM[group]} cm")
             save_figure(fig, out[f"fig_5_{next(numbers)}"])
 
     # Figs 5.9, 5.10: comfort against tyre load for each working-space group.
     for fig_name, kind in (("fig_5_9", "full"), ("fig_5_10", "limited")):
         label, table, _ = KIND[kind]
         check = pd.read_csv(inp[f"{table}_check"])
-        groups = {f"SWS {GROUP_SWS[g]} cm, published": (t["rcp"], t["dtl_n"], t["no"]) for g, t in check.groupby("group")}
+        groups = {f"SWS {GROUP_SWS_CM[g]} cm, published": (t["rcp"], t["dtl_n"], t["no"]) for g, t in check.groupby("group")}
         if kind == "limited":
             designs = pd.read_csv(inp[f"{table}_designs"])
             designs = designs[designs["targets_met"]]
-            groups.update({f"SWS {GROUP_SWS[g]} cm, converged": (t["rcp"], t["dtl_n"], t["no"])
+            groups.update({f"SWS {GROUP_SWS_CM[g]} cm, converged": (t["rcp"], t["dtl_n"], t["no"])
                            for g, t in designs.groupby("group")})
         save_figure(tradeoff_figure(groups, title=f"{label.capitalize()} feedback active systems"), out[fig_name])

@@ -11,7 +11,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
-from ..io import read_results_table, response_arrays
+from ..io import GROUP_SWS_CM, read_results_table, response_arrays
 from ..plotting import apply_style, response_figure, save_figure, tradeoff_figure
 
 if TYPE_CHECKING:
@@ -38,7 +38,6 @@ def passive_figures(inp: Mapping, out: Mapping, params: Mapping) -> None:
     passive_map = pd.read_csv(inp.passive_map)
     tables = [read_results_table(path, finite=["sws_cm", "rcp", "dtl_n"], design_rows=True)
               for path in (inp.table_4_1, inp.table_4_2)]
-    GROUP_SWS = {"a": 1.5, "b": 2.0, "c": 2.5}
 
     # Figs 4.2, 4.3: performance against SWS along lines of constant gamma, with the table systems marked.
     for fig_name, ratio, table in zip(("fig_4_2", "fig_4_3"), ratios, tables):
@@ -68,12 +67,12 @@ def passive_figures(inp: Mapping, out: Mapping, params: Mapping) -> None:
             sel = responses[np.isclose(responses["mass_ratio"], ratio) & (responses["group"] == group)]
             f, gain, psd, keys = response_arrays(sel, ["group", "no"])
             fig = response_figure(f, gain, psd, [f"system ({no})" for _, no in keys],
-                                  title=f"mw/mb = {ratio:g}, SWS = {GROUP_SWS[group]} cm")
+                                  title=f"mw/mb = {ratio:g}, SWS = {GROUP_SWS_CM[group]} cm")
             save_figure(fig, out[f"fig_4_{next(numbers)}"])
 
     # Figs 4.10, 4.11: comfort against tyre load for each working-space group.
     for fig_name, ratio, table in zip(("fig_4_10", "fig_4_11"), ratios, tables):
-        groups = {f"SWS {GROUP_SWS[g]} cm": (t["rcp"], t["dtl_n"], t["no"]) for g, t in table.groupby("group")}
+        groups = {f"SWS {GROUP_SWS_CM[g]} cm": (t["rcp"], t["dtl_n"], t["no"]) for g, t in table.groupby("group")}
         save_figure(tradeoff_figure(groups, title=f"Two-mass passive systems, mw/mb = {ratio:g}"), out[fig_name])
 
     # Figs 4.13, 4.14: least-DTL three-mass systems: raw search results (points) and cubic fits (lines).

@@ -11,6 +11,7 @@ import matplotlib.pyplot as plt
 import numpy as np
 import pandas as pd
 
+from ..io import GROUP_SWS_CM
 from ..plotting import apply_style, save_figure, tradeoff_figure
 from ..semiactive import TABLE_FAMILIES
 
@@ -39,7 +40,6 @@ def semiactive_figures(inp: Mapping, out: Mapping, params: Mapping) -> None:
         "table_6_2": "limited-state laws, no passive damper",
         "table_6_3": "limited-state laws with a passive damper",
     }
-    GROUP_SWS = {"a": "1.5 cm", "b": "2.0 cm", "c": "2.5 cm"}
 
     FAMILY = TABLE_FAMILIES
     sweep = pd.read_csv(inp.sweep)
@@ -84,14 +84,14 @@ def semiactive_figures(inp: Mapping, out: Mapping, params: Mapping) -> None:
         check = pd.read_csv(inp[table])
         groups = {}
         for group, rows in check.groupby("group"):
-            groups[f"{GROUP_SWS[group]} simulated"] = (rows["rcp"], rows["dtl_n"], rows["no"])
+            groups[f"{GROUP_SWS_CM[group]} cm simulated"] = (rows["rcp"], rows["dtl_n"], rows["no"])
         fig = tradeoff_figure(groups, title=f"Fig 6.{number}: semi-active, {TITLES[table]}")
         ax = fig.axes[0]
         for k, (group, rows) in enumerate(check.groupby("group")):
             ax.plot(rows["dtl_n_thesis"], rows["rcp_thesis"], "x--", color=f"C{k}", alpha=0.6,
-                    label=f"{GROUP_SWS[group]} thesis")
+                    label=f"{GROUP_SWS_CM[group]} cm thesis")
             ax.plot(rows["dtl_active_n"], rows["rcp_active"], "s:", color=f"C{k}", alpha=0.4, ms=3,
-                    label=f"{GROUP_SWS[group]} active parent")
+                    label=f"{GROUP_SWS_CM[group]} cm active parent")
         ax.legend(fontsize=6, ncol=3)
         save_figure(fig, out[f"fig_6_{number}"])
 

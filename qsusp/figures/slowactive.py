@@ -10,7 +10,7 @@ from typing import TYPE_CHECKING
 import matplotlib.pyplot as plt
 import pandas as pd
 
-from ..io import response_arrays
+from ..io import GROUP_SWS_CM, response_arrays
 from ..plotting import apply_style, response_figure, save_figure, tradeoff_figure
 
 if TYPE_CHECKING:
@@ -32,7 +32,6 @@ def slowactive_figures(inp: Mapping, out: Mapping, params: Mapping) -> None:
         The rule's params (``snakemake.params``): the config values the figures name.
     """
     apply_style()
-    GROUP_SWS = {"a": 1.5, "b": 2.0, "c": 2.5}
     GAIN_LABELS = [("k1", "Ks1 (-)"), ("k2", "Ks2 (-)"), ("k3", "Ks3 (s)"), ("k4", "Ks4 (s)")]
     PERFORMANCE = [("rcp", "ride comfort parameter (m/s$^2$)"), ("dtl_n", "dynamic tyre load (N)"),
                    ("sws_cm", "SWS, r.m.s. (cm)")]
@@ -113,12 +112,12 @@ def slowactive_figures(inp: Mapping, out: Mapping, params: Mapping) -> None:
     for fig_name, group in zip(("fig_7_7", "fig_7_8", "fig_7_9"), "abc"):
         f, gain, psd, keys = response_arrays(responses[responses["group"] == group], ["no"])
         names = [f"system {no}({group})" for no in keys]
-        save_figure(response_figure(f, gain, psd, names, title=f"Slow-active systems, SWS = {GROUP_SWS[group]} cm"),
+        save_figure(response_figure(f, gain, psd, names, title=f"Slow-active systems, SWS = {GROUP_SWS_CM[group]} cm"),
                     out[fig_name])
 
     # Fig 7.10: comfort against tyre load for each working-space group.
-    groups = {f"SWS {GROUP_SWS[g]} cm, published": (t["rcp"], t["dtl_n"], t["no"]) for g, t in check.groupby("group")}
-    groups.update({f"SWS {GROUP_SWS[g]} cm, own designs": (t["rcp"], t["dtl_n"], t["no"])
+    groups = {f"SWS {GROUP_SWS_CM[g]} cm, published": (t["rcp"], t["dtl_n"], t["no"]) for g, t in check.groupby("group")}
+    groups.update({f"SWS {GROUP_SWS_CM[g]} cm, own designs": (t["rcp"], t["dtl_n"], t["no"])
                    for g, t in designs.groupby("group")})
     save_figure(tradeoff_figure(groups, title="Ride comfort and dynamic tyre load of slow-active systems (4 Hz)"),
                 out.fig_7_10)
