@@ -162,22 +162,14 @@ def semiactive_best_table(vehicle: QuarterCar, family: str, profiles: npt.ArrayL
     """
     from .. import semiactive as sa  # the compiled simulator, loaded only where a semi-active table is searched
     from .best import dtl_floor_bound
-    from .problems import Targets, corrections_for, ensemble_ci_pct, table_problems
+    from .problems import ensemble_ci_pct
 
     structure = sa.law_structure(vehicle, family, profiles, sample_rate, **simulation)
     published = structure(thesis[list(parameters)].to_numpy(float))
-    corrections, simulated_rows = corrections_for(best["corrected_targets"], table), set()
-    for k, (_, row) in enumerate(thesis.iterrows()):
-        key = (row["group"], int(row["no"]))
-        if abs(published.dtl[k] - corrections.get(key, {}).get("dtl_n", row["dtl_n"])) > 0.5:
-            corrections[key] = corrections.get(key, {}) | {"dtl_n": round(float(published.dtl[k]), 1)}
-            simulated_rows.add(key)
-    starts = best["starts"]
-    problems, notes = table_problems(
-        thesis, parameters, lambda sws, dtl: Targets(sws, dtl, best["sws_rtol"], best["dtl_rtol"]), corrections,
-        weight_family, starts["spread"], starts["sigma"], starts["seed"], table=table)
-    notes = [note.replace("(errata)", "(the published law as simulated here)")
-             if (row["group"], int(row["no"])) in simulated_rows else note for note, (_, row) in zip(notes, thesis.iterrows())]
+    # beyond the print's rounding (0.5 N), in either direction
+    problems, notes = _retargeted_problems(thesis, parameters, weight_family, best, table, published,
+                                           lambda target, dtl: abs(dtl - target) > 0.5,
+                                           "the published law as simulated here")
     frame, outcomes = best_table(thesis, problems, notes, structure, bounds, settings, method, parameters,
                                  weight_family=weight_family)
     frame["dtl_floor_n"] = dtl_floor_bound(frame["dtl_floor_n"].to_numpy(float), outcomes, problems)
@@ -265,21 +257,30 @@ def best_problems(thesis: pd.DataFrame, weight_family: pd.DataFrame, best: Mappi
         As :func:`qsusp.search.table_problems`.
     """
     from ..io import GAIN_COLUMNS
+
+    return _retargeted_problems(thesis, GAIN_COLUMNS, weight_family, best, table, published,
+                                lambda target, dtl: target > dtl * (1 + best["dominance_rtol"]),
+                                "the published law as evaluated here uses less")
+
+
+def _retargeted_problems(thesis: pd.DataFrame, parameters: Sequence[str], weight_family: pd.DataFrame | None,
+                         best: Mapping, table: str, published: Metrics | None, retarget: Callable[[float, float], bool],
+                         why: str) -> tuple:
+    """The rows' problems, the DTL target of a row replaced by its published law's DTL where
+    ``retarget(target, published DTL)`` holds (its note gives ``why`` in place of the errata's reason)."""
     from .problems import Targets, corrections_for, table_problems
 
-    corrections, evaluated_rows = corrections_for(best["corrected_targets"], table), set()
+    corrections, retargeted = corrections_for(best["corrected_targets"], table), set()
     if published is not None:
         for k, (_, row) in enumerate(thesis.iterrows()):
-            key = (row["group"], int(row["no"]))
-            target = corrections.get(key, {}).get("dtl_n", row["dtl_n"])
-            if target > float(published.dtl[k]) * (1 + best["dominance_rtol"]):
-                corrections[key] = corrections.get(key, {}) | {"dtl_n": round(float(published.dtl[k]), 1)}
-                evaluated_rows.add(key)
+            key, dtl = (row["group"], int(row["no"])), float(published.dtl[k])
+            if retarget(corrections.get(key, {}).get("dtl_n", row["dtl_n"]), dtl):
+                corrections[key] = corrections.get(key, {}) | {"dtl_n": round(dtl, 1)}
+                retargeted.add(key)
     starts = best["starts"]
     problems, notes = table_problems(
-        thesis, GAIN_COLUMNS, lambda sws, dtl: Targets(sws, dtl, best["sws_rtol"], best["dtl_rtol"]), corrections,
+        thesis, parameters, lambda sws, dtl: Targets(sws, dtl, best["sws_rtol"], best["dtl_rtol"]), corrections,
         weight_family, starts["spread"], starts["sigma"], starts["seed"], table=table)
-    notes = [note.replace("(errata)", "(the published law as evaluated here uses less)")
-             if (row["group"], int(row["no"])) in evaluated_rows else note
+    notes = [note.replace("(errata)", f"({why})") if (row["group"], int(row["no"])) in retargeted else note
              for note, (_, row) in zip(notes, thesis.iterrows())]
     return problems, notes
