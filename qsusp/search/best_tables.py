@@ -32,7 +32,8 @@ _log = logging.getLogger("qsusp.search")
 def best_table(thesis: pd.DataFrame, problems: Sequence[DesignProblem], notes: Sequence[str],
                structures: Callable | Sequence[Callable], bounds: Bounds, settings: SLSQPSettings | SurrogateSettings,
                method: str, parameters: Sequence[str], weight_family: pd.DataFrame | None = None,
-               fixed: Sequence[str] = (), dominance_rtol: float | None = None) -> tuple:
+               fixed: Sequence[str] = (), dominance_rtol: float | None = None,
+               published: Metrics | None = None) -> tuple:
     """A best-designs table (``table_<t>_best.csv``): the least-RCP design of every row, and the DTL floors.
 
     Parameters
@@ -59,6 +60,9 @@ def best_table(thesis: pd.DataFrame, problems: Sequence[DesignProblem], notes: S
     dominance_rtol : float, optional
         Where given (the config's ``best.dominance_rtol``), each row's published law is evaluated by the row's own
         structure and the table judged against it (:func:`judge_against_published`).
+    published : Metrics, optional
+        With ``dominance_rtol``: the published laws' metrics where the caller has them already (the rows' targets
+        were set from them, :func:`best_problems`); evaluated here (:func:`published_metrics`) where not.
 
     Returns
     -------
@@ -91,7 +95,8 @@ def best_table(thesis: pd.DataFrame, problems: Sequence[DesignProblem], notes: S
     frame["dtl_floor_n"] = floors
     if dominance_rtol is not None:
         X = thesis[list(parameters)].to_numpy(float)
-        frame = judge_against_published(frame, outcomes, published_metrics(structures, X), X, bounds, dominance_rtol)
+        published = published_metrics(structures, X) if published is None else published
+        frame = judge_against_published(frame, outcomes, published, X, bounds, dominance_rtol)
     return frame, outcomes
 
 

@@ -26,5 +26,5 @@ problems, notes = best_problems(thesis, family, best, table, published=published
 method, settings = settings_from_config(best["linear"])
 bounds = gain_bounds(GAINS, **best["bounds"]["slowactive" if slow else "active"])
 frame, _ = best_table(thesis, problems, notes, structures, bounds, settings, method, GAINS, weight_family=family,
-                      fixed=["ks", "cs"] if slow else [], dominance_rtol=best["dominance_rtol"])
+                      fixed=["ks", "cs"] if slow else [], dominance_rtol=best["dominance_rtol"], published=published)
 write_csv(frame, snakemake.output[0])
