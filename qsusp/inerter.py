@@ -344,13 +344,13 @@ def full_state_reference(vehicle: QuarterCar, road: Road, band: Band, thesis: pd
     gains = list(bounds.names)
     structure = linear_structure(lambda X: two_mass(vehicle, gains=X, road_relative=True, name="full-state law"),
                                  road, band)
-    outcomes = []
+    problems = []
     for group, target in rows:
         part = thesis[thesis["group"] == group]
-        problem = DesignProblem(f"full-state law at {100 * target.sws:.4g} cm, {target.dtl:.4g} N", target,
-                                part[gains].to_numpy(dtype=float), tuple(f"published {group}{n}" for n in part["no"]))
-        outcomes.append(best_designs(structure, [problem], bounds, settings, method)[0])
-    return outcomes
+        problems.append(DesignProblem(f"full-state law at {100 * target.sws:.4g} cm, {target.dtl:.4g} N", target,
+                                      part[gains].to_numpy(dtype=float),
+                                      tuple(f"published {group}{n}" for n in part["no"])))
+    return best_designs(structure, problems, bounds, settings, method)  # every row searched together
 
 
 def inerter_best(vehicle: QuarterCar, road: Road, band: Band, targets: list, layouts: Sequence[str], bounds: dict,
@@ -391,31 +391,46 @@ def inerter_best(vehicle: QuarterCar, road: Road, band: Band, targets: list, lay
         return linear_structure(lambda X: strut_model(vehicle, layout, **{p: X[:, k] for k, p in enumerate(names)}),
                                 road, band)
 
-    def search(layout, problem_name, target, seeds):
-        X, labels = layout_starts(layout, vehicle, starts, seeds)
-        problem = DesignProblem(problem_name, target, X, labels)
-        lb = layout_bounds(layout, bounds)
-        outcome = best_designs(structure(layout), [problem], lb, settings, method)[0]
-        if not outcome.targets_met:  # out of reach: the least DTL the layout has at the SWS target
-            floor = dtl_floors(structure(layout), [problem], lb, settings, method)[0]
-            outcome = replace(floor, targets_met=False, status="dtl floor",
-                              reason=f"targets out of reach: the least DTL at SWS {100 * target.sws:.4g} cm is "
-                                     f"{floor.dtl:.4g} N")
-        return outcome
+    def search(layout, problems):
+        """The layout's best design of every row, searched together; the DTL floor where a row is out of reach."""
+        lb, evaluator = layout_bounds(layout, bounds), structure(layout)
+        outcomes = best_designs(evaluator, problems, lb, settings, method)
+        unmet = [k for k, o in enumerate(outcomes) if not o.targets_met]
+        if unmet:  # out of reach: the least DTL the layout has at the SWS target
+            for k, floor in zip(unmet, dtl_floors(evaluator, [problems[k] for k in unmet], lb, settings, method)):
+                outcomes[k] = replace(floor, targets_met=False, status="dtl floor",
+                                      reason=f"targets out of reach: the least DTL at SWS "
+                                             f"{100 * problems[k].targets.sws:.4g} cm is {floor.dtl:.4g} N")
+        return outcomes
 
+    def problem(layout, name, target, seeds):
+        X, labels = layout_starts(layout, vehicle, starts, seeds)
+        return DesignProblem(name, target, X, labels)
+
+    names = [f"table_5_1 row {group}{no}" if no else f"{group}: least RCP at {sws_cm:g} cm"
+             for group, no, sws_cm, _, _ in targets]
+    conventional = search("conventional", [problem("conventional", name, row[4], ())
+                                           for name, row in zip(names, targets)])
+    held = []  # per row: the other layouts' targets and DTL limit (a group's unconstrained row: the conventional
+    for (group, no, sws_cm, dtl_n, target), conv in zip(targets, conventional):  # optimum's tyre load), seeds
+        if no == 0 and conv.targets_met:
+            target, dtl_n = _matched(target, conv), float(conv.dtl)
+        seeds = [("conventional", {**conv.parameters, "b_kg": bounds["b_kg"]["min"],
+                                   "k2": bounds["k2"]["max"]})] if np.isfinite(conv.rcp) else []
+        held.append((target, dtl_n, seeds))
+    others = [lay for lay in layouts if lay != "conventional"]
+    found = {"conventional": conventional}
+    for layout in others:
+        found[layout] = search(layout, [problem(layout, name, target, seeds)
+                                        for name, (target, _, seeds) in zip(names, held)])
     rows = []
-    for group, no, sws_cm, dtl_n, target in targets:
-        name = f"table_5_1 row {group}{no}" if no else f"{group}: least RCP at {sws_cm:g} cm"
-        conventional = search("conventional", name, target, ())
-        if no == 0 and conventional.targets_met:  # the others at the conventional optimum's tyre load
-            target, dtl_n = _matched(target, conventional), float(conventional.dtl)
-        seeds = [("conventional", {**conventional.parameters, "b_kg": bounds["b_kg"]["min"],
-                                   "k2": bounds["k2"]["max"]})] if np.isfinite(conventional.rcp) else []
-        for layout in ["conventional"] + [lay for lay in layouts if lay != "conventional"]:
-            o = conventional if layout == "conventional" else search(layout, name, target, seeds)
-            gain = (100.0 * (conventional.rcp - o.rcp) / conventional.rcp
-                    if o.targets_met and conventional.targets_met else np.nan)
-            rows.append({"layout": layout, "group": group, "no": no, "sws_target_cm": sws_cm, "dtl_target_n": dtl_n,
+    for k, ((group, no, sws_cm, _, _), (_, dtl_n, _)) in enumerate(zip(targets, held)):
+        conv = conventional[k]
+        for layout in ["conventional"] + others:
+            o = found[layout][k]
+            gain = (100.0 * (conv.rcp - o.rcp) / conv.rcp if o.targets_met and conv.targets_met else np.nan)
+            rows.append({"layout": layout, "group": group, "no": no, "sws_target_cm": sws_cm,
+                         "dtl_target_n": dtl_n,
                          **{p: o.parameters.get(p, np.nan) for p in ("ks", "cs", "b_kg", "k2")},
                          "admittance": LAYOUTS[layout].admittance, "rcp": o.rcp, "dtl_n": o.dtl,
                          "sws_cm": 100.0 * o.sws, "rcp_gain_pct": gain, "targets_met": o.targets_met,
@@ -537,32 +552,35 @@ def stiffness_study(vehicle: QuarterCar, road: Road, band: Band, layouts: Sequen
         the same ks), ``on_bound``.
     """
     from .linear import Metrics
-    from .search import Bounds, DesignProblem, Targets, best_designs
+    from .search import Bounds, DesignProblem, Targets, best_design_search, run_lockstep
+    from .search.outcome import _Counter
 
-    rows = []
-    for ks in ks_values:
-        conventional_rcp = None
-        for layout in ["conventional"] + [lay for lay in layouts if lay != "conventional"]:
-            names = tuple(p for p in LAYOUTS[layout].parameters if p != "ks")
-            full = layout_bounds(layout, bounds)
-            keep = [k for k, p in enumerate(full.names) if p != "ks"]
-            free = Bounds(names, full.lower[keep], full.upper[keep])
+    ks_values = [float(ks) for ks in ks_values]
+    found = {ks: [] for ks in ks_values}  # per ks, its rows layout by layout (the seeds of the later layouts)
+    for layout in ["conventional"] + [lay for lay in layouts if lay != "conventional"]:
+        names = tuple(p for p in LAYOUTS[layout].parameters if p != "ks")
+        full = layout_bounds(layout, bounds)
+        keep = [k for k, p in enumerate(full.names) if p != "ks"]
+        free = Bounds(names, full.lower[keep], full.upper[keep])
 
-            def true(X, layout=layout, names=names, ks=ks):
-                return evaluate(strut_model(vehicle, layout, ks=ks, **{p: X[:, k] for k, p in enumerate(names)}),
-                                road, band, require_stable=False)
+        def true(Xk, layout=layout, names=names):  # Xk: (ks, the free parameters) per design, every ks in one batch
+            Xk = np.asarray(Xk, dtype=float)
+            return evaluate(strut_model(vehicle, layout, ks=Xk[:, 0], **{p: Xk[:, k + 1] for k, p in enumerate(names)}),
+                            road, band, require_stable=False)
 
-            def rcp_only(X, true=true):
-                m = true(np.asarray(X, dtype=float))
-                ones = np.where(np.isfinite(m.rcp), 1.0, np.nan)
-                return Metrics(rcp=m.rcp, dtl=0.5 * ones, sws=ones)  # SWS on target, DTL within 1 N: RCP alone
+        def rcp_only(Xk, true=true):
+            m = true(Xk)
+            ones = np.where(np.isfinite(m.rcp), 1.0, np.nan)
+            return Metrics(rcp=m.rcp, dtl=0.5 * ones, sws=ones)  # SWS on target, DTL within 1 N: RCP alone
 
+        searches = []
+        for ks in ks_values:
             # seeds: every design found at this ks, with the least inertance and either extreme of k2 (the layouts
             # nearest it: a stiff k2 or a soft one turns a k2 layout into the parallel or the series strut)
             seeds = [(f"{r['layout']} optimum, k2 {k2}", {"ks": ks, "cs": r["cs"], "k2": bounds["k2"][k2],
                                                          "b_kg": bounds["b_kg"]["min"] if np.isnan(r["b_kg"])
                                                          else r["b_kg"]})
-                     for r in rows if r["ks"] == ks for k2 in ("min", "max")]
+                     for r in found[ks] for k2 in ("min", "max")]
             seeds += [(f"gamma {g:g} at ks", {"ks": ks, "cs": damping_coefficient(g, ks, vehicle.body_mass),
                                                "b_kg": bounds["b_kg"]["min"], "k2": bounds["k2"]["max"]})
                       for g in gammas]
@@ -571,15 +589,18 @@ def stiffness_study(vehicle: QuarterCar, road: Road, band: Band, layouts: Sequen
             unique, index = np.unique(X, axis=0, return_index=True)
             problem = DesignProblem(f"{layout} at ks = {ks:g} N/m", Targets(1.0, 1.0, 0.0, 0.0), unique,
                                     tuple(labels[i] for i in index))
-            o = best_designs(rcp_only, [problem], free, settings, method)[0]
-            x = np.array([[o.parameters[p] for p in names]])
-            m = true(x)
-            rcp = float(m.rcp[0])
-            if conventional_rcp is None:
-                conventional_rcp = rcp
-            rows.append({"layout": layout, "ks": float(ks), **{p: o.parameters.get(p, np.nan) for p in
-                                                               ("cs", "b_kg", "k2")},
-                         "rcp": rcp, "dtl_n": float(m.dtl[0]), "sws_cm": 100.0 * float(m.sws[0]),
-                         "rcp_gain_pct": 100.0 * (conventional_rcp - rcp) / conventional_rcp,
-                         "on_bound": " ".join(o.on_bound)})
-    return rows
+            body = best_design_search(problem, free, settings, method)
+            # the search sees its free parameters; the shared structure gets each design with its ks in front
+            searches.append(lambda ask, body=body, ks=ks: body(lambda X: ask(np.column_stack([np.full(len(X), ks),
+                                                                                               X]))))
+        outcomes = run_lockstep(searches, [_Counter(rcp_only)] * len(searches))
+        m = true(np.array([[ks] + [o.parameters[p] for p in names] for ks, o in zip(ks_values, outcomes)]))
+        for k, (ks, o) in enumerate(zip(ks_values, outcomes)):
+            rcp = float(m.rcp[k])
+            conventional_rcp = found[ks][0]["rcp"] if found[ks] else rcp
+            found[ks].append({"layout": layout, "ks": ks, **{p: o.parameters.get(p, np.nan) for p in
+                                                            ("cs", "b_kg", "k2")},
+                              "rcp": rcp, "dtl_n": float(m.dtl[k]), "sws_cm": 100.0 * float(m.sws[k]),
+                              "rcp_gain_pct": 100.0 * (conventional_rcp - rcp) / conventional_rcp,
+                              "on_bound": " ".join(o.on_bound)})
+    return [row for ks in ks_values for row in found[ks]]

@@ -53,7 +53,7 @@ if TYPE_CHECKING:
     from .search.slsqp import SLSQPSettings
     from .vehicle import QuarterCar
 
-__all__ = ["PreviewLaw", "optimal_preview", "preview_law", "kernel", "feedforward_transfer", "sampled_transfer", "preview_model",
+__all__ = ["PreviewLaw", "optimal_preview", "preview_law", "PreviewLaws", "kernel", "feedforward_transfer", "sampled_transfer", "preview_model",
            "preview_structure", "preview_sweep", "preview_kernels", "preview_best", "preview_saturation",
            "preview_claim", "PREVIEW_COLUMNS",
            "KERNEL_COLUMNS"]
@@ -142,6 +142,47 @@ def preview_law(vehicle: QuarterCar, q1: float, q2: float, preview_s: float) -> 
     law = optimal_preview(A, B, G, C.T @ np.diag([q1, q2]) @ C, 1.0, preview_s,
                           name=f"{vehicle.name} preview law q1={q1:.4g}, q2={q2:.4g}")
     return replace(law, q1=float(q1), q2=float(q2), gains=printed_gains(-law.F[0], "thompson"))
+
+
+class PreviewLaws:
+    """The quarter car's preview laws with one Riccati solution per pair of weights, whatever the previews.
+
+    The feedback F, the Riccati solution P and the closed loop A - B F do not depend on the preview (the road
+    beyond the horizon is white, unknown noise): the laws of one pair of weights at every preview differ only in
+    tau. Every law asked for is :func:`preview_law`'s, bit for bit, but each pair's equation is solved once (a
+    pair without a stabilising solution fails once, and again each time it is asked for). The solutions live as
+    long as the object: a study's searches share them, nothing is kept across runs.
+
+    Parameters
+    ----------
+    vehicle : QuarterCar
+    """
+
+    def __init__(self, vehicle: QuarterCar):
+        self.vehicle = vehicle
+        self._solved = {}  # (q1, q2) -> the law at tau = 0, or the error its Riccati equation raised
+
+    def __call__(self, q1: float, q2: float, preview_s: float) -> PreviewLaw:
+        """The law of weights q1, q2 with preview ``preview_s`` (s, >= 0), as :func:`preview_law` gives it."""
+        from .errors import QsuspError
+
+        if not preview_s >= 0:
+            raise ValueError(f"{self.vehicle.name}: the preview must be >= 0 s, got {preview_s!r}")
+        key = (float(q1), float(q2))
+        if key not in self._solved:
+            try:
+                self._solved[key] = preview_law(self.vehicle, q1, q2, 0.0)
+            except QsuspError as exc:
+                self._solved[key] = exc
+        law = self._solved[key]
+        if isinstance(law, Exception):
+            raise law
+        return replace(law, preview_s=float(preview_s))
+
+    @property
+    def solved(self) -> int:
+        """Riccati equations solved so far (distinct pairs of weights)."""
+        return len(self._solved)
 
 
 def kernel(law: PreviewLaw, sigma: npt.ArrayLike) -> np.ndarray:
@@ -273,9 +314,9 @@ def preview_sweep(vehicle: QuarterCar, road: Road, band: Band, designs: pd.DataF
     list of dict
         :data:`PREVIEW_COLUMNS` per (design, preview).
     """
-    rows = []
+    rows, law_of = [], PreviewLaws(vehicle)
     for _, d in designs.iterrows():
-        laws = [preview_law(vehicle, d["q1"], d["q2"], tau) for tau in [0.0] + list(previews_s)]
+        laws = [law_of(d["q1"], d["q2"], tau) for tau in [0.0] + list(previews_s)]
         rcp, dtl, sws = _metrics(vehicle, road, band, laws)
         for law, r, t, s in zip(laws[1:], rcp[1:], dtl[1:], sws[1:]):
             rows.append({"preview_s": law.preview_s, "preview_m": law.preview_s * road.speed, "group": d["group"],
@@ -304,9 +345,9 @@ def preview_kernels(vehicle: QuarterCar, road: Road, band: Band, designs: pd.Dat
         :data:`KERNEL_COLUMNS`.
     checks : list of (group, no, tau, exact RCP, RCP of the sampled kernel)
     """
-    rows, checks = [], []
+    rows, checks, law_of = [], [], PreviewLaws(vehicle)
     for _, d in designs.iterrows():
-        laws = [preview_law(vehicle, d["q1"], d["q2"], tau) for tau in previews_s if tau > 0]
+        laws = [law_of(d["q1"], d["q2"], tau) for tau in previews_s if tau > 0]
         samples = [np.linspace(0.0, law.preview_s, points) for law in laws]
         values = [kernel(law, sigma) for law, sigma in zip(laws, samples)]
         exact = _metrics(vehicle, road, band, laws)[0]
@@ -319,7 +360,8 @@ def preview_kernels(vehicle: QuarterCar, road: Road, band: Band, designs: pd.Dat
     return rows, checks
 
 
-def preview_structure(vehicle: QuarterCar, road: Road, band: Band, preview_s: float) -> Callable[[np.ndarray], Metrics]:
+def preview_structure(vehicle: QuarterCar, road: Road, band: Band, preview_s: float,
+                      laws: PreviewLaws | None = None) -> Callable[[np.ndarray], Metrics]:
     """X (n, 2) of log10 (q1, q2) -> Metrics of the preview laws (NaN where a law has no solution).
 
     A structure for :func:`qsusp.search.best_designs`: the best preview law at a row's targets.
@@ -333,21 +375,26 @@ def preview_structure(vehicle: QuarterCar, road: Road, band: Band, preview_s: fl
         The analysis lines.
     preview_s : float
         Preview time tau, s.
+    laws : PreviewLaws, optional
+        Shared with the structures of other previews, so that a pair of weights tried at several previews (the
+        searches' screens start from the same weights) is solved once; a store of its own otherwise.
     """
     from .errors import QsuspError
     from .linear import Metrics
 
+    law_of = PreviewLaws(vehicle) if laws is None else laws
+
     def structure(X):
         X = np.atleast_2d(np.asarray(X, dtype=float))
-        laws, ok = [], np.ones(len(X), bool)
+        trial, ok = [], np.ones(len(X), bool)
         for i, (l1, l2) in enumerate(X):
             try:
-                laws.append(preview_law(vehicle, 10.0 ** l1, 10.0 ** l2, preview_s))
+                trial.append(law_of(10.0 ** l1, 10.0 ** l2, preview_s))
             except QsuspError:
                 ok[i] = False
         out = np.full((3, len(X)), np.nan)
-        if laws:
-            out[:, ok] = np.array(_metrics(vehicle, road, band, laws))
+        if trial:
+            out[:, ok] = np.array(_metrics(vehicle, road, band, trial))
         return Metrics(rcp=out[0], dtl=out[1], sws=out[2])
 
     return structure
@@ -380,9 +427,9 @@ def preview_best(vehicle: QuarterCar, road: Road, band: Band, designs: pd.DataFr
 
     bounds = Bounds(("log_q1", "log_q2"), [log_bounds["q1"]["min"], log_bounds["q2"]["min"]],
                     [log_bounds["q1"]["max"], log_bounds["q2"]["max"]])
-    results = []
+    results, law_of = [], PreviewLaws(vehicle)  # one Riccati solution per pair of weights, whichever preview
     for tau in previews_s:
-        structure = preview_structure(vehicle, road, band, tau)
+        structure = preview_structure(vehicle, road, band, tau, law_of)
         for _, d in designs.iterrows():
             group = designs[designs["group"] == d["group"]]
             starts = np.log10(group[["q1", "q2"]].to_numpy(dtype=float))

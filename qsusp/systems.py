@@ -18,7 +18,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
-from dataclasses import dataclass, field, replace
+from dataclasses import dataclass, field
 
 import numpy as np
 
@@ -274,16 +274,11 @@ def _strut(layout):
 
 
 def _preview(vehicle, q1, q2, preview_s):
-    from .preview import preview_law, preview_model
+    from .preview import PreviewLaws, preview_model
 
     q1, q2, tau = np.broadcast_arrays(*(np.atleast_1d(np.asarray(v, dtype=float)) for v in (q1, q2, preview_s)))
-    # the feedback and the Riccati solution do not depend on the preview: one solution per pair of weights
-    laws = {}
-    for a, b in zip(q1.ravel(), q2.ravel()):
-        if (a, b) not in laws:
-            laws[(a, b)] = preview_law(vehicle, a, b, 0.0)
-    flat = preview_model(vehicle, [replace(laws[(a, b)], preview_s=float(t))
-                                   for a, b, t in zip(q1.ravel(), q2.ravel(), tau.ravel())])
+    law_of = PreviewLaws(vehicle)  # the feedback does not depend on the preview: one solution per pair of weights
+    flat = preview_model(vehicle, [law_of(a, b, t) for a, b, t in zip(q1.ravel(), q2.ravel(), tau.ravel())])
     return reshape_batch(flat, q1.shape)
 
 

@@ -4,8 +4,9 @@ Two families of search live here, one module per concern:
 
 - the best designs: the least-RCP law of a given structure at a working space and a tyre load, by constrained
   optimisation (:mod:`.problems` the bounds, targets and row problems; :mod:`.outcome` the one outcome record;
-  :mod:`.best` the front end with the methods by name, :data:`METHODS`; :mod:`.slsqp` for the linear systems;
-  :mod:`.surrogate` for the semi-active simulations);
+  :mod:`.best` the front end with the methods by name, :data:`METHODS`; :mod:`.slsqp` for the linear systems,
+  every problem's SLSQP runs side by side in :mod:`.lockstep`, one evaluator call per round; :mod:`.surrogate`
+  for the semi-active simulations);
 - the thesis's own target searches: the passive fn or Cs at a working space and the least-DTL absorber
   (:mod:`.passive`), and the weight searches of chapters 5-7 (:mod:`.weights`, with the chapters' searches in
   :mod:`.active`, :mod:`.semiactive` and :mod:`.slowactive`).
@@ -46,6 +47,10 @@ _DEFINED_IN = {
     "settings_from_config": "best",
     "METHODS": "best",
     "best_designs": "best",
+    "SEARCHES": "best",
+    "best_design_search": "best",
+    "run_lockstep": "lockstep",
+    "slsqp_search": "slsqp",
     "dtl_floors": "best",
     "dtl_floor_bound": "best",
     "dominates": "best",

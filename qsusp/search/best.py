@@ -10,7 +10,7 @@ import numpy as np
 
 from ..linear import Metrics
 from .problems import DesignProblem, Targets
-from .slsqp import SLSQPSettings, slsqp_designs
+from .slsqp import SLSQPSettings, slsqp_designs, slsqp_search
 from .surrogate import SurrogateSettings, surrogate_designs
 
 if TYPE_CHECKING:
@@ -19,7 +19,7 @@ if TYPE_CHECKING:
     from .problems import Bounds
 
 
-__all__ = ["settings_from_config", "METHODS", "best_designs", "dtl_floors", "dtl_floor_bound", "dominates",
+__all__ = ["settings_from_config", "METHODS", "SEARCHES", "best_designs", "best_design_search", "dtl_floors", "dtl_floor_bound", "dominates",
            "dominance_reasons"]
 
 
@@ -76,6 +76,37 @@ def best_designs(structure: Callable, problems: Sequence[DesignProblem], bounds:
     if not isinstance(settings, kind):
         raise TypeError(f"best_designs: method {method!r} needs {kind.__name__}, got {type(settings).__name__}")
     return function(structure, problems, bounds, settings)
+
+
+#: The methods whose search of one problem runs on its own as a lockstep body (:func:`best_design_search`).
+SEARCHES = {"slsqp": slsqp_search}
+
+
+def best_design_search(problem: DesignProblem, bounds: Bounds, settings: SLSQPSettings, method: str) -> Callable:
+    """One problem's best-design search as a body of :func:`qsusp.search.lockstep.run_lockstep`.
+
+    For searches whose problems are not of one structure (several structures, or designs that the caller extends
+    before evaluating them) but whose evaluations should still be batched: ``body(ask)`` asks for the (rcp, dtl,
+    sws) of its trial designs and returns the :class:`DesignOutcome` that :func:`best_designs` gives.
+
+    Parameters
+    ----------
+    problem : DesignProblem
+    bounds : Bounds
+    settings : SLSQPSettings
+    method : str
+        A key of :data:`SEARCHES`.
+
+    Returns
+    -------
+    callable
+    """
+    if method not in SEARCHES:
+        raise ValueError(f"best_design_search: method must be one of {sorted(SEARCHES)}, got {method!r}")
+    if not isinstance(settings, METHODS[method][1]):
+        raise TypeError(f"best_design_search: method {method!r} needs {METHODS[method][1].__name__}, "
+                        f"got {type(settings).__name__}")
+    return SEARCHES[method](problem, bounds, settings)
 
 
 def dtl_floors(structure: Callable[[np.ndarray], Metrics], problems: Sequence[DesignProblem], bounds: Bounds,

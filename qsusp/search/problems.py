@@ -138,6 +138,12 @@ class DesignProblem:
 def linear_structure(model_of: Callable, road: Road, band: Band) -> Callable:
     """A batch evaluator for linear designs: X (n, p) -> Metrics through the one linear evaluator.
 
+    A design asked for again is answered from the structure's own record instead of being evaluated again: the
+    searches of a table ask for the same designs more than once (a row's DTL floor screens the population its best
+    design screened, rows with the same starts screen the same population), and the evaluator's value for a design
+    does not depend on the other designs of its batch, so the answer is the same to the bit. The record lives as
+    long as the structure (one rule's searches).
+
     Parameters
     ----------
     model_of : callable
@@ -150,7 +156,24 @@ def linear_structure(model_of: Callable, road: Road, band: Band) -> Callable:
     callable
         X -> Metrics of shape (n,), NaN for unstable designs.
     """
-    return lambda X: evaluate(model_of(np.asarray(X, dtype=float)), road, band, require_stable=False)
+    from ..linear import Metrics
+
+    known = {}  # design bytes -> (rcp, dtl, sws)
+
+    def structure(X):
+        X = np.atleast_2d(np.asarray(X, dtype=float))
+        keys = [x.tobytes() for x in X]
+        new = {}  # the designs not met before, each once, in the order asked
+        for i, key in enumerate(keys):
+            if key not in known and key not in new:
+                new[key] = i
+        if new:
+            m = evaluate(model_of(X[list(new.values())]), road, band, require_stable=False)
+            known.update(zip(new, zip(*(np.asarray(a, dtype=float).reshape(len(new)) for a in (m.rcp, m.dtl, m.sws)))))
+        rcp, dtl, sws = (np.array([known[key][k] for key in keys], dtype=float) for k in range(3))
+        return Metrics(rcp=rcp, dtl=dtl, sws=sws)
+
+    return structure
 
 
 def gain_bounds(names: Sequence, displacement: float, velocity: float) -> Bounds:

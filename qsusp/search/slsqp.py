@@ -5,11 +5,12 @@ from __future__ import annotations
 from typing import TYPE_CHECKING
 
 import time
-from dataclasses import dataclass
+from dataclasses import dataclass, replace
 
 import numpy as np
 from scipy import optimize
 
+from .lockstep import run_lockstep
 from .outcome import _Counter, _scales, _select
 
 if TYPE_CHECKING:
@@ -18,7 +19,7 @@ if TYPE_CHECKING:
     from .problems import Bounds, DesignProblem
 
 
-__all__ = ["SLSQPSettings", "slsqp_designs"]
+__all__ = ["SLSQPSettings", "slsqp_search", "slsqp_designs"]
 
 
 @dataclass(frozen=True)
@@ -109,14 +110,66 @@ def _slsqp(evaluate_, x0, bounds, targets, scale, rcp_ref, fd_step, maxiter, fto
     return seen, result.message
 
 
+def slsqp_search(problem: DesignProblem, bounds: Bounds, settings: SLSQPSettings) -> Callable:
+    """The search of one problem as a lockstep body (:func:`qsusp.search.lockstep.run_lockstep`).
+
+    A seeded population around the problem's starts is screened in one ask; SLSQP then runs from each start and
+    from the best screened candidates (``settings.polish`` in all), all of them side by side, each iterate's
+    objective, constraints and central differences one stencil of 2p + 1 designs, so that every round asks for the
+    stencils of all the problem's SLSQP runs at once.
+
+    Parameters
+    ----------
+    problem : DesignProblem
+    bounds : Bounds
+    settings : SLSQPSettings
+
+    Returns
+    -------
+    callable
+        ``body(ask) -> DesignOutcome``, ``ask(X)`` giving (rcp, dtl, sws) of the designs X.
+    """
+    def body(ask):
+        clock = time.perf_counter()
+        starts, labels, dropped = problem.usable_starts(bounds)
+        evaluations = 0
+
+        def counted(X):  # the problem's own count: every member of every batch it asked for
+            nonlocal evaluations
+            evaluations += len(X)
+            return ask(X)
+
+        scale = _scales(starts, bounds)
+        X = _population(starts, bounds, scale, settings)
+        origin = np.concatenate([np.arange(len(starts)), np.repeat(np.arange(len(starts)), settings.population)])
+        rcp, dtl, sws = counted(X)
+        valid = np.isfinite(rcp) & np.isfinite(dtl) & np.isfinite(sws)
+        candidates = [(X[i], rcp[i], dtl[i], sws[i], labels[origin[i]]) for i in np.flatnonzero(valid)]
+        messages = []
+        if candidates:
+            rcp_ref = float(np.min(rcp[valid]))
+            merit = np.where(valid, rcp / rcp_ref + 10.0 * problem.targets.violation(sws, dtl), np.inf)
+            ranked = [i for i in np.argsort(merit, kind="stable") if np.isfinite(merit[i])]
+            own = [i for i in range(len(starts)) if valid[i]]  # every valid start is polished
+            chosen = list(dict.fromkeys(own + ranked))[: max(settings.polish, len(own))]
+            runs = [lambda ask_, x0=X[i]: _slsqp(ask_, x0, bounds, problem.targets, scale, rcp_ref, settings.fd_step,
+                                                  settings.maxiter, settings.ftol) for i in chosen]
+            for i, (seen, message) in zip(chosen, run_lockstep(runs, [counted] * len(runs))):
+                candidates += [(x, r, d, s, labels[origin[i]]) for x, r, d, s in seen]
+                messages.append(message)
+        note = f" (SLSQP: {messages[-1]})" if messages else ""
+        return _select(problem, bounds, candidates, settings, evaluations, time.perf_counter() - clock, dropped, note)
+
+    return body
+
+
 def slsqp_designs(structure: Callable, problems: Sequence[DesignProblem], bounds: Bounds,
                   settings: SLSQPSettings) -> list[DesignOutcome]:
-    """Best designs of a smooth structure, one problem after another.
+    """Best designs of a smooth structure, every problem searched side by side (:func:`slsqp_search`).
 
-    For each problem: a seeded population around its starts is screened in one batched
-    evaluation; SLSQP then runs from each start and from the best screened candidates
-    (``settings.polish`` in all), with central-difference gradients from one batched stencil
-    of 2p + 1 designs per iterate.
+    Every round of the searches is one call of the structure on the stencils of all problems' SLSQP runs (and
+    the first, on all their screened populations); each problem's design is the one it finds searched alone, and
+    its time its share (by designs evaluated) of the searches' wall time.
 
     Parameters
     ----------
@@ -130,29 +183,8 @@ def slsqp_designs(structure: Callable, problems: Sequence[DesignProblem], bounds
     -------
     list of DesignOutcome
     """
-    outcomes = []
-    for problem in problems:
-        clock = time.perf_counter()
-        starts, labels, dropped = problem.usable_starts(bounds)
-        counter = _Counter(structure)
-        scale = _scales(starts, bounds)
-        X = _population(starts, bounds, scale, settings)
-        origin = np.concatenate([np.arange(len(starts)), np.repeat(np.arange(len(starts)), settings.population)])
-        rcp, dtl, sws = counter(X)
-        valid = np.isfinite(rcp) & np.isfinite(dtl) & np.isfinite(sws)
-        candidates = [(X[i], rcp[i], dtl[i], sws[i], labels[origin[i]]) for i in np.flatnonzero(valid)]
-        messages = []
-        if candidates:
-            rcp_ref = float(np.min(rcp[valid]))
-            merit = np.where(valid, rcp / rcp_ref + 10.0 * problem.targets.violation(sws, dtl), np.inf)
-            ranked = [i for i in np.argsort(merit, kind="stable") if np.isfinite(merit[i])]
-            own = [i for i in range(len(starts)) if valid[i]]  # every valid start is polished
-            for i in list(dict.fromkeys(own + ranked))[: max(settings.polish, len(own))]:
-                seen, message = _slsqp(counter, X[i], bounds, problem.targets, scale, rcp_ref, settings.fd_step,
-                                       settings.maxiter, settings.ftol)
-                candidates += [(x, r, d, s, labels[origin[i]]) for x, r, d, s in seen]
-                messages.append(message)
-        note = f" (SLSQP: {messages[-1]})" if messages else ""
-        outcomes.append(_select(problem, bounds, candidates, settings, counter.evaluations,
-                                time.perf_counter() - clock, dropped, note))
-    return outcomes
+    clock, plain = time.perf_counter(), _Counter(structure)
+    outcomes = run_lockstep([slsqp_search(problem, bounds, settings) for problem in problems], [plain] * len(problems))
+    # the searches share the wall time: each its share by designs evaluated
+    seconds, total = time.perf_counter() - clock, max(sum(o.evaluations for o in outcomes), 1)
+    return [replace(o, seconds=seconds * o.evaluations / total) for o in outcomes]

@@ -4,7 +4,6 @@ constrained polish of each row's best design on the simulator itself."""
 
 from __future__ import annotations
 
-import threading
 from typing import TYPE_CHECKING
 
 import time
@@ -13,7 +12,8 @@ from dataclasses import dataclass
 import numpy as np
 from scipy import optimize
 
-from .outcome import _scales, _select
+from .lockstep import run_lockstep
+from .outcome import _Counter, _scales, _select
 from .slsqp import _slsqp
 
 if TYPE_CHECKING:
@@ -215,8 +215,8 @@ def _polish(structure, problems, bounds, settings, outcomes, candidates, dropped
     The trust-region surrogate stops where its fitted quadratics stop improving, short of the simulator's own
     constrained optimum; SLSQP from that design, with central differences on the same (common random number) road
     profiles, converges to it. The problems' SLSQP runs advance side by side, their stencils simulated in one call
-    (:func:`_lockstep`); each outcome is chosen again from every design either search evaluated, and its time is its
-    share (by designs evaluated) of the polish's wall time.
+    (:func:`qsusp.search.lockstep.run_lockstep`); each outcome is chosen again from every design either search
+    evaluated, and its time is its share (by designs evaluated) of the polish's wall time.
     """
     if settings.polish_maxiter <= 0:
         return outcomes
@@ -231,7 +231,17 @@ def _polish(structure, problems, bounds, settings, outcomes, candidates, dropped
             evaluate, x0, bounds, targets, scale, rcp, settings.polish_fd_step, settings.polish_maxiter,
             settings.polish_ftol))
         todo.append(k)
-    results, counts = _lockstep(structure, jobs)
+    counts, plain = [0] * len(jobs), _Counter(structure)
+
+    def counted(job, k):  # the job's designs counted as its own (its share of the polish's time)
+        def body(ask):
+            def evaluate(X):
+                counts[k] += len(np.atleast_2d(X))
+                return ask(X)
+            return job(evaluate)
+        return body
+
+    results = run_lockstep([counted(job, k) for k, job in enumerate(jobs)], [plain] * len(jobs))
     seconds = time.perf_counter() - clock
     total = max(sum(counts), 1)
     outcomes = list(outcomes)
@@ -241,78 +251,6 @@ def _polish(structure, problems, bounds, settings, outcomes, candidates, dropped
         outcomes[k] = _select(problems[k], bounds, polished, settings, o.evaluations + count,
                               o.seconds + seconds * count / total, dropped[k], note=f" (polish: {message})")
     return outcomes
-
-
-def _lockstep(structure, jobs):
-    """Run searches side by side, every round of their evaluations simulated in ONE call of ``structure``.
-
-    Each job is ``job(evaluate)``, ``evaluate(X) -> (rcp, dtl, sws)`` arrays; the jobs run in threads (SciPy's
-    SLSQP keeps its state per call), and each round waits until every running job has asked for its designs, so
-    the batch simulator sees one large batch instead of many small ones. The results do not depend on the grouping:
-    each design is simulated on its own lanes.
-
-    Returns
-    -------
-    outputs : list
-        What each job returned.
-    counts : list of int
-        Designs each job evaluated.
-    """
-    condition = threading.Condition()
-    pending, delivered, running = {}, {}, set(range(len(jobs)))
-    outputs, counts, failures = [None] * len(jobs), [0] * len(jobs), []
-
-    def evaluator(k):
-        def evaluate(X):
-            X = np.atleast_2d(np.asarray(X, dtype=float))
-            with condition:
-                pending[k] = X
-                condition.notify_all()
-                condition.wait_for(lambda: k in delivered)
-                result = delivered.pop(k)
-            if isinstance(result, BaseException):
-                raise result
-            counts[k] += len(X)
-            return result
-        return evaluate
-
-    def run(k):
-        try:
-            outputs[k] = jobs[k](evaluator(k))
-        except BaseException as exc:  # re-raised in the calling thread
-            failures.append(exc)
-        finally:
-            with condition:
-                running.discard(k)
-                condition.notify_all()
-
-    threads = [threading.Thread(target=run, args=(k,), daemon=True) for k in range(len(jobs))]
-    for thread in threads:
-        thread.start()
-    while True:
-        with condition:
-            condition.wait_for(lambda: len(pending) == len(running))
-            if not running:
-                break
-            batch = sorted(pending.items())
-            pending.clear()
-        try:
-            m = structure(np.vstack([X for _, X in batch]))
-            arrays = [np.asarray(a, dtype=float).reshape(-1) for a in (m.rcp, m.dtl, m.sws)]
-            at, parts = 0, {}
-            for k, X in batch:
-                parts[k] = tuple(a[at:at + len(X)] for a in arrays)
-                at += len(X)
-        except BaseException as exc:  # every waiting job gets the failure
-            parts = {k: exc for k, _ in batch}
-        with condition:
-            delivered.update(parts)
-            condition.notify_all()
-    for thread in threads:
-        thread.join()
-    if failures:
-        raise failures[0]
-    return outputs, counts
 
 
 #: Design methods by name: (function (structure, problems, bounds, settings) -> list of DesignOutcome, settings class).
