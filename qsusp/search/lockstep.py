@@ -3,20 +3,20 @@
 A search written as ordinary blocking code (scipy's SLSQP calls its objective and waits for the answer) asks for
 the metrics of a few designs at a time: a stencil of 2p + 1 designs per iterate. Run one after another, each such
 ask is one evaluator call of a few designs, and the call's fixed cost (building the models, the frequency lines'
-arrays, numpy's per-call overhead) is most of its time. :func:`run_lockstep` runs many searches side by side
-instead: each runs in a thread of its own until it asks, the asks of every search still running are gathered, and
-every structure is called once per round on the concatenation of its searches' designs. The searches take turns
-(one thread runs at a time, in the order given), so each sees exactly what it would see alone: the designs it
-asked for, evaluated by the same structure, and its result is the same, bit for bit, as long as the structure's
-value for a design does not depend on the other designs of its batch (true of the one linear evaluator, whose
-every step acts on each design separately).
+arrays, numpy's per-call overhead) is much of its time. :func:`run_lockstep` runs many searches side by side
+instead: each runs as a greenlet (a coroutine with its own stack, switched in user space: no thread, no lock, no
+system call) until it asks, the asks of every search still running are gathered, and every structure is called
+once per round on the concatenation of its searches' designs. The searches take turns in the order given, so each
+sees exactly what it would see alone: the designs it asked for, evaluated by the same structure, and its result is
+the same, bit for bit, as long as the structure's value for a design does not depend on the other designs of its
+batch (true of the one linear evaluator and of the simulator, whose every step acts on each design separately).
+Lockstep runs nest: a search may itself run searches in lockstep (a problem's SLSQP runs from several starts),
+its rounds then being its own asks.
 """
 
 from __future__ import annotations
 
 from typing import TYPE_CHECKING
-
-import threading
 
 import numpy as np
 
@@ -27,45 +27,11 @@ if TYPE_CHECKING:
 __all__ = ["run_lockstep"]
 
 
-class _Search:
-    """One search of :func:`run_lockstep`: its thread, its pending ask and its answer."""
+class _Finished:
+    """What a search's greenlet hands back when its body returns (an ask hands back its designs)."""
 
-    def __init__(self, body, structure):
-        self.body, self.structure = body, structure
-        self.turn, self.paused = threading.Event(), threading.Event()
-        self.request = self.answer = self.result = self.error = None
-        self.done = False
-        self.thread = threading.Thread(target=self._run, daemon=True)
-
-    def ask(self, X):
-        """Called by the search: hand X to the coordinator and wait for its metrics."""
-        self.request = np.atleast_2d(np.asarray(X, dtype=float))
-        self.paused.set()
-        self.turn.wait()
-        self.turn.clear()
-        answer, self.answer = self.answer, None
-        return answer
-
-    def _run(self):
-        self.turn.wait()
-        self.turn.clear()
-        try:
-            self.result = self.body(self.ask)
-        except BaseException as exc:  # handed to the coordinator, which raises it
-            self.error = exc
-        self.done = True
-        self.paused.set()
-
-    def resume(self, answer=None):
-        """Let the search run until its next ask (or its end); one search runs at a time."""
-        self.answer = answer
-        self.paused.clear()
-        if not self.thread.is_alive() and not self.done:
-            self.thread.start()
-        self.turn.set()
-        self.paused.wait()
-        if self.error is not None:
-            raise self.error
+    def __init__(self, result):
+        self.result = result
 
 
 def run_lockstep(bodies: Sequence[Callable], structures: Sequence[Callable]) -> list:
@@ -84,26 +50,38 @@ def run_lockstep(bodies: Sequence[Callable], structures: Sequence[Callable]) -> 
     Returns
     -------
     list
-        Each search's result, in the order given.
+        Each search's result, in the order given. An exception raised by a search or a structure
+        reaches the caller.
     """
-    searches = [_Search(body, structure) for body, structure in zip(bodies, structures)]
-    for search in searches:  # every search runs to its first ask
-        search.resume()
-    while True:
-        waiting = [s for s in searches if not s.done]
-        if not waiting:
-            break
-        groups = {}  # structure -> its waiting searches, in the order given
-        for s in waiting:
-            groups.setdefault(id(s.structure), []).append(s)
+    from greenlet import getcurrent, greenlet
+
+    coordinator = getcurrent()
+
+    def ask(X):  # from a search: hand the designs to the coordinator, resume with their values
+        return coordinator.switch(np.atleast_2d(np.asarray(X, dtype=float)))
+
+    searches = [greenlet(lambda body=body: _Finished(body(ask))) for body in bodies]  # children of this greenlet
+    results, pending = [None] * len(searches), {}
+
+    def step(k, handed):
+        if isinstance(handed, _Finished):
+            results[k] = handed.result
+        else:
+            pending[k] = handed
+
+    for k, search in enumerate(searches):  # every search runs to its first ask
+        step(k, search.switch())
+    while pending:
+        groups = {}  # structure -> its asking searches, in the order given
+        for k in sorted(pending):
+            groups.setdefault(id(structures[k]), []).append(k)
         answers = {}
         for group in groups.values():
-            sizes = [len(s.request) for s in group]
-            values = group[0].structure(np.concatenate([s.request for s in group]))
-            edges = np.cumsum([0] + sizes)
-            for s, a, b in zip(group, edges[:-1], edges[1:]):
-                answers[id(s)] = tuple(v[a:b] for v in values)
-        for s in waiting:
-            s.request = None
-            s.resume(answers[id(s)])
-    return [s.result for s in searches]
+            values = structures[group[0]](np.concatenate([pending[k] for k in group]))
+            edges = np.cumsum([0] + [len(pending[k]) for k in group])
+            for k, a, b in zip(group, edges[:-1], edges[1:]):
+                answers[k] = tuple(v[a:b] for v in values)
+        pending.clear()
+        for k in sorted(answers):
+            step(k, searches[k].switch(answers[k]))
+    return results
