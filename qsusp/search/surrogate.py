@@ -6,6 +6,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
+import functools
 import time
 from dataclasses import dataclass
 
@@ -70,17 +71,32 @@ class SurrogateSettings:
 
 
 
+@functools.lru_cache(maxsize=None)
+def _upper_pairs(p):
+    """The index pairs (i, j), i <= j, of a quadratic in p parameters (made once per p: the surrogate step's
+    SLSQP evaluates the fitted quadratics thousands of times per table)."""
+    i, j = np.triu_indices(p)
+    i.flags.writeable = j.flags.writeable = False
+    return i, j
+
+
 def _quadratic_features(d):
     """Columns 1, d_i, d_i d_j (i <= j) of a quadratic in d (n, p)."""
     n, p = d.shape
-    i, j = np.triu_indices(p)
+    i, j = _upper_pairs(p)
     return np.hstack([np.ones((n, 1)), d, d[:, i] * d[:, j]])
+
+
+def _quadratic_at(x):
+    """:func:`_quadratic_features` of one point x (p,), as a vector (the same values, without the 2-D stacking)."""
+    i, j = _upper_pairs(x.size)
+    return np.concatenate([[1.0], x, x[i] * x[j]])
 
 
 def _quadratic_gradient(coef, d):
     """Gradient at d (p,) of the quadratic with coefficients ``coef`` in :func:`_quadratic_features` order."""
     p = d.size
-    i, j = np.triu_indices(p)
+    i, j = _upper_pairs(p)
     g = coef[1:p + 1].copy()
     c = coef[p + 1:]
     np.add.at(g, i, c * d[j])
@@ -104,7 +120,7 @@ def _surrogate_step(d, y, targets, lo, hi):
         The proposed offset.
     """
     coef = np.linalg.lstsq(_quadratic_features(d), y, rcond=None)[0]
-    value = lambda x, k: float(_quadratic_features(x[None, :])[0] @ coef[:, k])
+    value = lambda x, k: float(_quadratic_at(x) @ coef[:, k])
     gradient = lambda x, k: _quadratic_gradient(coef[:, k], x)
     log_sws, log_dtl = np.log(targets.sws), np.log(targets.dtl)
     constraints = [{"type": "eq", "fun": lambda x: value(x, 1) - log_sws, "jac": lambda x: gradient(x, 1)},
