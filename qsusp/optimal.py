@@ -41,6 +41,7 @@ from __future__ import annotations
 
 from typing import TYPE_CHECKING
 
+import warnings
 from dataclasses import dataclass, field
 
 import numpy as np
@@ -230,8 +231,9 @@ def full_state_law(A: np.ndarray, B: np.ndarray, Q: np.ndarray, R: np.ndarray, N
                    V: np.ndarray | None = None, name: str = "system") -> FullStateLaw:
     """Optimal full-state feedback of the stochastic linear regulator.
 
-    Solves A^T P + P A - (P B + N) R^-1 (B^T P + N^T) + Q = 0 with python-control's
-    ``lqr`` (``method='scipy'``) after checking the conditions of section 2.2.1.
+    Solves A^T P + P A - (P B + N) R^-1 (B^T P + N^T) + Q = 0 as python-control's
+    ``lqr(A, B, Q, R, N, method='scipy')`` does (:func:`_lqr`; ``tests/test_optimal_lqr.py`` holds the two
+    equal) after checking the conditions of section 2.2.1.
 
     Parameters
     ----------
@@ -260,8 +262,6 @@ def full_state_law(A: np.ndarray, B: np.ndarray, Q: np.ndarray, R: np.ndarray, N
     InfeasibleDesignError
         If R is not positive definite or the Riccati solver fails.
     """
-    import control
-
     A = np.atleast_2d(np.asarray(A, float))
     n = len(A)
     B = np.asarray(B, float).reshape(n, -1)
@@ -281,7 +281,7 @@ def full_state_law(A: np.ndarray, B: np.ndarray, Q: np.ndarray, R: np.ndarray, N
         raise UnstableSystemError(
             name, f"weighted output not detectable: mode(s) {_fmt(bad)} unstable and absent from the index")
     try:
-        F, P, eig = control.lqr(A, B, Q, R, N, method="scipy")
+        F, P, eig = _lqr(A, B, Q, R, N)
     except (ValueError, np.linalg.LinAlgError) as exc:
         raise InfeasibleDesignError(name, f"Riccati equation has no stabilising solution ({exc})") from exc
     F, P, eig = np.asarray(F), np.asarray(P), np.asarray(eig)
@@ -289,6 +289,24 @@ def full_state_law(A: np.ndarray, B: np.ndarray, Q: np.ndarray, R: np.ndarray, N
         raise UnstableSystemError(name, f"Riccati solution does not stabilise: eigenvalues {_fmt(eig)}")
     J = None if V is None else float(np.trace(P @ np.asarray(V, float).reshape(n, n)))
     return FullStateLaw(F=F, P=P, eigenvalues=eig, J=J)
+
+
+def _lqr(A, B, Q, R, N):
+    """(F, P, closed-loop eigenvalues) of the regulator: the computation of python-control's
+    ``lqr(A, B, Q, R, N, method="scipy")`` (its ``care`` with the cross weight and E = I: scipy's generalised
+    Riccati solver, F = R^-1 (B^T P E + N^T), the eigenvalues of the pencil (A - B F, E)), step for step, so
+    the law is the same to the bit, without importing python-control (about 2 s of CPU per job that designs
+    a law). Its shape checks are the callers'; its symmetry test of Q and R is kept.
+    """
+    eps = np.finfo(float).eps
+    for label, weight in (("Q", Q), ("R", R)):
+        if not ((weight - weight.T) < eps).all():
+            raise ValueError(f"{label} must be a symmetric matrix")
+    E = np.eye(A.shape[0])
+    P = linalg.solve_continuous_are(A, B, Q, R, s=N, e=E)
+    F = np.linalg.solve(R, B.T @ P @ E + N.T)
+    eig, _ = linalg.eig(A - B @ F, E)
+    return F, P, eig
 
 
 def _fmt(values):
@@ -351,18 +369,68 @@ def _as_problem_arrays(A, B, M, K, Q, R, V, N):
     return A, B, M, K, Q, R, V, N
 
 
+_GEES, _TRSYL = linalg.get_lapack_funcs(("gees", "trsyl"), dtype=np.float64)
+_GEES_LWORK = {}  # state count -> the optimal workspace of dgees (a workspace query per size, not per call)
+
+
+def _real_schur(a):
+    """Real Schur form a = u r u^T by dgees, as ``scipy.linalg.schur(a, output="real")`` computes it (the same
+    LAPACK call and workspace, so the same bits), without its per-call validation; also the eigenvalues.
+
+    Returns
+    -------
+    r, u : ndarray
+        Quasi-upper-triangular factor and orthogonal factor.
+    eigenvalues : ndarray of complex
+        From dgees's (wr, wi).
+    """
+    n = a.shape[0]
+    lwork = _GEES_LWORK.get(n)
+    if lwork is None:
+        lwork = _GEES_LWORK[n] = _GEES(lambda x: None, a, lwork=-1)[-2][0].real.astype(np.int_)
+    r, _, wr, wi, u, _, info = _GEES(lambda x, y=None: None, a, lwork=lwork, overwrite_a=False, sort_t=0)
+    if info != 0:
+        raise np.linalg.LinAlgError(f"Schur form not found (dgees info {info})")
+    return r, u, wr + 1j * wi
+
+
+def _lyapunov(a, q, schur=None):
+    """X with a X + X a^T = q, for real finite float64 matrices: ``scipy.linalg.solve_continuous_lyapunov``'s
+    algorithm (real Schur form of a by dgees, then dtrsyl) with the same LAPACK calls in the same order, so its
+    result is the same to the bit, without its per-call validation and dispatch, which cost several times the
+    arithmetic on the quarter car's 5 x 5 systems (the limited-state searches solve two per cost evaluation,
+    tens of thousands per design table).
+
+    Parameters
+    ----------
+    a, q : ndarray, shape (n, n)
+    schur : tuple, optional
+        ``_real_schur(a)``, when the caller has it already.
+    """
+    r, u, _ = _real_schur(a) if schur is None else schur
+    y, scale, info = _TRSYL(r, r, u.T.dot(q.dot(u)), tranb="T")
+    if info < 0:
+        raise ValueError(f"dtrsyl: illegal value in argument {-info}")
+    if info == 1:  # as scipy warns: the solution is that of slightly perturbed coefficients
+        warnings.warn("Lyapunov equation: a has an eigenvalue pair whose sum is very close to or exactly zero; "
+                      "the solution is obtained via perturbing the coefficients", RuntimeWarning, stacklevel=2)
+    y *= scale
+    return u.dot(y).dot(u.T)
+
+
 def _cost_and_gradient(A, B, M, K, Q, R, V, N, name):
     KM = K @ M
     Acl = A - B @ KM
     if not (np.all(np.isfinite(Acl)) and np.all(np.isfinite(Q)) and np.all(np.isfinite(R))):
         raise InfeasibleDesignError(name, "closed loop or weights not finite (weights or gains diverged)")
-    eig = np.linalg.eigvals(Acl)
+    schur = _real_schur(Acl)  # its eigenvalues decide stability, its factors solve for Wc
+    eig = schur[2]
     if np.any(eig.real >= 0):
         worst = eig[np.argmax(eig.real)]
         raise UnstableSystemError(name, f"closed loop A - BKM has eigenvalue {_fmt([worst])}")
     Qcl = Q - N @ KM - KM.T @ N.T + KM.T @ R @ KM
-    Wc = linalg.solve_continuous_lyapunov(Acl, -V)
-    Wo = linalg.solve_continuous_lyapunov(Acl.T, -0.5 * (Qcl + Qcl.T))
+    Wc = _lyapunov(Acl, -V, schur)
+    Wo = _lyapunov(Acl.T, -0.5 * (Qcl + Qcl.T))
     J = float(np.trace(Wo @ V))
     grad = 2.0 * (R @ KM - N.T - B.T @ Wo) @ Wc @ M.T
     return J, grad
