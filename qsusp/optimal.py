@@ -45,7 +45,7 @@ import warnings
 from dataclasses import dataclass, field
 
 import numpy as np
-from scipy import linalg, optimize
+from scipy import linalg
 
 from .errors import InfeasibleDesignError, QsuspError, UnstableSystemError
 from .linear import evaluate
@@ -567,6 +567,8 @@ def optimise_limited_state(problem: LimitedStateProblem, K0: npt.ArrayLike, scal
     UnstableSystemError
         If the starting gain does not stabilise the closed loop.
     """
+    from scipy import optimize  # here: the rules that only evaluate laws (stationarity, responses) skip its import
+
     A, B, M, K0, Q, R, V, N = problem.arrays(K0)
     basis = problem.parameter_basis(K0.shape)
     flat = basis.reshape(len(basis), -1)
