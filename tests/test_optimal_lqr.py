@@ -103,9 +103,9 @@ def test_the_limited_state_cost_is_the_one_of_scipys_lyapunov_solver():
     assert np.array_equal(grad, 2.0 * (R @ KM - N.T - B.T @ Wo) @ Wc @ M.T)
 
 
-def test_designing_a_law_imports_neither_python_control_nor_scipy_optimize_up_front():
+def test_designing_a_full_state_law_imports_neither_python_control_nor_scipy_optimize():
     code = ("import sys; from qsusp import QuarterCar; from qsusp.optimal import quarter_car_law; "
             "quarter_car_law(QuarterCar(250.0, 50.0, 120000.0), 4.05e9, 3.35e8, 'full', 'separate', "
-            "noise_intensity=1.0, gtol=1e-9); print('control' in sys.modules)")
+            "noise_intensity=1.0, gtol=1e-9); print('control' in sys.modules, 'scipy.optimize' in sys.modules)")
     out = subprocess.run([sys.executable, "-c", code], capture_output=True, text=True, check=True).stdout
-    assert out.strip() == "False"
+    assert out.split() == ["False", "False"]
