@@ -3,8 +3,15 @@
 Markers (registered in pyproject.toml): ``workflow`` for every test that runs Snakemake (``-m "not workflow"`` is
 the fast suite), ``slow`` for library tests of several seconds, ``slurm`` for the real-SLURM run. A subprocess
 timeout here is a guard against a hung run (an hour), never a speed check: a slow machine must not fail a test.
+
+The reduced whole study starts in the background as soon as the session knows it will need it (after collection),
+and the test modules that read it run last: the other tests run meanwhile on the cores its Snakemake run leaves
+idle (its rules' chain is longer than two cores can fill), instead of after it.
 """
 
+import inspect
+import os
+import signal
 import subprocess
 import sys
 from dataclasses import dataclass
@@ -92,6 +99,49 @@ def thesis_dir():
     return THESIS_TABLES
 
 
+def _study_command(folder):
+    """The Snakemake command of the reduced whole study into ``folder``/results, and its ``--configfile`` files."""
+    (folder / "outdir.yaml").write_text(yaml.safe_dump({"outdir": str(folder / "results")}))
+    configs = [REDUCED_STUDY, folder / "outdir.yaml"]
+    return [sys.executable, "-m", "snakemake", "--cores", "2", "--nolock", "--configfile", *map(str, configs)], configs
+
+
+#: the study's background run (started by pytest_collection_finish): folder, configs, process, log files
+_BACKGROUND = {}
+
+
+def _reads_the_study(item):
+    """Whether a collected test uses this file's ``study`` fixture (not a module's own fixture of that name)."""
+    info = getattr(item, "_fixtureinfo", None)
+    definitions = info.name2fixturedefs.get("study", ()) if info is not None else ()
+    return bool(definitions) and inspect.getsourcefile(definitions[-1].func) == __file__
+
+
+def pytest_collection_modifyitems(session, config, items):
+    """Run the test modules that read the study last (each module kept whole, so module fixtures are made once)."""
+    later = {item.module.__name__ for item in items if _reads_the_study(item) and hasattr(item, "module")}
+    items.sort(key=lambda item: getattr(item, "module", None) is not None and item.module.__name__ in later)
+
+
+def pytest_collection_finish(session):
+    """Start the reduced whole study in the background if a selected test reads it."""
+    if session.config.option.collectonly or not any(_reads_the_study(item) for item in session.items):
+        return
+    folder = session.config._tmp_path_factory.mktemp("study")  # the tmp_path_factory fixture's own factory
+    command, configs = _study_command(folder)
+    stdout, stderr = open(folder / "snakemake.out", "w"), open(folder / "snakemake.err", "w")
+    process = subprocess.Popen(command, cwd=ROOT, stdout=stdout, stderr=stderr, start_new_session=True)
+    _BACKGROUND.update(folder=folder, configs=configs, process=process, logs=(stdout, stderr))
+
+
+def pytest_sessionfinish(session, exitstatus):
+    """Stop the background study if the session ends before it does (``-x``, Ctrl-C)."""
+    process = _BACKGROUND.get("process")
+    if process is not None and process.poll() is None:
+        os.killpg(process.pid, signal.SIGTERM)
+        process.wait()
+
+
 @pytest.fixture(scope="session")
 def study(tmp_path_factory):
     """The reduced whole study (tests/reduced_study.yaml), run once per session, to the report.
@@ -99,16 +149,22 @@ def study(tmp_path_factory):
     Tests read its outputs and may dry-run Snakemake against it (``-n`` with ``study.configs``); none may write
     into ``study.outdir``.
     """
-    tmp_path = tmp_path_factory.mktemp("study")
-    outdir = tmp_path / "results"
-    (tmp_path / "outdir.yaml").write_text(yaml.safe_dump({"outdir": str(outdir)}))
-    configs = [REDUCED_STUDY, tmp_path / "outdir.yaml"]
-    result = snakemake(configs)
-    assert result.returncode == 0, result.stderr[-4000:]
+    if _BACKGROUND:
+        folder, configs, process = _BACKGROUND["folder"], _BACKGROUND["configs"], _BACKGROUND["process"]
+        returncode = process.wait(timeout=HANG_GUARD_S)
+        for log in _BACKGROUND["logs"]:
+            log.close()
+        stderr = (folder / "snakemake.err").read_text()
+    else:  # the study was not foreseen at collection (a test asked for it by request.getfixturevalue)
+        folder = tmp_path_factory.mktemp("study")
+        command, configs = _study_command(folder)
+        result = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, timeout=HANG_GUARD_S)
+        returncode, stderr = result.returncode, result.stderr
+    assert returncode == 0, stderr[-4000:]
     config = yaml.safe_load((ROOT / "config.yaml").read_text())
     for path in configs:
         config = merged(config, yaml.safe_load(path.read_text()))
-    return Study(outdir, configs, config)
+    return Study(folder / "results", configs, config)
 
 
 @pytest.fixture(scope="session")

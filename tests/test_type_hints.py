@@ -13,8 +13,6 @@ import inspect
 from functools import lru_cache
 from pathlib import Path
 
-import pytest
-
 from test_docstrings import public_objects
 
 PUBLIC_FUNCTIONS = [(module, name, obj) for module, name, obj in public_objects() if inspect.isfunction(obj)]
@@ -68,11 +66,25 @@ def test_the_public_api_is_found():
     assert len(PUBLIC_FUNCTIONS) > 200 and {"qsusp.linear", "qsusp.search.best", "qsusp.cli"} <= modules
 
 
-@pytest.mark.parametrize("function", [pytest.param(obj, id=f"{module}.{name}") for module, name, obj in PUBLIC_FUNCTIONS])
-def test_public_function_is_annotated(function):
-    assert missing_annotations(function) == [], f"{function.__qualname__}: parameters or return not annotated"
-    namespace = _type_checking_namespace(function.__module__)
-    assert unresolved_annotations(function, namespace) == []
+def annotation_failures(functions, namespace_of=lambda function: _type_checking_namespace(function.__module__)):
+    """One line for each function of ``functions`` ((module, name, function) triples) that leaves a parameter or
+    its return unannotated, or whose annotation text does not evaluate in its module's namespace
+    (``namespace_of(function)``, by default the module's globals with its ``TYPE_CHECKING`` imports run)."""
+    failures = []
+    for module, name, function in functions:
+        missing = missing_annotations(function)
+        if missing:
+            failures.append(f"{module}.{name}: not annotated: {', '.join(missing)}")
+        for parameter, annotation, error in unresolved_annotations(function, namespace_of(function)):
+            failures.append(f"{module}.{name}: {parameter}: {annotation!r} does not evaluate ({error})")
+    return failures
+
+
+def test_every_public_function_is_annotated():
+    """One pass over the whole public API (a case per function cost the suite more than the checks), naming
+    every failure."""
+    failures = annotation_failures(PUBLIC_FUNCTIONS)
+    assert not failures, f"{len(failures)} annotation failures:\n" + "\n".join(failures)
 
 
 def test_the_checks_see_a_missing_or_misspelt_annotation():
@@ -87,3 +99,7 @@ def test_the_checks_see_a_missing_or_misspelt_annotation():
     assert missing_annotations(namespace["complete"]) == []
     assert [a for a, _, _ in unresolved_annotations(namespace["misspelt"], namespace)] == ["a"]
     assert unresolved_annotations(namespace["complete"], namespace) == []
+    assert annotation_failures([("example", name, namespace[name]) for name in ("bare", "misspelt", "complete")],
+                               lambda function: namespace) == [
+        "example.bare: not annotated: a, return",
+        "example.misspelt: a: 'Bnad' does not evaluate (NameError: name 'Bnad' is not defined)"]
