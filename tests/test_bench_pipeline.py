@@ -20,23 +20,35 @@ def test_planned_jobs_reads_the_job_stats():
 
 @pytest.mark.workflow
 def test_restyling_a_plot_reruns_only_that_plot(tmp_path):
+    """On the smallest target that has a plot and the computation it draws (road_figures, fed by road_profiles):
+    a cold run of both, a no-op rerun, and after a comment appended to the plotting script only the plot reruns.
+    (That an edit of a library module plans exactly the rules that run it, over the whole rule graph, is
+    test_rerun_triggers's.)"""
     from pathlib import Path
 
     root = Path(__file__).resolve().parents[1]
     result = benchmark_pipeline(root, cores=2, plot_script="workflow/scripts/road_figures.py",
-                                plot_rule="road_figures", workdir=tmp_path / "wf", targets=["road"])
-    assert result["cold_jobs"] == 5  # road_profiles, road_figures, road_rulegraph, road_flowcharts, road
+                                plot_rule="road_figures", workdir=tmp_path / "wf", targets=["road_figures"])
+    assert result["cold_jobs"] == 2  # road_profiles, road_figures
     assert result["noop_nothing_to_do"]
-    assert result["restyle_planned"] == ["road", "road_figures"] and result["restyle_only_plots"]
+    assert result["restyle_planned"] == ["road_figures"] and result["restyle_only_plots"]
     assert (tmp_path / "wf/results/figures/fig_3_1.png").exists()
     assert not (root / "workflow/scripts/road_figures.py").read_text().endswith("qsusp.bench_pipeline\n")
-    # the figures of the report sections are flagged for Snakemake's own report
+
+
+@pytest.mark.workflow
+def test_the_report_figures_are_flagged_for_snakemake_s_report(study, tmp_path):
+    """The figures of the report sections are flagged for Snakemake's own report (``--report`` on the study, which
+    has them all; the zip is written outside its outdir)."""
     import subprocess
     import sys
     import zipfile
+    from pathlib import Path
 
-    done = subprocess.run([sys.executable, "-m", "snakemake", "--nolock", "--report", "sm.zip", "road"],
-                          cwd=tmp_path / "wf", capture_output=True, text=True, timeout=HANG_GUARD_S)
+    root = Path(__file__).resolve().parents[1]
+    done = subprocess.run([sys.executable, "-m", "snakemake", "--nolock", "--report", str(tmp_path / "sm.zip"), "road",
+                           "--configfile", *map(str, study.configs)],
+                          cwd=root, capture_output=True, text=True, timeout=HANG_GUARD_S)
     assert done.returncode == 0, done.stderr[-2000:]
-    names = zipfile.ZipFile(tmp_path / "wf/sm.zip").namelist()
+    names = zipfile.ZipFile(tmp_path / "sm.zip").namelist()
     assert all(any(n.endswith(f"fig_3_{k}.png") for n in names) for k in (1, 2, 3, 4))

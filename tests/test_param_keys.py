@@ -30,8 +30,10 @@ def leaves(config, path=()):
 ALL_LEAVES = [path for path, _ in leaves(yaml.safe_load((ROOT / "config.yaml").read_text()))]
 
 
-def _sample(paths, step=8):
-    """A fixed sample that covers every section: the first key of each section, then every ``step``-th key."""
+def _sample(paths, step=16):
+    """A fixed sample that covers every section: the first key of each section, then every ``step``-th key (28 of
+    the 239 keys of config.yaml: each is one ``--summary`` of several CPU seconds, and every section's rules are
+    asked about by its first key)."""
     chosen, seen = [], set()
     for index, path in enumerate(paths):
         if path[0] not in seen or index % step == 0:

@@ -42,7 +42,8 @@ def test_chapters_write_their_contracts(study):
     profiles = pd.read_csv(outdir / "road/profiles.csv")
     n_profiles = config["road_profiles"]["n_profiles"]
     assert list(profiles.columns) == ["t"] + [f"profile_{k}" for k in range(1, n_profiles + 1)]
-    assert len(profiles) == 3072 and profiles["t"].iloc[-1] == pytest.approx(6 - 1 / 512)
+    duration, rate = config["road_profiles"]["duration"], config["road_profiles"]["sample_rate"]
+    assert len(profiles) == round(duration * rate) and profiles["t"].iloc[-1] == pytest.approx(duration - 1 / rate)
     assert list(pd.read_csv(outdir / "tables/passive_map.csv").columns) == \
         ["mass_ratio", "fn_hz", "gamma", "ks", "cs", "rcp", "dtl_n", "sws_cm"]
     table = pd.read_csv(outdir / "tables/table_4_1.csv")
@@ -154,13 +155,14 @@ def test_readme_command_forces_one_rule(study):
 def test_interrupted_run_recovers_byte_identical_with_locks(study, tmp_path):
     """A run killed mid-job (SIGKILL, so its lock and incomplete markers stay) is recovered with --unlock and
     --rerun-incomplete; the workflow runs with Snakemake's locking (no --nolock) in a private copy, and its road
-    outputs are the study's, byte for byte."""
+    outputs are the study's, byte for byte. The target is road_figures, the smallest with a job after another
+    (its plot after the profiles), so that a kill can fall between two jobs' records."""
     from qsusp.bench_pipeline import copy_workflow
 
     workdir = tmp_path / "wf"
     copy_workflow(ROOT, workdir)
     local = variant_file(workdir, "local_outdir", {"outdir": "results"})
-    cmd = [sys.executable, "-m", "snakemake", "--cores", "1", "road", "--configfile", *map(str, study.configs),
+    cmd = [sys.executable, "-m", "snakemake", "--cores", "1", "road_figures", "--configfile", *map(str, study.configs),
            str(local)]
     run = subprocess.Popen(cmd, cwd=workdir, stdout=subprocess.DEVNULL, stderr=subprocess.DEVNULL,
                            start_new_session=True)

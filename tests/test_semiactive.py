@@ -123,15 +123,8 @@ def test_step_convergence(thesis_dir, profiles, lag):
         assert rel(a, b) < 2e-3  # far below the 4 % target and the ~2 % ensemble scatter
 
 
-@pytest.mark.slow
-@pytest.mark.parametrize("lag", sa.LAGS)
-def test_numpy_lanes_equal_numba_lanes(thesis_dir, profiles, lag):
-    _, law = thesis(thesis_dir, 3)
-    small = sa.SemiActiveLaw(law.spring[:2], law.damper[:2], law.saf[:2])
-    a = simulate(VEHICLE, small, profiles[:2], FS, band=BAND, lag=lag, engine="numpy")
-    b = simulate(VEHICLE, small, profiles[:2], FS, band=BAND, lag=lag)
-    np.testing.assert_allclose(a.ensemble.rcp, b.ensemble.rcp, rtol=1e-10)
-    np.testing.assert_allclose(a.off_fraction, b.off_fraction)
+# numpy lanes against numba lanes: tests/test_simulator_determinism.py, byte for byte, for every lag with and without
+# switching (a close match of Table 6.3's laws here added nothing to it)
 
 
 @pytest.mark.slow
