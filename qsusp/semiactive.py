@@ -29,7 +29,7 @@ import numpy as np
 from numba.extending import register_jitable
 
 from .errors import SimulationDivergedError
-from .systems import TABLE_FAMILIES as _TABLE_FAMILIES
+from .families import FAMILIES, TABLE_FAMILIES
 from .linear import LinearModel, Metrics, metrics_from_psd, output_weights
 
 if TYPE_CHECKING:
@@ -62,11 +62,8 @@ __all__ = [
     "law_structure",
 ]
 
-#: Law families: eq 6.2 (full state), 6.3 (limited state), 6.4 (limited state with a passive damper).
-FAMILIES = ("full_state", "limited_state", "limited_state_damper")
-
-#: The law family of each of the thesis's tables 6.1-6.3 (defined in :mod:`qsusp.systems`).
-TABLE_FAMILIES = _TABLE_FAMILIES
+# FAMILIES (eq 6.2 full state, 6.3 limited state, 6.4 limited state with a passive damper) and TABLE_FAMILIES
+# (the family of each of the thesis's tables 6.1-6.3) are defined in the leaf module qsusp.families
 
 #: Where the switching lag sits: on the delivered force, on the on/off gate, on the force command
 #: (before the damper's sign constraint), or nowhere (instantaneous switching).

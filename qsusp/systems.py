@@ -32,13 +32,8 @@ if TYPE_CHECKING:
     from .search.problems import Bounds
     from .vehicle import QuarterCar
 
-__all__ = ["TABLE_FAMILIES", "SystemType", "SYSTEM_TYPES", "THESIS_TYPES", "register", "get_system", "table_labels", "build_model", "structure",
+__all__ = ["SystemType", "SYSTEM_TYPES", "THESIS_TYPES", "register", "get_system", "table_labels", "build_model", "structure",
            "bounds_for", "fixed_designs", "best_design_types", "plot_style", "comparison_systems"]
-
-#: The semi-active law family (:data:`qsusp.semiactive.FAMILIES`) of each of the thesis's tables 6.1-6.3; here,
-#: with the other facts about the tables' systems, so that a reader of the tables (the figures) does not import
-#: the simulator and numba (``qsusp.semiactive`` re-exports it).
-TABLE_FAMILIES = {"table_6_1": "full_state", "table_6_2": "limited_state", "table_6_3": "limited_state_damper"}
 
 @dataclass(frozen=True)
 class SystemType:

@@ -13,7 +13,7 @@ import pandas as pd
 
 from ..io import GROUP_SWS_CM
 from ..plotting import apply_style, save_figure, tradeoff_figure
-from ..systems import TABLE_FAMILIES
+from ..families import TABLE_FAMILIES
 
 if TYPE_CHECKING:
     from collections.abc import Mapping
