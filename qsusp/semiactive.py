@@ -582,6 +582,10 @@ def _integrate(par, vehicle, road, vel, h, sub, first, lag, switching, n_channel
         out = np.empty((n_lanes, n_channels, n_record))
         off = np.empty(n_lanes)
         unbounded = np.empty(n_lanes, dtype=np.bool_)
+        # one layout, one compiled specialisation: numba keys its cache by the arrays' layouts, and callers hand
+        # road arrays in C, Fortran or strided ('A') layout (a transposed or sliced profile), each compiled anew
+        # (about 17 s of CPU) in every cold job; a profile's row is what each lane reads, so C order it is
+        road, vel = np.ascontiguousarray(road), np.ascontiguousarray(vel)
         threads = numba.get_num_threads()  # the caller's (numba's thread count is per calling thread)
         if n_lanes < _SERIAL_BELOW:
             numba.set_num_threads(1)

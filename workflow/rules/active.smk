@@ -54,6 +54,7 @@ rule active_sweep:
         **ACTIVE_PARAMS,
         active=pick("active", "alpha", "limited_form", "sweep", "noise_intensity", "gtol"),
         qsusp_code=library_code("active_sweep.py"),
+    priority: ENVELOPE_CHAIN
     script:
         f"{SCRIPTS}/active_sweep.py"
 
@@ -78,6 +79,7 @@ rule active_designs:
                     "noise_intensity", "gtol"),
         corrected_targets=config["best"]["corrected_targets"],
         qsusp_code=library_code("active_designs.py"),
+    priority: ENVELOPE_CHAIN
     script:
         f"{SCRIPTS}/active_designs.py"
 

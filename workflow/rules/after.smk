@@ -34,6 +34,7 @@ rule after_inerter:
         best=pick("best", "linear", "sws_rtol", "dtl_rtol", "corrected_targets", "bounds.active"),
         inerter=config["inerter"],
         qsusp_code=library_code("after_inerter.py"),
+    priority: ENVELOPE_CHAIN
     script:
         f"{SCRIPTS}/after_inerter.py"
 
@@ -57,6 +58,7 @@ rule after_preview:
         best=pick("best", "linear", "sws_rtol", "dtl_rtol", "corrected_targets"),
         preview=pick("preview", "previews_s", "best_previews_s", "kernel_points", "log_weight_bounds", "search"),
         qsusp_code=library_code("after_preview.py"),
+    priority: ENVELOPE_CHAIN
     script:
         f"{SCRIPTS}/after_preview.py"
 

@@ -31,6 +31,7 @@ rule best_linear:
                   "starts", "dominance_rtol"),
         filter=pick("slowactive", "design_cutoff_hz", "filter_damping"),
         qsusp_code=library_code("best_linear.py"),
+    priority: ENVELOPE_CHAIN
     script:
         f"{SCRIPTS}/best_linear.py"
 
@@ -56,6 +57,7 @@ rule best_semiactive:
         simulation=pick("semiactive", "lag", "time_constant", "substeps", "transient"),
         qsusp_code=library_code("best_semiactive.py"),
     threads: NUMBA_THREADS
+    priority: ENVELOPE_CHAIN
     script:
         f"{SCRIPTS}/best_semiactive.py"
 

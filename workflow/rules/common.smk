@@ -30,8 +30,14 @@ except _ConfigError as _error:
 THESIS = "workflow/resources/thesis"
 SCRIPTS = "../scripts"
 #: threads of a rule that runs the numba simulator (its script passes them on through qsusp.parallel.use_threads);
-#: capped by --cores, and the SLURM profile's --cpus-per-task follows them
-NUMBA_THREADS = 2
+#: capped by --cores, and the SLURM profile's --cpus-per-task follows them. One: these jobs also spend much of
+#: their time in serial Python (searches, imports), so on 2 cores two of them side by side finish sooner than each
+#: alone on both (cold thesis run 306 s against 391 s with 2); `--set-threads <rule>=N` gives a rule more
+NUMBA_THREADS = 1
+#: priority of the rules on the longest chain of the DAG (the designs and best designs whose tables the envelope
+#: study reads, the envelope, its figures; the report waits for them): started first, the other rules fill the
+#: other core around them instead of leaving the chain to run alone at the end
+ENVELOPE_CHAIN = 10
 
 # chapter key -> every file its report section reads; filled by each chapter's .smk
 REPORT_INPUTS = {}

@@ -87,6 +87,7 @@ rule envelope_study:
                       "travel_limit_cm", "waviness", "registry_row", "preview_distance_m"),
         qsusp_code=library_code("envelope_study.py"),
     threads: NUMBA_THREADS
+    priority: ENVELOPE_CHAIN
     script:
         f"{SCRIPTS}/envelope_study.py"
 
@@ -109,6 +110,7 @@ rule envelope_figures:
         road=config["road"],
         envelope=pick("envelope", "travel_limit_cm"),
         qsusp_code=library_code("envelope_figures.py"),
+    priority: ENVELOPE_CHAIN
     script:
         f"{SCRIPTS}/envelope_figures.py"
 

@@ -67,6 +67,7 @@ rule semiactive_sweep:
         semiactive=pick("semiactive", *SIMULATION_KEYS),
         qsusp_code=library_code("semiactive_sweep.py"),
     threads: NUMBA_THREADS
+    priority: ENVELOPE_CHAIN
     script:
         f"{SCRIPTS}/semiactive_sweep.py"
 
@@ -92,6 +93,7 @@ rule semiactive_designs:
         active=pick("active", "alpha", "limited_form", "noise_intensity"),
         qsusp_code=library_code("semiactive_designs.py"),
     threads: NUMBA_THREADS
+    priority: ENVELOPE_CHAIN
     script:
         f"{SCRIPTS}/semiactive_designs.py"
 

@@ -38,6 +38,7 @@ rule slowactive_designs:
         slowactive=pick("slowactive", *LAW_KEYS, "body_force_weight", "design_cutoff_hz", "log_q1_lines",
                         "log_q2_scan", "design_rtol", "design_diff_step"),
         qsusp_code=library_code("slowactive_designs.py"),
+    priority: ENVELOPE_CHAIN
     script:
         f"{SCRIPTS}/slowactive_designs.py"
 
@@ -91,6 +92,7 @@ rule slowactive_sweep:
         **SLOWACTIVE_PARAMS,
         slowactive=pick("slowactive", *LAW_KEYS, "body_force_weight", "design_cutoff_hz", "sweep_log_q"),
         qsusp_code=library_code("slowactive_sweep.py"),
+    priority: ENVELOPE_CHAIN
     script:
         f"{SCRIPTS}/slowactive_sweep.py"
 
