@@ -27,8 +27,18 @@ default-resources:
   runtime: 15                # minutes of wall time per job
   mem_mb: 2000
 
-# Rules that use more; runtime is in minutes. The rules running the semi-active simulator's numba kernel declare
-# `threads:` (NUMBA_THREADS in workflow/rules/common.smk), which the plugin passes as --cpus-per-task. Measured on 2 cores (report's
+# On a cluster every job has CPUs of its own: the rules running the semi-active simulator's numba kernel get two
+# threads each (locally they run on one, NUMBA_THREADS in workflow/rules/common.smk, so that two share the cores
+# side by side); the plugin passes a job's threads as --cpus-per-task.
+set-threads:
+  semiactive_histories: 2
+  semiactive_check: 2
+  semiactive_sweep: 2
+  semiactive_designs: 2
+  best_semiactive: 2
+  envelope_study: 2
+
+# Rules that use more; runtime is in minutes. Measured on 2 cores (report's
 # provenance table): semi-active designs about 15 s per table, active and slow-active designs 12-18 s each,
 # the PDF about 14 s; every job fits the default 15 minutes with a wide margin.
 set-resources:
