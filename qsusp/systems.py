@@ -35,6 +35,7 @@ if TYPE_CHECKING:
 __all__ = ["SystemType", "SYSTEM_TYPES", "THESIS_TYPES", "register", "get_system", "table_labels", "build_model", "structure",
            "bounds_for", "fixed_designs", "best_design_types", "plot_style", "comparison_systems"]
 
+
 @dataclass(frozen=True)
 class SystemType:
     """One kind of suspension.

@@ -117,6 +117,20 @@ class _Counter:
         return tuple(np.asarray(a, dtype=float).reshape(X.shape[0]) for a in (m.rcp, m.dtl, m.sws))
 
 
+class _CountedAsk:
+    """Wraps a lockstep search's ``ask`` (:func:`qsusp.search.lockstep.run_lockstep`): counts the designs the search
+    asks for, its own share of the evaluations of the batches it took part in."""
+
+    def __init__(self, ask):
+        self.ask = ask
+        self.evaluations = 0
+
+    def __call__(self, X):
+        X = np.atleast_2d(np.asarray(X, dtype=float))
+        self.evaluations += X.shape[0]
+        return self.ask(X)
+
+
 def _scales(starts, bounds):
     """Per-parameter scale: the largest start magnitude, floored at 1 % of the bound range."""
     return np.maximum(np.max(np.abs(starts), axis=0), 0.01 * (bounds.upper - bounds.lower))

@@ -11,7 +11,7 @@ import numpy as np
 from scipy import optimize
 
 from .lockstep import run_lockstep
-from .outcome import _Counter, _scales, _select
+from .outcome import _CountedAsk, _Counter, _scales, _select
 
 if TYPE_CHECKING:
     from collections.abc import Callable, Sequence
@@ -132,13 +132,7 @@ def slsqp_search(problem: DesignProblem, bounds: Bounds, settings: SLSQPSettings
     def body(ask):
         clock = time.perf_counter()
         starts, labels, dropped = problem.usable_starts(bounds)
-        evaluations = 0
-
-        def counted(X):  # the problem's own count: every member of every batch it asked for
-            nonlocal evaluations
-            evaluations += len(X)
-            return ask(X)
-
+        counted = _CountedAsk(ask)  # the problem's own count: every member of every batch it asked for
         scale = _scales(starts, bounds)
         X = _population(starts, bounds, scale, settings)
         origin = np.concatenate([np.arange(len(starts)), np.repeat(np.arange(len(starts)), settings.population)])
@@ -158,7 +152,8 @@ def slsqp_search(problem: DesignProblem, bounds: Bounds, settings: SLSQPSettings
                 candidates += [(x, r, d, s, labels[origin[i]]) for x, r, d, s in seen]
                 messages.append(message)
         note = f" (SLSQP: {messages[-1]})" if messages else ""
-        return _select(problem, bounds, candidates, settings, evaluations, time.perf_counter() - clock, dropped, note)
+        return _select(problem, bounds, candidates, settings, counted.evaluations, time.perf_counter() - clock,
+                       dropped, note)
 
     return body
 

@@ -14,7 +14,7 @@ import numpy as np
 from scipy import optimize
 
 from .lockstep import run_lockstep
-from .outcome import _Counter, _scales, _select
+from .outcome import _CountedAsk, _Counter, _scales, _select
 from .slsqp import _slsqp
 
 if TYPE_CHECKING:
@@ -247,18 +247,17 @@ def _polish(structure, problems, bounds, settings, outcomes, candidates, dropped
             evaluate, x0, bounds, targets, scale, rcp, settings.polish_fd_step, settings.polish_maxiter,
             settings.polish_ftol))
         todo.append(k)
-    counts, plain = [0] * len(jobs), _Counter(structure)
+    asks = [None] * len(jobs)  # each job's ask, counting its designs (its share of the polish's time)
 
-    def counted(job, k):  # the job's designs counted as its own (its share of the polish's time)
+    def counted(job, k):
         def body(ask):
-            def evaluate(X):
-                counts[k] += len(np.atleast_2d(X))
-                return ask(X)
-            return job(evaluate)
+            asks[k] = _CountedAsk(ask)
+            return job(asks[k])
         return body
 
-    results = run_lockstep([counted(job, k) for k, job in enumerate(jobs)], [plain] * len(jobs))
+    results = run_lockstep([counted(job, k) for k, job in enumerate(jobs)], [_Counter(structure)] * len(jobs))
     seconds = time.perf_counter() - clock
+    counts = [ask.evaluations for ask in asks]
     total = max(sum(counts), 1)
     outcomes = list(outcomes)
     for k, (seen, message), count in zip(todo, results, counts):
