@@ -178,7 +178,7 @@ def flops_per_step(vehicle: QuarterCar, law: sa.SemiActiveLaw, lag: str, switchi
     return (count(2 * n_steps) - count(n_steps)) / n_steps  # the difference leaves out the set-up
 
 
-@numba.njit(fastmath=True, parallel=True)
+@numba.njit(fastmath=True, parallel=True, cache=True)  # compiled once per machine, not per benchmark run (2.3 s)
 def _fma_loop(n_repeats, a, b):
     """x <- a x + b on 64 doubles in L1 per thread, n_repeats times: vectorised fused multiply-adds."""
     n_threads = numba.get_num_threads()
