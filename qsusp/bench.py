@@ -179,9 +179,11 @@ def flops_per_step(vehicle: QuarterCar, law: sa.SemiActiveLaw, lag: str, switchi
 
 
 @numba.njit(fastmath=True, parallel=True, cache=True)  # compiled once per machine, not per benchmark run (2.3 s)
-def _fma_loop(n_repeats, a, b):
-    """x <- a x + b on 64 doubles in L1 per thread, n_repeats times: vectorised fused multiply-adds."""
-    n_threads = numba.get_num_threads()
+def _fma_loop(n_repeats, a, b, n_threads):
+    """x <- a x + b on 64 doubles in L1 per thread, n_repeats times: vectorised fused multiply-adds.
+
+    (``n_threads`` is an argument: a call of ``numba.get_num_threads`` inside would make the function uncachable.)
+    """
     total = np.zeros(n_threads)
     for t in numba.prange(n_threads):
         x = np.empty(64)
@@ -212,8 +214,9 @@ def measured_peak_flops(n_repeats: int = 2_000_000, repeats: int = 3) -> float:
     float
         Operations per second (FLOP/s), all threads together.
     """
-    _fma_loop(10, 0.999, 1e-3)
-    seconds = _best_time(lambda: _fma_loop(n_repeats, 0.999999, 1e-6), repeats)
+    n_threads = numba.get_num_threads()
+    _fma_loop(10, 0.999, 1e-3, n_threads)
+    seconds = _best_time(lambda: _fma_loop(n_repeats, 0.999999, 1e-6, n_threads), repeats)
     return 2.0 * 64 * n_repeats * numba.get_num_threads() / seconds
 
 
