@@ -6,7 +6,10 @@ timeout here is a guard against a hung run (an hour), never a speed check: a slo
 
 The reduced whole study starts in the background as soon as the session knows it will need it (after collection),
 and the test modules that read it run last: the other tests run meanwhile on the cores its Snakemake run leaves
-idle (its rules' chain is longer than two cores can fill), instead of after it.
+idle (its rules' chain is longer than two cores can fill), instead of after it. It runs in two phases: every output
+but the PDF, then the PDF (a single-core job of about half a minute at the end). ``study`` waits for the first, so
+its readers run while the PDF renders; ``finished_study`` waits for the second (the PDF, a dry run of every target,
+a hash of the whole outdir), and the tests that take it run last.
 """
 
 import inspect
@@ -14,6 +17,7 @@ import os
 import signal
 import subprocess
 import sys
+import threading
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -99,28 +103,94 @@ def thesis_dir():
     return THESIS_TABLES
 
 
-def _study_command(folder):
-    """The Snakemake command of the reduced whole study into ``folder``/results, and its ``--configfile`` files."""
+def _study_commands(folder):
+    """The Snakemake commands of the reduced whole study into ``folder``/results (every output but the PDF, then
+    the rest: the PDF), and their ``--configfile`` files."""
     (folder / "outdir.yaml").write_text(yaml.safe_dump({"outdir": str(folder / "results")}))
     configs = [REDUCED_STUDY, folder / "outdir.yaml"]
-    return [sys.executable, "-m", "snakemake", "--cores", "2", "--nolock", "--configfile", *map(str, configs)], configs
+    start = [sys.executable, "-m", "snakemake", "--cores", "2", "--nolock"]
+    files = ["--configfile", *map(str, configs)]
+    return [start + ["--omit-from", "report_pdf"] + files, start + files], configs
 
 
-#: the study's background run (started by pytest_collection_finish): folder, configs, process, log files
+class _StudyRun:
+    """The study's phases run one after the other by a thread, each a Snakemake process in a session of its own
+    (so that it can be stopped with everything it started); a phase that fails ends the run."""
+
+    def __init__(self, folder, commands):
+        self.folder, self.commands = folder, commands
+        self.done = [threading.Event() for _ in commands]
+        self.returncodes = [None] * len(commands)
+        self.process, self.stopped = None, False
+        self._lock = threading.Lock()
+        threading.Thread(target=self._run, daemon=True).start()
+
+    def _run(self):
+        for phase, command in enumerate(self.commands):
+            with open(self.folder / f"snakemake_{phase}.out", "w") as stdout, \
+                    open(self.folder / f"snakemake_{phase}.err", "w") as stderr:
+                with self._lock:
+                    if self.stopped:
+                        break
+                    self.process = subprocess.Popen(command, cwd=ROOT, stdout=stdout, stderr=stderr,
+                                                    start_new_session=True)
+                self.returncodes[phase] = self.process.wait()
+            self.done[phase].set()
+            if self.returncodes[phase] != 0:
+                break
+        for event in self.done:  # a failed or stopped run: nobody waits for the phases it did not start
+            event.set()
+
+    def wait(self, phase):
+        """Wait for ``phase`` (0: all but the PDF, 1: the whole study) and assert it succeeded."""
+        assert self.done[phase].wait(HANG_GUARD_S), f"the study's phase {phase} hangs"
+        failed = next((k for k in range(phase + 1) if self.returncodes[k] != 0), None)
+        if failed is not None:
+            stderr = self.folder / f"snakemake_{failed}.err"
+            raise AssertionError(f"the study's phase {failed} failed (return code {self.returncodes[failed]}):\n"
+                                 + (stderr.read_text()[-4000:] if stderr.exists() else ""))
+
+    def stop(self):
+        with self._lock:
+            self.stopped = True
+            if self.process is not None and self.process.poll() is None:
+                os.killpg(self.process.pid, signal.SIGTERM)
+                self.process.wait()
+
+
+#: the study's background run (started by pytest_collection_finish): folder, configs, run
 _BACKGROUND = {}
+#: the session fixtures of this file that serve the study, and the order their readers run in (0: neither)
+_STUDY_FIXTURES = {"study": 1, "finished_study": 2}
+
+
+def _study_level(item):
+    """Which of this file's study fixtures a collected test uses (0 none, 1 ``study``, 2 ``finished_study``;
+    a module's own fixture of either name does not count)."""
+    info = getattr(item, "_fixtureinfo", None)
+    level = 0
+    for name, rank in _STUDY_FIXTURES.items():
+        definitions = info.name2fixturedefs.get(name, ()) if info is not None else ()
+        if definitions and inspect.getsourcefile(definitions[-1].func) == __file__:
+            level = max(level, rank)
+    return level
 
 
 def _reads_the_study(item):
-    """Whether a collected test uses this file's ``study`` fixture (not a module's own fixture of that name)."""
-    info = getattr(item, "_fixtureinfo", None)
-    definitions = info.name2fixturedefs.get("study", ()) if info is not None else ()
-    return bool(definitions) and inspect.getsourcefile(definitions[-1].func) == __file__
+    """Whether a collected test uses this file's ``study`` or ``finished_study`` fixture."""
+    return _study_level(item) > 0
 
 
 def pytest_collection_modifyitems(session, config, items):
-    """Run the test modules that read the study last (each module kept whole, so module fixtures are made once)."""
-    later = {item.module.__name__ for item in items if _reads_the_study(item) and hasattr(item, "module")}
-    items.sort(key=lambda item: getattr(item, "module", None) is not None and item.module.__name__ in later)
+    """Run the test modules that read the study last (each module kept whole, so module fixtures are made once),
+    those with a reader of the finished study after the others, and in such a module its finished-study readers
+    last: the readers of the first phase run while the PDF renders."""
+    module_level = {}
+    for item in items:
+        name = getattr(getattr(item, "module", None), "__name__", None)
+        module_level[name] = max(module_level.get(name, 0), _study_level(item))
+    items.sort(key=lambda item: (module_level[getattr(getattr(item, "module", None), "__name__", None)],
+                                 _study_level(item) == 2))
 
 
 def pytest_collection_finish(session):
@@ -128,43 +198,47 @@ def pytest_collection_finish(session):
     if session.config.option.collectonly or not any(_reads_the_study(item) for item in session.items):
         return
     folder = session.config._tmp_path_factory.mktemp("study")  # the tmp_path_factory fixture's own factory
-    command, configs = _study_command(folder)
-    stdout, stderr = open(folder / "snakemake.out", "w"), open(folder / "snakemake.err", "w")
-    process = subprocess.Popen(command, cwd=ROOT, stdout=stdout, stderr=stderr, start_new_session=True)
-    _BACKGROUND.update(folder=folder, configs=configs, process=process, logs=(stdout, stderr))
+    commands, configs = _study_commands(folder)
+    _BACKGROUND.update(folder=folder, configs=configs, run=_StudyRun(folder, commands))
 
 
 def pytest_sessionfinish(session, exitstatus):
     """Stop the background study if the session ends before it does (``-x``, Ctrl-C)."""
-    process = _BACKGROUND.get("process")
-    if process is not None and process.poll() is None:
-        os.killpg(process.pid, signal.SIGTERM)
-        process.wait()
+    run = _BACKGROUND.get("run")
+    if run is not None:
+        run.stop()
 
 
-@pytest.fixture(scope="session")
-def study(tmp_path_factory):
-    """The reduced whole study (tests/reduced_study.yaml), run once per session, to the report.
-
-    Tests read its outputs and may dry-run Snakemake against it (``-n`` with ``study.configs``); none may write
-    into ``study.outdir``.
-    """
-    if _BACKGROUND:
-        folder, configs, process = _BACKGROUND["folder"], _BACKGROUND["configs"], _BACKGROUND["process"]
-        returncode = process.wait(timeout=HANG_GUARD_S)
-        for log in _BACKGROUND["logs"]:
-            log.close()
-        stderr = (folder / "snakemake.err").read_text()
-    else:  # the study was not foreseen at collection (a test asked for it by request.getfixturevalue)
+def _study_phase(tmp_path_factory, phase):
+    """The reduced whole study once its ``phase`` is done (run here, whole, if collection did not foresee it)."""
+    if not _BACKGROUND:  # the study was not foreseen at collection (a test asked for it by request.getfixturevalue)
         folder = tmp_path_factory.mktemp("study")
-        command, configs = _study_command(folder)
-        result = subprocess.run(command, cwd=ROOT, capture_output=True, text=True, timeout=HANG_GUARD_S)
-        returncode, stderr = result.returncode, result.stderr
-    assert returncode == 0, stderr[-4000:]
+        commands, configs = _study_commands(folder)
+        _BACKGROUND.update(folder=folder, configs=configs, run=_StudyRun(folder, commands))
+    folder, configs, run = _BACKGROUND["folder"], _BACKGROUND["configs"], _BACKGROUND["run"]
+    run.wait(phase)
     config = yaml.safe_load((ROOT / "config.yaml").read_text())
     for path in configs:
         config = merged(config, yaml.safe_load(path.read_text()))
     return Study(folder / "results", configs, config)
+
+
+@pytest.fixture(scope="session")
+def study(tmp_path_factory):
+    """The reduced whole study (tests/reduced_study.yaml), run once per session, with every output but the PDF
+    (which may still be rendering: a test that needs it, a dry run of every target or the whole outdir's bytes
+    takes ``finished_study``).
+
+    Tests read its outputs and may dry-run Snakemake against it (``-n`` with ``study.configs``, for targets other
+    than the report); none may write into ``study.outdir``.
+    """
+    return _study_phase(tmp_path_factory, 0)
+
+
+@pytest.fixture(scope="session")
+def finished_study(tmp_path_factory):
+    """The reduced whole study of ``study`` to its last output, the PDF report."""
+    return _study_phase(tmp_path_factory, 1)
 
 
 @pytest.fixture(scope="session")

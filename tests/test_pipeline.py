@@ -55,8 +55,8 @@ def test_chapters_write_their_contracts(study):
         assert (outdir / f"figures/fig_4_{n}.png").stat().st_size > 10000
 
 
-def test_second_run_has_nothing_to_do(study):
-    result = snakemake(study.configs, "-n")
+def test_second_run_has_nothing_to_do(finished_study):
+    result = snakemake(finished_study.configs, "-n")
     assert result.returncode == 0, result.stderr[-2000:]
     assert "Nothing to be done" in result.stdout + result.stderr
 
@@ -115,9 +115,9 @@ BAD_VARIANTS = {
 
 
 @pytest.fixture(scope="module")
-def study_sha256(study):
-    """The study's results, hashed once (tests that must leave them untouched compare with it)."""
-    return tree_sha256(study.outdir)
+def study_sha256(finished_study):
+    """The finished study's results, hashed once (tests that must leave them untouched compare with it)."""
+    return tree_sha256(finished_study.outdir)
 
 
 @pytest.fixture(scope="module")
@@ -252,10 +252,15 @@ def test_whole_study_for_another_car_meets_every_contract(study):
             "fig_a_1.png", "fig_env_1.png"} <= figures
     html = (outdir / "report/report.html").read_text()
     assert "Table 4.1" in html and "Table A.2" in html and 'id="findings"' in html
-    assert (outdir / "report/report.pdf").read_bytes()[:5] == b"%PDF-"
     # the variant really is another car: its passive table differs from the thesis's
     table = pd.read_csv(outdir / "tables/table_4_1.csv")
     assert not (abs(table["rcp"] / table["rcp_thesis"] - 1) < 0.01).all()
+
+
+def test_the_finished_study_has_its_pdf_report(finished_study):
+    data = (finished_study.outdir / "report/report.pdf").read_bytes()
+    assert data[:5] == b"%PDF-" and b"%%EOF" in data[-64:]
+    assert not list((finished_study.outdir / "report").glob(".*.tmp*"))  # the atomic write left nothing behind
 
 
 @pytest.mark.parametrize("t", BEST_TABLES)
