@@ -19,6 +19,7 @@ rule adjustable_identify:
         # the fit reads the setup but its root-find bracket and damping interval (qsusp.identification)
         adjustable=pick("adjustable", "vehicle", "band", "exponent", "conditions", "sws_limit_cm", "identification"),
         qsusp_code=library_code("adjustable_identify.py"),
+    priority: LONG_JOB
     script:
         f"{SCRIPTS}/adjustable_identify.py"
 

@@ -38,6 +38,10 @@ NUMBA_THREADS = 1
 #: study reads, the envelope, its figures; the report waits for them): started first, the other rules fill the
 #: other core around them instead of leaving the chain to run alone at the end
 ENVELOPE_CHAIN = 10
+#: priority of a long job off that chain whose short chain the report also waits for (the appendix's identification,
+#: 15 s before its diagrams): started before the figure rules, which fill the cores at the end, instead of after them
+#: with a core idle beside it
+LONG_JOB = 5
 
 # chapter key -> every file its report section reads; filled by each chapter's .smk
 REPORT_INPUTS = {}
