@@ -18,6 +18,7 @@ from dataclasses import dataclass
 from pathlib import Path
 
 import pytest
+import snakemake_worker
 import yaml
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -51,9 +52,8 @@ def snakemake(configs, *args, cwd=ROOT, cores=2, lock=False):
         With text ``stdout`` and ``stderr``.
     """
     configs = [configs] if isinstance(configs, (str, Path)) else list(configs)
-    cmd = [sys.executable, "-m", "snakemake", "--cores", str(cores), *([] if lock else ["--nolock"]), *args,
-           "--configfile", *map(str, configs)]
-    return subprocess.run(cmd, cwd=cwd, capture_output=True, text=True, timeout=HANG_GUARD_S)
+    args = ["--cores", str(cores), *([] if lock else ["--nolock"]), *args, "--configfile", *map(str, configs)]
+    return snakemake_worker.run(args, cwd, timeout=HANG_GUARD_S)  # a query that runs no job: in a worker
 
 
 def merged(base, changes):
@@ -135,7 +135,8 @@ def pytest_collection_finish(session):
 
 
 def pytest_sessionfinish(session, exitstatus):
-    """Stop the background study if the session ends before it does (``-x``, Ctrl-C)."""
+    """Stop the background study if the session ends before it does (``-x``, Ctrl-C), and the Snakemake workers."""
+    snakemake_worker.POOL.close()
     process = _BACKGROUND.get("process")
     if process is not None and process.poll() is None:
         os.killpg(process.pid, signal.SIGTERM)

@@ -8,11 +8,10 @@ The rerun-trigger and key-matrix tests ask Snakemake which rules a change would 
 import os
 import re
 import shutil
-import subprocess
-import sys
 from functools import lru_cache
 from pathlib import Path
 
+import snakemake_worker
 from conftest import HANG_GUARD_S
 
 ROOT = Path(__file__).resolve().parents[1]
@@ -44,10 +43,12 @@ def _copy_workflow(target):
 
 
 def snakemake_in(root, *args):
-    """Run Snakemake in ``root`` (its own qsusp on the path) without a lock; the result, which must succeed."""
-    result = subprocess.run([sys.executable, "-m", "snakemake", "--cores", "1", "--nolock", *args],
-                            cwd=root, capture_output=True, text=True, timeout=HANG_GUARD_S,
-                            env={**os.environ, "PYTHONPATH": str(root)})
+    """Run Snakemake in ``root`` (its own qsusp on the path) without a lock; the result, which must succeed.
+
+    A query that runs no job (all of those here) is answered by one of :mod:`snakemake_worker`'s processes.
+    """
+    result = snakemake_worker.run(["--cores", "1", "--nolock", *args], root, env={**os.environ, "PYTHONPATH": str(root)},
+                                  timeout=HANG_GUARD_S)
     assert result.returncode == 0, result.stderr[-3000:]
     return result
 
