@@ -2,12 +2,11 @@
 
 import copy
 import re
-import subprocess
-import sys
 import time
 from pathlib import Path
 
 import pytest
+import snakemake_worker
 from conftest import HANG_GUARD_S
 
 from qsusp.cli import main
@@ -163,8 +162,7 @@ def test_workflow_config_rereads_every_file_and_merges_cli_settings(tmp_path):
 @pytest.mark.slow
 def test_snakemake_refuses_a_duplicate_key_in_a_configfile_before_any_job(tmp_path):
     dup = _write(tmp_path, "dup.yaml", f"outdir: {tmp_path / 'a'}\nroad: {{speed: 30.0}}\noutdir: {tmp_path / 'b'}\n")
-    result = subprocess.run([sys.executable, "-m", "snakemake", "-n", "--configfile", str(dup)], cwd=ROOT,
-                            capture_output=True, text=True, timeout=HANG_GUARD_S)
+    result = snakemake_worker.run(["-n", "--configfile", str(dup)], ROOT, timeout=HANG_GUARD_S)  # a dry run
     assert result.returncode != 0
     assert "duplicate key 'outdir' (first at line 1, again at line 3" in result.stdout + result.stderr
     assert not (tmp_path / "a").exists() and not (tmp_path / "b").exists()
