@@ -47,8 +47,8 @@ def snakemake_in(root, *args):
 
     A query that runs no job (all of those here) is answered by one of :mod:`snakemake_worker`'s processes.
     """
-    result = snakemake_worker.run(["--cores", "1", "--nolock", *args], root, env={**os.environ, "PYTHONPATH": str(root)},
-                                  timeout=HANG_GUARD_S)
+    result = snakemake_worker.run(["--cores", "1", "--nolock", *args], root,
+                                  env={**os.environ, "PYTHONPATH": str(root)}, timeout=HANG_GUARD_S)
     assert result.returncode == 0, result.stderr[-3000:]
     return result
 
