@@ -32,7 +32,7 @@ ALL_LEAVES = [path for path, _ in leaves(yaml.safe_load((ROOT / "config.yaml").r
 
 def _sample(paths, step=16):
     """A fixed sample that covers every section: the first key of each section, then every ``step``-th key (28 of
-    the 239 keys of config.yaml: each is one ``--summary`` of several CPU seconds, and every section's rules are
+    the 239 keys of config.yaml: each is one ``--summary`` of about two CPU seconds, and every section's rules are
     asked about by its first key)."""
     chosen, seen = [], set()
     for index, path in enumerate(paths):
@@ -42,8 +42,9 @@ def _sample(paths, step=16):
     return chosen
 
 
-#: Every leaf key with QSUSP_KEY_MATRIX=full (one dry run each, several seconds per key on 2 cores: about half an
-#: hour); by default a fixed sample covering every section, so that the suite stays within its time.
+#: Every leaf key with QSUSP_KEY_MATRIX=full (one ``--summary`` each, about two CPU seconds per key with the
+#: Snakemake workers of tests/snakemake_worker.py: about five minutes on 2 cores); by default a fixed sample covering
+#: every section, so that the suite stays within its time.
 LEAVES = ALL_LEAVES if os.environ.get("QSUSP_KEY_MATRIX") == "full" else _sample(ALL_LEAVES)
 
 
