@@ -234,6 +234,8 @@ def _project_modules(roots):
     installed = {Path(prefix).resolve() for prefix in (sys.prefix, sys.base_prefix, sys.exec_prefix)}
     found = []
     for name, module in list(sys.modules.items()):
+        if name == "__main__":  # this file, the worker itself (under the repository's tests/)
+            continue
         paths = [getattr(module, "__file__", None), *list(getattr(module, "__path__", None) or [])]
         for path in filter(None, paths):
             resolved = Path(path).resolve()
