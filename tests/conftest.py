@@ -53,7 +53,7 @@ def snakemake(configs, *args, cwd=ROOT, cores=2, lock=False):
     """
     configs = [configs] if isinstance(configs, (str, Path)) else list(configs)
     args = ["--cores", str(cores), *([] if lock else ["--nolock"]), *args, "--configfile", *map(str, configs)]
-    return snakemake_worker.run(args, cwd, timeout=HANG_GUARD_S)  # a query that runs no job: in a worker
+    return snakemake_worker.run(args, cwd, timeout=HANG_GUARD_S)  # a worker answers it if it runs no job
 
 
 def merged(base, changes):
