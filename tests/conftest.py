@@ -4,8 +4,8 @@ Markers (registered in pyproject.toml): ``workflow`` for every test that runs Sn
 the fast suite), ``slow`` for library tests of several seconds, ``slurm`` for the real-SLURM run. A subprocess
 timeout here is a guard against a hung run (an hour), never a speed check: a slow machine must not fail a test.
 
-The reduced whole study starts in the background as soon as the session knows it will need it (after collection),
-and the test modules that read it run last: the other tests run meanwhile on the cores its Snakemake run leaves
+The reduced whole study starts in the background as soon as the session knows it will need it (at the session's
+start when the whole suite or a directory of it runs, else after collection if a selected test reads it), and the test modules that read it run last: the other tests run meanwhile on the cores its Snakemake run leaves
 idle (its rules' chain is longer than two cores can fill), instead of after it. It runs in two phases: every output
 but the PDF, then the PDF (a single-core job of about half a minute at the end). ``study`` waits for the first, so
 its readers run while the PDF renders; ``finished_study`` waits for the second (the PDF, a dry run of every target,
@@ -193,13 +193,35 @@ def pytest_collection_modifyitems(session, config, items):
                                  _study_level(item) == 2))
 
 
-def pytest_collection_finish(session):
-    """Start the reduced whole study in the background if a selected test reads it."""
-    if session.config.option.collectonly or not any(_reads_the_study(item) for item in session.items):
-        return
-    folder = session.config._tmp_path_factory.mktemp("study")  # the tmp_path_factory fixture's own factory
+def _start_study(config):
+    folder = config._tmp_path_factory.mktemp("study")  # the tmp_path_factory fixture's own factory
     commands, configs = _study_commands(folder)
     _BACKGROUND.update(folder=folder, configs=configs, run=_StudyRun(folder, commands))
+
+
+def _may_read_the_study(config):
+    """Whether a session is the whole suite, or a directory of it (no marker or keyword selection, no test file
+    or test named): it will read the study, so the study need not wait for collection."""
+    if config.option.collectonly or config.option.markexpr or config.option.keyword:
+        return False
+    return all(Path(arg).is_dir() for arg in config.args)
+
+
+def pytest_sessionstart(session):
+    """Start the study before collection (several seconds) when the whole suite runs."""
+    if _may_read_the_study(session.config):
+        _start_study(session.config)
+
+
+def pytest_collection_finish(session):
+    """Start the reduced whole study in the background if a selected test reads it (and stop one started before
+    collection if none does)."""
+    reads = not session.config.option.collectonly and any(_reads_the_study(item) for item in session.items)
+    if reads and not _BACKGROUND:
+        _start_study(session.config)
+    elif not reads and _BACKGROUND:
+        _BACKGROUND.pop("run").stop()
+        _BACKGROUND.clear()
 
 
 def pytest_sessionfinish(session, exitstatus):

@@ -34,21 +34,3 @@ def test_restyling_a_plot_reruns_only_that_plot(tmp_path):
     assert result["restyle_planned"] == ["road_figures"] and result["restyle_only_plots"]
     assert (tmp_path / "wf/results/figures/fig_3_1.png").exists()
     assert not (root / "workflow/scripts/road_figures.py").read_text().endswith("qsusp.bench_pipeline\n")
-
-
-@pytest.mark.workflow
-def test_the_report_figures_are_flagged_for_snakemake_s_report(study, tmp_path):
-    """The figures of the report sections are flagged for Snakemake's own report (``--report`` on the study, which
-    has them all; the zip is written outside its outdir)."""
-    import subprocess
-    import sys
-    import zipfile
-    from pathlib import Path
-
-    root = Path(__file__).resolve().parents[1]
-    done = subprocess.run([sys.executable, "-m", "snakemake", "--nolock", "--report", str(tmp_path / "sm.zip"), "road",
-                           "--configfile", *map(str, study.configs)],
-                          cwd=root, capture_output=True, text=True, timeout=HANG_GUARD_S)
-    assert done.returncode == 0, done.stderr[-2000:]
-    names = zipfile.ZipFile(tmp_path / "sm.zip").namelist()
-    assert all(any(n.endswith(f"fig_3_{k}.png") for n in names) for k in (1, 2, 3, 4))

@@ -9,6 +9,7 @@ import signal
 import subprocess
 import sys
 import time
+import zipfile
 from concurrent.futures import ThreadPoolExecutor
 from pathlib import Path
 
@@ -140,6 +141,18 @@ def test_bad_variant_starts_no_job_and_results_stay_byte_identical(study, study_
     assert message in output
     assert "Job stats" not in output and "rule " not in output  # no plan was made, no job started
     assert tree_sha256(study.outdir) == study_sha256
+
+
+def test_the_report_figures_are_flagged_for_snakemake_s_report(study, tmp_path):
+    """The figures of the report sections are flagged for Snakemake's own report (``--report`` on the study, which
+    has them all; the zip is written outside its outdir). (Here with the study's other readers, so that
+    test_bench_pipeline's own runs need not wait for the study.)"""
+    done = subprocess.run([sys.executable, "-m", "snakemake", "--nolock", "--report", str(tmp_path / "sm.zip"), "road",
+                           "--configfile", *map(str, study.configs)],
+                          cwd=ROOT, capture_output=True, text=True, timeout=HANG_GUARD_S)
+    assert done.returncode == 0, done.stderr[-2000:]
+    names = zipfile.ZipFile(tmp_path / "sm.zip").namelist()
+    assert all(any(n.endswith(f"fig_3_{k}.png") for n in names) for k in (1, 2, 3, 4))
 
 
 def test_readme_command_forces_one_rule(study):
