@@ -159,7 +159,7 @@ def test_workflow_config_rereads_every_file_and_merges_cli_settings(tmp_path):
         workflow_config([CONFIG_FILE], [dup], None, SCHEMA)
 
 
-@pytest.mark.slow
+@pytest.mark.workflow  # it asks Snakemake (the marker's definition), so it is not in the fast suite
 def test_snakemake_refuses_a_duplicate_key_in_a_configfile_before_any_job(tmp_path):
     dup = _write(tmp_path, "dup.yaml", f"outdir: {tmp_path / 'a'}\nroad: {{speed: 30.0}}\noutdir: {tmp_path / 'b'}\n")
     result = snakemake_worker.run(["-n", "--configfile", str(dup)], ROOT, timeout=HANG_GUARD_S)  # a dry run
