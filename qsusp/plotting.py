@@ -28,10 +28,7 @@ OUTPUT_LABELS = (
 def apply_style() -> None:
     """The report's one figure style (sizes legible in the HTML and the A4 PDF)."""
     plt.rcParams.update({
-        # one resolution for the layout and the image: tight_layout measures every tick label and mathtext string at
-        # figure.dpi and savefig draws them again at savefig.dpi; at the same dpi matplotlib's text-layout and
-        # mathtext caches serve the second pass (a fifth less CPU per figure)
-        "figure.dpi": 150,
+        "figure.dpi": 100,
         "savefig.dpi": 150,
         "font.size": 9,
         "axes.titlesize": 9,
