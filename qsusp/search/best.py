@@ -70,12 +70,17 @@ def best_designs(structure: Callable, problems: Sequence[DesignProblem], bounds:
     -------
     list of DesignOutcome
     """
-    if method not in METHODS:
-        raise ValueError(f"best_designs: method must be one of {sorted(METHODS)}, got {method!r}")
-    function, kind = METHODS[method]
+    _check_method("best_designs", METHODS, method, settings)
+    return METHODS[method][0](structure, problems, bounds, settings)
+
+
+def _check_method(caller, table, method, settings):
+    """Refuse a method that ``table`` does not hold, or settings not of the method's class (:data:`METHODS`)."""
+    if method not in table:
+        raise ValueError(f"{caller}: method must be one of {sorted(table)}, got {method!r}")
+    kind = METHODS[method][1]
     if not isinstance(settings, kind):
-        raise TypeError(f"best_designs: method {method!r} needs {kind.__name__}, got {type(settings).__name__}")
-    return function(structure, problems, bounds, settings)
+        raise TypeError(f"{caller}: method {method!r} needs {kind.__name__}, got {type(settings).__name__}")
 
 
 #: The methods whose search of one problem runs on its own as a lockstep body (:func:`best_design_search`).
@@ -101,11 +106,7 @@ def best_design_search(problem: DesignProblem, bounds: Bounds, settings: SLSQPSe
     -------
     callable
     """
-    if method not in SEARCHES:
-        raise ValueError(f"best_design_search: method must be one of {sorted(SEARCHES)}, got {method!r}")
-    if not isinstance(settings, METHODS[method][1]):
-        raise TypeError(f"best_design_search: method {method!r} needs {METHODS[method][1].__name__}, "
-                        f"got {type(settings).__name__}")
+    _check_method("best_design_search", SEARCHES, method, settings)
     return SEARCHES[method](problem, bounds, settings)
 
 

@@ -103,20 +103,6 @@ def weight_family_outcome(name: str, parameters: dict, rcp: float, dtl: float, s
                          evaluations=int(evaluations), seconds=float(seconds), details=dict(details or {}))
 
 
-class _Counter:
-    """Wraps a structure: counts the designs it evaluates and returns plain (rcp, dtl, sws) arrays."""
-
-    def __init__(self, structure):
-        self.structure = structure
-        self.evaluations = 0
-
-    def __call__(self, X):
-        X = np.atleast_2d(np.asarray(X, dtype=float))
-        self.evaluations += X.shape[0]
-        m = self.structure(X)
-        return tuple(np.asarray(a, dtype=float).reshape(X.shape[0]) for a in (m.rcp, m.dtl, m.sws))
-
-
 class _CountedAsk:
     """Wraps a lockstep search's ``ask`` (:func:`qsusp.search.lockstep.run_lockstep`): counts the designs the search
     asks for, its own share of the evaluations of the batches it took part in."""
@@ -129,6 +115,18 @@ class _CountedAsk:
         X = np.atleast_2d(np.asarray(X, dtype=float))
         self.evaluations += X.shape[0]
         return self.ask(X)
+
+
+class _Counter(_CountedAsk):
+    """Wraps a structure: counts the designs it evaluates and returns plain (rcp, dtl, sws) arrays."""
+
+    def __init__(self, structure):
+        super().__init__(self._plain)
+        self.structure = structure
+
+    def _plain(self, X):
+        m = self.structure(X)
+        return tuple(np.asarray(a, dtype=float).reshape(X.shape[0]) for a in (m.rcp, m.dtl, m.sws))
 
 
 def _scales(starts, bounds):
