@@ -217,7 +217,7 @@ def measured_peak_flops(n_repeats: int = 2_000_000, repeats: int = 3) -> float:
     n_threads = numba.get_num_threads()
     _fma_loop(10, 0.999, 1e-3, n_threads)
     seconds = _best_time(lambda: _fma_loop(n_repeats, 0.999999, 1e-6, n_threads), repeats)
-    return 2.0 * 64 * n_repeats * numba.get_num_threads() / seconds
+    return 2.0 * 64 * n_repeats * n_threads / seconds
 
 
 def _max_error(metrics, reference):

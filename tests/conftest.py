@@ -5,8 +5,9 @@ the fast suite), ``slow`` for library tests of several seconds, ``slurm`` for th
 timeout here is a guard against a hung run (an hour), never a speed check: a slow machine must not fail a test.
 
 The reduced whole study starts in the background as soon as the session knows it will need it (at the session's
-start when the whole suite or a directory of it runs, else after collection if a selected test reads it), and the test modules that read it run last: the other tests run meanwhile on the cores its Snakemake run leaves
-idle (its rules' chain is longer than two cores can fill), instead of after it. It runs in two phases: every output
+start when the whole suite or a directory of it runs, else after collection if a selected test reads it), and the
+test modules that read it run last: the other tests run meanwhile on the cores its Snakemake run leaves idle (its
+rules' chain is longer than two cores can fill), instead of after it. It runs in two phases: every output
 but the PDF, then the PDF (a single-core job of about half a minute at the end). ``study`` waits for the first, so
 its readers run while the PDF renders; ``finished_study`` waits for the second (the PDF, a dry run of every target,
 a hash of the whole outdir), and the tests that take it run last.
@@ -158,7 +159,7 @@ class _StudyRun:
                 self.process.wait()
 
 
-#: the study's background run (started by pytest_collection_finish): folder, configs, run
+#: the study's background run (started by _start_study): folder, configs, run
 _BACKGROUND = {}
 #: the session fixtures of this file that serve the study, and the order their readers run in (0: neither)
 _STUDY_FIXTURES = {"study": 1, "finished_study": 2}
@@ -193,8 +194,9 @@ def pytest_collection_modifyitems(session, config, items):
                                  _study_level(item) == 2))
 
 
-def _start_study(config):
-    folder = config._tmp_path_factory.mktemp("study")  # the tmp_path_factory fixture's own factory
+def _start_study(tmp_path_factory):
+    """Start the study's run in a new temporary folder (``tmp_path_factory``: the session's)."""
+    folder = tmp_path_factory.mktemp("study")
     commands, configs = _study_commands(folder)
     _BACKGROUND.update(folder=folder, configs=configs, run=_StudyRun(folder, commands))
 
@@ -210,7 +212,7 @@ def _may_read_the_study(config):
 def pytest_sessionstart(session):
     """Start the study before collection (several seconds) when the whole suite runs."""
     if _may_read_the_study(session.config):
-        _start_study(session.config)
+        _start_study(session.config._tmp_path_factory)  # the tmp_path_factory fixture's own factory
 
 
 def pytest_collection_finish(session):
@@ -218,7 +220,7 @@ def pytest_collection_finish(session):
     collection if none does)."""
     reads = not session.config.option.collectonly and any(_reads_the_study(item) for item in session.items)
     if reads and not _BACKGROUND:
-        _start_study(session.config)
+        _start_study(session.config._tmp_path_factory)
     elif not reads and _BACKGROUND:
         _BACKGROUND.pop("run").stop()
         _BACKGROUND.clear()
@@ -235,9 +237,7 @@ def pytest_sessionfinish(session, exitstatus):
 def _study_phase(tmp_path_factory, phase):
     """The reduced whole study once its ``phase`` is done (run here, whole, if collection did not foresee it)."""
     if not _BACKGROUND:  # the study was not foreseen at collection (a test asked for it by request.getfixturevalue)
-        folder = tmp_path_factory.mktemp("study")
-        commands, configs = _study_commands(folder)
-        _BACKGROUND.update(folder=folder, configs=configs, run=_StudyRun(folder, commands))
+        _start_study(tmp_path_factory)
     folder, configs, run = _BACKGROUND["folder"], _BACKGROUND["configs"], _BACKGROUND["run"]
     run.wait(phase)
     config = yaml.safe_load((ROOT / "config.yaml").read_text())

@@ -1,5 +1,4 @@
 import pytest
-from conftest import HANG_GUARD_S
 
 from qsusp.bench_pipeline import benchmark_pipeline, planned_jobs
 
