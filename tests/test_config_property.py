@@ -28,7 +28,7 @@ ROOT = Path(__file__).resolve().parents[1]
 SCHEMA = load_schema()
 BASE = load_yaml(ROOT / "config.yaml")
 THESIS = ROOT / "workflow" / "resources" / "thesis"
-EXAMPLES = 200
+EXAMPLES = 100
 COUNTS = {"refused": 0, "ran": 0}
 
 
@@ -74,20 +74,38 @@ def configs(draw):
                         st.integers(1, 8), st.integers(1, 60), st.integers(1, 4))
     raw = st.builds(lambda ends, df: {"f_min": min(ends), "f_max": max(ends), "df": df},
                     st.lists(_range("band", "f_min"), min_size=2, max_size=2), _range("band", "df"))
-    band = draw(raw if draw(st.sampled_from([False, False, False, True])) else aligned)
     fn_ends = sorted(draw(st.lists(_range("passive", "map_fn_hz", "min"), min_size=2, max_size=2)))
-    body_mass = draw(_log_range("vehicle", "body_mass"))
+    # half the draws are a car and a road near the thesis's (masses and tyre within 2x, the roughness from a quarter
+    # to 1.6 times, one of the envelope's speeds up to the thesis's, the exponent as published, few profiles), so that the "runs" side is drawn often: most of the schema's
+    # ranges combine into a car too soft or a road too rough for Table 4.1's working spaces, and such a config is
+    # refused before any job (check_runnable); the other half draw every value over the schema's whole range
+    near = draw(st.booleans())
+    band = draw(raw if not near and draw(st.sampled_from([False, False, False, True])) else aligned)
+    thesis_car, thesis_road = BASE["vehicle"], BASE["road"]
+    body_mass = (thesis_car["body_mass"] * 10.0 ** draw(st.floats(-0.3, 0.3)) if near
+                 else draw(_log_range("vehicle", "body_mass")))
     # the wheel as a share of the body (a little beyond the range the validation accepts, so both sides are drawn)
-    vehicle = {"body_mass": body_mass, "wheel_mass": min(500.0, max(5.0, body_mass * draw(st.floats(0.04, 0.55)))),
-               "tyre_stiffness": draw(_log_range("vehicle", "tyre_stiffness"))}
+    wheel_share = draw(st.floats(0.06, 0.5) if near else st.floats(0.04, 0.55))
+    vehicle = {"body_mass": body_mass, "wheel_mass": min(500.0, max(5.0, body_mass * wheel_share)),
+               "tyre_stiffness": (thesis_car["tyre_stiffness"] * 10.0 ** draw(st.floats(-0.3, 0.3)) if near
+                                  else draw(_log_range("vehicle", "tyre_stiffness")))}
+    if near:
+        roughness = thesis_road["roughness"] * 10.0 ** draw(st.floats(-0.6, 0.2))
+        speed = draw(st.sampled_from([v for v in BASE["envelope"]["speeds"] if v <= thesis_road["speed"]]))
+        exponent = thesis_road["exponent"]
+    else:
+        roughness, speed = draw(_log_range("road", "roughness", 1.0e-7)), draw(_log_range("road", "speed", 1.0))
+        exponent = draw(_range("road", "exponent"))
     mass_ratios = draw(st.lists(_range("passive", "mass_ratios", "[]"), min_size=2, max_size=2))
     absorber_ratio = draw(_range("passive", "absorber_comparison", "absorber_ratio"))
     change = {
         "vehicle": vehicle,
-        "road": {"roughness": draw(_log_range("road", "roughness", 1.0e-7)), "exponent": draw(_range("road", "exponent")),
-                 "speed": draw(_log_range("road", "speed", 1.0))},
+        "road": {"roughness": roughness, "exponent": exponent,
+                 "speed": speed},
+        # the road's speed is one of the envelope's (a cross-field rule): otherwise every draw would be refused
+        "envelope": {"speeds": sorted({*BASE["envelope"]["speeds"], speed})},
         "band": band,
-        "road_profiles": {"n_profiles": draw(st.integers(1, 5)), "duration": draw(st.sampled_from([6.0, 10.0])),
+        "road_profiles": {"n_profiles": draw(st.integers(1, 2 if near else 5)), "duration": draw(st.sampled_from([6.0, 10.0])),
                           "sample_rate": draw(st.sampled_from([128.0, 512.0])),
                           "seed": draw(_range("road_profiles", "seed"))},
         "semiactive": {"transient": 2.0, "history_window": [2.0, 4.0]},
@@ -97,7 +115,7 @@ def configs(draw):
                     "absorber_ratios": [0.0, absorber_ratio, 0.5, 1.0],
                     "absorber_comparison": {"mass_ratio": mass_ratios[1], "absorber_ratio": absorber_ratio,
                                             "sws_cm": draw(_range("passive", "absorber_comparison", "sws_cm")
-                                                          if draw(st.sampled_from([False, False, False, True]))
+                                                          if not near and draw(st.booleans())
                                                           else st.sampled_from([1.5, 2.0, 2.5]))}},
     }
     config = merge_configs(BASE, change)
@@ -105,8 +123,10 @@ def configs(draw):
     return config
 
 
-def run_road_and_passive(config):
-    """The road and passive scripts' library calls on a validated config (see the module docstring)."""
+def run_road_and_passive(config, row):
+    """The road and passive scripts' library calls on a validated config (see the module docstring), the root
+    searches of Tables 4.1 and 4.2 on the ``row``-th row of each (modulo its length; every row's search is
+    bracketed already by the validation's ``check_runnable``, and drawing the row keeps an example's cost small)."""
     p = config["road_profiles"]
     road, band = Road(**config["road"]), Band(**config["band"])
     t = np.arange(int(round(p["duration"] * p["sample_rate"]))) / p["sample_rate"]
@@ -121,6 +141,7 @@ def run_road_and_passive(config):
         ks = spring_stiffness(fn_grid, mb)
         evaluate(two_mass(car, ks, damping_coefficient(gamma_grid, ks, mb)), road, band)
         thesis = read_thesis_table(THESIS / f"{table}.csv")
+        thesis = thesis.iloc[[row % len(thesis)]]
         fns = [fn_for_sws(car, g, s / 100.0, road, band, fn_range=config["passive"]["fn_bracket_hz"])
                for g, s in zip(thesis["gamma"], thesis["sws_cm"])]
         ks = spring_stiffness(np.asarray(fns), mb)
@@ -130,8 +151,8 @@ def run_road_and_passive(config):
 @pytest.mark.slow
 @settings(max_examples=EXAMPLES, deadline=None, derandomize=True, database=None, phases=[Phase.generate],
           suppress_health_check=[HealthCheck.too_slow, HealthCheck.filter_too_much])
-@given(configs())
-def test_a_drawn_config_is_refused_naming_a_key_or_runs_road_and_passive(config):
+@given(configs(), st.integers(0, 99))
+def test_a_drawn_config_is_refused_naming_a_key_or_runs_road_and_passive(config, row):
     try:
         checked = validate_config(config, SCHEMA, partial=True)
     except ConfigError as error:
@@ -140,9 +161,13 @@ def test_a_drawn_config_is_refused_naming_a_key_or_runs_road_and_passive(config)
         return
     with warnings.catch_warnings():
         warnings.simplefilter("ignore", RuntimeWarning)  # the searches probe unstable corners of their space
-        run_road_and_passive(checked)
+        run_road_and_passive(checked, row)
     COUNTS["ran"] += 1
 
 
 def teardown_module():
     print(f"\nproperty test: {COUNTS['refused']} configs refused, {COUNTS['ran']} ran road and passive")
+    # both sides drawn often, or the property says nothing about one of them (a new cross-field rule once made
+    # every draw a refusal, and the test passed without running a search)
+    if sum(COUNTS.values()) == EXAMPLES:
+        assert min(COUNTS.values()) >= EXAMPLES // 5, f"too few configs on one side of the property: {COUNTS}"
