@@ -12,7 +12,7 @@ design batches; :func:`frequency_response` evaluates them all in one call.
 """
 
 from collections.abc import Callable, Sequence
-from dataclasses import dataclass, field
+from dataclasses import dataclass, field, is_dataclass
 from typing import TYPE_CHECKING
 
 import numpy as np
@@ -233,15 +233,12 @@ def frequency_response(model: LinearModel, f: ArrayLike, method: str = "solve") 
     if method != "solve":
         raise ValueError(f"frequency_response: method must be 'solve' or 'modal', got {method!r}")
     f = np.asarray(f, dtype=float)
-    jw = 2j * np.pi * f
+    w = 2.0 * np.pi * f  # the bits of Im(2j * pi * f)
     n = model.n_states
     shape = model.batch_shape
-    A = np.broadcast_to(model.A, shape + (n, n))[..., None, :, :]
-    road = np.stack([np.ones_like(jw), jw], axis=-1)  # (nf, 2): [x0, x0'] per unit x0
-    rhs = np.einsum("...ij,kj->...ki", model.B, road)  # (..., nf, n)
-    rhs = np.broadcast_to(rhs, shape + (f.size, n))
-    resolvent = jw[:, None, None] * np.eye(n) - A
-    direct = np.einsum("...ij,kj->...ki", model.D, road)
+    resolvent = _resolvent(model.A, w, shape)  # (..., nf, n, n)
+    rhs = _road_input(np.broadcast_to(model.B, shape + (n, 2)), w)  # (..., nf, n): B [1, j w]
+    direct = _road_input(np.asarray(model.D), w)  # (..., nf, 3)
     if model.feedforward is not None:  # the road-ahead force: u = T(jw) per unit road displacement
         ff = model.feedforward
         u = np.asarray(ff.transfer(f))[..., None]
@@ -249,6 +246,34 @@ def frequency_response(model: LinearModel, f: ArrayLike, method: str = "solve") 
         direct = direct + np.asarray(ff.output)[..., None, :] * u
     x = np.linalg.solve(resolvent, rhs[..., None])[..., 0]
     return np.einsum("...ij,...kj->...ki", model.C, x) + direct
+
+
+def _resolvent(A, w, shape):
+    """j w I - A at every line, (..., nf, n, n) complex, written part by part.
+
+    The same bits as the dense complex ``j w[:, None, None] * eye(n) - A``: its products (0 + j w) x 1 and
+    (0 + j w) x 0 give exactly j w on the diagonal and +0 elsewhere, and its real part is 0 - A, so the solve sees
+    the same matrices, built without the complex products.
+    """
+    n = A.shape[-1]
+    resolvent = np.zeros(shape + (w.size, n, n), dtype=complex)
+    resolvent.real = 0.0 - np.asarray(A)[..., None, :, :]
+    diagonal = np.arange(n)
+    resolvent.imag[..., diagonal, diagonal] = w[:, None]
+    return resolvent
+
+
+def _road_input(matrix, w):
+    """matrix [1, j w] at every line: (..., r, 2) real -> (..., nf, r) complex, M[..., 0] + j w M[..., 1].
+
+    Equal to the bit to the complex contraction of the matrix with the lines' [1, j w], several times cheaper for
+    the evaluator's small batches: the contraction's products with 1 and with j w are exact, and its sums add a
+    zero to each part (the + 0.0, which turns a -0 into +0 as they do).
+    """
+    out = np.empty(matrix.shape[:-2] + (w.size, matrix.shape[-2]), dtype=complex)
+    out.real = matrix[..., None, :, 0] + 0.0
+    out.imag = matrix[..., None, :, 1] * w[:, None] + 0.0
+    return out
 
 
 def _modal_response(model, f):
@@ -426,14 +451,14 @@ def evaluate(model: LinearModel, road: "Road", band: "Band | ArrayLike", require
     if require_stable:
         check_stable(model)
     h2 = np.abs(frequency_response(model, f, method)) ** 2
-    weights = output_weights(f)
+    weights = _band_weights(f)
     if aw_weighting is not None:  # a fourth output: the acceleration under the second weighting
         h2 = np.concatenate([h2, h2[..., :1]], axis=-1)
         weights = np.concatenate([weights, (aw_weighting(f) ** 2)[:, None]], axis=-1)
     if sws_rate:  # a further output: the SWS differentiated, |j 2 pi f|^2 on its PSD
         h2 = np.concatenate([h2, h2[..., 2:3]], axis=-1)
         weights = np.concatenate([weights, ((2.0 * np.pi * f) ** 2)[:, None]], axis=-1)
-    road_psd = np.asarray(road.psd(f), dtype=float)
+    road_psd = _road_psd(road, f)
     if road_psd.ndim == 1:
         mean_square = np.trapezoid(h2 * (road_psd[:, None] * weights), f, axis=-2)
     else:  # a road batch: the same trapezoidal sums, contracted without forming every PSD
@@ -448,6 +473,39 @@ def evaluate(model: LinearModel, road: "Road", band: "Band | ArrayLike", require
         values = [np.where(stable, m, np.nan) for m in values]
     aw = values[3] if aw_weighting is not None else None
     return Metrics(*values[:3], aw=aw, sws_rate=values[-1] if sws_rate else None)
+
+
+#: Frequency grids whose output weights and road spectra :func:`evaluate` keeps (the searches evaluate thousands of
+#: batches on the same band; a few grids cover every caller).
+_GRID_CACHE_SIZE = 8
+_grid_cache = {}
+
+
+def _cached(key, compute):
+    """compute() stored under key (read-only; the oldest entry goes when the cache is full)."""
+    value = _grid_cache.get(key)
+    if value is None:
+        if len(_grid_cache) >= _GRID_CACHE_SIZE:
+            del _grid_cache[next(iter(_grid_cache))]
+        value = np.asarray(compute(), dtype=float)
+        value.flags.writeable = False
+        _grid_cache[key] = value
+    return value
+
+
+def _band_weights(f):
+    """:func:`output_weights` of a grid, computed once per grid."""
+    return _cached(("weights", f.tobytes()), lambda: output_weights(f))
+
+
+def _road_psd(road, f):
+    """``road.psd(f)``, computed once per grid for a frozen (immutable) road of scalar fields; other roads afresh."""
+    key = ("psd", road, f.tobytes())
+    try:
+        frozen = is_dataclass(road) and road.__dataclass_params__.frozen and hash(key) is not None
+    except TypeError:  # array fields (a road batch): not hashable
+        frozen = False
+    return _cached(key, lambda: road.psd(f)) if frozen else np.asarray(road.psd(f), dtype=float)
 
 
 def _trapezoid_weights(f):
