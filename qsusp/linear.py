@@ -233,12 +233,13 @@ def frequency_response(model: LinearModel, f: ArrayLike, method: str = "solve") 
     if method != "solve":
         raise ValueError(f"frequency_response: method must be 'solve' or 'modal', got {method!r}")
     f = np.asarray(f, dtype=float)
-    w = 2.0 * np.pi * f  # the bits of Im(2j * pi * f)
+    jw = 2j * np.pi * f
     n = model.n_states
     shape = model.batch_shape
-    resolvent = _resolvent(model.A, w, shape)  # (..., nf, n, n)
-    rhs = _road_input(np.broadcast_to(model.B, shape + (n, 2)), w)  # (..., nf, n): B [1, j w]
-    direct = _road_input(np.asarray(model.D), w)  # (..., nf, 3)
+    A = np.broadcast_to(model.A, shape + (n, n))[..., None, :, :]
+    rhs = _road_input(np.broadcast_to(model.B, shape + (n, 2)), jw.imag)  # (..., nf, n): B [1, j w] per unit x0
+    resolvent = jw[:, None, None] * np.eye(n) - A
+    direct = _road_input(np.asarray(model.D), jw.imag)  # (..., nf, 3)
     if model.feedforward is not None:  # the road-ahead force: u = T(jw) per unit road displacement
         ff = model.feedforward
         u = np.asarray(ff.transfer(f))[..., None]
@@ -246,21 +247,6 @@ def frequency_response(model: LinearModel, f: ArrayLike, method: str = "solve") 
         direct = direct + np.asarray(ff.output)[..., None, :] * u
     x = np.linalg.solve(resolvent, rhs[..., None])[..., 0]
     return np.einsum("...ij,...kj->...ki", model.C, x) + direct
-
-
-def _resolvent(A, w, shape):
-    """j w I - A at every line, (..., nf, n, n) complex, written part by part.
-
-    The same bits as the dense complex ``j w[:, None, None] * eye(n) - A``: its products (0 + j w) x 1 and
-    (0 + j w) x 0 give exactly j w on the diagonal and +0 elsewhere, and its real part is 0 - A, so the solve sees
-    the same matrices, built without the complex products.
-    """
-    n = A.shape[-1]
-    resolvent = np.zeros(shape + (w.size, n, n), dtype=complex)
-    resolvent.real = 0.0 - np.asarray(A)[..., None, :, :]
-    diagonal = np.arange(n)
-    resolvent.imag[..., diagonal, diagonal] = w[:, None]
-    return resolvent
 
 
 def _road_input(matrix, w):

@@ -98,17 +98,14 @@ def test_a_road_batch_is_not_cached_as_one_road():
     assert len(set(np.round(batch.rcp, 12))) == 3
 
 
-def test_the_solve_sees_the_dense_matrices_to_the_bit():
-    from qsusp.linear import _resolvent, _road_input
+def test_the_road_inputs_are_the_dense_contraction_to_the_bit():
+    from qsusp.linear import _road_input
 
     rng = np.random.default_rng(3)
     model = random_model(rng, 4, (3,))
-    A = model.A.copy()
-    A[..., 2, 2], A[..., 3, 1] = -0.0, 0.0
     f = BAND.frequencies
     jw = 2j * np.pi * f
     road = np.stack([np.ones_like(jw), jw], axis=-1)
     same = lambda a, b: a.shape == b.shape and np.array_equal(a.view(np.int64), b.view(np.int64))
-    assert same(_resolvent(A, 2.0 * np.pi * f, (3,)), jw[:, None, None] * np.eye(4) - A[..., None, :, :])
     for matrix in (model.B, model.D):
         assert same(_road_input(matrix, 2.0 * np.pi * f), np.einsum("...ij,kj->...ki", matrix, road))
