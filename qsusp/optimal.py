@@ -421,17 +421,19 @@ def _lyapunov(a, q, schur=None):
 def _cost_and_gradient(A, B, M, K, Q, R, V, N, name):
     KM = K @ M
     Acl = A - B @ KM
-    if not (np.all(np.isfinite(Acl)) and np.all(np.isfinite(Q)) and np.all(np.isfinite(R))):
+    # the array methods, not np.all / np.any: the searches call this tens of thousands of times per table, and the
+    # functions' dispatch cost a fifth of its time on the quarter car's 5 x 5 systems
+    if not (np.isfinite(Acl).all() and np.isfinite(Q).all() and np.isfinite(R).all()):
         raise InfeasibleDesignError(name, "closed loop or weights not finite (weights or gains diverged)")
     schur = _real_schur(Acl)  # its eigenvalues decide stability, its factors solve for Wc
     eig = schur[2]
-    if np.any(eig.real >= 0):
+    if (eig.real >= 0).any():
         worst = eig[np.argmax(eig.real)]
         raise UnstableSystemError(name, f"closed loop A - BKM has eigenvalue {_fmt([worst])}")
     Qcl = Q - N @ KM - KM.T @ N.T + KM.T @ R @ KM
     Wc = _lyapunov(Acl, -V, schur)
     Wo = _lyapunov(Acl.T, -0.5 * (Qcl + Qcl.T))
-    J = float(np.trace(Wo @ V))
+    J = float((Wo @ V).trace())
     grad = 2.0 * (R @ KM - N.T - B.T @ Wo) @ Wc @ M.T
     return J, grad
 
@@ -581,8 +583,8 @@ def optimise_limited_state(problem: LimitedStateProblem, K0: npt.ArrayLike, scal
         scale = np.where(scale > 0, scale, nonzero.mean() if nonzero.size else 1.0)
     scale = np.asarray(scale, float).reshape(len(basis))
 
-    def gains(t):
-        return offset + np.tensordot(t * scale, basis, axes=1)
+    def gains(t):  # np.tensordot(t * scale, basis, axes=1), its one dot call without its reshaping in Python
+        return offset + np.dot((t * scale).reshape(1, -1), flat).reshape(K0.shape)
 
     def objective(t, J_ref):
         try:
