@@ -144,8 +144,25 @@ def observability_rank(A: np.ndarray, C: np.ndarray, rtol: float = 1e-9) -> int:
     return controllability_rank(A.T, np.asarray(C, float).reshape(-1, len(A)).T, rtol)
 
 
+#: PBH results by (A, B, rtol): a weight search designs one law per trial weight on the same (A, B), whose
+#: stabilisability test (an eigendecomposition and an SVD per unstable mode) is then the same computation each time.
+_PBH_CACHE_SIZE = 64
+_pbh_cache = {}
+
+
 def _pbh_deficient_modes(A, B, rtol):
-    """Eigenvalues lambda of A with Re >= 0 at which [A - lambda I, B] loses rank."""
+    """Eigenvalues lambda of A with Re >= 0 at which [A - lambda I, B] loses rank (remembered per A, B, rtol)."""
+    A, B = np.asarray(A, dtype=float), np.asarray(B, dtype=float)
+    key = (A.shape, B.shape, A.tobytes(), B.tobytes(), float(rtol))
+    if key not in _pbh_cache:
+        if len(_pbh_cache) >= _PBH_CACHE_SIZE:
+            del _pbh_cache[next(iter(_pbh_cache))]
+        _pbh_cache[key] = tuple(_pbh_modes(A, B, rtol))
+    return list(_pbh_cache[key])
+
+
+def _pbh_modes(A, B, rtol):
+    """:func:`_pbh_deficient_modes` computed."""
     n = len(A)
     scale = max(np.linalg.norm(A, 2), 1.0)
     bad = []
