@@ -144,19 +144,60 @@ def observability_rank(A: np.ndarray, C: np.ndarray, rtol: float = 1e-9) -> int:
     return controllability_rank(A.T, np.asarray(C, float).reshape(-1, len(A)).T, rtol)
 
 
+#: PBH results by (A, B, rtol): a weight search designs one law per trial weight on the same (A, B), whose
+#: stabilisability test (an eigendecomposition and an SVD per unstable mode) is then the same computation each time.
+_PBH_CACHE_SIZE = 64
+_pbh_cache = {}
+
+
 def _pbh_deficient_modes(A, B, rtol):
-    """Eigenvalues lambda of A with Re >= 0 at which [A - lambda I, B] loses rank."""
+    """Eigenvalues lambda of A with Re >= 0 at which [A - lambda I, B] loses rank (remembered per A, B, rtol)."""
+    A, B = np.asarray(A, dtype=float), np.asarray(B, dtype=float)
+    key = (A.shape, B.shape, A.tobytes(), B.tobytes(), float(rtol))
+    if key not in _pbh_cache:
+        if len(_pbh_cache) >= _PBH_CACHE_SIZE:
+            del _pbh_cache[next(iter(_pbh_cache))]
+        _pbh_cache[key] = tuple(_pbh_modes(A, B, rtol))
+    return list(_pbh_cache[key])
+
+
+def _pbh_modes(A, B, rtol):
+    """:func:`_pbh_deficient_modes` computed."""
     n = len(A)
     scale = max(np.linalg.norm(A, 2), 1.0)
-    bad = []
+    bad, input_part = [], None
     for lam in np.linalg.eigvals(A):
         if lam.real < -rtol * scale:
             continue
-        pencil = np.hstack([A - lam * np.eye(n), B * (scale / max(np.linalg.norm(B, 2), np.finfo(float).tiny))])
-        s = linalg.svdvals(pencil)
+        if input_part is None:  # B scaled to A's norm, the same for every mode: formed once
+            input_part = B * (scale / max(np.linalg.norm(B, 2), np.finfo(float).tiny))
+        s = _singular_values(np.hstack([A - lam * np.eye(n), input_part]))
         if s[n - 1] <= 1e-7 * s[0]:
             bad.append(complex(lam))
     return bad
+
+
+_GESDD = {}  # (dtype, shape) -> (gesdd, its workspace): scipy's workspace query once per kind of matrix
+
+
+def _singular_values(a):
+    """``scipy.linalg.svdvals(a)`` by the same LAPACK call (gesdd) and workspace, so the same bits, without its
+    per-call validation, batching wrapper and workspace query (most of its time on the PBH tests' 5 x 6 pencils,
+    several per trial law of a weight search)."""
+    if not np.isfinite(a).all():
+        raise ValueError("array must not contain infs or NaNs")
+    key = (a.dtype.char, a.shape)
+    if key not in _GESDD:
+        gesdd, gesdd_lwork = linalg.get_lapack_funcs(("gesdd", "gesdd_lwork"), (a,), ilp64="preferred")
+        _GESDD[key] = gesdd, linalg.lapack._compute_lwork(gesdd_lwork, a.shape[0], a.shape[1], compute_uv=0,
+                                                          full_matrices=True)
+    gesdd, lwork = _GESDD[key]
+    _, s, _, info = gesdd(a, compute_uv=0, lwork=lwork, full_matrices=True, overwrite_a=False)
+    if info > 0:
+        raise np.linalg.LinAlgError("SVD did not converge")
+    if info < 0:
+        raise ValueError(f"illegal value in {-info}th argument of internal gesdd")
+    return s
 
 
 def is_stabilizable(A: np.ndarray, B: np.ndarray, rtol: float = 1e-10) -> bool:
@@ -421,17 +462,19 @@ def _lyapunov(a, q, schur=None):
 def _cost_and_gradient(A, B, M, K, Q, R, V, N, name):
     KM = K @ M
     Acl = A - B @ KM
-    if not (np.all(np.isfinite(Acl)) and np.all(np.isfinite(Q)) and np.all(np.isfinite(R))):
+    # the array methods, not np.all / np.any: the searches call this tens of thousands of times per table, and the
+    # functions' dispatch cost a fifth of its time on the quarter car's 5 x 5 systems
+    if not (np.isfinite(Acl).all() and np.isfinite(Q).all() and np.isfinite(R).all()):
         raise InfeasibleDesignError(name, "closed loop or weights not finite (weights or gains diverged)")
     schur = _real_schur(Acl)  # its eigenvalues decide stability, its factors solve for Wc
     eig = schur[2]
-    if np.any(eig.real >= 0):
+    if (eig.real >= 0).any():
         worst = eig[np.argmax(eig.real)]
         raise UnstableSystemError(name, f"closed loop A - BKM has eigenvalue {_fmt([worst])}")
     Qcl = Q - N @ KM - KM.T @ N.T + KM.T @ R @ KM
     Wc = _lyapunov(Acl, -V, schur)
     Wo = _lyapunov(Acl.T, -0.5 * (Qcl + Qcl.T))
-    J = float(np.trace(Wo @ V))
+    J = float((Wo @ V).trace())
     grad = 2.0 * (R @ KM - N.T - B.T @ Wo) @ Wc @ M.T
     return J, grad
 
@@ -581,8 +624,8 @@ def optimise_limited_state(problem: LimitedStateProblem, K0: npt.ArrayLike, scal
         scale = np.where(scale > 0, scale, nonzero.mean() if nonzero.size else 1.0)
     scale = np.asarray(scale, float).reshape(len(basis))
 
-    def gains(t):
-        return offset + np.tensordot(t * scale, basis, axes=1)
+    def gains(t):  # np.tensordot(t * scale, basis, axes=1), its one dot call without its reshaping in Python
+        return offset + np.dot((t * scale).reshape(1, -1), flat).reshape(K0.shape)
 
     def objective(t, J_ref):
         try:
