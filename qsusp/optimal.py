@@ -165,39 +165,15 @@ def _pbh_modes(A, B, rtol):
     """:func:`_pbh_deficient_modes` computed."""
     n = len(A)
     scale = max(np.linalg.norm(A, 2), 1.0)
-    bad, input_part = [], None
+    bad = []
     for lam in np.linalg.eigvals(A):
         if lam.real < -rtol * scale:
             continue
-        if input_part is None:  # B scaled to A's norm, the same for every mode: formed once
-            input_part = B * (scale / max(np.linalg.norm(B, 2), np.finfo(float).tiny))
-        s = _singular_values(np.hstack([A - lam * np.eye(n), input_part]))
+        pencil = np.hstack([A - lam * np.eye(n), B * (scale / max(np.linalg.norm(B, 2), np.finfo(float).tiny))])
+        s = linalg.svdvals(pencil)
         if s[n - 1] <= 1e-7 * s[0]:
             bad.append(complex(lam))
     return bad
-
-
-_GESDD = {}  # (dtype, shape) -> (gesdd, its workspace): scipy's workspace query once per kind of matrix
-
-
-def _singular_values(a):
-    """``scipy.linalg.svdvals(a)`` by the same LAPACK call (gesdd) and workspace, so the same bits, without its
-    per-call validation, batching wrapper and workspace query (most of its time on the PBH tests' 5 x 6 pencils,
-    several per trial law of a weight search)."""
-    if not np.isfinite(a).all():
-        raise ValueError("array must not contain infs or NaNs")
-    key = (a.dtype.char, a.shape)
-    if key not in _GESDD:
-        gesdd, gesdd_lwork = linalg.get_lapack_funcs(("gesdd", "gesdd_lwork"), (a,), ilp64="preferred")
-        _GESDD[key] = gesdd, linalg.lapack._compute_lwork(gesdd_lwork, a.shape[0], a.shape[1], compute_uv=0,
-                                                          full_matrices=True)
-    gesdd, lwork = _GESDD[key]
-    _, s, _, info = gesdd(a, compute_uv=0, lwork=lwork, full_matrices=True, overwrite_a=False)
-    if info > 0:
-        raise np.linalg.LinAlgError("SVD did not converge")
-    if info < 0:
-        raise ValueError(f"illegal value in {-info}th argument of internal gesdd")
-    return s
 
 
 def is_stabilizable(A: np.ndarray, B: np.ndarray, rtol: float = 1e-10) -> bool:

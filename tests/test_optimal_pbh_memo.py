@@ -20,22 +20,3 @@ def test_pbh_memo_is_keyed_by_every_input():
     # a caller changing the returned list does not change the remembered answer
     opt._pbh_deficient_modes(A, blind, 1e-10).append(0j)
     assert len(opt._pbh_deficient_modes(A, blind, 1e-10)) == 1
-
-
-def test_singular_values_are_scipys_to_the_bit():
-    from scipy import linalg
-
-    rng = np.random.default_rng(11)
-    for shape in ((5, 6), (4, 5), (6, 4)):
-        for complex_part in (0.0, 1.0):
-            a = rng.standard_normal(shape) * 1e3 + 1j * complex_part * rng.standard_normal(shape)
-            a = a if complex_part else a.real
-            assert np.array_equal(opt._singular_values(a), linalg.svdvals(a))
-    bad = np.ones((3, 4))
-    bad[1, 2] = np.nan
-    try:
-        opt._singular_values(bad)
-    except ValueError:
-        pass
-    else:
-        raise AssertionError("a NaN entry must be refused")
