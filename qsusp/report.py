@@ -722,8 +722,9 @@ def is_method_rerun(table):
 
 
 def build_report(sections: list[dict], template_path: str | Path, stylesheet_path: str | Path,
-                 extra: dict | None = None, findings: list[Finding] | None = None) -> str:
-    """Render the report HTML.
+                 extra: dict | None = None, findings: list[Finding] | None = None, part: str | None = None,
+                 figure_prefix: str = "..") -> str:
+    """Render the report HTML, or one part of it for the PDF rendered per part.
 
     Parameters
     ----------
@@ -734,6 +735,13 @@ def build_report(sections: list[dict], template_path: str | Path, stylesheet_pat
         Further template variables (provenance and so on).
     findings : list of Finding, optional
         The findings page (default: :func:`build_findings` of the sections alone).
+    part : str, optional
+        None for the whole report; ``"front"`` for everything but the chapters (title page, summary, findings,
+        errata, provenance); a section's key for that chapter alone (the same document head and stylesheet, so its
+        pages are laid out as in the whole report).
+    figure_prefix : str
+        The results folder relative to the HTML file (figures are ``<prefix>/figures/...``): ``..`` for
+        ``<outdir>/report/report.html``.
 
     Returns
     -------
@@ -743,8 +751,10 @@ def build_report(sections: list[dict], template_path: str | Path, stylesheet_pat
     import jinja2
 
     sections = sorted(sections, key=lambda s: s.get("order", 0))
-    # result paths are relative to outdir and the report sits in <outdir>/report
-    prefix = Path("..")
+    if part not in (None, "front") and part not in [s["key"] for s in sections]:
+        raise ValueError(f"no section {part!r} among {[s['key'] for s in sections]}")
+    shown_sections = [s for s in sections if part is None or s["key"] == part]
+    prefix = figure_prefix
     compared = [(s["title"], t) for s in sections for t in s["tables"] if t.compared]
     # the forward reproduction (published designs recomputed) apart from the thesis-method reruns (own designs)
     summary = [(c, t) for c, t in compared if not is_method_rerun(t)]
@@ -767,7 +777,8 @@ def build_report(sections: list[dict], template_path: str | Path, stylesheet_pat
     return template.render(sections=sections, summary=summary, reruns=reruns, errata=errata, claims=claims, best=best,
                            erratum_labels=labels,
                            findings=list(grouped.items()),
-                           figure_prefix=str(prefix), fmt=format_number,
+                           figure_prefix=str(prefix), fmt=format_number, front=part in (None, "front"),
+                           shown_sections=shown_sections,
                            stylesheet=Path(stylesheet_path).read_text(), **(extra or {}))
 
 
@@ -786,29 +797,342 @@ def write_pdf(html_path: str | Path, pdf_path: str | Path) -> int:
     int
         Number of pages.
     """
-    import datetime
-    import hashlib
-    import os
-
     import weasyprint
+
+    from .io import atomic_path  # (qsusp.io imports pandas; the Snakefile reads section files through this module)
 
     html_path = Path(html_path)
     document = weasyprint.HTML(filename=str(html_path), base_url=str(html_path.parent)).render()
-    from .io import atomic_path  # (qsusp.io imports pandas; the Snakefile reads section files through this module)
+    with atomic_path(pdf_path) as temporary:  # no reader sees a half-written PDF
+        _write_document(document, temporary, _identifier(html_path))
+    return len(document.pages)
 
-    # Byte-identical from the same HTML: fixed dates (SOURCE_DATE_EPOCH, the reproducible-builds convention, or
-    # 1970-01-01) in the PDF's metadata and in the embedded font subsets (fontTools stamps them with the clock
-    # unless SOURCE_DATE_EPOCH is set), and an identifier that is the HTML's hash.
-    epoch = os.environ.get("SOURCE_DATE_EPOCH", "0")
-    stamp = datetime.datetime.fromtimestamp(int(epoch), datetime.timezone.utc).strftime("%Y-%m-%dT%H:%M:%SZ")
-    document.metadata.created = document.metadata.modified = stamp
-    identifier = hashlib.sha256(html_path.read_bytes()).hexdigest()[:32].encode()
+
+# The PDF rendered per part. Every chapter starts a page (`.chapter { break-before: page }` in report/style.css), so
+# each chapter's pages are rendered alone, as soon as its results exist (rule report_part), and laid out exactly as
+# in the whole report; the merge (rule report_pdf) renders only the front matter, puts the pages in the report's
+# order and redoes what needs the whole document: the page footers, the contents' page numbers, the links and
+# named destinations between parts, the outline.
+
+#: WeasyPrint lays pages out in CSS pixels (96 per inch) and writes PDF points (72 per inch)
+PX_TO_PT = 0.75
+#: every piece is rendered without its footer: the merge stamps "page N of M" with the global numbers
+_NO_FOOTER_CSS = "@page { @bottom-center { content: none !important } }"
+#: the front matter as two pieces: the title page (its contents list needs every other page's number) and the rest
+_TITLE_PAGE_ONLY_CSS = "body > :not(.title-page) { display: none !important }"
+_WITHOUT_TITLE_PAGE_CSS = "body > .title-page { display: none !important }"
+#: the id of the first front-matter section that follows the chapters in report/templates/report.html.j2 (it starts
+#: a page): the front matter's pages from its page on go after the chapters
+FRONT_TAIL_ANCHOR = "errata"
+#: name of the footer's form XObject in each page's resources
+_FOOTER_XOBJECT = "/qsuspFooter"
+
+
+def _identifier(path):
+    """The PDF identifier of a document made from ``path``: the file's hash (the same input, the same bytes)."""
+    import hashlib
+
+    return hashlib.sha256(Path(path).read_bytes()).hexdigest()[:32].encode()
+
+
+def _fixed_epoch():
+    """The PDF's date: SOURCE_DATE_EPOCH (the reproducible-builds convention) or 1970-01-01, as a datetime."""
+    import datetime
+    import os
+
+    return datetime.datetime.fromtimestamp(int(os.environ.get("SOURCE_DATE_EPOCH", "0")), datetime.timezone.utc)
+
+
+def _write_document(document, target, identifier):
+    """Write a rendered WeasyPrint document byte-identically from the same input.
+
+    Fixed dates (:func:`_fixed_epoch`) in the PDF's metadata and in the embedded font subsets (fontTools stamps them
+    with the clock unless SOURCE_DATE_EPOCH is set), and the given identifier.
+
+    Parameters
+    ----------
+    document : weasyprint.Document
+    target : path or binary file object
+    identifier : bytes
+    """
+    import os
+
+    epoch = _fixed_epoch()
+    document.metadata.created = document.metadata.modified = epoch.strftime("%Y-%m-%dT%H:%M:%SZ")
     previous = os.environ.get("SOURCE_DATE_EPOCH")
-    os.environ["SOURCE_DATE_EPOCH"] = epoch
+    os.environ["SOURCE_DATE_EPOCH"] = str(int(epoch.timestamp()))
     try:
-        with atomic_path(pdf_path) as temporary:  # no reader sees a half-written PDF
-            document.write_pdf(str(temporary), pdf_identifier=identifier)
+        document.write_pdf(target if hasattr(target, "write") else str(target), pdf_identifier=identifier)
     finally:
         if previous is None:
             del os.environ["SOURCE_DATE_EPOCH"]
+
+
+def pdf_layout(document) -> dict:
+    """Where a rendered document's anchors, links leaving it and bookmarks are, in PDF points.
+
+    Parameters
+    ----------
+    document : weasyprint.Document
+
+    Returns
+    -------
+    dict
+        ``pages``: [width, height] of each page; ``anchors``: name -> [page, x, y] (the first of a name, as
+        WeasyPrint resolves them); ``links``: [page, target, [x1, y1, x2, y2]] of each internal link whose target
+        is not in the document (WeasyPrint drops those; the merge re-creates them); ``bookmarks``:
+        [level, label, page, x, y, state] in document order. Pages count from 0, points from the bottom left.
+    """
+    pages, anchors, links, bookmarks = [], {}, [], []
+    for index, page in enumerate(document.pages):
+        height = page.height * PX_TO_PT
+
+        def point(x, y):
+            return [x * PX_TO_PT, height - y * PX_TO_PT]
+
+        pages.append([page.width * PX_TO_PT, height])
+        for name, (x, y, *_) in page.anchors.items():
+            anchors.setdefault(name, [index, *point(x, y)])
+        links += [[index, target, point(*rectangle[:2]) + point(*rectangle[2:])]
+                  for kind, target, rectangle, _ in page.links if kind == "internal"]
+        bookmarks += [[level, label, index, *point(x, y), state] for level, label, (x, y), state in page.bookmarks]
+    return {"pages": pages, "anchors": anchors, "links": [link for link in links if link[1] not in anchors],
+            "bookmarks": bookmarks}
+
+
+def _render_piece(html, base_url, *css, font_config=None):
+    """Lay out an HTML text with WeasyPrint, without page footers, with further user stylesheets ``css`` (pieces
+    laid out with one ``font_config`` can be written as one document, with one subset of each font)."""
+    import weasyprint
+
+    stylesheets = [weasyprint.CSS(string=text, font_config=font_config) for text in (_NO_FOOTER_CSS, *css)]
+    return weasyprint.HTML(string=html, base_url=str(base_url)).render(stylesheets=stylesheets,
+                                                                       font_config=font_config)
+
+
+def write_pdf_part(html_path: str | Path, pdf_path: str | Path, layout_path: str | Path,
+                   extra: dict | None = None) -> int:
+    """Render one part of the report (a chapter alone, from ``build_report(..., part=key)``) for the merge.
+
+    Parameters
+    ----------
+    html_path : str or Path
+        The part's HTML (figures resolve relative to it).
+    pdf_path : str or Path
+        The part's PDF, without page footers (written atomically).
+    layout_path : str or Path
+        Its :func:`pdf_layout` as JSON (written atomically), with ``extra`` added.
+    extra : dict, optional
+        Further entries of the layout file (the chapter's key and order).
+
+    Returns
+    -------
+    int
+        Number of pages.
+    """
+    from .io import atomic_path, write_json
+
+    html_path = Path(html_path)
+    document = _render_piece(html_path.read_text(), html_path.parent)
+    with atomic_path(pdf_path) as temporary:
+        _write_document(document, temporary, _identifier(html_path))
+    write_json({**pdf_layout(document), **(extra or {})}, layout_path)
     return len(document.pages)
+
+
+def _css_string(text):
+    return '"' + text.replace("\\", "\\\\").replace('"', '\\"') + '"'
+
+
+def _contents_css(anchors):
+    """The contents list's page numbers as CSS: report/style.css's ``.toc a::after`` rule (a leader and the
+    ``target-counter`` of the link's target) with each target's global page number written out."""
+    return "\n".join(f'.toc a[href={_css_string("#" + name)}]::after {{ content: leader(".") "{page + 1}" !important }}'
+                     for name, (page, _, _) in anchors.items())
+
+
+def _footer_pages(stylesheet, sizes, font_config):
+    """Blank pages of the given sizes carrying only report/style.css's page footers, numbered 1 to len(sizes)."""
+    import weasyprint
+
+    pages = "".join(f'<div class="{"landscape" if width > height else ""}" style="height: 1px;'
+                    f'{" break-before: page;" if index else ""}"></div>' for index, (width, height) in enumerate(sizes))
+    document = weasyprint.HTML(string=f"<!DOCTYPE html><html><head><style>{stylesheet}</style></head>"
+                                      f"<body>{pages}</body></html>").render(font_config=font_config)
+    rendered = [[page.width * PX_TO_PT, page.height * PX_TO_PT] for page in document.pages]
+    if len(rendered) != len(sizes) or not np.allclose(rendered, sizes, atol=0.01):
+        raise ValueError(f"the footer pages ({len(rendered)}) do not have the report's page sizes ({len(sizes)})")
+    return document.pages
+
+
+def _stamp(writer, page, footer_page, wrap):
+    """Draw ``footer_page`` over ``page`` as a form XObject, the page's own drawing wrapped in q/Q (WeasyPrint's
+    page content starts by changing the coordinate system without saving the graphics state)."""
+    from pypdf.generic import ArrayObject, DecodedStreamObject, DictionaryObject, FloatObject, NameObject
+
+    form = DecodedStreamObject()
+    form.set_data(footer_page.get_contents().get_data())
+    form = form.flate_encode()
+    form.update({NameObject("/Type"): NameObject("/XObject"), NameObject("/Subtype"): NameObject("/Form"),
+                 NameObject("/BBox"): ArrayObject(FloatObject(v) for v in footer_page.mediabox),
+                 NameObject("/Resources"): footer_page["/Resources"].get_object().clone(writer)})
+    resources = DictionaryObject(page["/Resources"].get_object())  # pages of a piece share one: copied
+    xobjects = DictionaryObject(resources.get("/XObject", DictionaryObject()).get_object())
+    xobjects[NameObject(_FOOTER_XOBJECT)] = writer._add_object(form)
+    resources[NameObject("/XObject")] = xobjects
+    page[NameObject("/Resources")] = resources
+    contents = page["/Contents"]
+    contents = list(contents.get_object()) if isinstance(contents.get_object(), ArrayObject) else [contents]
+    page[NameObject("/Contents")] = ArrayObject([wrap[0], *contents, wrap[1]])
+
+
+def _global_pages(segments, layouts):
+    """Each (piece, page)'s page in the merged document, and every anchor's global [page, x, y] (the first of a name
+    in the document's order wins, as in WeasyPrint)."""
+    offsets = {}
+    for piece, first, end in segments:
+        for page in range(first, end):
+            offsets[piece, page] = len(offsets)
+    anchors = {}
+    for piece, first, end in segments:
+        for name, (page, x, y) in sorted(layouts[piece]["anchors"].items(), key=lambda item: item[1][0]):
+            if first <= page < end:
+                anchors.setdefault(name, [offsets[piece, page], x, y])
+    return offsets, anchors
+
+
+def merge_pdf_parts(front_html: str | Path, parts: Sequence[tuple[str | Path, dict]], stylesheet_path: str | Path,
+                    pdf_path: str | Path, identifier_path: str | Path) -> int:
+    """The report's PDF from its front matter and its chapters' parts.
+
+    Renders the front matter (``build_report(..., part="front")``: title page, summary, findings, errata,
+    provenance), puts the pages in the report's order (title page, summary and findings, the parts, errata and
+    provenance) and makes what needs the whole document: the footer "page N of M" on every page but the first
+    (report/style.css's ``@page`` rules, rendered on blank pages and drawn over the merged ones), the contents'
+    page numbers (the title page is rendered last, with them written out), the named destinations of every anchor
+    and the links between pieces (WeasyPrint's links within a piece name their destination, resolved in the merged
+    document), the outline. Byte-identical for identical inputs.
+
+    Parameters
+    ----------
+    front_html : str or Path
+        The front matter's HTML.
+    parts : sequence of (path, dict)
+        Each chapter's PDF and its layout (:func:`write_pdf_part`), in the report's order.
+    stylesheet_path : str or Path
+        report/style.css (its page footer).
+    pdf_path : str or Path
+        The PDF written (atomically).
+    identifier_path : str or Path
+        The file whose hash is the PDF's identifier (the whole report's HTML, as :func:`write_pdf` has it).
+
+    Returns
+    -------
+    int
+        Number of pages.
+    """
+    import io
+    import logging
+
+    from pypdf import PdfReader, PdfWriter
+    from pypdf.generic import (ArrayObject, ByteStringObject, DecodedStreamObject, DictionaryObject, Fit,
+                               FloatObject, NameObject, NumberObject, TextStringObject)
+
+    from weasyprint.text.fonts import FontConfiguration
+
+    from .io import atomic_path
+
+    log = logging.getLogger("qsusp.report")
+    front_html = Path(front_html)
+    html = front_html.read_text()
+    font_config = FontConfiguration()
+    rest = _render_piece(html, front_html.parent, _WITHOUT_TITLE_PAGE_CSS, font_config=font_config)
+    rest_layout = pdf_layout(rest)
+    if FRONT_TAIL_ANCHOR not in rest_layout["anchors"]:
+        raise ValueError(f"{front_html}: no #{FRONT_TAIL_ANCHOR}, where the front matter continues after the chapters")
+    split = rest_layout["anchors"][FRONT_TAIL_ANCHOR][0]
+    n_rest = len(rest.pages)
+    title_pages = 1
+    for _ in range(4):  # the title page's own length moves every number; it is laid out until it stays the same
+        # the front matter is written as one document (title page, the rest, the footers): piece 0, with the pages
+        # of the title page first; the parts are pieces 1, 2, ...
+        segments = [(0, 0, title_pages), (0, title_pages, title_pages + split),
+                    *[(k, 0, len(layout["pages"])) for k, (_, layout) in enumerate(parts, start=1)],
+                    (0, title_pages + split, title_pages + n_rest)]
+        layouts = {0: {**rest_layout, "anchors": {name: [page + title_pages, x, y] for name, (page, x, y)
+                                                  in rest_layout["anchors"].items()}},
+                   **{k: layout for k, (_, layout) in enumerate(parts, start=1)}}
+        offsets, anchors = _global_pages(segments, layouts)
+        title = _render_piece(html, front_html.parent, _TITLE_PAGE_ONLY_CSS, _contents_css(anchors),
+                              font_config=font_config)
+        if len(title.pages) == title_pages:
+            break
+        title_pages = len(title.pages)
+    else:
+        raise ValueError(f"{front_html}: the title page's length does not settle")
+    sizes = [[page.width * PX_TO_PT, page.height * PX_TO_PT] for page in title.pages + rest.pages]
+    sizes = [sizes[page] if piece == 0 else layouts[piece]["pages"][page]
+             for piece, first, end in segments for page in range(first, end)]
+    footer_pages = _footer_pages(Path(stylesheet_path).read_text(), sizes, font_config)
+    front = rest.copy([*title.pages, *rest.pages, *footer_pages])
+    layouts[0] = pdf_layout(front)
+    offsets, anchors = _global_pages(segments, layouts)
+    sources = {0: io.BytesIO()}
+    _write_document(front, sources[0], b"front")
+    sources.update({k: Path(path) for k, (path, _) in enumerate(parts, start=1)})
+    readers = {piece: PdfReader(source) for piece, source in sources.items()}
+    first_footer = title_pages + n_rest
+
+    writer = PdfWriter()
+    writer.pdf_header = readers[0].pdf_header
+    pages = [writer.add_page(readers[piece].pages[page]) for piece, first, end in segments for page in range(first, end)]
+    wrap = []
+    for data in (b"q\n", b"Q\nq " + _FOOTER_XOBJECT.encode() + b" Do Q\n"):
+        stream = DecodedStreamObject()
+        stream.set_data(data)
+        wrap.append(writer._add_object(stream))
+    for index, page in enumerate(pages):
+        _stamp(writer, page, readers[0].pages[first_footer + index], wrap)
+    for name in sorted(anchors):
+        page, x, y = anchors[name]
+        writer.add_named_destination_array(TextStringObject(name), ArrayObject(
+            [pages[page].indirect_reference, NameObject("/XYZ"), FloatObject(x), FloatObject(y), NumberObject(0)]))
+    for piece, first, end in segments:
+        for page, target, rectangle in layouts[piece]["links"]:
+            if not first <= page < end:
+                continue
+            if target not in anchors:
+                log.warning("no anchor #%s for an internal link", target)  # as WeasyPrint: the link is dropped
+                continue
+            annotation = DictionaryObject({
+                NameObject("/Type"): NameObject("/Annot"), NameObject("/Subtype"): NameObject("/Link"),
+                NameObject("/Rect"): ArrayObject(FloatObject(v) for v in rectangle),
+                NameObject("/BS"): DictionaryObject({NameObject("/W"): NumberObject(0)}),
+                NameObject("/Dest"): TextStringObject(target)})
+            page_object = pages[offsets[piece, page]]
+            if "/Annots" not in page_object:
+                page_object[NameObject("/Annots")] = ArrayObject()
+            page_object["/Annots"].get_object().append(writer._add_object(annotation))
+    # the outline: each bookmark under the last one of a lower level before it (WeasyPrint's tree of h1-h6)
+    parents = [(0, None)]
+    for piece, first, end in segments:
+        for level, label, page, x, y, state in layouts[piece]["bookmarks"]:
+            if not first <= page < end:
+                continue
+            while parents[-1][0] >= level:
+                parents.pop()
+            item = writer.add_outline_item(label, offsets[piece, page], parent=parents[-1][1], fit=Fit.xyz(x, y, 0),
+                                           is_open=state != "closed")
+            parents.append((level, item))
+    info = readers[0].metadata or {}
+    stamp = _fixed_epoch().strftime("D:%Y%m%d%H%M%SZ")
+    writer.add_metadata({"/Title": info.get("/Title", ""), "/Producer": f"{info.get('/Producer', '')} and pypdf",
+                         "/CreationDate": stamp, "/ModDate": stamp})
+    lang = readers[0].trailer["/Root"].get("/Lang")
+    if lang is not None:
+        writer._root_object[NameObject("/Lang")] = TextStringObject(lang)
+    identifier = ByteStringObject(_identifier(identifier_path))
+    writer._file_identifiers = ArrayObject([identifier, identifier])  # (pypdf's own are random)
+    with atomic_path(pdf_path) as temporary:  # no reader sees a half-written PDF
+        writer.write(temporary)
+    return len(pages)

@@ -11,6 +11,8 @@ rule report_html:
         stylesheet="report/style.css",
     output:
         html=out("report/report.html"),
+        # everything of report.html but the chapters, for the PDF's merge (report_pdf)
+        front=out("report/parts/front.html"),
     benchmark:
         bench("report_html"),
     log:
@@ -27,10 +29,42 @@ rule report_html:
         f"{SCRIPTS}/report_html.py"
 
 
+# The PDF is rendered per chapter, each part as soon as its chapter's report files exist (every chapter starts a
+# page, so its pages are laid out as in the whole report), while the rest of the study runs; report_pdf then renders
+# the front matter alone and merges (global page numbers, contents, links, outline).
+rule report_part:
+    input:
+        files=lambda wildcards: REPORT_INPUTS[wildcards.chapter],
+        section="report/sections/{chapter}.yaml",
+        template="report/templates/report.html.j2",
+        stylesheet="report/style.css",
+    output:
+        html=out("report/parts/{chapter}.html"),
+        pdf=out("report/parts/{chapter}.pdf"),
+        layout=out("report/parts/{chapter}.json"),
+    wildcard_constraints:
+        chapter="|".join(REPORT_INPUTS),
+    benchmark:
+        bench("report_part", ["chapter"]),
+    log:
+        log_path("report_part_{chapter}"),
+    params:
+        outdir=lambda wildcards, output: str(Path(output.html).parents[2]),
+        # the chapter's method text prints config values (as in report_html): every key reruns it
+        config=config,
+        qsusp_code=library_code("report_part.py"),
+    script:
+        f"{SCRIPTS}/report_part.py"
+
+
 rule report_pdf:
     input:
+        front=out("report/parts/front.html"),
+        parts=lambda wildcards: [out(f"report/parts/{chapter}.pdf") for chapter in REPORT_INPUTS],
+        layouts=lambda wildcards: [out(f"report/parts/{chapter}.json") for chapter in REPORT_INPUTS],
+        stylesheet="report/style.css",
+        # its hash is the PDF's identifier
         html=out("report/report.html"),
-        files=lambda wildcards: [path for paths in REPORT_INPUTS.values() for path in paths],
     output:
         pdf=out("report/report.pdf"),
     benchmark:

@@ -22,8 +22,10 @@ config_text = yaml.safe_dump(dict(snakemake.config), sort_keys=False, default_fl
 # findings: the sections' tables, claims and errata, and every input file a finding reader knows
 findings = build_findings(sections, snakemake.input.files, outdir)
 log.info("%d findings", len(findings))
-html = build_report(sections, snakemake.input.template, snakemake.input.stylesheet,
-                    extra={"provenance": provenance, "config_text": config_text, "config": dict(snakemake.config)},
-                    findings=findings)
+variables = {"provenance": provenance, "config_text": config_text, "config": dict(snakemake.config)}
+html = build_report(sections, snakemake.input.template, snakemake.input.stylesheet, extra=variables, findings=findings)
 write_text(html, snakemake.output.html)
+# the same report without its chapters: the PDF's front matter (the chapters' pages are rendered by report_part)
+write_text(build_report(sections, snakemake.input.template, snakemake.input.stylesheet, extra=variables,
+                        findings=findings, part="front"), snakemake.output.front)
 log.info("wrote %s (%d sections)", snakemake.output.html, len(sections))
