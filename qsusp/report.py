@@ -1043,6 +1043,8 @@ def merge_pdf_parts(front_html: str | Path, parts: Sequence[tuple[str | Path, di
     from .io import atomic_path
 
     log = logging.getLogger("qsusp.report")
+    # a missing or broken part stops the merge before anything is rendered
+    readers = {k: PdfReader(Path(path)) for k, (path, _) in enumerate(parts, start=1)}
     front_html = Path(front_html)
     html = front_html.read_text()
     font_config = FontConfiguration()
@@ -1077,10 +1079,9 @@ def merge_pdf_parts(front_html: str | Path, parts: Sequence[tuple[str | Path, di
     front = rest.copy([*title.pages, *rest.pages, *footer_pages])
     layouts[0] = pdf_layout(front)
     offsets, anchors = _global_pages(segments, layouts)
-    sources = {0: io.BytesIO()}
-    _write_document(front, sources[0], b"front")
-    sources.update({k: Path(path) for k, (path, _) in enumerate(parts, start=1)})
-    readers = {piece: PdfReader(source) for piece, source in sources.items()}
+    written = io.BytesIO()
+    _write_document(front, written, b"front")
+    readers[0] = PdfReader(written)
     first_footer = title_pages + n_rest
 
     writer = PdfWriter()
@@ -1121,8 +1122,8 @@ def merge_pdf_parts(front_html: str | Path, parts: Sequence[tuple[str | Path, di
                 continue
             while parents[-1][0] >= level:
                 parents.pop()
-            item = writer.add_outline_item(label, offsets[piece, page], parent=parents[-1][1], fit=Fit.xyz(x, y, 0),
-                                           is_open=state != "closed")
+            item = writer.add_outline_item(title=label, page_number=offsets[piece, page], parent=parents[-1][1],
+                                           fit=Fit.xyz(x, y, 0), is_open=state != "closed")
             parents.append((level, item))
     info = readers[0].metadata or {}
     stamp = _fixed_epoch().strftime("D:%Y%m%d%H%M%SZ")
