@@ -33,7 +33,7 @@ __all__ = ["WORKFLOW_PATHS", "copy_workflow", "planned_jobs", "benchmark_pipelin
 WORKFLOW_PATHS = ("Snakefile", "config.yaml", "workflow", "report")
 
 #: Rules that a changed figure legitimately reruns besides its own.
-REPORT_RULES = {"report_html", "report_pdf", "all", "report"}
+REPORT_RULES = {"report_html", "report_part", "report_pdf", "all", "report"}
 
 
 def copy_workflow(root: str | Path, destination: str | Path) -> None:
