@@ -843,7 +843,13 @@ def _fixed_epoch():
     return datetime.datetime.fromtimestamp(int(os.environ.get("SOURCE_DATE_EPOCH", "0")), datetime.timezone.utc)
 
 
-def _write_document(document, target, identifier):
+def _is_link_leaving_a_piece(record):
+    """False for WeasyPrint's error on a link whose anchor is not in the document: a piece's links to other pieces
+    (the merge re-creates them, and warns about any target the whole report lacks)."""
+    return not str(record.msg).startswith("No anchor #")
+
+
+def _write_document(document, target, identifier, piece=False):
     """Write a rendered WeasyPrint document byte-identically from the same input.
 
     Fixed dates (:func:`_fixed_epoch`) in the PDF's metadata and in the embedded font subsets (fontTools stamps them
@@ -854,16 +860,24 @@ def _write_document(document, target, identifier):
     document : weasyprint.Document
     target : path or binary file object
     identifier : bytes
+    piece : bool
+        A piece of the report for the merge (:func:`write_pdf_part`, :func:`merge_pdf_parts`): its links to other
+        pieces are not errors.
     """
+    import logging
     import os
 
     epoch = _fixed_epoch()
     document.metadata.created = document.metadata.modified = epoch.strftime("%Y-%m-%dT%H:%M:%SZ")
     previous = os.environ.get("SOURCE_DATE_EPOCH")
     os.environ["SOURCE_DATE_EPOCH"] = str(int(epoch.timestamp()))
+    weasyprint_log = logging.getLogger("weasyprint")
+    if piece:
+        weasyprint_log.addFilter(_is_link_leaving_a_piece)
     try:
         document.write_pdf(target if hasattr(target, "write") else str(target), pdf_identifier=identifier)
     finally:
+        weasyprint_log.removeFilter(_is_link_leaving_a_piece)
         if previous is None:
             del os.environ["SOURCE_DATE_EPOCH"]
 
@@ -935,7 +949,7 @@ def write_pdf_part(html_path: str | Path, pdf_path: str | Path, layout_path: str
     html_path = Path(html_path)
     document = _render_piece(html_path.read_text(), html_path.parent)
     with atomic_path(pdf_path) as temporary:
-        _write_document(document, temporary, _identifier(html_path))
+        _write_document(document, temporary, _identifier(html_path), piece=True)
     write_json({**pdf_layout(document), **(extra or {})}, layout_path)
     return len(document.pages)
 
@@ -1080,7 +1094,7 @@ def merge_pdf_parts(front_html: str | Path, parts: Sequence[tuple[str | Path, di
     layouts[0] = pdf_layout(front)
     offsets, anchors = _global_pages(segments, layouts)
     written = io.BytesIO()
-    _write_document(front, written, b"front")
+    _write_document(front, written, b"front", piece=True)
     readers[0] = PdfReader(written)
     first_footer = title_pages + n_rest
 

@@ -1,6 +1,7 @@
 """The PDF report rendered per part (rule report_part) and merged (rule report_pdf, qsusp.report.merge_pdf_parts)."""
 
 import json
+import logging
 import re
 import time
 from pathlib import Path
@@ -34,7 +35,8 @@ PARTS = {
     # two pages: a second one forced, and a link into the other part and one into the front matter
     "one": _document('<section class="chapter" id="one"><h2>Chapter one</h2><p>first page</p>'
                      '<p style="break-before: page">second page: <a href="#two-table">chapter two\'s table</a>, '
-                     '<a href="#E1">erratum E1</a>, <a href="#one">this chapter</a></p></section>'),
+                     '<a href="#E1">erratum E1</a>, <a href="#one">this chapter</a>, <a href="#nowhere">a lost link</a>'
+                     '</p></section>'),
     # a portrait page and a landscape one (the report's wide tables)
     "two": _document('<section class="chapter" id="two"><h2>Chapter two</h2><p>portrait</p>'
                      '<div class="landscape" id="two-table"><h3>A wide table</h3></div></section>'),
@@ -48,6 +50,11 @@ def merged(tmp_path_factory):
     from qsusp.report import merge_pdf_parts, write_pdf_part
 
     folder = tmp_path_factory.mktemp("pdf")
+    records = []
+    handler = logging.Handler()
+    handler.emit = records.append
+    for name in ("weasyprint", "qsusp.report"):
+        logging.getLogger(name).addHandler(handler)
     parts = []
     for order, (key, html) in enumerate(PARTS.items()):
         (folder / f"{key}.html").write_text(html)
@@ -57,7 +64,9 @@ def merged(tmp_path_factory):
     (folder / "front.html").write_text(_front())
     (folder / "report.html").write_text("the whole report")  # the identifier's source
     pages = merge_pdf_parts(folder / "front.html", parts, STYLESHEET, folder / "report.pdf", folder / "report.html")
-    return folder, parts, pages
+    for name in ("weasyprint", "qsusp.report"):
+        logging.getLogger(name).removeHandler(handler)
+    return folder, parts, pages, records
 
 
 def _dest_page(reader, name):
@@ -65,11 +74,11 @@ def _dest_page(reader, name):
 
 
 def test_a_part_records_its_anchors_and_the_links_that_leave_it(merged):
-    _, parts, _ = merged
+    _, parts, _, _ = merged
     one = parts[0][1]
     assert one["key"] == "one" and len(one["pages"]) == 2 and one["anchors"]["one"][0] == 0
     # the links to chapter two and to the erratum leave the part (page 2), the link to itself stays
-    assert sorted(target for page, target, _ in one["links"]) == ["E1", "two-table"]
+    assert sorted(target for page, target, _ in one["links"]) == ["E1", "nowhere", "two-table"]
     assert all(page == 1 for page, _, _ in one["links"])
     width, height = one["pages"][0]
     assert (round(width), round(height)) == (595, 842)  # A4 portrait, in points
@@ -79,7 +88,7 @@ def test_a_part_records_its_anchors_and_the_links_that_leave_it(merged):
 def test_merged_pages_are_numbered_globally(merged):
     from pypdf import PdfReader
 
-    folder, _, pages = merged
+    folder, _, pages, _ = merged
     reader = PdfReader(folder / "report.pdf")
     # title, summary, chapter one (2), chapter two (2), errata
     assert pages == len(reader.pages) == 7
@@ -95,7 +104,7 @@ def test_merged_pages_are_numbered_globally(merged):
 def test_contents_give_each_anchor_its_global_page(merged):
     from pypdf import PdfReader
 
-    folder, _, _ = merged
+    folder, _, _, _ = merged
     reader = PdfReader(folder / "report.pdf")
     contents = reader.pages[0].extract_text()
     numbers = {label: int(number) for label, number in re.findall(r"(Summary|Chapter one|Chapter two|Errata)\s*\.+\s*(\d+)",
@@ -106,7 +115,7 @@ def test_contents_give_each_anchor_its_global_page(merged):
 def test_links_between_parts_point_at_the_right_page(merged):
     from pypdf import PdfReader
 
-    folder, _, _ = merged
+    folder, _, _, _ = merged
     reader = PdfReader(folder / "report.pdf")
     assert _dest_page(reader, "two-table") == 5 and _dest_page(reader, "E1") == 6 and _dest_page(reader, "one") == 2
 
@@ -128,10 +137,22 @@ def test_links_between_parts_point_at_the_right_page(merged):
     assert ("Chapter one", 2) in children and ("Chapter two", 4) in children and ("Errata", 6) in children
 
 
+def test_only_a_link_to_no_anchor_of_the_report_is_reported_and_dropped(merged):
+    from pypdf import PdfReader
+
+    folder, _, _, records = merged
+    # the links between pieces are no errors of WeasyPrint's; the one whose target the whole report lacks is named
+    assert [record.getMessage() for record in records if "anchor" in record.getMessage()] == \
+        ["no anchor #nowhere for an internal link"]
+    reader = PdfReader(folder / "report.pdf")
+    targets = {str(a.get_object().get("/Dest")) for page in reader.pages for a in page.get("/Annots", [])}
+    assert "nowhere" not in targets and "two-table" in targets
+
+
 def test_a_second_merge_gives_the_same_bytes(merged, monkeypatch):
     from qsusp.report import merge_pdf_parts
 
-    folder, parts, _ = merged
+    folder, parts, _, _ = merged
     monkeypatch.delenv("SOURCE_DATE_EPOCH", raising=False)
     time.sleep(1.1)  # the clock has moved: font subsets and dates would differ
     merge_pdf_parts(folder / "front.html", parts, STYLESHEET, folder / "again.pdf", folder / "report.html")
@@ -145,7 +166,7 @@ def test_a_second_merge_gives_the_same_bytes(merged, monkeypatch):
 def test_a_broken_part_leaves_no_report(merged, tmp_path):
     from qsusp.report import merge_pdf_parts
 
-    folder, parts, _ = merged
+    folder, parts, _, _ = merged
     (tmp_path / "one.pdf").write_bytes(b"%PDF-1.7\nnot a finished PDF")  # a part cut short
     broken = [(tmp_path / "one.pdf", parts[0][1]), parts[1]]
     with pytest.raises(Exception):
