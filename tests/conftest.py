@@ -8,8 +8,8 @@ The reduced whole study starts in the background as soon as the session knows it
 start when the whole suite or a directory of it runs, else after collection if a selected test reads it), and the
 test modules that read it run last: the other tests run meanwhile on the cores its Snakemake run leaves idle (its
 rules' chain is longer than two cores can fill), instead of after it. It runs in two phases: every output
-but the PDF, then the PDF (a single-core job of about half a minute at the end). ``study`` waits for the first, so
-its readers run while the PDF renders; ``finished_study`` waits for the second (the PDF, a dry run of every target,
+but the PDF, then the PDF (its chapters' parts, then their merge). ``study`` waits for the first, so its readers run
+while the PDF renders; ``finished_study`` waits for the second (the PDF, a dry run of every target,
 a hash of the whole outdir), and the tests that take it run last.
 """
 
@@ -105,13 +105,13 @@ def thesis_dir():
 
 
 def _study_commands(folder):
-    """The Snakemake commands of the reduced whole study into ``folder``/results (every output but the PDF, then
-    the rest: the PDF), and their ``--configfile`` files."""
+    """The Snakemake commands of the reduced whole study into ``folder``/results (every output but the PDF and
+    its chapters' parts, then the rest: the parts and the PDF), and their ``--configfile`` files."""
     (folder / "outdir.yaml").write_text(yaml.safe_dump({"outdir": str(folder / "results")}))
     configs = [REDUCED_STUDY, folder / "outdir.yaml"]
     start = [sys.executable, "-m", "snakemake", "--cores", "2", "--nolock"]
     files = ["--configfile", *map(str, configs)]
-    return [start + ["--omit-from", "report_pdf"] + files, start + files], configs
+    return [start + ["--omit-from", "report_part", "report_pdf"] + files, start + files], configs
 
 
 class _StudyRun:
