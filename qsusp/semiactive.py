@@ -60,6 +60,8 @@ __all__ = [
     "simulate_history",
     "always_on_model",
     "law_structure",
+    "compile_kernel",
+    "kernel_summary",
 ]
 
 # FAMILIES (eq 6.2 full state, 6.3 limited state, 6.4 limited state with a passive damper) and TABLE_FAMILIES
@@ -582,15 +584,18 @@ def _integrate(par, vehicle, road, vel, h, sub, first, lag, switching, n_channel
         out = np.empty((n_lanes, n_channels, n_record))
         off = np.empty(n_lanes)
         unbounded = np.empty(n_lanes, dtype=np.bool_)
-        # one layout, one compiled specialisation: numba keys its cache by the arrays' layouts, and callers hand
-        # road arrays in C, Fortran or strided ('A') layout (a transposed or sliced profile), each compiled anew
-        # (about 17 s of CPU) in every cold job; a profile's row is what each lane reads, so C order it is
-        road, vel = np.ascontiguousarray(road), np.ascontiguousarray(vel)
+        # one signature, one compiled specialisation: numba keys its cache by the arguments' types, an array's
+        # layout, dtype and writeability included, and callers hand road arrays in C, Fortran or strided ('A')
+        # layout (a transposed or sliced profile), read-only views or numpy integers, each compiled anew (about
+        # 13 s of CPU) in every cold job; a profile's row is what each lane reads, so writeable float64 C order
+        # it is, and every scalar its Python type (compile_kernel compiles exactly this signature)
+        par, vehicle, road, vel = (np.require(a, np.float64, ("C", "A", "W")) for a in (par, vehicle, road, vel))
         threads = numba.get_num_threads()  # the caller's (numba's thread count is per calling thread)
         if n_lanes < _SERIAL_BELOW:
             numba.set_num_threads(1)
         try:
-            _kernel(par, vehicle, road, vel, h, sub, first, lag, switching, float(bound), out, off, unbounded)
+            _kernel(par, vehicle, road, vel, float(h), int(sub), int(first), int(lag), bool(switching), float(bound),
+                    out, off, unbounded)
         finally:
             numba.set_num_threads(threads)
         return out, off, unbounded
@@ -604,6 +609,42 @@ def _integrate(par, vehicle, road, vel, h, sub, first, lag, switching, n_channel
     out = np.moveaxis(out, -1, 0)
     unbounded = (~np.isfinite(out[:, :3]).all(axis=1) | (np.abs(out[:, 2]) > bound)).any(axis=1)
     return out, off, unbounded
+
+
+def compile_kernel() -> dict:
+    """Compile the simulator's kernel for the one signature every simulation calls it with, or load it from
+    numba's cache, and describe it.
+
+    The warm-up runs one lane of two samples through the same argument conversion as :func:`simulate` and
+    :func:`simulate_history`, so the signature compiled is theirs by construction. numba writes the compiled
+    code to its cache (``__pycache__`` beside this module, or ``NUMBA_CACHE_DIR``), where every later process
+    on this machine loads it in a fraction of a second instead of compiling it again.
+
+    Returns
+    -------
+    dict
+        ``function`` (the kernel's qualified name), ``numba`` (its version), ``signatures`` (as numba prints
+        them, one) and ``cache_dir``: the same for every run of the same code on the same installation.
+    """
+    par, vehicle, road = np.zeros((1, 7)), np.ones(5), np.zeros((1, 3))
+    _integrate(par, vehicle, road, road, 1.0, 1, 0, 0, True, 3, 2, "numba", np.inf)
+    return {"function": f"{__name__}.{_kernel_body.__qualname__}", "numba": numba.__version__,
+            "signatures": [str(signature) for signature in _kernel.signatures],
+            "cache_dir": _kernel.stats.cache_path}
+
+
+def kernel_summary() -> str:
+    """How this process got the simulator's kernel, for a job's log: its signatures, and how many of them
+    numba loaded from its cache or compiled here (a simulating job of a study loads; see :func:`compile_kernel`).
+
+    Returns
+    -------
+    str
+    """
+    stats = _kernel.stats
+    hits, misses = sum(stats.cache_hits.values()), sum(stats.cache_misses.values())
+    return (f"simulator kernel: {len(_kernel.signatures)} signature(s), {hits} loaded from numba's cache, "
+            f"{misses} compiled here (cache {stats.cache_path})")
 
 
 def _spectral_in_threads(records, sample_rate, band, aw_weighting):

@@ -38,6 +38,7 @@ rule best_linear:
 
 rule best_semiactive:
     input:
+        kernel=SIMULATOR_KERNEL,
         profiles=out("road/profiles.csv"),
         thesis=f"{THESIS}/table_6_{{n}}.csv",
         weight_family=out("tables/table_6_{n}.csv"),

@@ -56,6 +56,7 @@ ENVELOPE_INPUTS = {name: path for name, (types, path) in _ENVELOPE_NEEDS.items()
 
 rule envelope_study:
     input:
+        kernel=SIMULATOR_KERNEL,
         **ENVELOPE_THESIS,
         **ENVELOPE_BEST,
         **ENVELOPE_INPUTS,

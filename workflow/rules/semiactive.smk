@@ -3,10 +3,31 @@
 SEMIACTIVE_THESIS = {name: f"{THESIS}/{name}.csv" for name in ("table_6_1", "table_6_2", "table_6_3")}
 # each rule gets only the config keys it reads (semiactive.history_window, a plot setting, reruns the figures only)
 SIMULATION_KEYS = ("lag", "time_constant", "substeps", "transient")
+#: The simulator's kernel, compiled once per study by semiactive_kernel: an input of every rule that simulates, so
+#: that their jobs load it from numba's cache instead of each compiling it (about 13 s of CPU) side by side. ancient:
+#: the record orders the jobs and carries no result, so rewriting it reruns nothing (a change of the kernel's code
+#: reruns the simulating rules through their own qsusp_code)
+SIMULATOR_KERNEL = ancient(out("semiactive/kernel.json"))
+
+
+rule semiactive_kernel:
+    output:
+        out("semiactive/kernel.json"),
+    benchmark:
+        bench("semiactive_kernel"),
+    log:
+        log_path("semiactive_kernel"),
+    params:
+        qsusp_code=library_code("semiactive_kernel.py"),
+    # above the chain it feeds: started at once, its compile overlaps the linear chapters' first jobs
+    priority: ENVELOPE_CHAIN + 1
+    script:
+        f"{SCRIPTS}/semiactive_kernel.py"
 
 
 rule semiactive_check:
     input:
+        kernel=SIMULATOR_KERNEL,
         profiles=out("road/profiles.csv"),
         **SEMIACTIVE_THESIS,
     output:
@@ -33,6 +54,7 @@ rule semiactive_check:
 
 rule semiactive_histories:
     input:
+        kernel=SIMULATOR_KERNEL,
         profiles=out("road/profiles.csv"),
         **SEMIACTIVE_THESIS,
     output:
@@ -52,6 +74,7 @@ rule semiactive_histories:
 
 rule semiactive_sweep:
     input:
+        kernel=SIMULATOR_KERNEL,
         profiles=out("road/profiles.csv"),
         sweep_full=out("active/sweep_full.csv"),
         sweep_limited=out("active/sweep_limited.csv"),
@@ -74,6 +97,7 @@ rule semiactive_sweep:
 
 rule semiactive_designs:
     input:
+        kernel=SIMULATOR_KERNEL,
         profiles=out("road/profiles.csv"),
         sweep=out("semiactive/sweep.csv"),
         thesis=f"{THESIS}/table_6_{{n}}.csv",

@@ -12,7 +12,7 @@ from qsusp.io import read_results_table, read_thesis_table, script_logger, write
 from qsusp.parallel import use_threads
 from qsusp.search import gain_bounds, semiactive_best_table, settings_from_config
 
-script_logger(snakemake.log[0])
+log = script_logger(snakemake.log[0])
 use_threads(snakemake.threads)  # numba's parallel loops get the job's threads, no more
 table, best = f"table_6_{snakemake.wildcards.n}", snakemake.params.best
 y, fs = sa.profile_arrays(pd.read_csv(snakemake.input.profiles))
@@ -23,3 +23,4 @@ frame = semiactive_best_table(QuarterCar(**snakemake.params.vehicle, name="quart
                               fs, thesis, weight_family, best, table, gain_bounds(GAINS, **best["bounds"]["active"]),
                               settings, method, GAINS, dict(snakemake.params.simulation, band=Band(**snakemake.params.band)))
 write_csv(frame, snakemake.output[0])
+log.info("%s", sa.kernel_summary())  # loaded from the cache semiactive_kernel filled, not compiled

@@ -5,6 +5,7 @@ the systems, the evaluations and the verdicts are qsusp.envelope's."""
 
 from qsusp import Band, QuarterCar, Road
 from qsusp import envelope as env
+from qsusp import semiactive as sa
 from qsusp.io import read_results_table, read_thesis_table, script_logger, write_csv, write_json
 from qsusp.parallel import use_threads
 
@@ -21,3 +22,4 @@ result = env.envelope_study(p.envelope, QuarterCar(**p.vehicle, name="quarter ca
 for name in ("envelope", "choices", "systems", "gains", "bands"):
     write_csv(result[name], snakemake.output[name])
 write_json(result["summary"], snakemake.output.summary)
+log.info("%s", sa.kernel_summary())  # loaded from the cache semiactive_kernel filled, not compiled

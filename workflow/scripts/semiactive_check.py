@@ -24,3 +24,4 @@ write_csv(checks.lags, snakemake.output.lags)
 write_csv(checks.convergence.drop(columns="seconds"), snakemake.output.convergence)
 log.info("convergence timings (s): %s", checks.convergence[["table", "substeps", "seconds"]].to_dict("records"))
 write_csv(checks.crosscheck, snakemake.output.crosscheck)
+log.info("%s", sa.kernel_summary())  # loaded from the cache semiactive_kernel filled, not compiled

@@ -9,7 +9,7 @@ from qsusp.io import read_thesis_table, script_logger, write_csv
 from qsusp.parallel import use_threads
 from qsusp.search import semiactive_design_table
 
-script_logger(snakemake.log[0])
+log = script_logger(snakemake.log[0])
 use_threads(snakemake.threads)  # numba's parallel loops get the job's threads, no more
 p, act, n = snakemake.params.semiactive, snakemake.params.active, snakemake.wildcards.n
 y, fs = sa.profile_arrays(pd.read_csv(snakemake.input.profiles))
@@ -22,3 +22,4 @@ frame = semiactive_design_table(QuarterCar(**snakemake.params.vehicle), family, 
                                 alpha=act["alpha"], noise_intensity=act["noise_intensity"], design=p["design"],
                                 simulation=simulation)
 write_csv(frame, snakemake.output[0])
+log.info("%s", sa.kernel_summary())  # loaded from the cache semiactive_kernel filled, not compiled

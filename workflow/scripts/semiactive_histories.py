@@ -28,3 +28,4 @@ for figure, (table, group, no) in sorted(p["histories"].items(), key=lambda item
                                 "tyre_load": h.tyre_load[0], "on": h.on[0]}))
     log.info("Fig %s: %s %d(%s), off %.1f %% of the record", figure, table, no, group, 100 * (1 - h.on[0].mean()))
 write_csv(pd.concat(frames, ignore_index=True), snakemake.output[0])
+log.info("%s", sa.kernel_summary())  # loaded from the cache semiactive_kernel filled, not compiled

@@ -32,3 +32,4 @@ for family, parent in PARENT.items():
         "active_rcp": sweep["rcp"], "active_dtl_n": sweep["dtl_n"], "active_sws_cm": sweep["sws_cm"],
     }))
 write_csv(pd.concat(frames, ignore_index=True), snakemake.output[0])
+log.info("%s", sa.kernel_summary())  # loaded from the cache semiactive_kernel filled, not compiled
