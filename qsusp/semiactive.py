@@ -348,23 +348,27 @@ def _derivatives(x1, x2, v1, v2, rel, x0, x0d, p, saf, force, dw, on):
 def _rhs(x1, x2, v1, v2, w, x0, x0d, p, lag, switching):
     """State derivative (x1', x2', v1', v2', w'), S.A.F. demanded, force delivered and the on flag.
 
-    Written without a variable that only some branches define (each lag returns its own tuple) and with
-    the on/off condition as boolean arithmetic, so that numba inlines it cleanly and LLVM turns the lag
+    Every variable is defined on every path (each lag sets the delivered force and the lag state's derivative)
+    and the on/off condition is boolean arithmetic, so that numba inlines it cleanly and LLVM turns the lag
     placement into selects inside the vectorised lane loop. NaN states count as off, as always.
     """
     a1, a2, a3, a4, a5, inv_tau = p[2], p[3], p[4], p[5], p[6], p[11]
     rel = v1 - v2
     saf = a1 * x1 + a2 * x2 + a3 * v1 + a4 * v2 + a5 * x0
     finite = rel == rel
+    gate = w if lag == 2 else saf  # the force whose sign the damper follows: the lagged command, or the S.A.F.
+    on = finite & ((rel * gate > 0.0) | (not switching))
+    # one call of _derivatives, not one per lag: numba types an inlined call at every call site and again as the
+    # caller's types settle (98 typings of it in the kernel's compile with four sites, 26 with one; 2.6 s of CPU)
     if lag == 2:  # command lagged, the damper's sign constraint on the lagged command
-        on = finite & ((rel * w > 0.0) | (not switching))
-        return _derivatives(x1, x2, v1, v2, rel, x0, x0d, p, saf, w * on, (saf - w) * inv_tau, on)
-    on = finite & ((rel * saf > 0.0) | (not switching))
-    if lag == 0:  # delivered force lagged
-        return _derivatives(x1, x2, v1, v2, rel, x0, x0d, p, saf, w, (saf * on - w) * inv_tau, on)
-    if lag == 1:  # on/off gate lagged
-        return _derivatives(x1, x2, v1, v2, rel, x0, x0d, p, saf, w * saf, (1.0 * on - w) * inv_tau, on)
-    return _derivatives(x1, x2, v1, v2, rel, x0, x0d, p, saf, saf * on, 0.0 * w, on)  # instantaneous
+        force, dw = w * on, (saf - w) * inv_tau
+    elif lag == 0:  # delivered force lagged
+        force, dw = w, (saf * on - w) * inv_tau
+    elif lag == 1:  # on/off gate lagged
+        force, dw = w * saf, (1.0 * on - w) * inv_tau
+    else:  # instantaneous
+        force, dw = saf * on, 0.0 * w
+    return _derivatives(x1, x2, v1, v2, rel, x0, x0d, p, saf, force, dw, on)
 
 
 @register_jitable(inline="always")
