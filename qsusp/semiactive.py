@@ -273,6 +273,29 @@ def refine_road(profiles: npt.ArrayLike, sample_rate: float, factor: int, period
     return spline(t_fine), spline(t_fine, 1)
 
 
+#: The last few refined roads (:func:`_refined_road`), by the profiles' bytes and the refinement.
+_REFINED: dict = {}
+_REFINED_KEPT = 4
+
+
+def _refined_road(profiles, sample_rate, factor, period):
+    """:func:`refine_road` of a simulation's profiles, computed once for the same profiles and refinement.
+
+    A design search simulates its candidates on the same road call after call (hundreds of calls of a few laws in a
+    weight search), and the refinement's transforms cost as much as simulating a few laws; the arrays kept are the
+    simulator's own (never handed to a caller), so they are the bytes :func:`refine_road` gives.
+    """
+    import hashlib
+
+    y = np.ascontiguousarray(profiles, dtype=float)
+    key = (hashlib.sha256(y.tobytes()).hexdigest(), y.shape, float(sample_rate), int(factor), int(period))
+    if key not in _REFINED:
+        while len(_REFINED) >= _REFINED_KEPT:
+            _REFINED.pop(next(iter(_REFINED)))
+        _REFINED[key] = refine_road(y, sample_rate, factor, period=period)
+    return _REFINED[key]
+
+
 def one_sided_psd(x: np.ndarray, sample_rate: float, f: npt.ArrayLike) -> np.ndarray:
     """One-sided PSD of periodic records at the lines ``f``, by FFT.
 
@@ -810,7 +833,7 @@ def simulate(vehicle: QuarterCar, law: SemiActiveLaw, profiles: npt.ArrayLike, s
     n_record = nt - first
     if n_record < 2:
         raise ValueError(f"simulate: the transient of {transient} s leaves no analysis window")
-    road, vel = refine_road(y, sample_rate, 2 * sub, period=n_record)
+    road, vel = _refined_road(y, sample_rate, 2 * sub, n_record)
     f = band.frequencies
     h = 1.0 / (sample_rate * sub)
     n_sys = par.shape[0]
@@ -929,7 +952,7 @@ def simulate_history(vehicle: QuarterCar, law: SemiActiveLaw, profiles: npt.Arra
     """
     code, y, par, veh, sub = _prepare(vehicle, law, profiles, sample_rate, lag, time_constant, substeps)
     n_ens, nt = y.shape
-    road, vel = refine_road(y, sample_rate, 2 * sub, period=nt - int(round(transient * sample_rate)))
+    road, vel = _refined_road(y, sample_rate, 2 * sub, nt - int(round(transient * sample_rate)))
     out, _, _ = _integrate(par, veh, road, vel, 1.0 / (sample_rate * sub), sub, 0, code, bool(switching), 7, nt,
                            engine, np.inf)
     out = out.reshape(law.batch_shape + (n_ens, 7, nt))
