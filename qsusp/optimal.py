@@ -159,6 +159,25 @@ def _pbh_deficient_modes(A, B, rtol):
     return bad
 
 
+#: The uncontrollable unstable modes of the last few plants (A, B), by their bytes (:func:`_plant_deficient_modes`).
+_PLANT_MODES: dict = {}
+_PLANT_MODES_KEPT = 16
+
+
+def _plant_deficient_modes(A, B):
+    """:func:`_pbh_deficient_modes` of a plant (A, B) at the full-state law's tolerance, computed once per plant.
+
+    A weight search designs law after law for one plant (only the weights change): its stabilisability test, an
+    SVD per marginal mode, cost about a tenth of a semi-active design job when repeated for every law.
+    """
+    key = (A.shape, B.shape, A.tobytes(), B.tobytes())
+    if key not in _PLANT_MODES:
+        while len(_PLANT_MODES) >= _PLANT_MODES_KEPT:
+            _PLANT_MODES.pop(next(iter(_PLANT_MODES)))
+        _PLANT_MODES[key] = tuple(_pbh_deficient_modes(A, B, 1e-10))
+    return list(_PLANT_MODES[key])
+
+
 def is_stabilizable(A: np.ndarray, B: np.ndarray, rtol: float = 1e-10) -> bool:
     """True when every mode of A with Re >= 0 is controllable from B (PBH test).
 
@@ -271,7 +290,7 @@ def full_state_law(A: np.ndarray, B: np.ndarray, Q: np.ndarray, R: np.ndarray, N
     N = np.zeros((n, p)) if N is None else np.asarray(N, float).reshape(n, p)
     if np.any(np.linalg.eigvalsh(0.5 * (R + R.T)) <= 0):
         raise InfeasibleDesignError(name, "control weight R must be positive definite for a full-state law")
-    bad = _pbh_deficient_modes(A, B, 1e-10)
+    bad = _plant_deficient_modes(A, B)
     if bad:
         raise UnstableSystemError(name, f"(A, B) is not stabilisable: mode(s) {_fmt(bad)} cannot be moved by u")
     Rinv = np.linalg.inv(R)

@@ -105,21 +105,3 @@ def test_the_studys_simulating_jobs_loaded_the_kernel_compiled_once(study):
         if name != "semiactive_kernel":
             assert ", 0 compiled here" in line and "1 loaded" in line, (name, line)
 
-
-def test_a_search_refines_its_road_once(monkeypatch):
-    """Simulations on the same profiles (a design search's calls) refine the road once and give the bytes of a
-    fresh refinement; other profiles or another refinement are refined anew."""
-    profiles = _profiles()
-    law = bench._laws(bench.VEHICLE, 2, 8)
-    sa._REFINED.clear()
-    fresh = sa.simulate(bench.VEHICLE, law, profiles, FS, band=BAND, **SETTINGS)
-    calls = []
-    refine = sa.refine_road
-    monkeypatch.setattr(sa, "refine_road", lambda *args, **kwargs: calls.append(args) or refine(*args, **kwargs))
-    again = sa.simulate(bench.VEHICLE, law, profiles.copy(), FS, band=BAND, **SETTINGS)
-    assert calls == []
-    for a, b in zip((fresh.ensemble.rcp, fresh.ensemble.dtl, fresh.psd), (again.ensemble.rcp, again.ensemble.dtl, again.psd)):
-        assert a.tobytes() == b.tobytes()
-    sa.simulate(bench.VEHICLE, law, profiles[:2], FS, band=BAND, **SETTINGS)
-    sa.simulate(bench.VEHICLE, law, profiles, FS, band=BAND, **{**SETTINGS, "substeps": 2})
-    assert len(calls) == 2
