@@ -218,34 +218,10 @@ def sine_sum_profiles(t: ArrayLike, f: ArrayLike, psd: ArrayLike, df: float, pha
     """
     t = np.asarray(t, dtype=float)
     amplitude = np.sqrt(2.0 * np.asarray(psd, dtype=float) * df)
-    sines, cosines = _line_waves(np.asarray(f), t)
+    angles = 2.0 * np.pi * np.asarray(f)[:, None] * t[None, :]
     phases = np.asarray(phases, dtype=float)
     # sin(a + p) = sin a cos p + cos a sin p keeps this one matrix product per profile set.
-    return (amplitude * np.cos(phases)) @ sines + (amplitude * np.sin(phases)) @ cosines
-
-
-#: sin and cos of the lines' angles for the last few (lines, times) (:func:`_line_waves`), by their bytes.
-_WAVES: dict = {}
-_WAVES_KEPT = 2
-
-
-def _line_waves(f, t):
-    """sin and cos of 2 pi f_j t_k, computed once for the same lines and times.
-
-    A study synthesises profiles of many roads on one band and one time grid (the envelope: one set per spectrum
-    shape), and these transcendentals cost two thirds of a synthesis; the arrays are kept read-only, so no caller
-    can change them.
-    """
-    key = (f.dtype.str, f.shape, f.tobytes(), t.shape, t.tobytes())
-    if key not in _WAVES:
-        while len(_WAVES) >= _WAVES_KEPT:
-            _WAVES.pop(next(iter(_WAVES)))
-        angles = 2.0 * np.pi * f[:, None] * t[None, :]
-        waves = (np.sin(angles), np.cos(angles))
-        for wave in waves:
-            wave.flags.writeable = False
-        _WAVES[key] = waves
-    return _WAVES[key]
+    return (amplitude * np.cos(phases)) @ np.sin(angles) + (amplitude * np.sin(phases)) @ np.cos(angles)
 
 
 def inverse_fft_profiles(n_samples: int, sample_rate: float, psd_function: Callable[[NDArray[np.float64]], ArrayLike], f_min: float,

@@ -58,22 +58,3 @@ def test_a_plant_is_tested_for_stabilisability_once(monkeypatch):
     for _ in range(2):
         with pytest.raises(UnstableSystemError, match="not stabilisable"):
             optimal.full_state_law(unstable, B, np.eye(2), 1.0)
-
-
-def test_profiles_on_one_time_grid_share_their_waves():
-    """Profiles of two roads on one band and time grid are the bytes of the direct sum (eq 3.3 as written), and the
-    kept waves cannot be changed by a caller."""
-    t = np.arange(600) / FS
-    f = bench.BAND.frequencies
-    phases = bench.random_phases(2, f.size, 9)
-    for level in (1e-6, 4e-6):
-        psd = level * f ** -2.5
-        amplitude = np.sqrt(2.0 * psd * bench.BAND.df)
-        angles = 2.0 * np.pi * f[:, None] * t[None, :]
-        direct = (amplitude * np.cos(phases)) @ np.sin(angles) + (amplitude * np.sin(phases)) @ np.cos(angles)
-        assert bench.sine_sum_profiles(t, f, psd, bench.BAND.df, phases).tobytes() == direct.tobytes()
-    from qsusp import road
-
-    sines, _ = road._line_waves(f, t)
-    with pytest.raises(ValueError):
-        sines[0, 0] = 1.0
