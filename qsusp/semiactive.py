@@ -273,9 +273,13 @@ def refine_road(profiles: npt.ArrayLike, sample_rate: float, factor: int, period
     return spline(t_fine), spline(t_fine, 1)
 
 
-#: The last few refined roads (:func:`_refined_road`), by the profiles' bytes and the refinement.
+#: The last few small refined roads (:func:`_refined_road`), by the profiles' bytes and the refinement.
 _REFINED: dict = {}
-_REFINED_KEPT = 4
+_REFINED_KEPT = 2
+#: Refined roads (displacement and velocity) above this size are not kept: a design search's road is about 1 MB,
+#: the envelope's long Gaussian profiles tens of MB, simulated once each (keeping them would only raise the job's
+#: peak memory).
+_REFINED_MAX_BYTES = 8_000_000
 
 
 def _refined_road(profiles, sample_rate, factor, period):
@@ -288,6 +292,8 @@ def _refined_road(profiles, sample_rate, factor, period):
     import hashlib
 
     y = np.ascontiguousarray(profiles, dtype=float)
+    if 2 * 8 * y.shape[0] * ((y.shape[-1] - 1) * int(factor) + 1) > _REFINED_MAX_BYTES:
+        return refine_road(y, sample_rate, factor, period=period)
     key = (hashlib.sha256(y.tobytes()).hexdigest(), y.shape, float(sample_rate), int(factor), int(period))
     if key not in _REFINED:
         while len(_REFINED) >= _REFINED_KEPT:

@@ -58,3 +58,12 @@ def test_a_plant_is_tested_for_stabilisability_once(monkeypatch):
     for _ in range(2):
         with pytest.raises(UnstableSystemError, match="not stabilisable"):
             optimal.full_state_law(unstable, B, np.eye(2), 1.0)
+
+
+def test_a_large_road_is_not_kept(monkeypatch):
+    """A road whose refinement exceeds _REFINED_MAX_BYTES (the envelope's long profiles) is refined for its
+    simulation and not kept, so the memo never raises a job's peak memory by more than a small road."""
+    monkeypatch.setattr(sa, "_REFINED_MAX_BYTES", 1000)
+    sa._REFINED.clear()
+    sa.simulate(bench.VEHICLE, bench._laws(bench.VEHICLE, 1, 8), _profiles(), FS, band=BAND, **SETTINGS)
+    assert sa._REFINED == {}
