@@ -3,20 +3,11 @@ law's stabilisability test for the same plant; the results are the bytes of a fr
 
 import numpy as np
 import pytest
+from test_simulator_kernel import BAND, FS, SETTINGS, _profiles
 
-from qsusp import Band, bench, optimal
+from qsusp import bench, optimal
 from qsusp import semiactive as sa
 from qsusp.errors import UnstableSystemError
-
-SETTINGS = dict(lag="gate", time_constant=9.764e-3, substeps=1, transient=0.25)  # config.yaml's time constant
-BAND = Band(2.0, 14.0, 2.0)  # the lines of the 0.5 s analysed window below
-FS = bench.SAMPLE_RATE
-
-
-def _profiles():
-    t = np.arange(int(0.75 * FS)) / FS
-    f = bench.BAND.frequencies
-    return bench.sine_sum_profiles(t, f, bench.ROAD.psd(f), bench.BAND.df, bench.random_phases(3, f.size, 5))
 
 
 def test_a_search_refines_its_road_once(monkeypatch):
