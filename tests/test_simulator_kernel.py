@@ -88,8 +88,9 @@ def test_every_simulating_rule_waits_for_the_kernel():
 
 @pytest.mark.workflow
 def test_the_studys_simulating_jobs_loaded_the_kernel_compiled_once(study):
-    """In the reduced study every simulating job's log says it loaded the kernel from the cache and compiled
-    nothing; the kernel's record names the one signature."""
+    """In the reduced study every job of a simulating rule logs how it got the kernel: none compiled it, each that
+    simulated loaded its one signature from the cache (a job whose rows need no simulation has none); the kernel's
+    record names that signature."""
     record = json.loads((study.outdir / "semiactive" / "kernel.json").read_text())
     assert len(record["signatures"]) == 1
     lines = {}
@@ -100,8 +101,10 @@ def test_the_studys_simulating_jobs_loaded_the_kernel_compiled_once(study):
     expected = {"semiactive_check", "semiactive_histories", "semiactive_sweep", "envelope_study",
                 *(f"semiactive_designs_{n}" for n in (1, 2, 3)), *(f"best_semiactive_{n}" for n in (1, 2, 3))}
     assert expected <= set(lines) - {"semiactive_kernel"}
-    for name, line in lines.items():
-        assert "1 signature(s)" in line, (name, line)
-        if name != "semiactive_kernel":
-            assert ", 0 compiled here" in line and "1 loaded" in line, (name, line)
-
+    loaded = set()
+    for name in expected:
+        match = re.search(r"kernel: (\d+) signature\(s\), (\d+) loaded from numba's cache, (\d+) compiled here", lines[name])
+        signatures, hits, misses = map(int, match.groups())
+        assert misses == 0 and signatures == hits <= 1, (name, lines[name])
+        loaded |= {name} if hits else set()
+    assert {"semiactive_check", "semiactive_histories", "semiactive_sweep", "envelope_study"} <= loaded
