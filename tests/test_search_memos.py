@@ -22,7 +22,8 @@ def test_a_search_refines_its_road_once(monkeypatch):
     monkeypatch.setattr(sa, "refine_road", lambda *args, **kwargs: calls.append(args) or refine(*args, **kwargs))
     again = sa.simulate(bench.VEHICLE, law, profiles.copy(), FS, band=BAND, **SETTINGS)
     assert calls == []
-    for a, b in zip((fresh.ensemble.rcp, fresh.ensemble.dtl, fresh.psd), (again.ensemble.rcp, again.ensemble.dtl, again.psd)):
+    for a, b in zip((fresh.ensemble.rcp, fresh.ensemble.dtl, fresh.psd),
+                    (again.ensemble.rcp, again.ensemble.dtl, again.psd)):
         assert a.tobytes() == b.tobytes()
     sa.simulate(bench.VEHICLE, law, profiles[:2], FS, band=BAND, **SETTINGS)
     sa.simulate(bench.VEHICLE, law, profiles, FS, band=BAND, **{**SETTINGS, "substeps": 2})

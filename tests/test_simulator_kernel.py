@@ -83,7 +83,8 @@ def test_every_simulating_rule_waits_for_the_kernel():
     waiting = {name for name, body in rules.items() if re.search(r"^\s+kernel=SIMULATOR_KERNEL,", body, re.M)}
     assert threaded and waiting == threaded
     assert _SCRIPT.search(rules["semiactive_kernel"]).group(1) == "semiactive_kernel"
-    assert 'SIMULATOR_KERNEL = ancient(out("semiactive/kernel.json"))' in (ROOT / "workflow/rules/semiactive.smk").read_text()
+    rules_text = (ROOT / "workflow" / "rules" / "semiactive.smk").read_text()
+    assert 'SIMULATOR_KERNEL = ancient(out("semiactive/kernel.json"))' in rules_text
 
 
 @pytest.mark.workflow
@@ -103,7 +104,8 @@ def test_the_studys_simulating_jobs_loaded_the_kernel_compiled_once(study):
     assert expected <= set(lines) - {"semiactive_kernel"}
     loaded = set()
     for name in expected:
-        match = re.search(r"kernel: (\d+) signature\(s\), (\d+) loaded from numba's cache, (\d+) compiled here", lines[name])
+        match = re.search(r"kernel: (\d+) signature\(s\), (\d+) loaded from numba's cache, (\d+) compiled here",
+                          lines[name])
         signatures, hits, misses = map(int, match.groups())
         assert misses == 0 and signatures == hits <= 1, (name, lines[name])
         loaded |= {name} if hits else set()
