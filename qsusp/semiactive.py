@@ -60,6 +60,8 @@ __all__ = [
     "simulate_history",
     "always_on_model",
     "law_structure",
+    "compile_kernel",
+    "kernel_summary",
 ]
 
 # FAMILIES (eq 6.2 full state, 6.3 limited state, 6.4 limited state with a passive damper) and TABLE_FAMILIES
@@ -271,6 +273,35 @@ def refine_road(profiles: npt.ArrayLike, sample_rate: float, factor: int, period
     return spline(t_fine), spline(t_fine, 1)
 
 
+#: The last few small refined roads (:func:`_refined_road`), by the profiles' bytes and the refinement.
+_REFINED: dict = {}
+_REFINED_KEPT = 2
+#: Refined roads (displacement and velocity) above this size are not kept: a design search's road is about 1 MB,
+#: the envelope's long Gaussian profiles tens of MB, simulated once each (keeping them would only raise the job's
+#: peak memory).
+_REFINED_MAX_BYTES = 8_000_000
+
+
+def _refined_road(profiles, sample_rate, factor, period):
+    """:func:`refine_road` of a simulation's profiles, computed once for the same profiles and refinement.
+
+    A design search simulates its candidates on the same road call after call (hundreds of calls of a few laws in a
+    weight search), and the refinement's transforms cost as much as simulating a few laws; the arrays kept are the
+    simulator's own (never handed to a caller), so they are the bytes :func:`refine_road` gives.
+    """
+    import hashlib
+
+    y = np.ascontiguousarray(profiles, dtype=float)
+    if 2 * 8 * y.shape[0] * ((y.shape[-1] - 1) * int(factor) + 1) > _REFINED_MAX_BYTES:
+        return refine_road(y, sample_rate, factor, period=period)
+    key = (hashlib.sha256(y.tobytes()).hexdigest(), y.shape, float(sample_rate), int(factor), int(period))
+    if key not in _REFINED:
+        while len(_REFINED) >= _REFINED_KEPT:
+            _REFINED.pop(next(iter(_REFINED)))
+        _REFINED[key] = refine_road(y, sample_rate, factor, period=period)
+    return _REFINED[key]
+
+
 def one_sided_psd(x: np.ndarray, sample_rate: float, f: npt.ArrayLike) -> np.ndarray:
     """One-sided PSD of periodic records at the lines ``f``, by FFT.
 
@@ -346,23 +377,27 @@ def _derivatives(x1, x2, v1, v2, rel, x0, x0d, p, saf, force, dw, on):
 def _rhs(x1, x2, v1, v2, w, x0, x0d, p, lag, switching):
     """State derivative (x1', x2', v1', v2', w'), S.A.F. demanded, force delivered and the on flag.
 
-    Written without a variable that only some branches define (each lag returns its own tuple) and with
-    the on/off condition as boolean arithmetic, so that numba inlines it cleanly and LLVM turns the lag
+    Every variable is defined on every path (each lag sets the delivered force and the lag state's derivative)
+    and the on/off condition is boolean arithmetic, so that numba inlines it cleanly and LLVM turns the lag
     placement into selects inside the vectorised lane loop. NaN states count as off, as always.
     """
     a1, a2, a3, a4, a5, inv_tau = p[2], p[3], p[4], p[5], p[6], p[11]
     rel = v1 - v2
     saf = a1 * x1 + a2 * x2 + a3 * v1 + a4 * v2 + a5 * x0
     finite = rel == rel
+    gate = w if lag == 2 else saf  # the force whose sign the damper follows: the lagged command, or the S.A.F.
+    on = finite & ((rel * gate > 0.0) | (not switching))
+    # one call of _derivatives, not one per lag: numba types an inlined call at every call site and again as the
+    # caller's types settle (98 typings of it in the kernel's compile with four sites, 26 with one; 2.6 s of CPU)
     if lag == 2:  # command lagged, the damper's sign constraint on the lagged command
-        on = finite & ((rel * w > 0.0) | (not switching))
-        return _derivatives(x1, x2, v1, v2, rel, x0, x0d, p, saf, w * on, (saf - w) * inv_tau, on)
-    on = finite & ((rel * saf > 0.0) | (not switching))
-    if lag == 0:  # delivered force lagged
-        return _derivatives(x1, x2, v1, v2, rel, x0, x0d, p, saf, w, (saf * on - w) * inv_tau, on)
-    if lag == 1:  # on/off gate lagged
-        return _derivatives(x1, x2, v1, v2, rel, x0, x0d, p, saf, w * saf, (1.0 * on - w) * inv_tau, on)
-    return _derivatives(x1, x2, v1, v2, rel, x0, x0d, p, saf, saf * on, 0.0 * w, on)  # instantaneous
+        force, dw = w * on, (saf - w) * inv_tau
+    elif lag == 0:  # delivered force lagged
+        force, dw = w, (saf * on - w) * inv_tau
+    elif lag == 1:  # on/off gate lagged
+        force, dw = w * saf, (1.0 * on - w) * inv_tau
+    else:  # instantaneous
+        force, dw = saf * on, 0.0 * w
+    return _derivatives(x1, x2, v1, v2, rel, x0, x0d, p, saf, force, dw, on)
 
 
 @register_jitable(inline="always")
@@ -582,15 +617,18 @@ def _integrate(par, vehicle, road, vel, h, sub, first, lag, switching, n_channel
         out = np.empty((n_lanes, n_channels, n_record))
         off = np.empty(n_lanes)
         unbounded = np.empty(n_lanes, dtype=np.bool_)
-        # one layout, one compiled specialisation: numba keys its cache by the arrays' layouts, and callers hand
-        # road arrays in C, Fortran or strided ('A') layout (a transposed or sliced profile), each compiled anew
-        # (about 17 s of CPU) in every cold job; a profile's row is what each lane reads, so C order it is
-        road, vel = np.ascontiguousarray(road), np.ascontiguousarray(vel)
+        # one signature, one compiled specialisation: numba keys its cache by the arguments' types, an array's
+        # layout, dtype and writeability included, and callers hand road arrays in C, Fortran or strided ('A')
+        # layout (a transposed or sliced profile), read-only views or numpy integers, each compiled anew (about
+        # 13 s of CPU) in every cold job; a profile's row is what each lane reads, so writeable float64 C order
+        # it is, and every scalar its Python type (compile_kernel compiles exactly this signature)
+        par, vehicle, road, vel = (np.require(a, np.float64, ("C", "A", "W")) for a in (par, vehicle, road, vel))
         threads = numba.get_num_threads()  # the caller's (numba's thread count is per calling thread)
         if n_lanes < _SERIAL_BELOW:
             numba.set_num_threads(1)
         try:
-            _kernel(par, vehicle, road, vel, h, sub, first, lag, switching, float(bound), out, off, unbounded)
+            _kernel(par, vehicle, road, vel, float(h), int(sub), int(first), int(lag), bool(switching), float(bound),
+                    out, off, unbounded)
         finally:
             numba.set_num_threads(threads)
         return out, off, unbounded
@@ -604,6 +642,42 @@ def _integrate(par, vehicle, road, vel, h, sub, first, lag, switching, n_channel
     out = np.moveaxis(out, -1, 0)
     unbounded = (~np.isfinite(out[:, :3]).all(axis=1) | (np.abs(out[:, 2]) > bound)).any(axis=1)
     return out, off, unbounded
+
+
+def compile_kernel() -> dict:
+    """Compile the simulator's kernel for the one signature every simulation calls it with, or load it from
+    numba's cache, and describe it.
+
+    The warm-up runs one lane of two samples through the same argument conversion as :func:`simulate` and
+    :func:`simulate_history`, so the signature compiled is theirs by construction. numba writes the compiled
+    code to its cache (``__pycache__`` beside this module, or ``NUMBA_CACHE_DIR``), where every later process
+    on this machine loads it in a fraction of a second instead of compiling it again.
+
+    Returns
+    -------
+    dict
+        ``function`` (the kernel's qualified name), ``numba`` (its version), ``signatures`` (as numba prints
+        them, one) and ``cache_dir``: the same for every run of the same code on the same installation.
+    """
+    par, vehicle, road = np.zeros((1, 7)), np.ones(5), np.zeros((1, 3))
+    _integrate(par, vehicle, road, road, 1.0, 1, 0, 0, True, 3, 2, "numba", np.inf)
+    return {"function": f"{__name__}.{_kernel_body.__qualname__}", "numba": numba.__version__,
+            "signatures": [str(signature) for signature in _kernel.signatures],
+            "cache_dir": _kernel.stats.cache_path}
+
+
+def kernel_summary() -> str:
+    """How this process got the simulator's kernel, for a job's log: its signatures, and how many of them
+    numba loaded from its cache or compiled here (a simulating job of a study loads; see :func:`compile_kernel`).
+
+    Returns
+    -------
+    str
+    """
+    stats = _kernel.stats
+    hits, misses = sum(stats.cache_hits.values()), sum(stats.cache_misses.values())
+    return (f"simulator kernel: {len(_kernel.signatures)} signature(s), {hits} loaded from numba's cache, "
+            f"{misses} compiled here (cache {stats.cache_path})")
 
 
 def _spectral_in_threads(records, sample_rate, band, aw_weighting):
@@ -765,7 +839,7 @@ def simulate(vehicle: QuarterCar, law: SemiActiveLaw, profiles: npt.ArrayLike, s
     n_record = nt - first
     if n_record < 2:
         raise ValueError(f"simulate: the transient of {transient} s leaves no analysis window")
-    road, vel = refine_road(y, sample_rate, 2 * sub, period=n_record)
+    road, vel = _refined_road(y, sample_rate, 2 * sub, n_record)
     f = band.frequencies
     h = 1.0 / (sample_rate * sub)
     n_sys = par.shape[0]
@@ -884,7 +958,7 @@ def simulate_history(vehicle: QuarterCar, law: SemiActiveLaw, profiles: npt.Arra
     """
     code, y, par, veh, sub = _prepare(vehicle, law, profiles, sample_rate, lag, time_constant, substeps)
     n_ens, nt = y.shape
-    road, vel = refine_road(y, sample_rate, 2 * sub, period=nt - int(round(transient * sample_rate)))
+    road, vel = _refined_road(y, sample_rate, 2 * sub, nt - int(round(transient * sample_rate)))
     out, _, _ = _integrate(par, veh, road, vel, 1.0 / (sample_rate * sub), sub, 0, code, bool(switching), 7, nt,
                            engine, np.inf)
     out = out.reshape(law.batch_shape + (n_ens, 7, nt))
