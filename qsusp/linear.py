@@ -19,6 +19,7 @@ import numpy as np
 from numpy.typing import ArrayLike, NDArray
 
 from .errors import UnstableSystemError
+from .memo import RecentResults
 from .weighting import comfort_weighting
 
 if TYPE_CHECKING:
@@ -461,22 +462,20 @@ def evaluate(model: LinearModel, road: "Road", band: "Band | ArrayLike", require
     return Metrics(*values[:3], aw=aw, sws_rate=values[-1] if sws_rate else None)
 
 
-#: Frequency grids whose output weights and road spectra :func:`evaluate` keeps (the searches evaluate thousands of
-#: batches on the same band; a few grids cover every caller).
+#: Output weights and road spectra of the last few frequency grids :func:`evaluate` saw (the searches evaluate
+#: thousands of batches on the same band; a few grids cover every caller), read-only
 _GRID_CACHE_SIZE = 8
-_grid_cache = {}
+_grid_cache = RecentResults(_GRID_CACHE_SIZE)
 
 
 def _cached(key, compute):
-    """compute() stored under key (read-only; the oldest entry goes when the cache is full)."""
-    value = _grid_cache.get(key)
-    if value is None:
-        if len(_grid_cache) >= _GRID_CACHE_SIZE:
-            del _grid_cache[next(iter(_grid_cache))]
+    """compute() as a read-only float array, computed once per key (:class:`qsusp.memo.RecentResults`)."""
+    def read_only():
         value = np.asarray(compute(), dtype=float)
         value.flags.writeable = False
-        _grid_cache[key] = value
-    return value
+        return value
+
+    return _grid_cache.get_or_compute(key, read_only)
 
 
 def _band_weights(f):

@@ -49,6 +49,7 @@ from scipy import linalg
 
 from .errors import InfeasibleDesignError, QsuspError, UnstableSystemError
 from .linear import evaluate
+from .memo import RecentResults
 from .models import two_mass
 
 if TYPE_CHECKING:
@@ -147,18 +148,14 @@ def observability_rank(A: np.ndarray, C: np.ndarray, rtol: float = 1e-9) -> int:
 #: PBH results by (A, B, rtol): a weight search designs one law per trial weight on the same (A, B), whose
 #: stabilisability test (an eigendecomposition and an SVD per unstable mode) is then the same computation each time.
 _PBH_CACHE_SIZE = 64
-_pbh_cache = {}
+_pbh_cache = RecentResults(_PBH_CACHE_SIZE)
 
 
 def _pbh_deficient_modes(A, B, rtol):
     """Eigenvalues lambda of A with Re >= 0 at which [A - lambda I, B] loses rank (remembered per A, B, rtol)."""
     A, B = np.asarray(A, dtype=float), np.asarray(B, dtype=float)
     key = (A.shape, B.shape, A.tobytes(), B.tobytes(), float(rtol))
-    if key not in _pbh_cache:
-        if len(_pbh_cache) >= _PBH_CACHE_SIZE:
-            del _pbh_cache[next(iter(_pbh_cache))]
-        _pbh_cache[key] = tuple(_pbh_modes(A, B, rtol))
-    return list(_pbh_cache[key])
+    return list(_pbh_cache.get_or_compute(key, lambda: tuple(_pbh_modes(A, B, rtol))))
 
 
 def _pbh_modes(A, B, rtol):

@@ -31,6 +31,7 @@ from numba.extending import register_jitable
 from .errors import SimulationDivergedError
 from .families import FAMILIES, TABLE_FAMILIES
 from .linear import LinearModel, Metrics, metrics_from_psd, output_weights
+from .memo import RecentResults
 
 if TYPE_CHECKING:
     from collections.abc import Callable, Mapping
@@ -274,8 +275,8 @@ def refine_road(profiles: npt.ArrayLike, sample_rate: float, factor: int, period
 
 
 #: The last few small refined roads (:func:`_refined_road`), by the profiles' bytes and the refinement.
-_REFINED: dict = {}
 _REFINED_KEPT = 2
+_REFINED = RecentResults(_REFINED_KEPT)
 #: Refined roads (displacement and velocity) above this size are not kept: a design search's road is about 1 MB,
 #: the envelope's long Gaussian profiles tens of MB, simulated once each (keeping them would only raise the job's
 #: peak memory).
@@ -295,11 +296,7 @@ def _refined_road(profiles, sample_rate, factor, period):
     if 2 * 8 * y.shape[0] * ((y.shape[-1] - 1) * int(factor) + 1) > _REFINED_MAX_BYTES:
         return refine_road(y, sample_rate, factor, period=period)
     key = (hashlib.sha256(y.tobytes()).hexdigest(), y.shape, float(sample_rate), int(factor), int(period))
-    if key not in _REFINED:
-        while len(_REFINED) >= _REFINED_KEPT:
-            _REFINED.pop(next(iter(_REFINED)))
-        _REFINED[key] = refine_road(y, sample_rate, factor, period=period)
-    return _REFINED[key]
+    return _REFINED.get_or_compute(key, lambda: refine_road(y, sample_rate, factor, period=period))
 
 
 def one_sided_psd(x: np.ndarray, sample_rate: float, f: npt.ArrayLike) -> np.ndarray:
