@@ -754,7 +754,6 @@ def build_report(sections: list[dict], template_path: str | Path, stylesheet_pat
     if part not in (None, "front") and part not in [s["key"] for s in sections]:
         raise ValueError(f"no section {part!r} among {[s['key'] for s in sections]}")
     shown_sections = [s for s in sections if part is None or s["key"] == part]
-    prefix = figure_prefix
     compared = [(s["title"], t) for s in sections for t in s["tables"] if t.compared]
     # the forward reproduction (published designs recomputed) apart from the thesis-method reruns (own designs)
     summary = [(c, t) for c, t in compared if not is_method_rerun(t)]
@@ -777,7 +776,7 @@ def build_report(sections: list[dict], template_path: str | Path, stylesheet_pat
     return template.render(sections=sections, summary=summary, reruns=reruns, errata=errata, claims=claims, best=best,
                            erratum_labels=labels,
                            findings=list(grouped.items()),
-                           figure_prefix=str(prefix), fmt=format_number, front=part in (None, "front"),
+                           figure_prefix=str(figure_prefix), fmt=format_number, front=part in (None, "front"),
                            shown_sections=shown_sections,
                            stylesheet=Path(stylesheet_path).read_text(), **(extra or {}))
 
@@ -826,6 +825,11 @@ _WITHOUT_TITLE_PAGE_CSS = "body > .title-page { display: none !important }"
 FRONT_TAIL_ANCHOR = "errata"
 #: name of the footer's form XObject in each page's resources
 _FOOTER_XOBJECT = "/qsuspFooter"
+
+
+def _page_size(page):
+    """[width, height] of a rendered WeasyPrint page in PDF points."""
+    return [page.width * PX_TO_PT, page.height * PX_TO_PT]
 
 
 def _identifier(path):
@@ -899,12 +903,12 @@ def pdf_layout(document) -> dict:
     """
     pages, anchors, links, bookmarks = [], {}, [], []
     for index, page in enumerate(document.pages):
-        height = page.height * PX_TO_PT
+        size = _page_size(page)
 
         def point(x, y):
-            return [x * PX_TO_PT, height - y * PX_TO_PT]
+            return [x * PX_TO_PT, size[1] - y * PX_TO_PT]
 
-        pages.append([page.width * PX_TO_PT, height])
+        pages.append(size)
         for name, (x, y, *_) in page.anchors.items():
             anchors.setdefault(name, [index, *point(x, y)])
         links += [[index, target, point(*rectangle[:2]) + point(*rectangle[2:])]
@@ -973,7 +977,7 @@ def _footer_pages(stylesheet, sizes, font_config):
                     f'{" break-before: page;" if index else ""}"></div>' for index, (width, height) in enumerate(sizes))
     document = weasyprint.HTML(string=f"<!DOCTYPE html><html><head><style>{stylesheet}</style></head>"
                                       f"<body>{pages}</body></html>").render(font_config=font_config)
-    rendered = [[page.width * PX_TO_PT, page.height * PX_TO_PT] for page in document.pages]
+    rendered = [_page_size(page) for page in document.pages]
     if len(rendered) != len(sizes) or not np.allclose(rendered, sizes, atol=0.01):
         raise ValueError(f"the footer pages ({len(rendered)}) do not have the report's page sizes ({len(sizes)})")
     return document.pages
@@ -1086,7 +1090,7 @@ def merge_pdf_parts(front_html: str | Path, parts: Sequence[tuple[str | Path, di
         title_pages = len(title.pages)
     else:
         raise ValueError(f"{front_html}: the title page's length does not settle")
-    sizes = [[page.width * PX_TO_PT, page.height * PX_TO_PT] for page in title.pages + rest.pages]
+    sizes = [_page_size(page) for page in title.pages + rest.pages]
     sizes = [sizes[page] if piece == 0 else layouts[piece]["pages"][page]
              for piece, first, end in segments for page in range(first, end)]
     footer_pages = _footer_pages(Path(stylesheet_path).read_text(), sizes, font_config)
