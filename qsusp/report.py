@@ -735,10 +735,10 @@ def build_report(sections: list[dict], template_path: str | Path, stylesheet_pat
         Further template variables (provenance and so on).
     findings : list of Finding, optional
         The findings page (default: :func:`build_findings` of the sections alone).
-    part : str, optional
+    part : str or sequence of str, optional
         None for the whole report; ``"front"`` for everything but the chapters (title page, summary, findings,
-        errata, provenance); a section's key for that chapter alone (the same document head and stylesheet, so its
-        pages are laid out as in the whole report).
+        errata, provenance); a section's key, or several, for those chapters alone, in the report's order (the same
+        document head and stylesheet, so their pages are laid out as in the whole report).
     figure_prefix : str
         The results folder relative to the HTML file (figures are ``<prefix>/figures/...``): ``..`` for
         ``<outdir>/report/report.html``.
@@ -751,9 +751,12 @@ def build_report(sections: list[dict], template_path: str | Path, stylesheet_pat
     import jinja2
 
     sections = sorted(sections, key=lambda s: s.get("order", 0))
-    if part not in (None, "front") and part not in [s["key"] for s in sections]:
-        raise ValueError(f"no section {part!r} among {[s['key'] for s in sections]}")
-    shown_sections = [s for s in sections if part is None or s["key"] == part]
+    keys = None if part is None else [part] if isinstance(part, str) else list(part)
+    if part != "front" and keys is not None:
+        missing = [key for key in keys if key not in [s["key"] for s in sections]]
+        if missing or not keys:
+            raise ValueError(f"no section {missing or keys!r} among {[s['key'] for s in sections]}")
+    shown_sections = [s for s in sections if keys is None or s["key"] in keys]
     compared = [(s["title"], t) for s in sections for t in s["tables"] if t.compared]
     # the forward reproduction (published designs recomputed) apart from the thesis-method reruns (own designs)
     summary = [(c, t) for c, t in compared if not is_method_rerun(t)]
@@ -807,9 +810,9 @@ def write_pdf(html_path: str | Path, pdf_path: str | Path) -> int:
     return len(document.pages)
 
 
-# The PDF rendered per part. Every chapter starts a page (`.chapter { break-before: page }` in report/style.css), so
-# each chapter's pages are rendered alone, as soon as its results exist (rule report_part), and laid out exactly as
-# in the whole report; the merge (rule report_pdf) renders only the front matter, puts the pages in the report's
+# The PDF rendered in parts. Every chapter starts a page (`.chapter { break-before: page }` in report/style.css), so
+# a few chapters' pages are rendered without the rest, as soon as their results exist (rule report_part), and laid
+# out exactly as in the whole report; the merge (rule report_pdf) renders only the front matter, puts the pages in the report's
 # order and redoes what needs the whole document: the page footers, the contents' page numbers, the links and
 # named destinations between parts, the outline.
 
@@ -929,8 +932,8 @@ def _render_piece(html, base_url, *css, font_config=None):
 
 
 def write_pdf_part(html_path: str | Path, pdf_path: str | Path, layout_path: str | Path,
-                   extra: dict | None = None) -> int:
-    """Render one part of the report (a chapter alone, from ``build_report(..., part=key)``) for the merge.
+                   chapters: Sequence[tuple[str, float]], extra: dict | None = None) -> int:
+    """Render one part of the report (one or more chapters, from ``build_report(..., part=keys)``) for the merge.
 
     Parameters
     ----------
@@ -939,9 +942,13 @@ def write_pdf_part(html_path: str | Path, pdf_path: str | Path, layout_path: str
     pdf_path : str or Path
         The part's PDF, without page footers (written atomically).
     layout_path : str or Path
-        Its :func:`pdf_layout` as JSON (written atomically), with ``extra`` added.
+        Its :func:`pdf_layout` as JSON (written atomically), with ``chapters`` (each chapter's key, order, first
+        page and end page in the part) and ``extra`` added.
+    chapters : sequence of (str, float)
+        The part's chapters: each section's key (the id of its first element, where its first page starts) and its
+        order in the report.
     extra : dict, optional
-        Further entries of the layout file (the chapter's key and order).
+        Further entries of the layout file (the part's name).
 
     Returns
     -------
@@ -952,10 +959,26 @@ def write_pdf_part(html_path: str | Path, pdf_path: str | Path, layout_path: str
 
     html_path = Path(html_path)
     document = _render_piece(html_path.read_text(), html_path.parent)
+    layout = pdf_layout(document)
+    layout = {**layout, "chapters": _chapter_pages(layout, chapters, html_path), **(extra or {})}
     with atomic_path(pdf_path) as temporary:
         _write_document(document, temporary, _identifier(html_path), piece=True)
-    write_json({**pdf_layout(document), **(extra or {})}, layout_path)
+    write_json(layout, layout_path)
     return len(document.pages)
+
+
+def _chapter_pages(layout, chapters, source):
+    """[key, order, first page, end page] of each chapter of a part, in the report's order: a chapter runs from its
+    anchor's page (every chapter starts a page) to the next chapter's."""
+    chapters = sorted(chapters, key=lambda chapter: chapter[1])
+    missing = [key for key, _ in chapters if key not in layout["anchors"]]
+    if missing:
+        raise ValueError(f"{source}: no chapter anchor #{', #'.join(missing)} in the part")
+    firsts = [layout["anchors"][key][0] for key, _ in chapters]
+    if firsts != sorted(firsts) or (firsts and firsts[0] != 0):
+        raise ValueError(f"{source}: the chapters do not start the part in the report's order (pages {firsts})")
+    ends = firsts[1:] + [len(layout["pages"])]
+    return [[key, order, first, end] for (key, order), first, end in zip(chapters, firsts, ends)]
 
 
 def _css_string(text):
@@ -1036,7 +1059,8 @@ def merge_pdf_parts(front_html: str | Path, parts: Sequence[tuple[str | Path, di
     front_html : str or Path
         The front matter's HTML.
     parts : sequence of (path, dict)
-        Each chapter's PDF and its layout (:func:`write_pdf_part`), in the report's order.
+        Each part's PDF and its layout (:func:`write_pdf_part`), in any order: the chapters are put in the
+        report's order by their layouts' ``chapters``.
     stylesheet_path : str or Path
         report/style.css (its page footer).
     pdf_path : str or Path
@@ -1072,12 +1096,15 @@ def merge_pdf_parts(front_html: str | Path, parts: Sequence[tuple[str | Path, di
         raise ValueError(f"{front_html}: no #{FRONT_TAIL_ANCHOR}, where the front matter continues after the chapters")
     split = rest_layout["anchors"][FRONT_TAIL_ANCHOR][0]
     n_rest = len(rest.pages)
+    # every chapter's pages, from whichever part rendered it, in the report's order
+    chapters = [(k, first, end) for _, k, first, end in sorted(
+        (order, k, first, end) for k, (_, layout) in enumerate(parts, start=1)
+        for _, order, first, end in layout["chapters"])]
     title_pages = 1
     for _ in range(4):  # the title page's own length moves every number; it is laid out until it stays the same
         # the front matter is written as one document (title page, the rest, the footers): piece 0, with the pages
         # of the title page first; the parts are pieces 1, 2, ...
-        segments = [(0, 0, title_pages), (0, title_pages, title_pages + split),
-                    *[(k, 0, len(layout["pages"])) for k, (_, layout) in enumerate(parts, start=1)],
+        segments = [(0, 0, title_pages), (0, title_pages, title_pages + split), *chapters,
                     (0, title_pages + split, title_pages + n_rest)]
         layouts = {0: {**rest_layout, "anchors": {name: [page + title_pages, x, y] for name, (page, x, y)
                                                   in rest_layout["anchors"].items()}},

@@ -58,8 +58,8 @@ def merged(tmp_path_factory):
     parts = []
     for order, (key, html) in enumerate(PARTS.items()):
         (folder / f"{key}.html").write_text(html)
-        write_pdf_part(folder / f"{key}.html", folder / f"{key}.pdf", folder / f"{key}.json",
-                       extra={"key": key, "order": order})
+        write_pdf_part(folder / f"{key}.html", folder / f"{key}.pdf", folder / f"{key}.json", [(key, order)],
+                       extra={"part": key})
         parts.append((folder / f"{key}.pdf", json.loads((folder / f"{key}.json").read_text())))
     (folder / "front.html").write_text(_front())
     (folder / "report.html").write_text("the whole report")  # the identifier's source
@@ -76,7 +76,8 @@ def _dest_page(reader, name):
 def test_a_part_records_its_anchors_and_the_links_that_leave_it(merged):
     _, parts, _, _ = merged
     one = parts[0][1]
-    assert one["key"] == "one" and len(one["pages"]) == 2 and one["anchors"]["one"][0] == 0
+    assert one["part"] == "one" and len(one["pages"]) == 2 and one["anchors"]["one"][0] == 0
+    assert one["chapters"] == [["one", 0, 0, 2]] and parts[1][1]["chapters"] == [["two", 1, 0, 2]]
     # the links to chapter two and to the erratum leave the part (page 2), the link to itself stays
     assert sorted(target for page, target, _ in one["links"]) == ["E1", "nowhere", "two-table"]
     assert all(page == 1 for page, _, _ in one["links"])
@@ -174,6 +175,50 @@ def test_a_broken_part_leaves_no_report(merged, tmp_path):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["one.pdf"]  # no report.pdf, no temporary file
 
 
+def test_a_part_of_several_chapters_is_cut_into_them_in_the_report_s_order(tmp_path):
+    """Chapters one and three rendered as one part, chapter two as another: the merged report has them in their
+    order, each chapter's pages where the contents and links say."""
+    pytest.importorskip("weasyprint")
+    pytest.importorskip("pypdf")
+    from pypdf import PdfReader
+
+    from qsusp.report import merge_pdf_parts, write_pdf_part
+
+    three = '<section class="chapter" id="three"><h2>Chapter three</h2><p>third chapter</p></section>'
+    odd = PARTS["one"].replace("</section></body>", f"</section>{three}</body>")
+    contents = _front().replace('<li><a href="#errata">', '<li><a href="#three">Chapter three</a></li>'
+                                                          '<li><a href="#errata">')
+    (tmp_path / "front.html").write_text(contents)
+    (tmp_path / "report.html").write_text("the whole report")
+    parts = []
+    for key, html, chapters in (("odd", odd, [("three", 2), ("one", 0)]), ("two", PARTS["two"], [("two", 1)])):
+        (tmp_path / f"{key}.html").write_text(html)
+        write_pdf_part(tmp_path / f"{key}.html", tmp_path / f"{key}.pdf", tmp_path / f"{key}.json", chapters)
+        parts.append((tmp_path / f"{key}.pdf", json.loads((tmp_path / f"{key}.json").read_text())))
+    assert parts[0][1]["chapters"] == [["one", 0, 0, 2], ["three", 2, 2, 3]]
+    pages = merge_pdf_parts(tmp_path / "front.html", parts, STYLESHEET, tmp_path / "report.pdf",
+                            tmp_path / "report.html")
+    reader = PdfReader(tmp_path / "report.pdf")
+    texts = [page.extract_text() for page in reader.pages]
+    # title, summary, one (2), two (2), three, errata
+    assert pages == len(texts) == 8
+    assert "first page" in texts[2] and "portrait" in texts[4] and "third chapter" in texts[6] and "an erratum" in texts[7]
+    assert all(f"page {number} of 8" in text for number, text in enumerate(texts[1:], start=2))
+    numbers = dict(re.findall(r"(Chapter one|Chapter two|Chapter three|Errata)\s*\.+\s*(\d+)", texts[0]))
+    assert numbers == {"Chapter one": "3", "Chapter two": "5", "Chapter three": "7", "Errata": "8"}
+    assert _dest_page(reader, "three") == 6 and _dest_page(reader, "two-table") == 5
+
+
+def test_a_part_whose_chapters_are_not_where_it_says_is_refused(tmp_path):
+    pytest.importorskip("weasyprint")
+    from qsusp.report import write_pdf_part
+
+    (tmp_path / "one.html").write_text(PARTS["one"])
+    with pytest.raises(ValueError, match="no chapter anchor #two"):
+        write_pdf_part(tmp_path / "one.html", tmp_path / "one.pdf", tmp_path / "one.json", [("one", 0), ("two", 1)])
+    assert not (tmp_path / "one.json").exists() and not (tmp_path / "one.pdf").exists()
+
+
 def test_the_parts_are_the_report_cut_at_its_chapters(tmp_path):
     """build_report's parts: the front matter is the report without its chapters, a chapter's part is its section of
     the report, with the same document head (stylesheet), so its pages are laid out alike."""
@@ -214,13 +259,20 @@ def test_the_study_pdf_is_its_parts_merged(finished_study):
     report = finished_study.outdir / "report"
     layouts = [json.loads(path.read_text()) for path in sorted((report / "parts").glob("*.json"))]
     chapters = re.findall(r'<section class="chapter" id="([^"]+)">', (report / "report.html").read_text())
-    assert sorted(layout["key"] for layout in layouts) == sorted(chapters)  # one part per chapter of the report
+    rendered = [chapter for layout in layouts for chapter in layout["chapters"]]
+    assert sorted(key for key, *_ in rendered) == sorted(chapters)  # every chapter of the report in one part
+    assert len(layouts) < len(chapters)  # (the parts group chapters)
     reader = PdfReader(report / "report.pdf")
     total = len(reader.pages)
     assert total > sum(len(layout["pages"]) for layout in layouts)  # the parts and the front matter
     assert f"page {total} of {total}" in reader.pages[-1].extract_text()
-    first = min(layouts, key=lambda layout: layout["order"])
-    chapter_page = _dest_page(reader, first["key"])
+    # every chapter starts on the page its part gives it, counted from the first chapter's page
+    by_order = sorted(rendered, key=lambda chapter: chapter[1])
+    chapter_page = _dest_page(reader, by_order[0][0])
+    page = chapter_page
+    for key, _, first, end in by_order:
+        assert _dest_page(reader, key) == page, key
+        page += end - first
     contents = reader.pages[0].extract_text()
     assert re.search(rf"\.\s*{chapter_page + 1}\b", contents)  # its page in the contents
     assert f"page {chapter_page + 1} of {total}" in reader.pages[chapter_page].extract_text()

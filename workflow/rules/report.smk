@@ -29,28 +29,53 @@ rule report_html:
         f"{SCRIPTS}/report_html.py"
 
 
-# The PDF is rendered per chapter, each part as soon as its chapter's report files exist (every chapter starts a
-# page, so its pages are laid out as in the whole report), while the rest of the study runs; report_pdf then renders
-# the front matter alone and merges (global page numbers, contents, links, outline).
+# The PDF is rendered in parts, each part's chapters together as soon as their report files exist (every chapter
+# starts a page, so its pages are laid out as in the whole report), while the rest of the study runs; report_pdf then
+# renders the front matter alone and merges (global page numbers, contents, links, outline). A part's job has a fixed
+# cost (its start, WeasyPrint's import, its own font subsets: about 3 s of a core) and renders only when its last
+# chapter's files exist, so the chapters are grouped by when the DAG finishes them: the last to finish (the comparison
+# reads every chapter's tables) renders alone, so that little is left to render after the study. A chapter listed
+# in no part (a new one) is a part of its own.
+REPORT_PART_CHAPTERS = {
+    "linear": ["road", "passive", "active", "slowactive", "adjustable"],
+    "simulated": ["semiactive", "best", "after", "envelope"],
+    "comparison": ["compare"],
+}
+
+
+def _report_parts():
+    listed = [chapter for chapters in REPORT_PART_CHAPTERS.values() for chapter in chapters]
+    unknown = sorted(set(listed) - set(REPORT_INPUTS))
+    if unknown or len(listed) != len(set(listed)):
+        raise WorkflowError(f"REPORT_PART_CHAPTERS lists chapters that are not in REPORT_INPUTS ({unknown}) or a "
+                            f"chapter twice: {REPORT_PART_CHAPTERS}")
+    parts = {part: list(chapters) for part, chapters in REPORT_PART_CHAPTERS.items() if chapters}
+    parts.update({chapter: [chapter] for chapter in REPORT_INPUTS if chapter not in listed})
+    return parts
+
+
+REPORT_PARTS = _report_parts()
+
+
 rule report_part:
     input:
-        files=lambda wildcards: REPORT_INPUTS[wildcards.chapter],
-        section="report/sections/{chapter}.yaml",
+        files=lambda wildcards: [path for chapter in REPORT_PARTS[wildcards.part] for path in REPORT_INPUTS[chapter]],
+        sections=lambda wildcards: [f"report/sections/{chapter}.yaml" for chapter in REPORT_PARTS[wildcards.part]],
         template="report/templates/report.html.j2",
         stylesheet="report/style.css",
     output:
-        html=out("report/parts/{chapter}.html"),
-        pdf=out("report/parts/{chapter}.pdf"),
-        layout=out("report/parts/{chapter}.json"),
+        html=out("report/parts/{part}.html"),
+        pdf=out("report/parts/{part}.pdf"),
+        layout=out("report/parts/{part}.json"),
     wildcard_constraints:
-        chapter="|".join(REPORT_INPUTS),
+        part="|".join(REPORT_PARTS),
     benchmark:
-        bench("report_part", ["chapter"]),
+        bench("report_part", ["part"]),
     log:
-        log_path("report_part_{chapter}"),
+        log_path("report_part_{part}"),
     params:
         outdir=lambda wildcards, output: str(Path(output.html).parents[2]),
-        # the chapter's method text prints config values (as in report_html): every key reruns it
+        # the chapters' method texts print config values (as in report_html): every key reruns it
         config=config,
         qsusp_code=library_code("report_part.py"),
     script:
@@ -60,8 +85,8 @@ rule report_part:
 rule report_pdf:
     input:
         front=out("report/parts/front.html"),
-        parts=lambda wildcards: [out(f"report/parts/{chapter}.pdf") for chapter in REPORT_INPUTS],
-        layouts=lambda wildcards: [out(f"report/parts/{chapter}.json") for chapter in REPORT_INPUTS],
+        parts=lambda wildcards: [out(f"report/parts/{part}.pdf") for part in REPORT_PARTS],
+        layouts=lambda wildcards: [out(f"report/parts/{part}.json") for part in REPORT_PARTS],
         stylesheet="report/style.css",
         # its hash is the PDF's identifier
         html=out("report/report.html"),

@@ -1,4 +1,4 @@
-"""One chapter's part of the PDF report: its section alone through the report's template, rendered by WeasyPrint
+"""One part of the PDF report: its chapters' sections alone through the report's template, rendered by WeasyPrint
 (without page footers; the merge, rule report_pdf, numbers the pages), with the layout the merge needs."""
 
 import logging
@@ -8,11 +8,11 @@ from qsusp.report import build_report, load_section, write_pdf_part
 
 log = script_logger(snakemake.log[0], "qsusp.report_part")
 logging.getLogger("weasyprint").handlers[:] = log.handlers  # WeasyPrint's warnings go to the rule's log too
-section = load_section(snakemake.input.section, snakemake.params.outdir, dict(snakemake.config))
+sections = [load_section(path, snakemake.params.outdir, dict(snakemake.config)) for path in snakemake.input.sections]
 # the part sits in <outdir>/report/parts: the figures are ../../figures/...
-html = build_report([section], snakemake.input.template, snakemake.input.stylesheet,
-                    extra={"config": dict(snakemake.config)}, part=section["key"], figure_prefix="../..")
+html = build_report(sections, snakemake.input.template, snakemake.input.stylesheet,
+                    extra={"config": dict(snakemake.config)}, part=[s["key"] for s in sections], figure_prefix="../..")
 write_text(html, snakemake.output.html)
 pages = write_pdf_part(snakemake.output.html, snakemake.output.pdf, snakemake.output.layout,
-                       extra={"key": section["key"], "order": section.get("order", 0)})
-log.info("wrote %s (%d pages)", snakemake.output.pdf, pages)
+                       [(s["key"], s.get("order", 0)) for s in sections], extra={"part": snakemake.wildcards.part})
+log.info("wrote %s (%d pages: %s)", snakemake.output.pdf, pages, ", ".join(s["key"] for s in sections))
