@@ -24,22 +24,29 @@ def _document(body):
 def _front():
     """A front matter as the template's front part has it: title page with contents, summary, errata."""
     contents = "".join(f'<li><a href="#{anchor}">{label}</a></li>' for anchor, label in
-                       [("summary", "Summary"), ("one", "Chapter one"), ("two", "Chapter two"), ("errata", "Errata")])
+                       [("summary", "Summary"), ("one", "Chapter one"), ("two", "Chapter two"),
+                        ("three", "Chapter three"), ("errata", "Errata")])
     return _document(f'<section class="title-page"><h1>Report</h1><nav class="toc"><h2>Contents</h2>'
                      f'<ul>{contents}</ul></nav></section>'
                      f'<section id="summary"><h2>Summary</h2><p><a href="#two-table">the table of chapter two</a></p>'
                      f'</section><section id="errata"><h2>Errata</h2><p id="E1">an erratum</p></section>')
 
 
+#: the report's parts: name -> (HTML, its chapters' keys and orders); the first part renders chapters one and three,
+#: which chapter two, of the other part, separates in the report
 PARTS = {
-    # two pages: a second one forced, and a link into the other part and one into the front matter
-    "one": _document('<section class="chapter" id="one"><h2>Chapter one</h2><p>first page</p>'
-                     '<p style="break-before: page">second page: <a href="#two-table">chapter two\'s table</a>, '
-                     '<a href="#E1">erratum E1</a>, <a href="#one">this chapter</a>, <a href="#nowhere">a lost link</a>'
-                     '</p></section>'),
-    # a portrait page and a landscape one (the report's wide tables)
-    "two": _document('<section class="chapter" id="two"><h2>Chapter two</h2><p>portrait</p>'
-                     '<div class="landscape" id="two-table"><h3>A wide table</h3></div></section>'),
+    # chapter one: two pages, a second one forced, with a link into the other part and one into the front matter;
+    # chapter three: one page
+    "odd": (_document('<section class="chapter" id="one"><h2>Chapter one</h2><p>first page</p>'
+                      '<p style="break-before: page">second page: <a href="#two-table">chapter two\'s table</a>, '
+                      '<a href="#E1">erratum E1</a>, <a href="#one">this chapter</a>, '
+                      '<a href="#nowhere">a lost link</a></p></section>'
+                      '<section class="chapter" id="three"><h2>Chapter three</h2><p>third chapter</p></section>'),
+            [("three", 2), ("one", 0)]),
+    # chapter two: a portrait page and a landscape one (the report's wide tables)
+    "two": (_document('<section class="chapter" id="two"><h2>Chapter two</h2><p>portrait</p>'
+                      '<div class="landscape" id="two-table"><h3>A wide table</h3></div></section>'),
+            [("two", 1)]),
 }
 
 
@@ -56,9 +63,9 @@ def merged(tmp_path_factory):
     for name in ("weasyprint", "qsusp.report"):
         logging.getLogger(name).addHandler(handler)
     parts = []
-    for order, (key, html) in enumerate(PARTS.items()):
+    for key, (html, chapters) in PARTS.items():
         (folder / f"{key}.html").write_text(html)
-        write_pdf_part(folder / f"{key}.html", folder / f"{key}.pdf", folder / f"{key}.json", [(key, order)],
+        write_pdf_part(folder / f"{key}.html", folder / f"{key}.pdf", folder / f"{key}.json", chapters,
                        extra={"part": key})
         parts.append((folder / f"{key}.pdf", json.loads((folder / f"{key}.json").read_text())))
     (folder / "front.html").write_text(_front())
@@ -76,8 +83,9 @@ def _dest_page(reader, name):
 def test_a_part_records_its_anchors_and_the_links_that_leave_it(merged):
     _, parts, _, _ = merged
     one = parts[0][1]
-    assert one["part"] == "one" and len(one["pages"]) == 2 and one["anchors"]["one"][0] == 0
-    assert one["chapters"] == [["one", 0, 0, 2]] and parts[1][1]["chapters"] == [["two", 1, 0, 2]]
+    assert one["part"] == "odd" and len(one["pages"]) == 3 and one["anchors"]["one"][0] == 0
+    # each chapter's pages in the part, in the report's order whatever order the chapters were named in
+    assert one["chapters"] == [["one", 0, 0, 2], ["three", 2, 2, 3]] and parts[1][1]["chapters"] == [["two", 1, 0, 2]]
     # the links to chapter two and to the erratum leave the part (page 2), the link to itself stays
     assert sorted(target for page, target, _ in one["links"]) == ["E1", "nowhere", "two-table"]
     assert all(page == 1 for page, _, _ in one["links"])
@@ -91,14 +99,14 @@ def test_merged_pages_are_numbered_globally(merged):
 
     folder, _, pages, _ = merged
     reader = PdfReader(folder / "report.pdf")
-    # title, summary, chapter one (2), chapter two (2), errata
-    assert pages == len(reader.pages) == 7
+    # title, summary, chapter one (2), chapter two (2), chapter three (from the first part again), errata
+    assert pages == len(reader.pages) == 8
     texts = [page.extract_text() for page in reader.pages]
     assert "page 1 of" not in texts[0]  # no footer on the title page, as @page :first has it
     for number, text in enumerate(texts[1:], start=2):
-        assert f"qsusp reproduction report \u2014 page {number} of 7" in text, (number, text)
+        assert f"qsusp reproduction report \u2014 page {number} of 8" in text, (number, text)
     assert "second page" in texts[3] and "portrait" in texts[4] and "A wide table" in texts[5]
-    assert "an erratum" in texts[6]
+    assert "third chapter" in texts[6] and "an erratum" in texts[7]
     assert reader.pages[5].mediabox.width > reader.pages[5].mediabox.height  # landscape kept
 
 
@@ -108,9 +116,9 @@ def test_contents_give_each_anchor_its_global_page(merged):
     folder, _, _, _ = merged
     reader = PdfReader(folder / "report.pdf")
     contents = reader.pages[0].extract_text()
-    numbers = {label: int(number) for label, number in re.findall(r"(Summary|Chapter one|Chapter two|Errata)\s*\.+\s*(\d+)",
-                                                                   contents)}
-    assert numbers == {"Summary": 2, "Chapter one": 3, "Chapter two": 5, "Errata": 7}
+    numbers = {label: int(number) for label, number in
+               re.findall(r"(Summary|Chapter one|Chapter two|Chapter three|Errata)\s*\.+\s*(\d+)", contents)}
+    assert numbers == {"Summary": 2, "Chapter one": 3, "Chapter two": 5, "Chapter three": 7, "Errata": 8}
 
 
 def test_links_between_parts_point_at_the_right_page(merged):
@@ -118,7 +126,8 @@ def test_links_between_parts_point_at_the_right_page(merged):
 
     folder, _, _, _ = merged
     reader = PdfReader(folder / "report.pdf")
-    assert _dest_page(reader, "two-table") == 5 and _dest_page(reader, "E1") == 6 and _dest_page(reader, "one") == 2
+    assert _dest_page(reader, "two-table") == 5 and _dest_page(reader, "E1") == 7 and _dest_page(reader, "one") == 2
+    assert _dest_page(reader, "three") == 6
 
     def targets(page):
         return sorted(str(a.get_object()["/Dest"]) for a in reader.pages[page].get("/Annots", [])
@@ -126,7 +135,7 @@ def test_links_between_parts_point_at_the_right_page(merged):
 
     assert "two-table" in targets(3) and "E1" in targets(3) and "one" in targets(3)  # part -> part, part -> front
     assert "two-table" in targets(1)  # front matter -> a part
-    assert {"summary", "one", "two", "errata"} <= set(targets(0))  # the contents
+    assert {"summary", "one", "two", "three", "errata"} <= set(targets(0))  # the contents
     annotation = next(a.get_object() for a in reader.pages[3]["/Annots"] if a.get_object()["/Dest"] == "two-table")
     x1, y1, x2, y2 = (float(v) for v in annotation["/Rect"])
     assert 0 < x1 < x2 < 595 and 0 < y2 < y1 < 842  # where the link's text is, on the page
@@ -135,7 +144,10 @@ def test_links_between_parts_point_at_the_right_page(merged):
     assert outline[0] == ("Report", 0)
     children = [(item.title, reader.get_destination_page_number(item)) for item in reader.outline[1]
                 if not isinstance(item, list)]
-    assert ("Chapter one", 2) in children and ("Chapter two", 4) in children and ("Errata", 6) in children
+    assert [title for title, _ in children] == ["Contents", "Summary", "Chapter one", "Chapter two", "Chapter three",
+                                                "Errata"]
+    assert ("Chapter one", 2) in children and ("Chapter two", 4) in children and ("Chapter three", 6) in children
+    assert ("Errata", 7) in children
 
 
 def test_only_a_link_to_no_anchor_of_the_report_is_reported_and_dropped(merged):
@@ -175,48 +187,14 @@ def test_a_broken_part_leaves_no_report(merged, tmp_path):
     assert sorted(p.name for p in tmp_path.iterdir()) == ["one.pdf"]  # no report.pdf, no temporary file
 
 
-def test_a_part_of_several_chapters_is_cut_into_them_in_the_report_s_order(tmp_path):
-    """Chapters one and three rendered as one part, chapter two as another: the merged report has them in their
-    order, each chapter's pages where the contents and links say."""
-    pytest.importorskip("weasyprint")
-    pytest.importorskip("pypdf")
-    from pypdf import PdfReader
-
-    from qsusp.report import merge_pdf_parts, write_pdf_part
-
-    three = '<section class="chapter" id="three"><h2>Chapter three</h2><p>third chapter</p></section>'
-    odd = PARTS["one"].replace("</section></body>", f"</section>{three}</body>")
-    contents = _front().replace('<li><a href="#errata">', '<li><a href="#three">Chapter three</a></li>'
-                                                          '<li><a href="#errata">')
-    (tmp_path / "front.html").write_text(contents)
-    (tmp_path / "report.html").write_text("the whole report")
-    parts = []
-    for key, html, chapters in (("odd", odd, [("three", 2), ("one", 0)]), ("two", PARTS["two"], [("two", 1)])):
-        (tmp_path / f"{key}.html").write_text(html)
-        write_pdf_part(tmp_path / f"{key}.html", tmp_path / f"{key}.pdf", tmp_path / f"{key}.json", chapters)
-        parts.append((tmp_path / f"{key}.pdf", json.loads((tmp_path / f"{key}.json").read_text())))
-    assert parts[0][1]["chapters"] == [["one", 0, 0, 2], ["three", 2, 2, 3]]
-    pages = merge_pdf_parts(tmp_path / "front.html", parts, STYLESHEET, tmp_path / "report.pdf",
-                            tmp_path / "report.html")
-    reader = PdfReader(tmp_path / "report.pdf")
-    texts = [page.extract_text() for page in reader.pages]
-    # title, summary, one (2), two (2), three, errata
-    assert pages == len(texts) == 8
-    assert "first page" in texts[2] and "portrait" in texts[4] and "third chapter" in texts[6] and "an erratum" in texts[7]
-    assert all(f"page {number} of 8" in text for number, text in enumerate(texts[1:], start=2))
-    numbers = dict(re.findall(r"(Chapter one|Chapter two|Chapter three|Errata)\s*\.+\s*(\d+)", texts[0]))
-    assert numbers == {"Chapter one": "3", "Chapter two": "5", "Chapter three": "7", "Errata": "8"}
-    assert _dest_page(reader, "three") == 6 and _dest_page(reader, "two-table") == 5
-
-
 def test_a_part_whose_chapters_are_not_where_it_says_is_refused(tmp_path):
     pytest.importorskip("weasyprint")
     from qsusp.report import write_pdf_part
 
-    (tmp_path / "one.html").write_text(PARTS["one"])
-    with pytest.raises(ValueError, match="no chapter anchor #two"):
-        write_pdf_part(tmp_path / "one.html", tmp_path / "one.pdf", tmp_path / "one.json", [("one", 0), ("two", 1)])
-    assert not (tmp_path / "one.json").exists() and not (tmp_path / "one.pdf").exists()
+    (tmp_path / "two.html").write_text(PARTS["two"][0])
+    with pytest.raises(ValueError, match="no chapter anchor #three"):
+        write_pdf_part(tmp_path / "two.html", tmp_path / "two.pdf", tmp_path / "two.json", [("two", 1), ("three", 2)])
+    assert not (tmp_path / "two.json").exists() and not (tmp_path / "two.pdf").exists()
 
 
 def test_the_parts_are_the_report_cut_at_its_chapters(tmp_path):
