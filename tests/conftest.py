@@ -19,6 +19,7 @@ import signal
 import subprocess
 import sys
 import threading
+import time
 from dataclasses import dataclass
 from pathlib import Path
 
@@ -151,6 +152,14 @@ class _StudyRun:
             raise AssertionError(f"the study's phase {failed} failed (return code {self.returncodes[failed]}):\n"
                                  + (stderr.read_text()[-4000:] if stderr.exists() else ""))
 
+    def wait_for_kernel(self):
+        """Wait until the study's first rule has compiled the simulator's kernel into numba's cache (it then writes
+        ``semiactive/kernel.json``), or its first phase has ended."""
+        kernel = self.folder / "results" / "semiactive" / "kernel.json"
+        deadline = time.monotonic() + HANG_GUARD_S
+        while not kernel.exists() and not self.done[0].is_set() and time.monotonic() < deadline:
+            time.sleep(0.1)
+
     def stop(self):
         with self._lock:
             self.stopped = True
@@ -224,6 +233,29 @@ def pytest_collection_finish(session):
     elif not reads and _BACKGROUND:
         _BACKGROUND.pop("run").stop()
         _BACKGROUND.clear()
+
+
+def _kernel_is_cached():
+    """Whether numba's cache holds a compiled simulator kernel (``semiactive._kernel_body-*.nbi`` in
+    ``qsusp/__pycache__`` or under NUMBA_CACHE_DIR); false on a fresh clone."""
+    folders = [ROOT / "qsusp" / "__pycache__"] + ([Path(os.environ["NUMBA_CACHE_DIR"])]
+                                                   if os.environ.get("NUMBA_CACHE_DIR") else [])
+    return any(any(folder.rglob("semiactive._kernel_body-*.nbi")) for folder in folders if folder.is_dir())
+
+
+_FIRST_TEST = {"pending": True}
+
+
+def pytest_runtest_setup(item):
+    """Before the session's first test, on a fresh clone (no compiled kernel in numba's cache) with the study
+    running: wait for the study's first rule to compile the simulator's kernel, so that the tests load it from the
+    cache instead of compiling it a second time beside that rule (about 10 s of CPU; the study's two jobs keep
+    both cores busy meanwhile)."""
+    if not _FIRST_TEST.pop("pending", False):
+        return
+    run = _BACKGROUND.get("run")
+    if run is not None and not _kernel_is_cached():
+        run.wait_for_kernel()
 
 
 def pytest_sessionfinish(session, exitstatus):
