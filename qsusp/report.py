@@ -812,9 +812,9 @@ def write_pdf(html_path: str | Path, pdf_path: str | Path) -> int:
 
 # The PDF rendered in parts. Every chapter starts a page (`.chapter { break-before: page }` in report/style.css), so
 # a few chapters' pages are rendered without the rest, as soon as their results exist (rule report_part), and laid
-# out exactly as in the whole report; the merge (rule report_pdf) renders only the front matter, puts the pages in the report's
-# order and redoes what needs the whole document: the page footers, the contents' page numbers, the links and
-# named destinations between parts, the outline.
+# out exactly as in the whole report; the merge (rule report_pdf) renders only the front matter, puts the pages in
+# the report's order and redoes what needs the whole document: the page footers, the contents' page numbers, the
+# links and named destinations between parts, the outline.
 
 #: WeasyPrint lays pages out in CSS pixels (96 per inch) and writes PDF points (72 per inch)
 PX_TO_PT = 0.75
