@@ -236,11 +236,12 @@ def pytest_collection_finish(session):
 
 
 def _kernel_is_cached():
-    """Whether numba's cache holds a compiled simulator kernel (``semiactive._kernel_body-*.nbi`` in
-    ``qsusp/__pycache__`` or under NUMBA_CACHE_DIR); false on a fresh clone."""
-    folders = [ROOT / "qsusp" / "__pycache__"] + ([Path(os.environ["NUMBA_CACHE_DIR"])]
-                                                   if os.environ.get("NUMBA_CACHE_DIR") else [])
-    return any(any(folder.rglob("semiactive._kernel_body-*.nbi")) for folder in folders if folder.is_dir())
+    """Whether numba's cache holds a compiled simulator kernel: an index file of the kernel in the folder numba
+    itself caches it in (``qsusp/__pycache__``, or its folder under NUMBA_CACHE_DIR); false on a fresh clone."""
+    from qsusp import semiactive as sa  # (the tests import it anyway; numba, not a copy of its rules, names the folder)
+
+    folder = Path(sa._kernel.stats.cache_path)
+    return folder.is_dir() and any(folder.glob(f"semiactive.{sa._kernel_body.__qualname__}-*.nbi"))
 
 
 _FIRST_TEST = {"pending": True}
