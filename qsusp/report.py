@@ -722,7 +722,8 @@ def is_method_rerun(table):
 
 
 def build_report(sections: list[dict], template_path: str | Path, stylesheet_path: str | Path,
-                 extra: dict | None = None, findings: list[Finding] | None = None, part: str | None = None,
+                 extra: dict | None = None, findings: list[Finding] | None = None,
+                 part: str | Sequence[str] | None = None,
                  figure_prefix: str = "..") -> str:
     """Render the report HTML, or one part of it for the PDF rendered per part.
 
